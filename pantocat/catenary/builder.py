@@ -16,6 +16,7 @@ from exudyn.utilities import CreateSymbolicUserFunction
 from ..config.catenary import CatenaryModel, SupportModel, WireModel
 from .form_finding import FormFinding
 from .geometry import LineGeometry
+from .linearised import WireTangent, add_linear_wire
 
 esym = exu.symbolic
 
@@ -30,15 +31,21 @@ class WireHandles:
     node_x: np.ndarray
     height: float          # m, support level of the wire
     reference_y: np.ndarray  # m, height of each node in the reference configuration
+    linear_object: int | None = None  # the GenericODE2 of the linearised wire model (then no elements)
 
-    def element_at(self, x: float) -> tuple[int, float]:
-        """(Exudyn object index, local position in m) of the element that holds x."""
+    def segment_at(self, x: float) -> tuple[int, float, float]:
+        """(element index along the wire, xi in [0, 1], element length m) of the element that holds x."""
         i = int(np.searchsorted(self.node_x, x, side="right") - 1)
-        i = min(max(i, 0), len(self.elements) - 1)
+        i = min(max(i, 0), len(self.node_x) - 2)
         # elements are chords of the reference shape; the local coordinate is along the chord
         dx = self.node_x[i + 1] - self.node_x[i]
         chord = float(np.hypot(dx, self.reference_y[i + 1] - self.reference_y[i]))
-        return self.elements[i], float((x - self.node_x[i]) / dx * chord)
+        return i, float((x - self.node_x[i]) / dx), chord
+
+    def element_at(self, x: float) -> tuple[int, float]:
+        """(Exudyn object index, local position in m) of the cable element that holds x."""
+        i, xi, chord = self.segment_at(x)
+        return self.elements[i], xi * chord
 
 
 @dataclass
@@ -91,7 +98,7 @@ def _tension_only(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, forc
 
 
 def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: float,
-                profile: np.ndarray | None) -> WireHandles:
+                profile: np.ndarray | None, tangent: WireTangent | None = None) -> WireHandles:
     """Nodes are placed on ``height + profile`` (the expected static shape), with element lengths
     equal to the chords, so the wire starts at tension T with droppers vertical: a straight
     reference would shorten the sagging messenger by ~2 cm per span and tilt the droppers."""
@@ -102,6 +109,8 @@ def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: flo
         referenceCoordinates=[float(x), float(yy), float(tx), float(ty)], initialCoordinates=[0.0, 0.0, 0.0, 0.0],
         visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
         for x, yy, tx, ty in zip(node_x, y, dx / norm, dy / norm)]
+    if tangent is not None:  # the linearised wire model: no elements, one GenericODE2
+        return WireHandles(name, nodes, [], node_x, height, y)  # its GenericODE2 comes with the extras
     eps0 = -wire.tension / wire.axial_stiffness  # unstretched length shorter: the wire starts at tension T
     elements = []
     for i in range(len(node_x) - 1):
@@ -157,7 +166,13 @@ class _NodalExtras:
             self.mass[node_index] += mass
             self.force[4 * node_index + 1] -= mass * self.gravity
 
-    def build(self, mbs) -> None:
+    def build(self, mbs, tangent: WireTangent | None = None) -> None:
+        if tangent is not None:
+            # the linearised wire carries its masses and gravity itself: ~10^4 coordinate loads
+            # cost more per residual than the wire's sparse matrices
+            self.wire.linear_object = add_linear_wire(mbs, self.wire.nodes, tangent, self.force,
+                                                      np.repeat(self.mass, 4) * np.tile([1.0, 1.0, 0.0, 0.0], len(self.mass)))
+            return
         hidden = {'show': False, 'color': [-1.0] * 4, 'triangleMesh': [], 'showNodes': False,
                   'graphicsDataUserFunction': 0}
         for i in np.nonzero(self.mass)[0]:
@@ -171,8 +186,27 @@ class _NodalExtras:
             mbs.AddLoad(eii.LoadCoordinate(markerNumber=marker, load=float(self.force[k])))
 
 
+def nodal_extras(model: CatenaryModel, geo: LineGeometry, form: FormFinding, cw: WireHandles,
+                 mw: WireHandles | None) -> tuple[_NodalExtras, _NodalExtras | None]:
+    """Gravity and lumped masses (support masses, dropper clamps and half the dropper) per wire."""
+    g = model.gravity
+    cw_extras = _NodalExtras(cw, model.contact_wire, g)
+    for inode in geo.support_nodes:
+        cw_extras.add_mass(int(inode), model.steady_arms.mass)
+    if mw is None:
+        return cw_extras, None
+    mw_extras = _NodalExtras(mw, model.messenger_wire, g)
+    d = model.droppers
+    for inode in geo.support_nodes:
+        mw_extras.add_mass(int(inode), model.messenger_supports.mass)
+    for inode, md in zip(geo.dropper_nodes, form.dropper_mass):
+        cw_extras.add_mass(int(inode), d.clamp_mass_contact_wire + md / 2)
+        mw_extras.add_mass(int(inode), d.clamp_mass_messenger_wire + md / 2)
+    return cw_extras, mw_extras
+
+
 def _supports(mbs, support: SupportModel, wire: WireHandles, geo: LineGeometry, preloads: np.ndarray,
-              ground_marker: int, extras: _NodalExtras) -> list[SupportHandles]:
+              ground_marker: int) -> list[SupportHandles]:
     out = []
     for x, inode, f0 in zip(geo.support_x, geo.support_nodes, preloads):
         node = wire.nodes[inode]
@@ -181,39 +215,40 @@ def _supports(mbs, support: SupportModel, wire: WireHandles, geo: LineGeometry, 
             markerNumbers=[ground_marker, m], stiffness=support.stiffness, damping=support.damping,
             visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
         load = mbs.AddLoad(eii.LoadCoordinate(markerNumber=m, load=float(f0)))
-        extras.add_mass(int(inode), support.mass)
         out.append(SupportHandles(float(x), node, spring, load))
     return out
 
 
 def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry, form: FormFinding,
                    cw_profile: np.ndarray | None = None, mw_profile: np.ndarray | None = None,
-                   symbolic_droppers: bool = True, n_probes: int = 1) -> CatenaryHandles:
-    """Add the catenary to ``mbs`` (not assembled); wires are laid on the given profiles (m, from support level)."""
-    g = model.gravity
-    ground = mbs.AddObject(eii.ObjectGround())
+                   symbolic_droppers: bool = True, n_probes: int = 1,
+                   tangents: dict[str, WireTangent] | None = None) -> CatenaryHandles:
+    """Add the catenary to ``mbs`` (not assembled); wires are laid on the given profiles (m, from support level).
+
+    ``tangents`` (wire name -> :class:`WireTangent`) builds the linearised wire model instead of ANCF
+    cable elements; such a catenary has no elements, so it takes no probes."""
+    tangents = tangents or {}
+    mbs.AddObject(eii.ObjectGround())
     gnode = mbs.AddNode(eii.NodePointGround())
     gmarker = _coordinate_marker(mbs, gnode, 0)
     mid_node = int(geo.support_nodes[len(geo.support_nodes) // 2])
 
-    cw = _build_wire(mbs, "contact_wire", model.contact_wire, geo.node_x, 0.0, cw_profile)
-    cw_extras = _NodalExtras(cw, model.contact_wire, g)
+    cw = _build_wire(mbs, "contact_wire", model.contact_wire, geo.node_x, 0.0, cw_profile, tangents.get("contact_wire"))
     _tensioning(mbs, model.contact_wire, cw, gmarker, cw.nodes[mid_node])
-    steady = _supports(mbs, model.steady_arms, cw, geo, form.steady_arm_preloads, gmarker, cw_extras)
+    steady = _supports(mbs, model.steady_arms, cw, geo, form.steady_arm_preloads, gmarker)
 
     mw = None
     msup: list[SupportHandles] = []
     droppers: list[DropperHandles] = []
     keep: list = []
     if model.has_messenger:
-        mw = _build_wire(mbs, "messenger_wire", model.messenger_wire, geo.node_x, model.encumbrance, mw_profile)
-        mw_extras = _NodalExtras(mw, model.messenger_wire, g)
+        mw = _build_wire(mbs, "messenger_wire", model.messenger_wire, geo.node_x, model.encumbrance, mw_profile,
+                         tangents.get("messenger_wire"))
         _tensioning(mbs, model.messenger_wire, mw, gmarker, mw.nodes[mid_node])
-        msup = _supports(mbs, model.messenger_supports, mw, geo, form.messenger_support_preloads, gmarker,
-                         mw_extras)
+        msup = _supports(mbs, model.messenger_supports, mw, geo, form.messenger_support_preloads, gmarker)
         d = model.droppers
-        for x, inode, span, length, k, md in zip(geo.dropper_x, geo.dropper_nodes, geo.dropper_span,
-                                                 form.dropper_lengths, form.dropper_stiffness, form.dropper_mass):
+        for x, inode, span, length, k in zip(geo.dropper_x, geo.dropper_nodes, geo.dropper_span,
+                                             form.dropper_lengths, form.dropper_stiffness):
             m_top = mbs.AddMarker(eii.MarkerNodePosition(nodeNumber=mw.nodes[inode]))
             m_bot = mbs.AddMarker(eii.MarkerNodePosition(nodeNumber=cw.nodes[inode]))
             c = mbs.AddObject(eii.ObjectConnectorSpringDamper(
@@ -221,11 +256,11 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
                 damping=d.damping, springForceUserFunction=_dropper_law(mbs, symbolic_droppers, keep),
                 visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
             droppers.append(DropperHandles(float(x), int(span), c, cw.nodes[inode], mw.nodes[inode]))
-            cw_extras.add_mass(int(inode), d.clamp_mass_contact_wire + md / 2)
-            mw_extras.add_mass(int(inode), d.clamp_mass_messenger_wire + md / 2)
-        mw_extras.build(mbs)
 
-    cw_extras.build(mbs)
+    cw_extras, mw_extras = nodal_extras(model, geo, form, cw, mw)
+    if mw_extras is not None:
+        mw_extras.build(mbs, tangents.get("messenger_wire"))
+    cw_extras.build(mbs, tangents.get("contact_wire"))
     # point loads that static work (elasticity, pantograph preload) moves along the CW
     probe_markers = [mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=cw.elements[0], localPosition=[0.0, 0.0, 0.0]))
                      for _ in range(n_probes)]

@@ -12,8 +12,9 @@ from .registry import resolve
 from ..errors import ConfigError, Problem
 
 INTEGRATORS = ("generalized_alpha", "newmark")
-MODES = ("monolithic", "cosim")
+MODES = ("monolithic", "cosim", "linear")
 INTERPOLATIONS = ("linear", "hermite")
+WIRE_MODELS = ("ancf", "tensioned_beam")
 
 
 @dataclass(frozen=True)
@@ -42,6 +43,9 @@ class SolverSettings:
     element_length: float | None = None  # m, overrides the catenary file
     newton_tolerance: float = 1e-5  # sigma moves 0.02 % from 1e-6 (accuracy study)
     modified_newton: bool = True
+    # wires in dynamics: non-linear ANCF cables, or tensioned beams linearised about the static
+    # state (catenary/linearised.py: ~3x faster, sigma within 1 %); statics always uses ANCF
+    wire_model: str = "ancf"
     # co-simulation: multibody side
     mb_max_step: float | None = None  # s, largest RK step on the MB side (default h_FE / 4)
     mb_tolerance: float = 1e-6
@@ -161,6 +165,7 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
             element_length=s.quantity("element_length", "m", default=None, positive=True),
             newton_tolerance=s.number("newton_tolerance", default=1e-5, positive=True),
             modified_newton=s.flag("modified_newton", default=True),
+            wire_model=s.choice("wire_model", WIRE_MODELS, default="ancf"),
             mb_max_step=s.quantity("mb_max_step", "s", default=None, positive=True),
             mb_tolerance=s.number("mb_tolerance", default=1e-6, positive=True),
             interpolation=s.choice("interpolation", INTERPOLATIONS, default="hermite"))

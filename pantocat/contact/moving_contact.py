@@ -4,7 +4,7 @@ The contact point runs along the wire at train speed. Each step it is placed on 
 holds x(t); within the step the normal force F = k g^e + c dg/dt (g: interpenetration, F >= 0, so
 contact loss is real) and the Coulomb friction mu F are evaluated from the current state in load
 user functions: equal and opposite on the strip and the wire, the wire's share distributed through
-its shape functions by a MarkerBodyPosition. The loads are not in Newton's Jacobian; with 1 ms
+its shape functions (:class:`~pantocat.catenary.wire_point.WirePoint`). The loads are not in Newton's Jacobian; with 1 ms
 steps the inertia term m/(beta h^2) ~ 3e7 N/m dwarfs k = 5e4 N/m, so Newton still converges in a
 few iterations.
 """
@@ -16,11 +16,10 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 
 from ..catenary.builder import WireHandles
+from ..catenary.wire_point import WirePoint
 from ..config.simulation import ContactLaw
 from ..pantograph.base import StripHandles
 
-_POS = exu.OutputVariableType.Position
-_VEL = exu.OutputVariableType.Velocity
 _Q = exu.OutputVariableType.Coordinates
 _QT = exu.OutputVariableType.Coordinates_t
 
@@ -44,33 +43,23 @@ class MovingContact:
     def __init__(self, mbs: exu.MainSystem, law: ContactLaw, wire: WireHandles, strip: StripHandles,
                  position: Callable[[float], float], name: str):
         self.law, self.wire, self.strip, self.position, self.name = law, wire, strip, position, name
-        self.element, self.local = wire.element_at(position(0.0))
         self.x = position(0.0)
         self._sn, self._sref = strip.node, strip.reference_y
         self._sc = -1 if mbs.GetNode(strip.node).get('numberOfODE2Coordinates', 0) == 1 else strip.coordinate
-        self.marker = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=self.element,
-                                                           localPosition=[self.local, 0.0, 0.0]))
-        self.wire_load = mbs.AddLoad(eii.LoadForceVector(markerNumber=self.marker, loadVector=[0.0, 0.0, 0.0],
-                                                         loadVectorUserFunction=self._on_wire,
-                                                         visualization={'show': False}))
+        self.force = 0.0
+        self.point = WirePoint(mbs, wire, self.x, force=self._on_wire, along=law.friction != 0.0)
+        # added after the wire loads, so it is evaluated after them and reads their force
         self.strip_load = mbs.AddLoad(eii.LoadCoordinate(markerNumber=strip.marker, load=0.0,
                                                          loadUserFunction=self._on_strip, visualization={}))
 
     def place(self, mbs: exu.MainSystem, t: float) -> None:
         """Move the contact point to x(t) (t: end of the coming step)."""
         self.x = self.position(t)
-        e, s = self.wire.element_at(self.x)
-        if e != self.element:
-            self.element = e
-            mbs.SetMarkerParameter(self.marker, 'bodyNumber', e)
-        self.local = s
-        mbs.SetMarkerParameter(self.marker, 'localPosition', [s, 0.0, 0.0])
+        self.point.place(mbs, self.x)
 
     def state(self, mbs: exu.MainSystem) -> tuple[float, float, float, float]:
         """(normal force N, gap m, wire height m, strip height m) in the current state."""
-        lp = [self.local, 0.0, 0.0]
-        yw = mbs.GetObjectOutputBody(self.element, _POS, localPosition=lp)[1]
-        vw = mbs.GetObjectOutputBody(self.element, _VEL, localPosition=lp)[1]
+        yw, vw = self.point.kinematics(mbs)
         q, v = mbs.GetNodeOutput(self._sn, _Q), mbs.GetNodeOutput(self._sn, _QT)
         if self._sc >= 0:  # a node with one coordinate returns a float
             q, v = q[self._sc], v[self._sc]
@@ -78,9 +67,9 @@ class MovingContact:
         gap = ys - yw
         return contact_force(self.law, gap, v - vw), gap, yw, ys
 
-    def _on_wire(self, mbs, t, load):
-        f = self.state(mbs)[0]
-        return [self.law.friction * f, f, 0.0]  # the strip drags the wire forward and pushes it up
+    def _on_wire(self, mbs) -> tuple[float, float]:
+        f = self.force = self.state(mbs)[0]
+        return self.law.friction * f, f  # the strip drags the wire forward and pushes it up
 
     def _on_strip(self, mbs, t, load):
-        return -self.state(mbs)[0]
+        return -self.force

@@ -17,7 +17,7 @@ from ..config.simulation import SimulationConfig, SolverSettings
 from ..contact.moving_contact import MovingContact
 from ..pantograph import PantographHandles, build_pantograph
 from .result import RunResult, StripSeries
-from .start import divergence_error, static_start, write_solution_to
+from .start import divergence_error, static_start, static_tangents, write_solution_to
 
 
 def dynamic_settings(solver: SolverSettings, end_time: float, start_time: float = 0.0) -> exu.SimulationSettings:
@@ -75,8 +75,9 @@ def build_monolithic(cfg: SimulationConfig, static: StaticSolution | None = None
     t1 = _time.perf_counter()
     SC = exu.SystemContainer()
     mbs = SC.AddSystem()
+    tangents = static_tangents(static, state) if cfg.solver.wire_model == "tensioned_beam" else None
     cat = build_catenary(mbs, cfg.catenary, static.geometry, static.form, static.cw_profile, static.mw_profile,
-                         n_probes=0)
+                         n_probes=0, tangents=tangents)
     set_initial_state(mbs, cat, static, state)
     keep = list(cat._keep_alive)
     pantos, strips = [], []

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..catenary.linearised import WireTangent, wire_tangent
 from ..catenary.statics import StaticSolution, find_static_equilibrium
 from ..config.simulation import SimulationConfig
 from ..contact.moving_contact import static_penetration
@@ -47,6 +48,16 @@ def static_start(cfg: SimulationConfig, static: StaticSolution | None = None) ->
         heads.append(float(np.mean(ys)) + static_penetration(cfg.contact, f_strip))
         k += len(p.model.strips)
     return StaticStart(static, state, heads, unloaded_cw[static.geometry.support_nodes], wall)
+
+
+def static_tangents(static: StaticSolution, state: dict[int, np.ndarray]) -> dict[str, WireTangent]:
+    """The linearised wire model's tangent of every wire about the start state."""
+    out = {}
+    for wire in (static.handles.contact_wire, static.handles.messenger_wire):
+        if wire is not None:
+            q = np.concatenate([state[n] for n in wire.nodes])
+            out[wire.name] = wire_tangent(static.mbs, wire.nodes, wire.elements, q)
+    return out
 
 
 def divergence_error(cfg: SimulationConfig, t_fail: float, why: str) -> SolverError:

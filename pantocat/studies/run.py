@@ -37,6 +37,10 @@ def simulate(cfg: SimulationConfig, progress: Callable[[float, float], None] | N
         from ..solver.cosim import run_cosim
 
         return run_cosim(cfg, progress=progress, solution_file=solution_file)
+    if cfg.solver.mode == "linear":
+        from ..solver.linear import run_linear
+
+        return run_linear(cfg, progress=progress)
     from ..solver.monolithic import run_monolithic
 
     return run_monolithic(cfg, progress=progress, solution_file=solution_file)

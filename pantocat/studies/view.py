@@ -1,6 +1,7 @@
 """Play a run's solution file in Exudyn's viewer: the system is rebuilt from its simulation file."""
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 from ..config.simulation import SimulationConfig
@@ -16,7 +17,8 @@ def load_for_viewer(cfg: SimulationConfig, solution_file: str | Path):
     path = Path(solution_file)
     if not path.is_file():
         raise PantocatError(f"{path}: solution file not found (runs write DIR/solution.sol)")
-    m = build_monolithic(cfg)
+    # the tensioned-beam wires have nothing to draw; the ANCF model has the same nodes and coordinates
+    m = build_monolithic(cfg.with_changes(solver=replace(cfg.solver, wire_model="ancf")))
     m["mbs"].Assemble()
     solution = LoadSolutionFile(str(path), verbose=False)
     n_model, n_file = m["mbs"].systemData.ODE2Size(), int(solution["columnsExported"][0])

@@ -1,0 +1,169 @@
+"""The tensioned-beam wire model for dynamics: each wire linearised about its static state as a
+tensioned Euler-Bernoulli beam, one ObjectGenericODE2 per wire with constant sparse M, D, K.
+
+    M q'' + D q' + f_int(q_s) + K (q - q_s) = f_ext(q, q', t)
+
+This is the wire model of the EN 50318 reference model and of most codes in the benchmark; the
+static state itself (form-finding, pre-sag, dropper lengths, tensions) still comes from the
+non-linear ANCF cables, and droppers (slack), supports and the contact stay non-linear. The
+ANCF cables' internal force at q_s is kept, so the start state is an exact equilibrium. A wire's
+uplift is ~0.1 m on 10-30 kN: rotations below 1e-2 rad, where the linearisation error is second
+order; tests and docs/performance.md measure it against the ANCF wires.
+
+Why it is faster: the residual is two sparse products instead of ~2 500 cable elements, and
+gravity and lumped masses go into the one object instead of ~10^4 coordinate loads.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import exudyn as exu
+import exudyn.itemInterface as eii
+import numpy as np
+from scipy import sparse
+
+_CHUNK = 64  # elements per system that evaluates the ANCF internal force at the static state
+
+
+@dataclass
+class WireTangent:
+    """One wire's linear model about the state ``q_static`` (node coordinates, 4 per node)."""
+
+    mass: sparse.csr_matrix
+    damping: sparse.csr_matrix
+    stiffness: sparse.csr_matrix
+    internal_force: np.ndarray     # N, f_int(q_s) on every node coordinate
+    q_static: np.ndarray
+
+    @property
+    def force_vector(self) -> np.ndarray:
+        """GenericODE2's constant force f: M q'' + D q' + K q = f + loads."""
+        return self.stiffness @ self.q_static - self.internal_force
+
+
+_GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(4)
+_GAUSS_X, _GAUSS_W = 0.5 * (_GAUSS_X + 1.0), 0.5 * _GAUSS_W   # on [0, 1]
+
+
+def _hermite_tables(length: np.ndarray):
+    """Shape functions of the cable's y coordinates (y0, y0', y1, y1') and their first and second
+    xi-derivatives at the Gauss points: arrays (element, gauss point, 4)."""
+    x = _GAUSS_X[None, :]
+    L = length[:, None]
+    one = np.ones_like(L * x)
+    s = np.stack([1 - 3 * x**2 + 2 * x**3 + 0 * L, L * (x - 2 * x**2 + x**3), 3 * x**2 - 2 * x**3 + 0 * L,
+                  L * (-x**2 + x**3)], axis=-1)
+    ds = np.stack([-6 * x + 6 * x**2 + 0 * L, L * (1 - 4 * x + 3 * x**2), 6 * x - 6 * x**2 + 0 * L,
+                   L * (-2 * x + 3 * x**2)], axis=-1)
+    dds = np.stack([(-6 + 12 * x) * one, L * (-4 + 6 * x), (6 - 12 * x) * one, L * (-2 + 6 * x)], axis=-1)
+    return s, ds, dds
+
+
+def _integrate(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Per element: sum over Gauss points of w a b^T, shape (element, 4, 4)."""
+    return np.einsum("g,egi,egj->eij", _GAUSS_W, a, b)
+
+
+def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: np.ndarray) -> WireTangent:
+    """The wire's vertical dynamics as a tensioned Euler-Bernoulli beam about the static state ``q``
+    (node coordinates of ``mbs``'s ANCF wire, 4 per node, in node order).
+
+    Vertical (y, y') coordinates: stiffness H int w_x^2 dx + EI int w_xx^2 dx with H the horizontal
+    component of each element's static axial force, consistent mass rho A int w^2 ds, bending damping;
+    the along-track coordinates (x, x') are held at their static values by stiff ground springs: a
+    balance-weighted wire keeps its tension, and its horizontal motion does not enter the vertical
+    dynamics to first order. The static internal force of the ANCF elements at ``q`` is kept, so the
+    start state is an exact equilibrium of the linear model too.
+    """
+    n = len(nodes)
+    size = 4 * n
+    f = np.zeros(size)
+    props = []
+    for a in range(0, n - 1, _CHUNK):
+        b = min(a + _CHUNK, n - 1)  # elements a .. b-1 on nodes a .. b
+        SC = exu.SystemContainer()
+        piece = SC.AddSystem()
+        local = [piece.AddNode(eii.NodePoint2DSlope1(
+            referenceCoordinates=list(mbs.GetNodeParameter(nodes[i], 'referenceCoordinates')),
+            initialCoordinates=[float(v) for v in q[4 * i:4 * i + 4]])) for i in range(a, b + 1)]
+        objs = []
+        for i in range(a, b):
+            p = mbs.GetObject(elements[i])
+            props.append(p)
+            objs.append(piece.AddObject(eii.ObjectANCFCable2D(
+                nodeNumbers=[local[i - a], local[i - a + 1]], length=p['length'], massPerLength=p['massPerLength'],
+                bendingStiffness=p['bendingStiffness'], axialStiffness=p['axialStiffness'],
+                bendingDamping=p['bendingDamping'], axialDamping=p['axialDamping'],
+                referenceAxialStrain=p['referenceAxialStrain'])))
+        piece.Assemble()
+        s = exu.MainSolverStatic()
+        quiet = exu.SimulationSettings()
+        quiet.staticSolver.verboseMode = 0  # else a banner per piece
+        s.InitializeSolver(piece, quiet)
+        s.ComputeODE2RHS(piece)
+        f[4 * a:4 * (b + 1)] -= np.array(s.GetSystemResidual())  # RHS = -f_int without loads
+        for o, p in zip(objs, props[len(props) - len(objs):]):
+            p['axialForce'] = float(piece.GetObjectOutputBody(o, exu.OutputVariableType.ForceLocal,
+                                                              localPosition=[0.5 * p['length'], 0.0, 0.0]))
+
+    ref = np.array([mbs.GetNodeParameter(m, 'referenceCoordinates') for m in nodes]) + q.reshape(n, 4)
+    dx = np.diff(ref[:, 0])                       # horizontal extent of each element
+    L = np.array([p['length'] for p in props])    # chord (the shape functions' length)
+    H = np.array([p['axialForce'] for p in props]) * dx / np.hypot(dx, np.diff(ref[:, 1]))
+    rho_a = np.array([p['massPerLength'] for p in props])
+    EI = np.array([p['bendingStiffness'] for p in props])
+    c_b = np.array([p['bendingDamping'] for p in props])
+    sh, ds, dds = _hermite_tables(L)
+    bend = _integrate(dds, dds) / dx[:, None, None] ** 3
+    k_e = H[:, None, None] / dx[:, None, None] * _integrate(ds, ds) + EI[:, None, None] * bend
+    m_e = (rho_a * L)[:, None, None] * _integrate(sh, sh)
+    d_e = c_b[:, None, None] * bend
+
+    dofs = 4 * np.arange(n - 1)[:, None] + np.array([1, 3, 5, 7])[None, :]  # y0, y0', y1, y1'
+    rows = np.repeat(dofs, 4, axis=1).ravel()
+    cols = np.tile(dofs, (1, 4)).ravel()
+
+    def assemble(blocks: np.ndarray, diagonal: np.ndarray) -> sparse.csr_matrix:
+        xs = np.flatnonzero(diagonal)
+        m = sparse.csr_matrix((np.concatenate([blocks.ravel(), diagonal[xs]]),
+                               (np.concatenate([rows, xs]), np.concatenate([cols, xs]))), shape=(size, size))
+        m.sum_duplicates()
+        return m
+
+    # along-track coordinates: lumped mass and a ground spring of the element's axial stiffness
+    ea_l = np.array([p['axialStiffness'] for p in props]) / L
+    hold_k, hold_m = np.zeros(size), np.zeros(size)
+    for c, scale in ((0, 1.0), (2, 1.0)):
+        hold_k[c::4][:-1] += 0.5 * ea_l * scale
+        hold_k[c::4][1:] += 0.5 * ea_l * scale
+        hold_m[c::4][:-1] += 0.25 * rho_a * L
+        hold_m[c::4][1:] += 0.25 * rho_a * L
+    return WireTangent(assemble(m_e, hold_m), assemble(d_e, np.zeros(size)), assemble(k_e, hold_k), f,
+                       np.asarray(q, dtype=float))
+
+
+def add_linear_wire(mbs: exu.MainSystem, nodes: list[int], tangent: WireTangent, loads: np.ndarray,
+                    lumped_mass: np.ndarray) -> int:
+    """One GenericODE2 over ``nodes`` carrying the wire's tangent, constant nodal ``loads`` (N, gravity)
+    and a diagonal ``lumped_mass`` (kg per coordinate); returns its object index."""
+    def container(m: sparse.csr_matrix) -> exu.MatrixContainer:
+        c = exu.MatrixContainer()
+        c.SetWithSparseMatrix(m.tocsr())
+        return c
+
+    n = tangent.mass.shape[0]
+    empty = exu.MatrixContainer()
+    empty.SetWithSparseMatrix(sparse.csr_matrix((n, n)))
+
+    def no_extra_jacobian(mbs_, t, item, q, q_t, f_ode2, f_ode2_t):
+        # K and D are added by Exudyn; without this function it differentiates the whole object
+        # numerically, column by column (dense, ~10^4 residuals per Jacobian)
+        return empty
+
+    hidden = {'show': False, 'color': [-1.0] * 4, 'triangleMesh': [], 'showNodes': False,
+              'graphicsDataUserFunction': 0}
+    return mbs.AddObject(eii.ObjectGenericODE2(
+        nodeNumbers=list(nodes), massMatrix=container(tangent.mass + sparse.diags(lumped_mass)), stiffnessMatrix=container(tangent.stiffness),
+        dampingMatrix=container(tangent.damping), forceVector=[float(v) for v in tangent.force_vector + loads],
+        jacobianUserFunction=no_extra_jacobian,
+        visualization=hidden))
