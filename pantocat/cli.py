@@ -134,19 +134,20 @@ def cmd_bench(args: argparse.Namespace) -> int:
     def progress(i: int, n: int, name: str) -> None:
         print(f"[{i + 1}/{n}] {name} ...", file=sys.stderr, flush=True)
 
-    result = benchmark(quick=args.quick, progress=progress)
+    result = benchmark(quick=args.quick, progress=progress, solvers=tuple(args.solver or ("exudyn", "fast")))
     out = Path(args.out)
     write_json(out / "bench.json", result)
-    print(f"{'case':<18} {'spans':>5} {'wall s':>8} {'dyn s':>8} {'sim s':>7} {'RTF':>6} {'RTF dyn':>8} "
+    print(f"{'case':<26} {'spans':>5} {'wall s':>8} {'dyn s':>8} {'sim s':>7} {'RTF':>6} {'RTF dyn':>8} "
           f"{'steps':>6} {'Newton/step':>11} {'peak MiB':>9}")
     for name, c in result["cases"].items():
         if "error" in c:
-            print(f"{name:<18} failed: {c['error']}")
+            print(f"{name:<26} failed: {c['error']}")
             continue
-        print(f"{name:<18} {c['spans']:5d} {c['wall_s']:8.2f} {c['dynamics_s']:8.2f} {c['simulated_s']:7.2f} "
+        print(f"{name:<26} {c['spans']:5d} {c['wall_s']:8.2f} {c['dynamics_s']:8.2f} {c['simulated_s']:7.2f} "
               f"{c['rtf']:6.2f} {c['rtf_dynamics']:8.2f} {c['steps']:6d} {c['newton_per_step']:11.2f} "
               f"{c['peak_memory_MiB']:9.0f}")
-    print(f"cost exponent 5 -> 20 spans (dynamics per simulated second): {result['cost_exponent_5_to_20_spans']:.2f}")
+    for solver, e in result["cost_exponent_5_to_20_spans"].items():
+        print(f"{solver}: cost exponent 5 -> 20 spans (dynamics per simulated second): {e:.2f}")
     print(f"wrote {out / 'bench.json'}")
     return 0
 
@@ -193,6 +194,8 @@ def build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="performance benchmark: real-time factor, scaling, memory")
     b.add_argument("--out", default="out/bench", help="output folder (default: out/bench)")
     b.add_argument("--quick", action="store_true", help="short runs: a smoke test, not the figures")
+    b.add_argument("--solver", action="append", choices=("exudyn", "fast"),
+                   help="run only this solver's cases (repeatable; default: both)")
     b.set_defaults(func=cmd_bench)
 
     f = sub.add_parser("frf", help="dynamic impedance of a pantograph at its strips, 0-20 Hz, and a 3-mass fit")

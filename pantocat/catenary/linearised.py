@@ -64,6 +64,25 @@ def _integrate(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.einsum("g,egi,egj->eij", _GAUSS_W, a, b)
 
 
+def element_properties(mbs: exu.MainSystem, elements: list[int]) -> dict[str, np.ndarray]:
+    """Length (chord), mass per length, EI, bending damping of cable elements, as arrays."""
+    p = [mbs.GetObject(e) for e in elements]
+    return {k: np.array([x[k] for x in p], dtype=float)
+            for k in ("length", "massPerLength", "bendingStiffness", "bendingDamping")}
+
+
+def beam_element_matrices(dx: np.ndarray, L: np.ndarray, H: np.ndarray, rho_a: np.ndarray, EI: np.ndarray,
+                          c_b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Stiffness, mass and damping (element, 4, 4) of tensioned Euler-Bernoulli beam elements on the
+    cable's (y0, y0', y1, y1'): H int w_x^2 dx + EI int w_xx^2 dx, rho A int w^2 ds, c_b int w_xx^2 dx;
+    dx: horizontal extent, L: chord (the shape functions' length), H: horizontal tension."""
+    sh, ds, dds = _hermite_tables(L)
+    bend = _integrate(dds, dds) / dx[:, None, None] ** 3
+    k_e = H[:, None, None] / dx[:, None, None] * _integrate(ds, ds) + EI[:, None, None] * bend
+    m_e = (rho_a * L)[:, None, None] * _integrate(sh, sh)
+    return k_e, m_e, c_b[:, None, None] * bend
+
+
 def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: np.ndarray) -> WireTangent:
     """The wire's vertical dynamics as a tensioned Euler-Bernoulli beam about the static state ``q``
     (node coordinates of ``mbs``'s ANCF wire, 4 per node, in node order).
@@ -113,11 +132,7 @@ def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: 
     rho_a = np.array([p['massPerLength'] for p in props])
     EI = np.array([p['bendingStiffness'] for p in props])
     c_b = np.array([p['bendingDamping'] for p in props])
-    sh, ds, dds = _hermite_tables(L)
-    bend = _integrate(dds, dds) / dx[:, None, None] ** 3
-    k_e = H[:, None, None] / dx[:, None, None] * _integrate(ds, ds) + EI[:, None, None] * bend
-    m_e = (rho_a * L)[:, None, None] * _integrate(sh, sh)
-    d_e = c_b[:, None, None] * bend
+    k_e, m_e, d_e = beam_element_matrices(dx, L, H, rho_a, EI, c_b)
 
     dofs = 4 * np.arange(n - 1)[:, None] + np.array([1, 3, 5, 7])[None, :]  # y0, y0', y1, y1'
     rows = np.repeat(dofs, 4, axis=1).ravel()

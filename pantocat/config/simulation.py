@@ -169,6 +169,19 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
             mb_max_step=s.quantity("mb_max_step", "s", default=None, positive=True),
             mb_tolerance=s.number("mb_tolerance", default=1e-6, positive=True),
             interpolation=s.choice("interpolation", INTERPOLATIONS, default="hermite"))
+        if solver.mode == "linear":
+            # the fast solver integrates vertical coordinates of tensioned-beam wires and lumped chains
+            if s.has("wire_model") and solver.wire_model != "tensioned_beam":
+                s.error("wire_model", "mode 'linear' integrates the tensioned-beam wires; use mode 'monolithic' "
+                                      f"for '{solver.wire_model}'")
+            solver = replace(solver, wire_model="tensioned_beam")
+            for i, pl in enumerate(placements):
+                if pl.model is not None and pl.model.type != "lumped":
+                    s.error("mode", f"mode 'linear' takes lumped pantographs only; pantograph '{pl.name}' is "
+                                    f"'{pl.model.type}' (use mode 'monolithic' or 'cosim')")
+            if contact.friction:
+                s.error("mode", "mode 'linear' has no along-track motion, so no contact friction; set "
+                                "contact.friction to 0 or use mode 'monolithic'")
         s.finish()
 
     a = r.section("analysis", required=False)

@@ -22,20 +22,23 @@ import time as _time
 from dataclasses import dataclass
 from typing import Callable
 
+import exudyn as exu
 import numpy as np
 from scipy import sparse
-from scipy.linalg import cho_solve_banded, cholesky_banded
+from scipy.linalg.lapack import dpbtrf, dpbtrs
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 from scipy.sparse.linalg import splu
 
 from ..catenary.builder import nodal_extras
+from ..catenary.linearised import beam_element_matrices, element_properties
+from ..catenary.statics import StaticSolution, find_static_equilibrium
 from ..catenary.wire_point import hermite
 from ..config.pantograph import LumpedPantograph
 from ..config.simulation import SimulationConfig
-from ..contact.moving_contact import contact_force
+from ..contact.moving_contact import contact_force, static_penetration
 from ..pantograph.lumped import static_deflections
 from .result import RunResult, StripSeries
-from .start import divergence_error, static_start, static_tangents
+from .start import divergence_error
 
 _Y = np.array([1, 3])  # y and dy/ds among a cable node's four coordinates
 
@@ -51,40 +54,66 @@ class OneSided:
     c: np.ndarray
     u0: np.ndarray        # u = q_i - q_j - u0
 
+    def __post_init__(self):
+        self.n = len(self.i)
+        self.ij = np.concatenate([self.i, self.j])
+        self.damped = bool(np.any(self.c))
+
 
 class LinearModel:
-    """Matrices and non-linear elements of one simulation, vertical coordinates only."""
+    """Matrices and non-linear elements of one simulation, vertical coordinates only.
 
-    def __init__(self, cfg: SimulationConfig, start):
-        static = start.static
+    Linearised about the unloaded static state q_s of the ANCF catenary, where gravity, tensions,
+    droppers and supports balance: the catenary's equations are M q'' + D q' + K (q - q_s) = f_nl,
+    with no constant load left to carry. The pantographs' static force is then applied to this
+    linear catenary (one sparse solve), so the start state is an exact equilibrium of the model."""
+
+    def __init__(self, cfg: SimulationConfig, static: StaticSolution):
         h = static.handles
         cat = cfg.catenary
-        tangents = static_tangents(static, start.state)
+        geo = static.geometry
         wires = [w for w in (h.contact_wire, h.messenger_wire) if w is not None]
-        cw_extras, mw_extras = nodal_extras(cat, static.geometry, static.form, h.contact_wire, h.messenger_wire)
+        cw_extras, mw_extras = nodal_extras(cat, geo, static.form, h.contact_wire, h.messenger_wire)
         extras = {"contact_wire": cw_extras, "messenger_wire": mw_extras}
-        self.offset, blocks_m, blocks_d, blocks_k, f, q0, ref = {}, [], [], [], [], [], []
+        state = static.node_state()
+        self.offset, blocks_m, blocks_d, blocks_k, q_s, ref = {}, [], [], [], [], []
         n = 0
         for w in wires:
-            t = tangents[w.name]
-            sel = (4 * np.arange(len(w.nodes))[:, None] + _Y[None, :]).ravel()
-            ex = extras[w.name]
+            nodes = len(w.nodes)
+            r0 = np.array([static.mbs.GetNodeParameter(nd, 'referenceCoordinates') for nd in w.nodes])
+            q4 = np.array([state[nd] for nd in w.nodes])
+            xy = r0[:, :2] + q4[:, :2]
+            dx = np.diff(xy[:, 0])
+            p = element_properties(static.mbs, w.elements)
+            axial = np.array([float(static.mbs.GetObjectOutputBody(e, exu.OutputVariableType.ForceLocal,
+                                                                   localPosition=[0.5 * ln, 0.0, 0.0]))
+                              for e, ln in zip(w.elements, p["length"])])
+            H = axial * dx / np.hypot(dx, np.diff(xy[:, 1]))  # horizontal tension of each element
+            k_e, m_e, d_e = beam_element_matrices(dx, p["length"], H, p["massPerLength"], p["bendingStiffness"],
+                                                  p["bendingDamping"])
+            dofs = 2 * np.arange(nodes - 1)[:, None] + np.arange(4)[None, :]
+            rows, cols = np.repeat(dofs, 4, axis=1).ravel(), np.tile(dofs, (1, 4)).ravel()
+            blocks_k.append(sparse.csr_matrix((k_e.ravel(), (rows, cols)), shape=(2 * nodes, 2 * nodes)))
+            blocks_d.append(sparse.csr_matrix((d_e.ravel(), (rows, cols)), shape=(2 * nodes, 2 * nodes)))
+            lumped = np.repeat(extras[w.name].mass, 2) * np.tile([1.0, 0.0], nodes)  # on heights, not slopes
+            blocks_m.append(sparse.csr_matrix((m_e.ravel(), (rows, cols)), shape=(2 * nodes, 2 * nodes))
+                            + sparse.diags(lumped))
             self.offset[w.name] = n
-            blocks_m.append(t.mass[sel][:, sel] + sparse.diags(np.repeat(ex.mass, 2) * np.tile([1.0, 0.0], len(w.nodes))))
-            blocks_d.append(t.damping[sel][:, sel])
-            blocks_k.append(t.stiffness[sel][:, sel])
-            f.append(t.force_vector[sel] + ex.force[sel])
-            q0.append(np.concatenate([start.state[nd] for nd in w.nodes])[sel])
-            ref.append(np.array([static.mbs.GetNodeParameter(nd, 'referenceCoordinates') for nd in w.nodes])[:, _Y].ravel())
-            n += len(sel)
+            q_s.append(q4[:, _Y].ravel())
+            ref.append(r0[:, _Y].ravel())
+            n += 2 * nodes
         self.n_catenary = n
         self.reference = np.concatenate(ref)
+        q_s = np.concatenate(q_s)
+        self.cw = h.contact_wire
+        self._node_x = [float(v) for v in h.contact_wire.node_x]
+
         # pantographs: one coordinate per mass, head first
         self.pantographs = []
         m_p, rows, cols, kv, dv, fp, qp = [], [], [], [], [], [], []
         stops: list[tuple] = []
-        for p, head in zip(cfg.pantographs, start.head_heights):
-            model: LumpedPantograph = p.model
+        for pl in cfg.pantographs:
+            model: LumpedPantograph = pl.model
             dy = static_deflections(model, model.mean_contact_force(cfg.speed), cfg.speed)
             first = n + len(m_p)
             idx = list(range(first, first + len(model.masses)))
@@ -92,14 +121,15 @@ class LinearModel:
                 below = idx[a + 1] if a + 1 < len(idx) else -1
                 rows.append(idx[a]), cols.append(below), kv.append(m.stiffness), dv.append(m.damping)
                 if m.stop_up is not None:
-                    stops += [(idx[a], below, m.stop_stiffness, m.stop_up, 1.0), (idx[a], below, m.stop_stiffness, -m.stop_down, -1.0)]
+                    stops += [(idx[a], below, m.stop_stiffness, m.stop_up, 1.0),
+                              (idx[a], below, m.stop_stiffness, -m.stop_down, -1.0)]
             m_p += [m.mass for m in model.masses]
             load = np.zeros(len(idx))
             load[-1] += model.static_uplift
             load[0] += model.aerodynamic_force(cfg.speed)
             fp += list(load)
             qp += list(dy)
-            self.pantographs.append((p, idx, head - dy[0]))
+            self.pantographs.append((pl, idx, dy[0]))
         self.size = n + len(m_p)
         N = self.size
 
@@ -117,51 +147,89 @@ class LinearModel:
 
         M = pad(blocks_m) + sparse.diags(np.concatenate([np.zeros(n), m_p]))
         K, D = pad(blocks_k), pad(blocks_d)
-        self.f = np.concatenate(f + [np.asarray(fp, dtype=float)])
-        self.q0 = np.concatenate(q0 + [np.asarray(qp, dtype=float)])
         K = K + spring_matrix(rows, cols, kv)
         D = D + spring_matrix(rows, cols, dv)
-
-        # supports: vertical springs to ground with their preload
+        # supports: vertical springs to ground (their preload is part of the static balance)
         cw0 = self.offset["contact_wire"]
-        geo = static.geometry
         sup_i, sup_k, sup_c = [], [], []
-        for w, support, preload in ((h.contact_wire, cat.steady_arms, static.form.steady_arm_preloads),
-                                    (h.messenger_wire, cat.messenger_supports, static.form.messenger_support_preloads)):
-            if w is None:
-                continue
-            dofs = self.offset[w.name] + 2 * geo.support_nodes
-            sup_i.append(dofs)
-            sup_k.append(np.full(len(dofs), support.stiffness))
-            sup_c.append(np.full(len(dofs), support.damping))
-            self.f[dofs] += preload
+        for w, support in ((h.contact_wire, cat.steady_arms), (h.messenger_wire, cat.messenger_supports)):
+            if w is not None:
+                dofs = self.offset[w.name] + 2 * geo.support_nodes
+                sup_i.append(dofs)
+                sup_k.append(np.full(len(dofs), support.stiffness))
+                sup_c.append(np.full(len(dofs), support.damping))
         sup_i = np.concatenate(sup_i)
         K = K + spring_matrix(sup_i, -np.ones_like(sup_i), np.concatenate(sup_k))
         D = D + spring_matrix(sup_i, -np.ones_like(sup_i), np.concatenate(sup_c))
         self.uplift_dofs = cw0 + 2 * geo.support_nodes
-        self.static_support_dy = start.static_support_dy
-
         # droppers: taut springs in K and D, u = length - free length; slack is a correction
         self.droppers = None
         if h.messenger_wire is not None:
-            d = cat.droppers
             top = self.offset["messenger_wire"] + 2 * geo.dropper_nodes
             bot = cw0 + 2 * geo.dropper_nodes
             k = np.asarray(static.form.dropper_stiffness, dtype=float)
-            c = np.full_like(k, d.damping)
             u0 = np.asarray(static.form.dropper_lengths, dtype=float) - (self.reference[top] - self.reference[bot])
-            self.droppers = OneSided(top, bot, k, c, u0)
+            self.droppers = OneSided(top, bot, k, np.full_like(k, cat.droppers.damping), u0)
             K = K + spring_matrix(top, bot, k)
-            D = D + spring_matrix(top, bot, c)
-            np.add.at(self.f, top, k * u0)
-            np.add.at(self.f, bot, -k * u0)
+            D = D + spring_matrix(top, bot, self.droppers.c)
         self.stops = None
         if stops:
             s = np.array(stops, dtype=float)
             self.stops = (s[:, 0].astype(int), s[:, 1].astype(int), s[:, 2], s[:, 3], s[:, 4])
-        self.M, self.K, self.D = M.tocsr(), K.tocsr(), D.tocsr()
-        self.cw_nodes_x = h.contact_wire.node_x
-        self.cw = h.contact_wire
+
+        # the catenary balances itself at q_s; the pantographs carry their uplift
+        self.q_static = np.concatenate([q_s, np.zeros(N - n)])
+        self.f = K @ self.q_static
+        self.f[n:] = fp
+        # start state: the catenary under each pantograph's mean force (linear static solve), the
+        # strips pressing into the wire by the static penetration of that force
+        preload = np.zeros(N)
+        for pl, idx, _ in self.pantographs:
+            f_strip = pl.model.mean_contact_force(cfg.speed) / len(pl.model.strips)
+            for st in pl.model.strips:
+                i, xi, length = self.cw.segment_at(pl.start + st.x_offset)
+                preload[cw0 + 2 * i:cw0 + 2 * i + 4] += f_strip * np.array(hermite(xi, length)[0])
+        kc = K[:n][:, :n].tocsc()
+        self.q0 = self.q_static.copy()
+        self.q0[:n] += splu(kc).solve(preload[:n])
+        self.q0[n:] = qp
+        heads = []
+        for pl, idx, dy0 in self.pantographs:
+            f_strip = pl.model.mean_contact_force(cfg.speed) / len(pl.model.strips)
+            ys = []
+            for st in pl.model.strips:
+                i, xi, length = self.cw.segment_at(pl.start + st.x_offset)
+                sl = slice(cw0 + 2 * i, cw0 + 2 * i + 4)
+                ys.append(float(np.array(hermite(xi, length)[0]) @ (self.reference[sl] + self.q0[sl])))
+            head = float(np.mean(ys)) + static_penetration(cfg.contact, f_strip)
+            heads.append((pl, idx, head - dy0))  # strip height = reference + head coordinate
+        self.pantographs = heads
+        self.support_y_static = (self.reference + q_s)[self.uplift_dofs]
+        # number the coordinates in reverse Cuthill-McKee order (the droppers tie the two wires
+        # together node by node): S is then banded, and its Cholesky factor too
+        perm = reverse_cuthill_mckee((M + K + D).tocsr(), symmetric_mode=True)
+        self.new = np.empty_like(perm)
+        self.new[perm] = np.arange(len(perm))  # new index of each coordinate
+        self.M, self.K, self.D = (X.tocsr()[perm][:, perm].tocsr() for X in (M, K, D))
+        self.reference = np.concatenate([self.reference, np.zeros(N - n)])[perm]  # pantographs: displacements
+        self.f, self.q0, self.q_static = self.f[perm], self.q0[perm], self.q_static[perm]
+        self.uplift_dofs = self.new[self.uplift_dofs]
+        self.pantographs = [(p, [int(self.new[i]) for i in idx], ref) for p, idx, ref in self.pantographs]
+        if self.droppers is not None:
+            d = self.droppers
+            self.droppers = OneSided(self.new[d.i], self.new[d.j], d.k, d.c, d.u0)
+        if self.stops is not None:
+            i, j, k, limit, side = self.stops
+            self.stops = (self.new[i], np.where(j >= 0, self.new[np.maximum(j, 0)], -1), k, limit, side)
+
+    @property
+    def node_x(self) -> list[float]:
+        return self._node_x
+
+    def cw_dofs(self, element: int) -> np.ndarray:
+        """Coordinates (y0, y0', y1, y1') of a contact-wire element."""
+        base = self.offset["contact_wire"] + 2 * element
+        return self.new[base:base + 4]
 
     # -- non-linear forces --------------------------------------------------------------------
     def nonlinear(self, st: "State", contacts: list["Contact"], out: np.ndarray) -> None:
@@ -169,14 +237,17 @@ class LinearModel:
         d = self.droppers
         self.slack = ()
         if d is not None:
-            u = st.q(d.i) - st.q(d.j) - d.u0
+            u = st.q(d.ij)
+            u = u[:d.n] - u[d.n:] - d.u0
             slack = u <= 0.0
             if slack.any():
                 j = self.slack = np.flatnonzero(slack)
                 # the taut spring in K, D pushes a slack dropper: take that force back out
-                fs = d.k[j] * u[j] + d.c[j] * (st.v(d.i[j]) - st.v(d.j[j]))
-                np.add.at(out, d.i[j], fs)
-                np.add.at(out, d.j[j], -fs)
+                fs = d.k[j] * u[j]
+                if d.damped:
+                    fs += d.c[j] * (st.v(d.i[j]) - st.v(d.j[j]))
+                out[d.i[j]] += fs  # a dropper's two ends are distinct coordinates
+                out[d.j[j]] -= fs
         if self.stops is not None:
             i, j, k, limit, side = self.stops
             u = st.q(i) - np.where(j >= 0, st.q(np.maximum(j, 0)), 0.0)
@@ -215,16 +286,22 @@ class Contact:
         self.columns = None  # S^-1 e_j for the coordinates in w (the solver fills it)
 
     def place(self, t: float) -> None:
-        i, xi, length = self.model.cw.segment_at(self.x0 + self.speed * t)
-        if i != self.segment:
+        x = self.x0 + self.speed * t
+        nx = self.model.node_x
+        i = self.segment
+        if not (0 <= i < len(nx) - 1 and nx[i] <= x < nx[i + 1]):
+            i, _, _ = self.model.cw.segment_at(x)
             self.segment = i
-            base = self.model.offset["contact_wire"] + 2 * i
-            self.dofs = np.arange(base, base + 4)
+            self.dofs = self.model.cw_dofs(i)
             self.w_index = np.concatenate([[self.dof], self.dofs])
             self.ref_dofs = self.model.reference[self.dofs]
-        self.shape = np.array(hermite(xi, length)[0])
+            self.length = self.model.cw.segment_at(x)[2]
+            self.columns = None
+        xi = (x - nx[i]) / (nx[i + 1] - nx[i])
+        s0, s1, s2, s3 = hermite(xi, self.length)[0]
+        self.shape = np.array((s0, s1, s2, s3))
         self.ref_w = float(self.shape @ self.ref_dofs)
-        self.w_value = np.concatenate([[1.0], -self.shape])
+        self.w_value = np.array((1.0, -s0, -s1, -s2, -s3))
 
     def state(self, st: State) -> tuple[float, float, float, float]:
         """(force N, tangent dF/dx, wire height m, strip height m)."""
@@ -246,24 +323,22 @@ class Contact:
 
 
 class BandedCholesky:
-    """Solve S x = b for a sparse symmetric positive definite S: reverse Cuthill-McKee ordering
-    (the droppers tie the two wires together node by node), then LAPACK's banded Cholesky. A
-    back-substitution costs ~bandwidth x size flops, a few times less than a general sparse LU."""
+    """Solve S x = b for a banded symmetric positive definite S with LAPACK's banded Cholesky;
+    a back-substitution costs ~bandwidth x size flops."""
 
     def __init__(self, S: sparse.spmatrix):
-        S = sparse.csr_matrix(S)
-        self.perm = reverse_cuthill_mckee(S, symmetric_mode=True)
-        P = S[self.perm][:, self.perm].tocoo()
+        P = sparse.coo_matrix(S)
         self.bandwidth = int(np.max(np.abs(P.row - P.col)))
         ab = np.zeros((self.bandwidth + 1, S.shape[0]))
         upper = P.col >= P.row
-        ab[self.bandwidth + P.row[upper] - P.col[upper], P.col[upper]] = P.data[upper]
-        self.factor = cholesky_banded(ab, lower=False)
-        self.inverse = np.empty_like(self.perm)
-        self.inverse[self.perm] = np.arange(len(self.perm))
+        np.add.at(ab, (self.bandwidth + P.row[upper] - P.col[upper], P.col[upper]), P.data[upper])
+        self.factor, info = dpbtrf(ab, lower=0)
+        if info != 0:
+            raise ValueError(f"the Newton matrix is not positive definite (LAPACK info {info})")
 
     def solve(self, b: np.ndarray) -> np.ndarray:
-        return cho_solve_banded((self.factor, False), b[self.perm], check_finite=False)[self.inverse]
+        """Overwrites ``b``."""
+        return dpbtrs(self.factor, b, lower=0, overwrite_b=1)[0]
 
 
 def _parameters(cfg: SimulationConfig) -> tuple[float, float, float, float]:
@@ -280,9 +355,12 @@ def _parameters(cfg: SimulationConfig) -> tuple[float, float, float, float]:
 def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] | None = None,
                solution_file=None, static=None) -> RunResult:
     """Run one simulation with the fast solver (no Exudyn solution file: nothing to replay)."""
-    start = static_start(cfg, static)
+    t_static = _time.perf_counter()
+    if static is None:
+        static = find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
     t1 = _time.perf_counter()
-    model = LinearModel(cfg, start)
+    t_static = t1 - t_static
+    model = LinearModel(cfg, static)
     contacts, series = [], []
     for p, idx, strip_ref in model.pantographs:
         for s in p.model.strips:
@@ -346,7 +424,10 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
         return terms, np.column_stack(cols)
 
     KD = sparse.hstack([model.K, model.D]).tocsr()  # one product per step for K q* + D v*
-    qv = np.empty(2 * model.size)
+    N = model.size
+    qv = np.empty(2 * N)
+    q_star, v_star = qv[:N], qv[N:]  # views: K q* + D v* = KD @ qv
+    a_star, r = np.empty(N), np.empty(N)
     iterations = 0
     every = max(1, int(0.02 / h))
     c1, c2 = h * h * (0.5 - beta), h * h * beta
@@ -354,17 +435,24 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
     for step in range(1, steps + 1):
         t = step * h
         for ct in contacts:
-            seg = ct.segment
             ct.place(t)
-            if ct.segment != seg or ct.columns is None:
+            if ct.columns is None:  # a new element under the strip
                 ct.columns = np.vstack([column(j) for j in ct.w_index])
-        a_star = (af * acc - am * a) / (1 - am)
-        q_star = q + h * v + c1 * a + c2 * a_star
-        v_star = v + h * ((1 - gamma) * a + gamma * a_star)
-        qv[:model.size], qv[model.size:] = q_star, v_star
-        c = KD @ qv - model.f
+        # predictor (everything known at t_n), in place: these vectors are the size of the model
+        np.multiply(acc, af / (1 - am), out=a_star)
+        if am:
+            a_star -= (am / (1 - am)) * a
+        np.multiply(a, c1, out=q_star)
+        q_star += q
+        q_star += h * v
+        q_star += c2 * a_star
+        np.multiply(a, h * (1 - gamma), out=v_star)
+        v_star += v
+        v_star += (h * gamma) * a_star
+        c = KD @ qv
+        c -= model.f
         x = acc
-        f = np.zeros(model.size)
+        f = np.zeros(N)
         model.nonlinear(State(q_star, v_star, x, bq, gv), contacts, f)
         for it in range(12):
             xt = lu.solve(f - c)  # the update with S alone
@@ -375,16 +463,18 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
             kd = np.array([kap for _, _, kap in terms])
             if kd.any():
                 A = np.array([[val @ U[idx, j] for j in range(len(terms))] for idx, val, _ in terms])
-                dx = x - xt
-                g = np.linalg.solve(np.eye(len(terms)) + kd[:, None] * A,
-                                    kd * np.array([val @ dx[idx] for idx, val, _ in terms]))
+                wd = np.array([val @ (x[idx] - xt[idx]) for idx, val, _ in terms])
+                if len(terms) == 1:
+                    g = kd * wd / (1.0 + kd * A[0])
+                else:
+                    g = np.linalg.solve(np.eye(len(terms)) + kd[:, None] * A, kd * wd)
                 x = xt + U @ g
             else:
                 g, x = np.zeros(len(terms)), xt
-            f_new = np.zeros(model.size)
+            f_new = np.zeros(N)
             model.nonlinear(State(q_star, v_star, x, bq, gv), contacts, f_new)
             # residual S x + c - f(x) without a product with S: S x = f - c + W g
-            r = f - f_new
+            np.subtract(f, f_new, out=r)
             for (idx, val, _), gi in zip(terms, g):
                 r[idx] += gi * val
             f = f_new
@@ -394,8 +484,10 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
             raise divergence_error(cfg, t, "Newton did not converge in 12 iterations")
         if not np.isfinite(x.sum()):
             raise divergence_error(cfg, t, "the solution is no longer finite")
-        a = ca * x + a_star
-        acc, q, v = x, q_star + bq * x, v_star + gv * x
+        a = a_star + ca * x
+        acc = x
+        q = q_star + bq * x
+        v = v_star + gv * x
         times.append(t)
         uplift.append(q[model.uplift_dofs])
         record(State(q, v, x))
@@ -404,10 +496,10 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
     t_dyn = _time.perf_counter() - t0
 
     tt = np.array(times)
-    up = np.array(uplift) + model.reference[model.uplift_dofs][None, :] - model.static_support_dy[None, :]
+    up = np.array(uplift) + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
     positions = {p.name: p.start + cfg.speed * tt for p in cfg.pantographs}
     strips = [StripSeries(name, s.name, s.x_offset, np.array(fs), np.array(hs)) for name, s, fs, hs in series]
     return RunResult(cfg, tt, positions, strips, np.array(cfg.catenary.support_x), up,
-                     {"static": start.wall_time, "build": t_build, "dynamics": t_dyn}, steps, iterations, {},
+                     {"static": t_static, "build": t_build, "dynamics": t_dyn}, steps, iterations, {},
                      None, {"coordinates": model.size, "bandwidth": lu.bandwidth})
 

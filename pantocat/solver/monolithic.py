@@ -75,6 +75,7 @@ def build_monolithic(cfg: SimulationConfig, static: StaticSolution | None = None
     t1 = _time.perf_counter()
     SC = exu.SystemContainer()
     mbs = SC.AddSystem()
+    # about the loaded start state: an exact equilibrium of the linear wires from the first step
     tangents = static_tangents(static, state) if cfg.solver.wire_model == "tensioned_beam" else None
     cat = build_catenary(mbs, cfg.catenary, static.geometry, static.form, static.cw_profile, static.mw_profile,
                          n_probes=0, tangents=tangents)

@@ -51,7 +51,7 @@ def static_start(cfg: SimulationConfig, static: StaticSolution | None = None) ->
 
 
 def static_tangents(static: StaticSolution, state: dict[int, np.ndarray]) -> dict[str, WireTangent]:
-    """The linearised wire model's tangent of every wire about the start state."""
+    """The tensioned-beam model of every wire about the static state ``state`` (node coordinates)."""
     out = {}
     for wire in (static.handles.contact_wire, static.handles.messenger_wire):
         if wire is not None:

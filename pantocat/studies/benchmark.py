@@ -17,11 +17,11 @@ from ..config.simulation import PantographPlacement, SimulationConfig, load_simu
 
 
 def _case(cfg: SimulationConfig, queue) -> None:
-    from ..solver.monolithic import run_monolithic
+    from .run import simulate
 
     t0 = time.perf_counter()
     try:
-        r = run_monolithic(cfg)
+        r = simulate(cfg)
     except Exception as exc:  # reported, not raised: the other cases still run
         queue.put({"error": str(exc)})
         return
@@ -55,38 +55,47 @@ def with_spans(cfg: SimulationConfig, spans: int) -> SimulationConfig:
     return replace(cfg, catenary=cat, analysis=replace(cfg.analysis, section=None), distance=None)
 
 
-def benchmark(quick: bool = False, progress=None) -> dict:
-    """All cases; ``quick`` shortens the runs (for a smoke test, not for the figures)."""
+SOLVERS = {
+    "exudyn": {},  # the reference: Exudyn's monolithic solver, ANCF wires (the default)
+    "fast": {"mode": "linear", "wire_model": "tensioned_beam"},  # solver/linear.py
+}
+
+
+def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = tuple(SOLVERS)) -> dict:
+    """All cases for each solver; ``quick`` shortens the runs (for a smoke test, not for the figures)."""
     base = load_simulation(KINDS["study"] / "en50318-300kmh.yaml")
     base = replace(base, output=replace(base.output, solution_file=False))
     cases = {"en50318_300kmh": base}
-    span_cases = {}
     for n in (5, 10, 20):
         c = with_spans(base, n)
         # same travel for every size: cost per simulated second, not per line length
-        c = replace(c, distance=(100.0 if quick else 250.0))
-        span_cases[n] = c
-    two = replace(base, distance=None, pantographs=(PantographPlacement("leading", base.pantographs[0].model, 210.0),
-                                    PantographPlacement("trailing", base.pantographs[0].model, 10.0)))
+        cases[f"spans_{n}"] = replace(c, distance=(100.0 if quick else 250.0))
+    cases["two_pantographs"] = replace(
+        base, distance=None, pantographs=(PantographPlacement("leading", base.pantographs[0].model, 210.0),
+                                          PantographPlacement("trailing", base.pantographs[0].model, 10.0)))
     if quick:
-        cases = {"en50318_300kmh": replace(base, distance=60.0)}
-        two = replace(two, distance=60.0)
-    results = {}
-    jobs = list(cases.items()) + [(f"spans_{n}", c) for n, c in span_cases.items()] + [("two_pantographs", two)]
-    for i, (name, cfg) in enumerate(jobs):
+        cases["en50318_300kmh"] = replace(base, distance=60.0)
+        cases["two_pantographs"] = replace(cases["two_pantographs"], distance=60.0)
+    jobs = [(solver, name, replace(cfg, solver=replace(cfg.solver, **SOLVERS[solver])))
+            for solver in solvers for name, cfg in cases.items()]
+    results: dict[str, dict] = {}
+    for i, (solver, name, cfg) in enumerate(jobs):
+        key = f"{solver}/{name}"
         if progress:
-            progress(i, len(jobs), name)
-        results[name] = run_case(cfg)
-        results[name]["spans"] = len(cfg.catenary.span_lengths)
-        results[name]["pantographs"] = len(cfg.pantographs)
+            progress(i, len(jobs), key)
+        results[key] = run_case(cfg)
+        results[key].update(solver=solver, spans=len(cfg.catenary.span_lengths), pantographs=len(cfg.pantographs))
     ns = np.array([5, 10, 20], dtype=float)
-    cost = np.array([results[f"spans_{n}"].get("rtf_dynamics", np.nan) for n in (5, 10, 20)])
-    exponent = float(np.polyfit(np.log(ns), np.log(cost), 1)[0]) if np.all(np.isfinite(cost)) else float("nan")
+    exponent, scaling = {}, {}
+    for solver in solvers:
+        cost = np.array([results[f"{solver}/spans_{n}"].get("rtf_dynamics", np.nan) for n in (5, 10, 20)])
+        exponent[solver] = float(np.polyfit(np.log(ns), np.log(cost), 1)[0]) if np.all(np.isfinite(cost)) else float("nan")
+        scaling[solver] = {n: float(c / cost[0]) for n, c in zip((5, 10, 20), cost)}
     return {
         "machine": {"cpu": platform.processor() or platform.machine(), "cores": mp.cpu_count(),
                     "python": platform.python_version()},
         "cases": results,
         "cost_exponent_5_to_20_spans": exponent,
-        "scaling_relative_to_5_spans": {n: float(c / cost[0]) for n, c in zip((5, 10, 20), cost)},
+        "scaling_relative_to_5_spans": scaling,
         "quick": quick,
     }

@@ -9,44 +9,66 @@ import pytest
 
 from pantocat.config.registry import resolve
 from pantocat.post.summary import summarize
-from pantocat.solver.monolithic import run_monolithic
 from pantocat.studies.validation import check, load_validation
 
 STUDY = load_validation(resolve("validation-en50318", "study"))
 
-# quantity -> measured value at the default settings, where it misses the range (see docs/validation.md)
-KNOWN_MISSES: dict[tuple[int, str], str] = {
-    (300, "min_N"): "actual minimum 21.6 N at 300 km/h against 30-55 N: one near-loss event between two "
-                    "droppers at x = 260.7 m (raw force down to 3 N); the value is not converged in the time "
-                    "step (32.1 N at 0.5 ms) - see docs/validation.md",
+# (solver, speed, quantity) -> measured value at the default settings, where it misses the range
+# (see docs/validation.md). "exudyn": the monolithic solver with ANCF wires (the default); "fast":
+# mode linear, tensioned-beam wires.
+KNOWN_MISSES: dict[tuple[str, int, str], str] = {
+    ("exudyn", 300, "min_N"): "actual minimum 21.6 N at 300 km/h against 30-55 N: one near-loss event between "
+                              "two droppers at x = 260.7 m (raw force down to 3 N); the value is not converged in "
+                              "the time step (32.1 N at 0.5 ms) - see docs/validation.md",
+    ("fast", 300, "min_N"): "actual minimum 22.7 N against 30-55 N: the same near-loss event as the ANCF model",
+    ("fast", 250, "uplift_max_mm"): "uplift 55.3 mm against 48-55 mm: the tensioned-beam wires lift 0.7 mm more "
+                                    "than the ANCF wires (54.6 mm) - see docs/validation.md",
 }
+SOLVERS = ("exudyn", "fast")
+
+
+def _configuration(cfg, solver: str):
+    from dataclasses import replace
+
+    cfg = replace(cfg, output=replace(cfg.output, solution_file=False))
+    if solver == "fast":
+        cfg = replace(cfg, solver=replace(cfg.solver, mode="linear", wire_model="tensioned_beam"))
+    return cfg
 
 
 @pytest.fixture(scope="module")
 def summaries():
-    from dataclasses import replace
+    from pantocat.studies.run import simulate
 
-    out = {}
-    for case in STUDY.cases:
-        cfg = replace(case.simulation, output=replace(case.simulation.output, solution_file=False))
-        out[round(case.simulation.speed * 3.6)] = summarize(run_monolithic(cfg))
-    return out
+    return {(solver, round(case.simulation.speed * 3.6)): summarize(simulate(_configuration(case.simulation, solver)))
+            for solver in SOLVERS for case in STUDY.cases}
 
 
-CASES = [(round(c.simulation.speed * 3.6), q) for c in STUDY.cases for q in c.ranges]
+CASES = [(solver, round(c.simulation.speed * 3.6), q) for solver in SOLVERS for c in STUDY.cases for q in c.ranges]
 
 
-@pytest.mark.parametrize("speed, quantity", CASES, ids=[f"{s}kmh-{q}" for s, q in CASES])
-def test_en50318_range(summaries, speed, quantity, request):
-    if (speed, quantity) in KNOWN_MISSES:
-        request.applymarker(pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[(speed, quantity)]))
+@pytest.mark.parametrize("solver, speed, quantity", CASES, ids=[f"{m}-{s}kmh-{q}" for m, s, q in CASES])
+def test_en50318_range(summaries, solver, speed, quantity, request):
+    if (solver, speed, quantity) in KNOWN_MISSES:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[(solver, speed, quantity)]))
     case = next(c for c in STUDY.cases if round(c.simulation.speed * 3.6) == speed)
-    row = next(r for r in check(summaries[speed], case.ranges) if r["name"] == quantity)
+    row = next(r for r in check(summaries[solver, speed], case.ranges) if r["name"] == quantity)
     assert row["pass"], f"{quantity} = {row['value']:.2f} {row['unit']}, range {row['range']}"
 
 
-@pytest.mark.parametrize("speed", sorted({s for s, _ in CASES}))
-def test_mean_force_equals_static_uplift_plus_aerodynamic_force(summaries, speed):
+@pytest.mark.parametrize("solver, speed", [(m, s) for m in SOLVERS for s in sorted({s for _, s, _ in CASES})])
+def test_mean_force_equals_static_uplift_plus_aerodynamic_force(summaries, solver, speed):
     """Force balance: over the section the wire carries on average what the pantograph pushes."""
-    p = summaries[speed]["pantographs"][0]
+    p = summaries[solver, speed]["pantographs"][0]
     assert p["stats"]["mean_N"] == pytest.approx(p["expected_mean_N"], rel=0.01)
+
+
+@pytest.mark.parametrize("speed", sorted({s for _, s, _ in CASES}))
+def test_fast_solver_statistics_close_to_the_ancf_model(summaries, speed):
+    """The tensioned-beam model (fast solver) against the ANCF wires (Exudyn): mean and sigma within
+    1 % at 300 km/h (the performance issue's criterion), within 2 % at every speed."""
+    fast = summaries["fast", speed]["pantographs"][0]["stats"]
+    ref = summaries["exudyn", speed]["pantographs"][0]["stats"]
+    limit = 0.01 if speed == 300 else 0.02
+    for q in ("mean_N", "std_N"):
+        assert fast[q] == pytest.approx(ref[q], rel=limit), (q, fast[q], ref[q])

@@ -1,0 +1,84 @@
+"""The fast solver (mode: linear) against Exudyn's monolithic solver on the same tensioned-beam model."""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from pantocat.catenary.statics import find_static_equilibrium
+from pantocat.config.simulation import load_simulation
+from pantocat.post.compare import force_difference_rms, statistics_table
+from pantocat.solver.linear import run_linear
+from pantocat.solver.monolithic import run_monolithic
+from tests.conftest import STUDIES
+
+
+def with_solver(cfg, **kw):
+    return replace(cfg, solver=replace(cfg.solver, **kw))
+
+
+@pytest.fixture(scope="module")
+def case():
+    """EN 50318 line at 300 km/h over 80 m (the pantograph passes droppers and a support)."""
+    cfg = load_simulation(STUDIES / "en50318-300kmh.yaml")
+    cfg = replace(cfg, output=replace(cfg.output, solution_file=False), distance=80.0,
+                  analysis=replace(cfg.analysis, section=(20.0, 88.0)))
+    return cfg, find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
+
+
+@pytest.fixture(scope="module")
+def linear(case):
+    cfg, static = case
+    return run_linear(with_solver(cfg, mode="linear", wire_model="tensioned_beam"), static=static)
+
+
+def test_linear_solver_reproduces_exudyn_on_the_same_model(case, linear):
+    """Same wires, same integrator: Exudyn's monolithic run with tensioned-beam wires and the fast
+    solver agree sample by sample. They differ only where they linearise: Exudyn about the ANCF
+    state under the pantograph, the fast solver about the unloaded state with the pantograph's
+    force applied to the linear model (measured: 0.21 N RMS on 115 N, mean +0.05 %, sigma -0.03 %)."""
+    cfg, static = case
+    exudyn = run_monolithic(with_solver(cfg, wire_model="tensioned_beam"), static=static)
+    rms = force_difference_rms(linear, exudyn)
+    mean = float(np.mean(exudyn.total_force("pantograph")))
+    rows = {r["quantity"]: r for r in statistics_table(linear, exudyn)}
+    print(f"\nfast vs Exudyn: RMS of the filtered force difference {rms:.4f} N (mean {mean:.1f} N); "
+          + ", ".join(f"{q} {100 * r['rel_diff']:+.3f} %" for q, r in rows.items()))
+    print(f"dynamics wall time: fast {linear.wall_time['dynamics']:.2f} s, Exudyn {exudyn.wall_time['dynamics']:.2f} s; "
+          f"Newton iterations per step {linear.newton_iterations / linear.steps:.2f} vs "
+          f"{exudyn.newton_iterations / exudyn.steps:.2f}")
+    assert rms < 5e-3 * mean
+    assert abs(rows["std_N"]["rel_diff"]) < 2e-3 and abs(rows["mean_N"]["rel_diff"]) < 2e-3
+    du = np.abs(linear.support_uplift - exudyn.support_uplift)
+    print(f"uplift at the supports: largest difference {1e3 * du.max():.3f} mm")
+    assert du.max() < 1e-3
+
+
+def test_newton_with_the_low_rank_tangent_needs_about_one_solve_per_step(linear):
+    """The contacts' and slack droppers' tangent enters through Woodbury: Newton converges in about
+    one back-substitution per step (a fixed-point iteration on them needs ~3.5)."""
+    assert linear.newton_iterations / linear.steps < 1.2
+
+
+def test_linear_solver_error_falls_with_the_time_step(case):
+    """Convergence in time against h/16. Slack droppers and contact make the problem non-smooth,
+    so the observed order is about one (measured 0.4 then 1.0), not the integrator's two; the
+    statistics converge much faster (sigma moves 0.1 % from 1 to 0.5 ms)."""
+    cfg, static = case
+    cfg = replace(cfg, distance=40.0)
+    h = cfg.solver.time_step
+    runs = {k: run_linear(with_solver(cfg, mode="linear", time_step=h / k), static=static) for k in (1, 2, 4, 16)}
+    e = [force_difference_rms(runs[k], runs[16]) for k in (1, 2, 4)]
+    print(f"\nRMS error of the 20 Hz force against h/16: h {e[0]:.3f} N, h/2 {e[1]:.3f} N, h/4 {e[2]:.3f} N")
+    assert e[0] > e[1] > e[2]
+    assert e[2] < 0.5 * e[0]
+
+
+def test_linear_solver_keeps_the_static_state_at_rest(case):
+    """The start state is an exact equilibrium of the linear model: at 1 um/s (0.2 s) the contact
+    force and the wire at the supports do not move."""
+    cfg, static = case
+    slow = replace(with_solver(cfg, mode="linear"), speed=1e-6, distance=2e-7)
+    r = run_linear(slow, static=static)
+    f = r.total_force("pantograph")
+    assert np.max(np.abs(f - f[0])) < 1e-6 * abs(f[0])
+    assert np.max(np.abs(r.support_uplift - r.support_uplift[0])) < 1e-9
