@@ -82,7 +82,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         summary = run_to_folder(cfg, out, progress)
     print(_run_table(summary))
     print(f"wrote {out}/summary.json, timeseries.csv, contact_force.png, uplift.png"
-          + (", solution.sol" if cfg.output.solution_file else ""))
+          + (", solution.sol" if (out / "solution.sol").exists() else ""))
     return 0
 
 
@@ -106,9 +106,11 @@ VALIDATIONS = {"en50318": "validation-en50318"}
 def cmd_validate(args: argparse.Namespace) -> int:
     from .config.registry import resolve
     from .post.output import write_json
-    from .studies.validation import load_validation, run_validation, validation_table
+    from .studies.validation import load_validation, run_validation, validation_table, with_solver_mode
 
     study = load_validation(resolve(VALIDATIONS.get(args.study, args.study), "study"))
+    if args.mode:
+        study = with_solver_mode(study, args.mode)
     out = Path(args.out)
     total = sum(c.simulation.duration for c in study.cases)
     with _progress(0, "validating") as bar:
@@ -189,6 +191,8 @@ def build_parser() -> argparse.ArgumentParser:
     v = sub.add_parser("validate", help="run a validation study and compare with its acceptance ranges")
     v.add_argument("study", help="en50318, or a validation study YAML file")
     v.add_argument("--out", default="out/validation", help="output folder (default: out/validation)")
+    v.add_argument("--mode", choices=("monolithic", "cosim", "linear"),
+                   help="run every case with this solver (linear: the fast solver); default: as the study says")
     v.set_defaults(func=cmd_validate)
 
     b = sub.add_parser("bench", help="performance benchmark: real-time factor, scaling, memory")

@@ -171,7 +171,12 @@ def find_static_equilibrium(model: CatenaryModel, element_length: float | None =
     handles = build_catenary(mbs, model, geo, form, cw_dy, mw_dy, n_probes=n_probes)
     mbs.Assemble()
     sol = StaticSolution(model, geo, form, SC, mbs, handles, 0, cw_dy, mw_dy)
-    solve_static(mbs, static_settings(load_steps=3), f"catenary '{model.name}'")
+    try:  # the wires start on their expected shape: one load step usually does
+        solve_static(mbs, static_settings(load_steps=1), f"catenary '{model.name}'")
+    except SolverError:
+        mbs.systemData.SetODE2Coordinates(mbs.systemData.GetODE2Coordinates(exu.ConfigurationType.Initial),
+                                          configuration=exu.ConfigurationType.Current)
+        solve_static(mbs, static_settings(load_steps=3), f"catenary '{model.name}'")
     sol._commit_state()
 
     for it in range(max_iterations + 1):

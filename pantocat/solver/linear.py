@@ -25,7 +25,7 @@ from typing import Callable
 import exudyn as exu
 import numpy as np
 from scipy import sparse
-from scipy.linalg.lapack import dpbtrf, dpbtrs
+from scipy.linalg.lapack import dgesv, dpbtrf, dpbtrs
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 from scipy.sparse.linalg import splu
 
@@ -37,6 +37,7 @@ from ..config.pantograph import LumpedPantograph
 from ..config.simulation import SimulationConfig
 from ..contact.moving_contact import contact_force, static_penetration
 from ..pantograph.lumped import static_deflections
+from ..errors import PantocatError
 from .result import RunResult, StripSeries
 from .start import divergence_error
 
@@ -355,6 +356,11 @@ def _parameters(cfg: SimulationConfig) -> tuple[float, float, float, float]:
 def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] | None = None,
                solution_file=None, static=None) -> RunResult:
     """Run one simulation with the fast solver (no Exudyn solution file: nothing to replay)."""
+    for pl in cfg.pantographs:
+        if pl.model.type != "lumped" or cfg.contact.friction:
+            raise PantocatError(f"{cfg.file}: the fast solver (mode: linear) takes lumped pantographs without "
+                                f"contact friction; '{pl.name}' is '{pl.model.type}', friction "
+                                f"{cfg.contact.friction:g}: use mode 'monolithic'")
     t_static = _time.perf_counter()
     if static is None:
         static = find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
@@ -398,30 +404,41 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
     def column(j: int) -> np.ndarray:
         """S^-1 e_j, kept while a contact or a slack dropper is on coordinate j."""
         if j not in columns:
-            if len(columns) > 16 * len(contacts) + 64:
-                keep = {d for ct in contacts for d in ct.w_index}
-                for old in [k for k in columns if k not in keep]:
-                    del columns[old]
-            e = np.zeros(model.size)
-            e[j] = 1.0
-            columns[j] = lu.solve(e)
+            columns_for([j])
         return columns[j]
+
+    def columns_for(js) -> None:
+        """S^-1 e_j for all j in ``js`` not known yet, in one multi-right-hand-side solve."""
+        missing = [int(j) for j in js if int(j) not in columns]
+        if not missing:
+            return
+        if len(columns) > 16 * len(contacts) + 64:
+            keep = {d for ct in contacts for d in ct.w_index}
+            for old in [k for k in columns if k not in keep]:
+                del columns[old]
+        e = np.zeros((model.size, len(missing)), order="F")
+        e[missing, np.arange(len(missing))] = 1.0
+        z = lu.solve(e)
+        for k, j in enumerate(missing):
+            columns[j] = z[:, k]
 
     drop = model.droppers
     slack_u: dict[int, np.ndarray] = {}
 
-    def tangent_terms() -> tuple[list, np.ndarray]:
-        """Per force term whose tangent is not in S: (coordinates, weights w, kappa), and U = S^-1 W."""
+    def tangent_terms() -> tuple[list, list]:
+        """Per force term whose tangent is not in S: (coordinates, weights w, kappa), and S^-1 w."""
         terms, cols = [], []
         for ct in contacts:
             terms.append((ct.w_index, ct.w_value, ct.kappa))
             cols.append(ct.w_value @ ct.columns)
         for j in model.slack:  # S holds the taut dropper: a slack one takes its stiffness out
             if j not in slack_u:
-                slack_u[j] = column(drop.i[j]) - column(drop.j[j])
-            terms.append((np.array([drop.i[j], drop.j[j]]), np.array([1.0, -1.0]), -(drop.k[j] * bq + drop.c[j] * gv)))
-            cols.append(slack_u[j])
-        return terms, np.column_stack(cols)
+                slack_u[j] = (np.array([drop.i[j], drop.j[j]]), np.array([1.0, -1.0]),
+                              column(drop.i[j]) - column(drop.j[j]))
+            idx, val, u = slack_u[j]
+            terms.append((idx, val, -(drop.k[j] * bq + drop.c[j] * gv)))
+            cols.append(u)
+        return terms, cols
 
     KD = sparse.hstack([model.K, model.D]).tocsr()  # one product per step for K q* + D v*
     N = model.size
@@ -437,7 +454,8 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
         for ct in contacts:
             ct.place(t)
             if ct.columns is None:  # a new element under the strip
-                ct.columns = np.vstack([column(j) for j in ct.w_index])
+                columns_for(ct.w_index)
+                ct.columns = np.vstack([columns[int(j)] for j in ct.w_index])
         # predictor (everything known at t_n), in place: these vectors are the size of the model
         np.multiply(acc, af / (1 - am), out=a_star)
         if am:
@@ -461,22 +479,27 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
             # (Woodbury), so S stays factorised: J = S + W diag(kappa) W^T, U = S^-1 W
             terms, U = tangent_terms()
             kd = np.array([kap for _, _, kap in terms])
+            m = len(terms)
+            index = np.concatenate([idx for idx, _, _ in terms])
+            W = np.zeros((m, len(index)))  # the terms' weights, each on its own coordinates
+            at = 0
+            for i, (idx, val, _) in enumerate(terms):
+                W[i, at:at + len(idx)] = val
+                at += len(idx)
             if kd.any():
-                A = np.array([[val @ U[idx, j] for j in range(len(terms))] for idx, val, _ in terms])
-                wd = np.array([val @ (x[idx] - xt[idx]) for idx, val, _ in terms])
-                if len(terms) == 1:
-                    g = kd * wd / (1.0 + kd * A[0])
-                else:
-                    g = np.linalg.solve(np.eye(len(terms)) + kd[:, None] * A, kd * wd)
-                x = xt + U @ g
+                A = W @ np.array([u[index] for u in U]).T  # W^T S^-1 W
+                wd = W @ (x[index] - xt[index])
+                g = kd * wd / (1.0 + kd * A[0, 0]) if m == 1 else dgesv(np.eye(m) + kd[:, None] * A, kd * wd)[2]
+                x = xt.copy()
+                for gi, u in zip(g, U):
+                    x += gi * u
             else:
-                g, x = np.zeros(len(terms)), xt
+                g, x = np.zeros(m), xt
             f_new = np.zeros(N)
             model.nonlinear(State(q_star, v_star, x, bq, gv), contacts, f_new)
             # residual S x + c - f(x) without a product with S: S x = f - c + W g
             np.subtract(f, f_new, out=r)
-            for (idx, val, _), gi in zip(terms, g):
-                r[idx] += gi * val
+            np.add.at(r, index, g @ W)
             f = f_new
             if np.max(np.abs(r)) <= tol:
                 break
@@ -490,7 +513,10 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
         v = v_star + gv * x
         times.append(t)
         uplift.append(q[model.uplift_dofs])
-        record(State(q, v, x))
+        # the last force evaluation was at the converged state
+        for ct, (_, _, forces, heights) in zip(contacts, series):
+            forces.append(ct.force)
+            heights.append(ct.ref_s + q[ct.dof])
         if progress is not None and step % every == 0:
             progress(t, lead.start + cfg.speed * t)
     t_dyn = _time.perf_counter() - t0

@@ -74,6 +74,8 @@ def run_to_folder(cfg: SimulationConfig, out: str | Path,
     if solution is not None:
         out.mkdir(parents=True, exist_ok=True)
     result = simulate(cfg, progress, solution)
+    if solution is not None and result.solution_file is None:
+        solution.unlink(missing_ok=True)  # the fast solver writes none: no stale file from an older run
     summary = summarize(result)
     write_json(out / "resolved_config.json", resolved_configuration(cfg))
     write_run_outputs(result, out, summary)

@@ -59,6 +59,16 @@ def load_validation(path: str | Path) -> ValidationStudy:
     return ValidationStudy(name, str(path), source, loaded)
 
 
+def with_solver_mode(study: ValidationStudy, mode: str) -> ValidationStudy:
+    """The same study run by another solver (``linear``: the fast solver, tensioned-beam wires)."""
+    from dataclasses import replace
+
+    extra = {"wire_model": "tensioned_beam"} if mode == "linear" else {}
+    return replace(study, cases=tuple(
+        replace(c, simulation=c.simulation.with_changes(solver=replace(c.simulation.solver, mode=mode, **extra)))
+        for c in study.cases))
+
+
 def check(summary: dict, ranges: dict[str, tuple[float, float]], pantograph: int = 0) -> list[dict]:
     """Quantity rows {name, value, range, pass} for one simulated case."""
     values = dict(summary["pantographs"][pantograph]["stats"])

@@ -82,3 +82,27 @@ def test_linear_solver_keeps_the_static_state_at_rest(case):
     f = r.total_force("pantograph")
     assert np.max(np.abs(f - f[0])) < 1e-6 * abs(f[0])
     assert np.max(np.abs(r.support_uplift - r.support_uplift[0])) < 1e-9
+
+
+def test_fast_study_runs_through_the_run_pipeline(tmp_path):
+    """studies/en50318-300kmh-fast.yaml is the default case with `mode: linear` (and its name); it
+    writes the run files, no viewer file (and removes a stale one), over a shortened run."""
+    import json
+
+    import yaml
+
+    from pantocat.studies.run import run_to_folder
+
+    fast, default = (yaml.safe_load((STUDIES / f).read_text()) for f in ("en50318-300kmh-fast.yaml", "en50318-300kmh.yaml"))
+    assert fast["solver"].pop("mode") == "linear" and fast.pop("name") != default.pop("name")
+    assert fast == default
+    cfg = load_simulation(STUDIES / "en50318-300kmh-fast.yaml")
+    cfg = replace(cfg, distance=60.0, analysis=replace(cfg.analysis, section=(20.0, 68.0)))
+    (tmp_path / "solution.sol").write_text("stale")
+    summary = run_to_folder(cfg, tmp_path)
+    for name in ("summary.json", "timeseries.csv", "contact_force.png", "uplift.png", "resolved_config.json"):
+        assert (tmp_path / name).is_file(), name
+    assert not (tmp_path / "solution.sol").exists()
+    assert json.loads((tmp_path / "summary.json").read_text())["pantographs"][0]["stats"]["mean_N"] == \
+        pytest.approx(summary["pantographs"][0]["stats"]["mean_N"])
+    assert 100 < summary["pantographs"][0]["stats"]["mean_N"] < 140

@@ -1,0 +1,17 @@
+# The EN 50318 reference case at 300 km/h with the fast solver: tensioned-beam wires linearised
+# about the ANCF static state, lumped pantograph, pantocat's own sparse generalized-alpha
+# (docs/performance.md). Differs from en50318-300kmh.yaml only in solver.mode.
+name: EN 50318 reference, 300 km/h, fast solver
+catenary: ../models/catenaries/en50318-2002.yaml
+pantographs:
+  - {name: pantograph, model: ../models/pantographs/en50318-2mass.yaml, start: 10 m}
+speed: 300 km/h
+contact:
+  stiffness: {value: 50 kN/m, provenance: assumed, source: "penalty stiffness commonly used (EN 50318 secondary)"}
+solver:
+  mode: linear
+  time_step: 1 ms
+  integrator: generalized_alpha
+  spectral_radius: 0.5
+analysis:
+  filter: 20 Hz       # section: the two central spans (default)
