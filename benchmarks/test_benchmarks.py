@@ -11,6 +11,7 @@ import pytest
 from pantocat.catenary.statics import find_static_equilibrium
 from pantocat.config.registry import resolve
 from pantocat.config.simulation import load_simulation
+from pantocat.solver.linear import run_linear
 from pantocat.solver.monolithic import run_monolithic
 
 CFG = load_simulation(resolve("en50318-300kmh", "study"))
@@ -22,10 +23,14 @@ def test_form_finding(benchmark):
     benchmark.extra_info["max_height_error_mm"] = sol.max_height_error() * 1e3
 
 
+@pytest.mark.parametrize("solver", ["exudyn", "fast"])
 @pytest.mark.parametrize("distance", [40.0])
-def test_dynamics_real_time_factor(benchmark, distance):
+def test_dynamics_real_time_factor(benchmark, distance, solver):
     cfg = replace(CFG, distance=distance)
-    result = benchmark.pedantic(run_monolithic, args=(cfg,), rounds=1)
+    run = run_monolithic
+    if solver == "fast":
+        cfg, run = replace(cfg, solver=replace(cfg.solver, mode="linear", wire_model="tensioned_beam")), run_linear
+    result = benchmark.pedantic(run, args=(cfg,), rounds=1)
     sim = float(result.time[-1] - result.time[0])
     benchmark.extra_info["simulated_s"] = sim
     benchmark.extra_info["rtf_dynamics"] = result.wall_time["dynamics"] / sim

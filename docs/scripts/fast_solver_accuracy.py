@@ -16,8 +16,8 @@ SETTINGS = [(1.0, 1e-3), (0.5, 1e-3), (0.25, 1e-3), (0.5, 0.5e-3), (0.5, 0.25e-3
 def main() -> None:
     base = load_simulation(resolve("en50318-300kmh", "study"))
     base = replace(base, output=replace(base.output, solution_file=False))
-    print("| h [m] | dt [ms] | sigma [N] | mean [N] | max [N] | min [N] | uplift [mm] | RTF dynamics |")
-    print("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("| h [m] | dt [ms] | sigma [N] | mean [N] | max [N] | min [N] | uplift [mm] |")
+    print("|---:|---:|---:|---:|---:|---:|---:|")
     for h, dt in SETTINGS:
         cfg = replace(base, solver=replace(base.solver, mode="linear", wire_model="tensioned_beam",
                                            element_length=h, time_step=dt))
@@ -25,7 +25,7 @@ def main() -> None:
         s = summarize(r)
         st = s["pantographs"][0]["stats"]
         print(f"| {h:g} | {dt * 1e3:g} | {st['std_N']:.2f} | {st['mean_N']:.2f} | {st['max_N']:.1f} | "
-              f"{st['min_N']:.1f} | {s['uplift_max_mm']:.1f} | {r.wall_time['dynamics'] / r.time[-1]:.2f} |", flush=True)
+              f"{st['min_N']:.1f} | {s['uplift_max_mm']:.1f} |", flush=True)
 
 
 if __name__ == "__main__":
