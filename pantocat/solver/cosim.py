@@ -12,24 +12,27 @@ sub-steps instead: see :func:`pantograph_solver`.
 
 Coupling (Gauss-Seidel, FE first), per FE step n:
 
-1. FE: the contact load of each strip (a LoadForceVector on a MarkerBodyPosition re-targeted to
-   the CW element under the strip at t_n+1) is set to the force predicted for t_n+1,
-   F* = 2 F_n - F_n-1 (clipped at 0; F_n if either is 0, i.e. around contact loss); one implicit
-   step t_n -> t_n+1.
+1. FE: one implicit step t_n -> t_n+1. Each strip's load on the contact wire (a LoadForceVector on
+   a MarkerBodyPosition re-targeted to the CW element under the strip at t_n+1) is the contact law
+   evaluated in every Newton iteration against the wire's iterate and the strip's *predicted*
+   state at t_n+1 (cubic Hermite through the strip states at t_n-1 and t_n, extrapolated):
+   the FE step sees the contact as the monolithic solver does, stiffness, contact loss and
+   re-contact included, and only the strip's motion over one step is predicted.
 2. The interface element of each strip (the piece of CW under it) gets the wire height and
    velocity under the strip at t_n+1; over [t_n, t_n+1] its height is interpolated (linear, or
    cubic Hermite on the heights and their total time derivatives at both ends).
 3. MB: controllers' pre-step hooks, then DOPRI5 from t_n to t_n+1 with the contact force
    F = contact_force(gap, rate) evaluated against the interface element at every RK stage.
 4. F_n+1 = the contact force at the window's end (t_n+1), from the MB state and the exact FE
-   wire position there; recorded, and the basis of the next step's load.
+   wire position there: the recorded result. It differs from the FE step's end load by k_c times
+   the strip's prediction error (reported as ``info["force_mismatch_*"]``).
 
-End values, not window averages, are exchanged: the implicit FE step enforces equilibrium at its
-end, so the wanted load is F(t_n+1). The latest known value F(t_n) lags it by one step (a
-first-order coupling error, measured: it halves with h), the window average by 1.5 steps (and
-needs an extra integrated state). Extrapolating the two last end values removes the first-order
-term; measured on the two-pantograph case it cuts the coupling error ~5x at 1 ms
-(docs/cosimulation.md). ``predict_force=False`` gives the plain lagged scheme.
+Earlier schemes, kept for comparison (``coupling=``): "force" loads the wire with the force
+extrapolated to t_n+1 from the two last end values, F* = 2 F_n - F_n-1 (clipped at 0; F_n if either
+is 0), "lagged" with F_n (one step late: a first-order coupling error). Both apply a force fixed
+over the FE step, so the wire does not feel the contact stiffness and a contact loss or re-contact
+reaches it a step late; on the two-pantograph case that left the trailing pantograph's minimum,
+at the edge of contact loss, 32 % off the monolithic run (docs/cosimulation.md).
 """
 from __future__ import annotations
 
@@ -56,6 +59,10 @@ _VEL = exu.OutputVariableType.Velocity
 _SLOPE = exu.OutputVariableType.Director1
 _Q = exu.OutputVariableType.Coordinates
 _QT = exu.OutputVariableType.Coordinates_t
+# how the FE step sees the contact: "strip" evaluates the contact law in the FE Newton loop against
+# the strip's predicted motion; "force" loads the wire with the force extrapolated from the last two
+# coupling times (2 F_n - F_n-1); "lagged" with the last one, F_n
+COUPLINGS = ("strip", "force", "lagged")
 
 
 class InterfaceElement:
@@ -99,26 +106,47 @@ class InterfaceElement:
         return y, v
 
 
+def extrapolate_motion(history: list[tuple[float, float, float]], t: float) -> tuple[float, float]:
+    """(position, velocity) at t beyond the last of ``history`` = [(t, y, v), ...]: the cubic Hermite
+    through the last two states, extrapolated (exact for a cubic motion, O(h^4) for a smooth one;
+    O(h^3) over a step where the contact force has a kink); linear from a single state."""
+    t1, y1, v1 = history[-1]
+    if len(history) == 1:
+        return y1 + v1 * (t - t1), v1
+    t0, y0, v0 = history[-2]
+    h = t1 - t0
+    s = (t - t0) / h
+    s2, s3 = s * s, s * s * s
+    y = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * h * v0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * h * v1
+    v = (6 * s2 - 6 * s) * (y0 - y1) / h + (3 * s2 - 4 * s + 1) * v0 + (3 * s2 - 2 * s) * v1
+    return y, v
+
+
 class CoupledStrip:
     """One contact strip: its contact load on the FE side, its interface element and contact
     force on the MB side."""
 
     def __init__(self, fe: exu.MainSystem, mb: exu.MainSystem, law: ContactLaw, wire: WireHandles,
                  pantograph: PantographHandles, strip: StripHandles, x0: float, speed: float,
-                 interpolation: str):
+                 interpolation: str, coupling: str = "strip"):
         self.law, self.wire, self.pantograph, self.strip = law, wire, pantograph, strip
         self.x0, self.speed = x0, speed
+        self.coupling = coupling
         self.interface = InterfaceElement(interpolation)
         self.force = 0.0            # N, contact force at the last coupling time
-        self.previous = None        # N, the one before (for the predictor)
-        self.predict = False
+        self.previous = None        # N, the one before (for the force predictor)
         self.forces: list[float] = []
         self.heights: list[float] = []
+        self.applied = 0.0          # N, the wire's load at the end of the last FE step
+        # strip (t, y, v) at the last two coupling times, for the "strip" coupling's prediction of
+        # the strip over the coming FE step (its error enters the wire's load times k_c)
+        self.strip_history: list[tuple[float, float, float]] = []
         self.element, self.local = wire.element_at(x0)
         self.fe_marker = fe.AddMarker(eii.MarkerBodyPosition(bodyNumber=self.element,
                                                              localPosition=[self.local, 0.0, 0.0]))
+        implicit = {'loadVectorUserFunction': self._on_wire} if coupling == "strip" else {}
         self.fe_load = fe.AddLoad(eii.LoadForceVector(markerNumber=self.fe_marker, loadVector=[0.0, 0.0, 0.0],
-                                                      visualization={'show': False}))
+                                                      visualization={'show': False}, **implicit))
         self._sn, self._sref = strip.node, strip.reference_y
         self._sc = -1 if mb.GetNode(strip.node).get('numberOfODE2Coordinates', 0) == 1 else strip.coordinate
         mb.AddLoad(eii.LoadCoordinate(markerNumber=strip.marker, load=0.0, loadUserFunction=self._on_strip,
@@ -135,10 +163,32 @@ class CoupledStrip:
             self.element = e
             fe.SetMarkerParameter(self.fe_marker, 'bodyNumber', e)
         fe.SetMarkerParameter(self.fe_marker, 'localPosition', [s, 0.0, 0.0])
+        self.local = s
+        if self.coupling == "strip":
+            return  # the load user function evaluates the contact law in every Newton iteration
         f = self.force
-        if self.predict and self.previous is not None and self.previous > 0.0 and f > 0.0:
+        if self.coupling == "force" and self.previous is not None and self.previous > 0.0 and f > 0.0:
             f = max(2.0 * f - self.previous, 0.0)  # linear extrapolation to the step's end, t_n+1
         fe.SetLoadParameter(self.fe_load, 'loadVector', [self.law.friction * f, f, 0.0])
+        self.applied = f
+
+    def wire_load_at_step_end(self, t: float, wire_y: float, wire_v: float) -> float:
+        """The normal force the FE step that ended at t put on the wire (N)."""
+        if self.coupling != "strip":
+            return self.applied
+        ys, vs = extrapolate_motion(self.strip_history, t)
+        return contact_force(self.law, ys - wire_y, vs - wire_v)
+
+    def _on_wire(self, fe, t, load):
+        # implicit on the FE side: the contact law against the wire's current Newton iterate and the
+        # strip's predicted state at t (the step's end), as the monolithic solver evaluates it
+        # against the strip's iterate; contact loss and re-contact happen inside the FE step
+        ys, vs = extrapolate_motion(self.strip_history, t)
+        lp = [self.local, 0.0, 0.0]
+        yw = fe.GetObjectOutputBody(self.element, _POS, localPosition=lp)[1]
+        vw = fe.GetObjectOutputBody(self.element, _VEL, localPosition=lp)[1]
+        f = contact_force(self.law, ys - yw, vs - vw)
+        return [self.law.friction * f, f, 0.0]
 
     def wire_under_strip(self, fe: exu.MainSystem, t: float) -> tuple[float, float, float]:
         """(height m, total derivative d/dt y_w(x(t), t) m/s, material velocity m/s) in the FE state."""
@@ -207,10 +257,13 @@ def mb_max_step(solver: SolverSettings) -> float:
 
 def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | None = None,
               solution_file: str | Path | None = None, static: StaticSolution | None = None,
-              predict_force: bool = True) -> RunResult:
+              coupling: str = "strip") -> RunResult:
     """Run one simulation as an FE-MB co-simulation. Same result as :func:`run_monolithic`;
     ``solution_file`` (if given) holds the catenary system only. ``static``: a form-found
-    catenary to reuse (it is left unchanged)."""
+    catenary to reuse (it is left unchanged). ``coupling``: how the FE step sees the contact
+    (:data:`COUPLINGS`)."""
+    if coupling not in COUPLINGS:
+        raise ValueError(f"coupling must be one of {COUPLINGS}, not {coupling!r}")
     start = static_start(cfg, static)
     t1 = _time.perf_counter()
     SC = exu.SystemContainer()
@@ -228,8 +281,7 @@ def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | 
         pantos.append(ph)
         for sh in ph.strips:
             strips.append(CoupledStrip(fe, mb, cfg.contact, cat.contact_wire, ph, sh, p.start + sh.x_offset,
-                                       cfg.speed, cfg.solver.interpolation))
-            strips[-1].predict = predict_force
+                                       cfg.speed, cfg.solver.interpolation, coupling))
     fe.Assemble()
     mb.Assemble()
     t_build = _time.perf_counter() - t1
@@ -240,10 +292,10 @@ def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | 
     tmp_solution = write_solution_to(ss_fe, solution_file, cfg.output.write_period)
     # fixed FE step: a retried (smaller) step would need the MB window redone
     ss_fe.timeIntegration.adaptiveStep = False
-    # The contact load changes between FE steps (explicit in the FE system), so modified Newton's
-    # first iterations contract less; with the default test (0.5, 8) it refreshed the ~0.55 s
-    # Jacobian 9-10 times in 240 steps under the multibody pantograph (3x the monolithic cost),
-    # with (0.9, 12) once, at the same tolerance.
+    # The contact load is not in the FE Jacobian and (with the fixed-force couplings) jumps between
+    # steps, so modified Newton's first iterations contract less; with the default test (0.5, 8) the
+    # "force" coupling refreshed the ~0.55 s Jacobian 9-10 times in 240 steps under the multibody
+    # pantograph (3x the monolithic cost), with (0.9, 12) once, at the same tolerance.
     ss_fe.timeIntegration.newton.modifiedNewtonContractivity = 0.9
     ss_fe.timeIntegration.newton.maxModifiedNewtonIterations = 12
     ss_mb = mb_settings(cfg.solver, end)
@@ -265,12 +317,15 @@ def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | 
     times: list[float] = []
     uplift: list[np.ndarray] = []
     status = {"why": "", "t_mb": 0.0, "t": 0.0}
+    # action vs reaction at the coupling times: the FE step's load at its end vs the MB side's force
+    mismatch = {"sq": 0.0, "n": 0, "max": 0.0}
 
     def record(t: float) -> None:
         times.append(t)
         for st in strips:
             f, ys = st.contact(mb, t)
             st.previous, st.force = st.force, f
+            st.strip_history = st.strip_history[-1:] + [(t, *st.strip_state(mb))]
             st.forces.append(f)
             st.heights.append(ys)
         for ph in pantos:
@@ -282,8 +337,11 @@ def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | 
     def mb_window(t_end: float) -> bool:
         """Steps 2-4 for the FE step that just ended at t_end (the FE state is at t_end)."""
         t_start = times[-1]
+        applied = []
         for st in strips:
-            st.interface.advance(t_end, *st.wire_under_strip(fe, t_end))
+            y, dydt, v = st.wire_under_strip(fe, t_end)
+            st.interface.advance(t_end, y, dydt, v)
+            applied.append(st.wire_load_at_step_end(t_end, y, v))
         for hk in hooks:
             hk(mb, t_end)
         c0 = _time.perf_counter()
@@ -296,6 +354,11 @@ def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | 
             return False
         record(t_end)
         status["t"] = t_end
+        for st, f in zip(strips, applied):
+            d = abs(st.force - f)
+            mismatch["sq"] += d * d
+            mismatch["n"] += 1
+            mismatch["max"] = max(mismatch["max"], d)
         if not all(np.isfinite(st.force) for st in strips):
             status["why"] = "the contact force is not finite"
             return False
@@ -346,7 +409,9 @@ def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | 
     signals = {k: {n: np.array(v) for n, v in d.items()} for k, d in signal_values.items() if d}
     info = {"mb_wall_time_s": status["t_mb"], "mb_steps": mb_steps[0], "mb_max_step_s": mb_max_step(cfg.solver),
             "mb_method": mb_method, "fe_jacobians": int(fe_solver.it.newtonJacobiCount),
-            "interpolation": cfg.solver.interpolation}
+            "interpolation": cfg.solver.interpolation, "coupling": coupling,
+            "force_mismatch_rms_N": float(np.sqrt(mismatch["sq"] / max(mismatch["n"], 1))),
+            "force_mismatch_max_N": mismatch["max"]}
     return RunResult(cfg, t, positions, series, np.array(cfg.catenary.support_x), up,
                      {"static": start.wall_time, "build": t_build, "dynamics": t_dyn},
                      int(fe_solver.it.currentStepIndex), int(fe_solver.it.newtonStepsCount), signals, str(solution_file) if solution_file else None, info)
