@@ -1,7 +1,7 @@
 """Measurements quoted in docs/cosimulation.md: monolithic vs co-simulation on the two-pantograph
 55 m case, error against the FE step, linear vs Hermite interpolation, cost.
 
-Run from a scratch directory (takes ~5 min on one core):
+Run from a scratch directory (takes ~30 min on one core):
     PYTHONPATH=<repo> python <repo>/docs/scripts/cosim_measurements.py
 Writes docs/img/cosim-vs-monolithic.png and docs/img/cosim-measurements.json.
 """
@@ -16,6 +16,7 @@ from pantocat.catenary.statics import find_static_equilibrium
 from pantocat.config.simulation import load_simulation
 from pantocat.post.compare import force_difference_rms, overlay_figure, statistics_table
 from pantocat.post.output import save_figure
+from pantocat.post.summary import summarize
 from pantocat.solver.cosim import run_cosim
 from pantocat.solver.monolithic import run_monolithic
 
@@ -39,9 +40,11 @@ def main() -> None:
 
     mono = run_monolithic(mono_cfg, static=static)
     cos = run_cosim(cosim_cfg, static=static)
-    lag = run_cosim(cosim_cfg, static=static, predict_force=False)
-    out["full_lagged"] = {"table": statistics_table(lag, mono), "rms_filtered_diff_N": force_difference_rms(lag, mono),
-                          "cost_ratio": lag.wall_time["dynamics"] / mono.wall_time["dynamics"]}
+    # the earlier couplings (a force fixed over the FE step: extrapolated, lagged) for comparison
+    for name in ("force", "lagged"):
+        r = run_cosim(cosim_cfg, static=static, coupling=name)
+        out[f"full_{name}"] = {"table": statistics_table(r, mono), "rms_filtered_diff_N": force_difference_rms(r, mono),
+                               "cost_ratio": r.wall_time["dynamics"] / mono.wall_time["dynamics"], "cosim_info": r.info}
     out["full"] = {"table": statistics_table(cos, mono),
                    "wall_dynamics_s": {"monolithic": mono.wall_time["dynamics"], "cosim": cos.wall_time["dynamics"]},
                    "cost_ratio": cos.wall_time["dynamics"] / mono.wall_time["dynamics"],
@@ -69,10 +72,30 @@ def main() -> None:
     out["full"]["cost_ratio_same_newton"] = cos.wall_time["dynamics"] / mono_same.wall_time["dynamics"]
     out["full"]["monolithic_same_newton_vs_monolithic_N"] = force_difference_rms(mono_same, mono)
     IMG.mkdir(parents=True, exist_ok=True)
-    save_figure(overlay_figure({"monolithic": mono, "co-simulation (Hermite, predicted force)": cos}, 20.0,
+    save_figure(overlay_figure({"monolithic": mono, "co-simulation (contact law in the FE step)": cos}, 20.0,
                                "55 m line, two 3-mass pantographs 200 m apart, 300 km/h: 20 Hz filtered force"),
                 IMG / "cosim-vs-monolithic.png")
-    print(json.dumps(out["full"], indent=1), json.dumps(out["full_lagged"], indent=1), flush=True)
+    print(json.dumps({k: out[k] for k in ("full", "full_force", "full_lagged")}, indent=1), flush=True)
+    save(out)
+
+    # the full case's statistics against the FE step: is the monolithic reference itself converged?
+    # (the trailing minimum sits at the edge of contact loss)
+    h = mono_cfg.solver.time_step
+    runs = {("monolithic", 1): mono, ("strip", 1): cos}
+    for k, names in ((2, ("monolithic", "strip", "force")), (4, ("monolithic", "strip"))):
+        for name in names:
+            if name == "monolithic":
+                runs[name, k] = run_monolithic(with_solver(mono_cfg, time_step=h / k), static=static)
+            else:
+                runs[name, k] = run_cosim(with_solver(cosim_cfg, time_step=h / k), static=static, coupling=name)
+    out["full_vs_h"] = [{"coupling": name, "h_ms": h / k * 1e3, "dyn_s": r.wall_time["dynamics"],
+                         "stats": {p["name"]: p["stats"] for p in summarize(r)["pantographs"]},
+                         "vs_mono_same_h": statistics_table(r, runs["monolithic", k]) if name != "monolithic" else None,
+                         "rms_vs_mono_same_h_N": force_difference_rms(r, runs["monolithic", k])}
+                        for (name, k), r in runs.items()]
+    print(json.dumps(out["full_vs_h"], indent=1), flush=True)
+    del runs
+    save(out)
 
     # error against the FE step on a short case; reference: monolithic at h/4
     short = replace(mono_cfg, distance=80.0)
@@ -81,17 +104,17 @@ def main() -> None:
     conv = []
     for k in (1, 2, 4):
         hk = h / k
-        c = run_cosim(with_solver(short, mode="cosim", time_step=hk), static=static)
-        c_lag = run_cosim(with_solver(short, mode="cosim", time_step=hk), static=static, predict_force=False)
         m = run_monolithic(with_solver(short, time_step=hk), static=static) if k < 4 else ref
-        conv.append({"h_ms": hk * 1e3, "cosim_err_N": force_difference_rms(c, ref),
-                     "lagged_err_N": force_difference_rms(c_lag, ref),
-                     "lagged_vs_mono_same_h_N": force_difference_rms(c_lag, m),
-                     "mono_err_N": force_difference_rms(m, ref), "cosim_vs_mono_same_h_N": force_difference_rms(c, m),
-                     "cosim_dyn_s": c.wall_time["dynamics"], "mono_dyn_s": m.wall_time["dynamics"]})
+        row = {"h_ms": hk * 1e3, "mono_err_N": force_difference_rms(m, ref), "mono_dyn_s": m.wall_time["dynamics"]}
+        for name, key in (("strip", "cosim"), ("force", "force"), ("lagged", "lagged")):
+            c = run_cosim(with_solver(short, mode="cosim", time_step=hk), static=static, coupling=name)
+            row[f"{key}_err_N"] = force_difference_rms(c, ref)
+            row[f"{key}_vs_mono_same_h_N"] = force_difference_rms(c, m)
+            row[f"{key}_dyn_s"] = c.wall_time["dynamics"]
+        conv.append(row)
         print(conv[-1], flush=True)
     for a, b in zip(conv, conv[1:]):
-        for q in ("cosim", "lagged"):
+        for q in ("cosim", "force", "lagged"):
             b[f"{q}_vs_mono_rate"] = math.log2(a[f"{q}_vs_mono_same_h_N"] / b[f"{q}_vs_mono_same_h_N"])
     out["convergence"] = conv
 
@@ -101,6 +124,11 @@ def main() -> None:
                             "linear_err_N": force_difference_rms(lin, ref),
                             "hermite_err_N": force_difference_rms(her, ref)}
     print(out["interpolation"], flush=True)
+    save(out)
+
+
+def save(out: dict) -> None:
+    """Written after every part: a long run that stops late keeps what it measured."""
     (IMG / "cosim-measurements.json").write_text(json.dumps(out, indent=1))
 
 

@@ -9,7 +9,7 @@ from pantocat.catenary.statics import find_static_equilibrium
 from pantocat.config.simulation import load_simulation
 from pantocat.errors import SolverError
 from pantocat.post.compare import force_difference_rms, statistics_table
-from pantocat.solver.cosim import InterfaceElement, run_cosim
+from pantocat.solver.cosim import InterfaceElement, extrapolate_motion, run_cosim
 from pantocat.solver.monolithic import run_monolithic
 from pantocat.studies.run import run_to_folder
 from tests.conftest import STUDIES
@@ -59,6 +59,27 @@ def test_hermite_interface_reproduces_a_cubic_and_linear_only_a_line():
     assert errors["linear"] > 1e-6
 
 
+def test_strip_prediction_is_exact_for_a_cubic_motion():
+    """The "strip" coupling's predictor extrapolates the strip's motion over the coming FE step."""
+    def y(t):
+        return 0.02 - 0.3 * t + 4.0 * t ** 2 - 900.0 * t ** 3
+
+    def v(t):
+        return -0.3 + 8.0 * t - 2700.0 * t ** 2
+
+    history = [(0.010, y(0.010), v(0.010)), (0.011, y(0.011), v(0.011))]
+    for t in (0.0115, 0.012):
+        yp, vp = extrapolate_motion(history, t)
+        assert yp == pytest.approx(y(t), abs=1e-13) and vp == pytest.approx(v(t), abs=1e-11)
+    # a single state: constant velocity
+    assert extrapolate_motion(history[:1], 0.012) == pytest.approx((y(0.010) + 0.002 * v(0.010), v(0.010)))
+
+
+def test_unknown_coupling_is_refused_before_any_work():
+    with pytest.raises(ValueError, match="coupling"):
+        run_cosim(load_simulation(COSIM_FILE), coupling="jacobi")
+
+
 # -- the two-pantograph benchmark: monolithic vs co-simulation ------------------------------
 @pytest.fixture(scope="module")
 def static55():
@@ -76,12 +97,6 @@ def cosim55(static55):
     return run_cosim(no_files(load_simulation(COSIM_FILE)), static=static55)
 
 
-# measured at the default settings (0.5 m elements, 1 ms): the trailing pantograph's minimum sits at
-# the edge of contact loss, 1.76 N monolithic vs 1.20 N co-simulated (0.56 N, -32 %); see
-# docs/cosimulation.md. Kept strict: it turns red when the co-simulation gets within 8 %.
-KNOWN_MISSES = {("trailing", "min_N")}
-
-
 @pytest.mark.slow
 def test_cosim_matches_monolithic_on_two_pantographs(monolithic55, cosim55):
     cos = cosim55
@@ -92,16 +107,16 @@ def test_cosim_matches_monolithic_on_two_pantographs(monolithic55, cosim55):
     for r in rows:
         print(f"{r['pantograph']:9s} {r['quantity']:7s} mono {r['reference']:7.2f}  cosim {r['value']:7.2f}  "
               f"{100 * r['rel_diff']:+.2f} %")
-    bad = [r for r in rows if abs(r["rel_diff"]) > TOLERANCE[r["quantity"]]
-           and (r["pantograph"], r["quantity"]) not in KNOWN_MISSES]
+    bad = [r for r in rows if abs(r["rel_diff"]) > TOLERANCE[r["quantity"]]]
     assert not bad, bad
     assert {r["pantograph"] for r in rows} == {"leading", "trailing"}
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="trailing minimum 1.20 N co-simulated vs 1.76 N monolithic (-32 %, 0.56 N): "
-                                       "a near-zero minimum at the edge of contact loss")
 def test_cosim_trailing_minimum_within_8_percent(monolithic55, cosim55):
+    """The hardest figure: the trailing pantograph's minimum sits at the edge of contact loss in the
+    leading one's wake (1.76 N monolithic). With a force fixed over the FE step ("force" coupling)
+    it came out 1.20 N (-32 %); the contact law inside the FE step brings it within the limit."""
     row = next(r for r in statistics_table(cosim55, monolithic55)
                if (r["pantograph"], r["quantity"]) == ("trailing", "min_N"))
     assert abs(row["rel_diff"]) <= TOLERANCE["min_N"], row
@@ -126,6 +141,27 @@ def test_cosim_error_falls_when_the_fe_step_is_halved(short55, static55, short_c
     print(f"\nRMS of the 20 Hz filtered force difference to monolithic at h/4: h {e_h:.3f} N, h/2 {e_h2:.3f} N, "
           f"observed order {np.log2(e_h / e_h2):.2f}")
     assert e_h2 < e_h
+
+
+@pytest.fixture(scope="module")
+def short_mono_1ms(short55, static55):
+    return run_monolithic(short55, static=static55)
+
+
+def test_contact_law_in_the_fe_step_couples_closer_than_a_predicted_force(short55, static55, short_cosim_1ms,
+                                                                           short_mono_1ms):
+    """Coupling error = co-simulation vs monolithic at the same h: the "strip" coupling (contact law
+    in the FE Newton loop, strip motion predicted) against the fixed, extrapolated force."""
+    force = run_cosim(with_solver(short55, mode="cosim"), static=static55, coupling="force")
+    e_strip = force_difference_rms(short_cosim_1ms, short_mono_1ms)
+    e_force = force_difference_rms(force, short_mono_1ms)
+    info = short_cosim_1ms.info
+    print(f"\ncoupling error at 1 ms: strip {e_strip:.3f} N, force {e_force:.3f} N; FE load vs MB force at the "
+          f"coupling times: RMS {info['force_mismatch_rms_N']:.4f} N, max {info['force_mismatch_max_N']:.3f} N "
+          f"(force coupling: {force.info['force_mismatch_rms_N']:.3f} N, {force.info['force_mismatch_max_N']:.2f} N)")
+    assert info["coupling"] == "strip" and force.info["coupling"] == "force"
+    assert e_strip < 0.5 * e_force
+    assert info["force_mismatch_rms_N"] < 0.5 * force.info["force_mismatch_rms_N"]
 
 
 def test_linear_and_hermite_interpolation_both_run_close_to_each_other(short55, static55, short_cosim_1ms):
