@@ -240,9 +240,9 @@ class LinearModel:
         if d is not None:
             u = st.q(d.ij)
             u = u[:d.n] - u[d.n:] - d.u0
-            slack = u <= 0.0
-            if slack.any():
-                j = self.slack = np.flatnonzero(slack)
+            j = np.flatnonzero(u <= 0.0)
+            if j.size:
+                self.slack = j
                 # the taut spring in K, D pushes a slack dropper: take that force back out
                 fs = d.k[j] * u[j]
                 if d.damped:
@@ -306,15 +306,16 @@ class Contact:
 
     def state(self, st: State) -> tuple[float, float, float, float]:
         """(force N, tangent dF/dx, wire height m, strip height m)."""
-        qw, vw = st.q(self.w_index), st.v(self.w_index)
-        gap = self.ref_s - self.ref_w + float(self.w_value @ qw)
-        f = contact_force(self.law, gap, float(self.w_value @ vw))
+        w, idx = self.w_value, self.w_index
+        wx = float(w @ st.x[idx])  # q = q* + bq x, v = v* + gv x, all along w
+        gap = self.ref_s - self.ref_w + float(w @ st.qs[idx]) + st.bq * wx
+        f = contact_force(self.law, gap, float(w @ st.vs[idx]) + st.gv * wx)
         kappa = 0.0
         if f > 0.0:
             law = self.law
             k = law.stiffness * (1.0 if law.exponent == 1.0 else law.exponent * gap ** (law.exponent - 1.0))
             kappa = k * st.bq + law.damping * st.gv
-        ys = self.ref_s + qw[0]
+        ys = self.ref_s + st.qs[self.dof] + st.bq * st.x[self.dof]
         return f, kappa, ys - gap, ys
 
     def evaluate(self, st: State, out: np.ndarray) -> None:
