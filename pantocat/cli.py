@@ -1,4 +1,4 @@
-"""Command line: ``pantocat static|run|validate|bench|frf``. User errors exit with code 2."""
+"""Command line: ``pantocat static|run|validate|sweep|bench|frf|view``. User errors exit with code 2."""
 from __future__ import annotations
 
 import argparse
@@ -129,6 +129,30 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from .config.registry import resolve
+    from .post.output import save_figure
+    from .studies.sweep import load_sweep, run_sweep, sweep_figure, sweep_table
+
+    sweep = load_sweep(resolve(args.study, "study"))
+    out = Path(args.out or f"out/{Path(sweep.file).stem}")
+    total = sum(c.duration for c in sweep.cases)
+    with _progress(0, "sweep") as bar:
+        bar.reset(total=round(total, 3))
+        bar.bar_format = "{desc}: {percentage:3.0f}%|{bar}| {n:.2f}/{total:.2f} s simulated [{elapsed}<{remaining}] {postfix}"
+        done = [sum(c.duration for c in sweep.cases[:i]) for i in range(len(sweep.cases))]
+
+        def progress(i: int, t: float, x: float) -> None:
+            bar.n = min(round(done[i] + t, 3), bar.total)
+            bar.set_postfix_str(f"case {i + 1}/{len(sweep.cases)}, x = {x:.0f} m", refresh=True)
+
+        result = run_sweep(sweep, out, progress)
+    save_figure(sweep_figure(result), out / "sweep.png")
+    print(sweep_table(result))
+    print(f"wrote {out / 'sweep.json'}, {out / 'sweep.png'} and one result folder per case")
+    return 0
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     from .post.output import write_json
     from .studies.benchmark import benchmark
@@ -194,6 +218,11 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--mode", choices=("monolithic", "cosim", "linear"),
                    help="run every case with this solver (linear: the fast solver); default: as the study says")
     v.set_defaults(func=cmd_validate)
+
+    sw = sub.add_parser("sweep", help="run a simulation at several speeds (resumes an interrupted sweep)")
+    sw.add_argument("study", help="sweep study YAML file or shipped name")
+    sw.add_argument("--out", default=None, help="output folder (default: out/<study name>)")
+    sw.set_defaults(func=cmd_sweep)
 
     b = sub.add_parser("bench", help="performance benchmark: real-time factor, scaling, memory")
     b.add_argument("--out", default="out/bench", help="output folder (default: out/bench)")

@@ -1,0 +1,58 @@
+"""Speed sweeps: each case in its own folder, resumed after an interruption, physics that moves."""
+import json
+
+import pytest
+
+from pantocat.errors import ConfigError
+from pantocat.studies import run as run_module
+from pantocat.studies.sweep import load_sweep, run_sweep, sweep_figure
+from tests.conftest import STUDIES, write_yaml
+
+
+@pytest.fixture(scope="module")
+def swept(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sweep")
+    sweep = load_sweep(STUDIES / "sweep-speed-fast.yaml")
+    return sweep, out, run_sweep(sweep, out)
+
+
+def test_speed_sweep_runs_every_case_and_the_force_grows_with_speed(swept):
+    sweep, out, result = swept
+    assert [round(c["speed_kmh"]) for c in result["cases"]] == [200, 250, 300, 330]
+    assert json.loads((out / "sweep.json").read_text())["cases"][2]["pantographs"][0]["std_N"] == \
+        pytest.approx(result["cases"][2]["pantographs"][0]["std_N"])
+    sigma = [c["pantographs"][0]["std_N"] for c in result["cases"]]
+    uplift = [c["uplift_max_mm"] for c in result["cases"]]
+    print("\nsigma", [round(s, 2) for s in sigma], "uplift", [round(u, 1) for u in uplift])
+    assert sigma == sorted(sigma) and uplift == sorted(uplift)  # faster trains shake the wire more
+    for c in result["cases"]:  # force balance at every speed: the mean is the static uplift
+        assert c["pantographs"][0]["mean_N"] == pytest.approx(120.0, rel=0.015)
+    sweep_figure(result).savefig(out / "sweep.png")
+    assert (out / "sweep.png").stat().st_size > 10_000
+
+
+def test_interrupted_sweep_resumes_without_repeating_finished_cases(swept, monkeypatch):
+    sweep, out, first = swept
+    (out / first["cases"][1]["folder"] / "summary.json").unlink()  # as if killed while writing case 2
+    ran = []
+    real = run_module.run_to_folder
+    monkeypatch.setattr(run_module, "run_to_folder", lambda cfg, folder, cb=None: ran.append(folder.name) or real(cfg, folder, cb))
+    again = run_sweep(sweep, out)
+    assert ran == [first["cases"][1]["folder"]]
+    assert [c["resumed"] for c in again["cases"]] == [True, False, True, True]
+    assert again["cases"][1]["pantographs"][0]["std_N"] == pytest.approx(first["cases"][1]["pantographs"][0]["std_N"])
+
+
+@pytest.mark.parametrize("sweep, expected", [
+    ("{speed: [200 km/h], duration: [1 s]}", "sweep.duration: unknown key 'duration'; allowed keys here: speed"),
+    ("{}", "sweep: give exactly one parameter to vary; allowed: speed"),
+    ("{speed: [200, 250]}", "sweep.speed"),
+    ("{speed: [200 km/h, 500 km/h]}", "sweep.speed: 500 km/h at or above the contact wire's wave speed"),
+    ("{speed: []}", "sweep.speed: expected at least one value"),
+])
+def test_bad_sweep_names_file_and_key(tmp_path, sweep, expected):
+    f = write_yaml(tmp_path / "bad-sweep.yaml", f"name: bad\nsimulation: {STUDIES / 'en50318-300kmh-fast.yaml'}\n"
+                                                 f"sweep: {sweep}\n")
+    with pytest.raises(ConfigError) as exc:
+        load_sweep(f)
+    assert "bad-sweep.yaml" in str(exc.value) and expected in str(exc.value)
