@@ -16,7 +16,8 @@ def load_for_viewer(cfg: SimulationConfig, solution_file: str | Path):
 
     path = Path(solution_file)
     if not path.is_file():
-        raise PantocatError(f"{path}: solution file not found (runs write DIR/solution.sol)")
+        raise PantocatError(f"{path}: solution file not found (Exudyn runs write DIR/solution.sol; the fast solver, "
+                            "mode: linear, writes none)")
     # the tensioned-beam wires have nothing to draw; the ANCF model has the same nodes and coordinates
     m = build_monolithic(cfg.with_changes(solver=replace(cfg.solver, wire_model="ancf")))
     m["mbs"].Assemble()
