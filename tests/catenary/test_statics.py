@@ -137,3 +137,29 @@ def test_dropper_lengths_of_the_55m_set_have_the_published_shape(benchmark55):
     shape = (ours - ours[4]) - (published - published[4])
     assert np.max(np.abs(shape)) < 2e-3
     assert abs(np.mean(ours - published)) < 0.02  # level: documented offset of ~13 mm
+
+
+def test_first_static_solve_falls_back_to_load_steps(monkeypatch):
+    """The first static solve tries one load step; when that fails it starts again from the laid
+    shape with three, and reaches the same equilibrium."""
+    import pantocat.catenary.statics as statics
+
+    model = load_catenary(MODELS / "catenaries" / "benchmark-55m.yaml")
+    reference = find_static_equilibrium(model, 1.0)
+    real, calls = statics.solve_static, []
+
+    def first_one_step_fails(mbs, ss, what):
+        calls.append(ss.staticSolver.numberOfLoadSteps)
+        if len(calls) == 1:
+            ss.staticSolver.newton.maxIterations = 1  # a genuinely failed Newton, state left mid-way
+            try:
+                real(mbs, ss, what)
+            finally:
+                ss.staticSolver.newton.maxIterations = 40
+        return real(mbs, ss, what)
+
+    monkeypatch.setattr(statics, "solve_static", first_one_step_fails)
+    sol = statics.find_static_equilibrium(model, 1.0)
+    assert calls[:2] == [1, 3]
+    assert sol.max_height_error() < 1e-4
+    np.testing.assert_allclose(sol.wire_dy("contact_wire"), reference.wire_dy("contact_wire"), atol=2e-5)
