@@ -10,7 +10,7 @@ import pytest
 
 from pantocat.catenary.statics import find_static_equilibrium
 from pantocat.config.registry import resolve
-from pantocat.config.simulation import load_simulation
+from pantocat.config.simulation import fast_solver, load_simulation
 from pantocat.solver.linear import run_linear
 from pantocat.solver.monolithic import run_monolithic
 
@@ -29,7 +29,7 @@ def test_dynamics_real_time_factor(benchmark, distance, solver):
     cfg = replace(CFG, distance=distance)
     run = run_monolithic
     if solver == "fast":
-        cfg, run = replace(cfg, solver=replace(cfg.solver, mode="linear", wire_model="tensioned_beam")), run_linear
+        cfg, run = replace(cfg, solver=fast_solver(cfg.solver)), run_linear
     result = benchmark.pedantic(run, args=(cfg,), rounds=1)
     sim = float(result.time[-1] - result.time[0])
     benchmark.extra_info["simulated_s"] = sim

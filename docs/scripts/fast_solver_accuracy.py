@@ -6,7 +6,7 @@ the ANCF reference; prints the markdown table of docs/performance.md.
 from dataclasses import replace
 
 from pantocat.config.registry import resolve
-from pantocat.config.simulation import load_simulation
+from pantocat.config.simulation import fast_solver, load_simulation
 from pantocat.post.summary import summarize
 from pantocat.studies.run import simulate
 
@@ -19,8 +19,7 @@ def main() -> None:
     print("| h [m] | dt [ms] | sigma [N] | mean [N] | max [N] | min [N] | uplift [mm] |")
     print("|---:|---:|---:|---:|---:|---:|---:|")
     for h, dt in SETTINGS:
-        cfg = replace(base, solver=replace(base.solver, mode="linear", wire_model="tensioned_beam",
-                                           element_length=h, time_step=dt))
+        cfg = replace(base, solver=replace(fast_solver(base.solver), element_length=h, time_step=dt))
         r = simulate(cfg)
         s = summarize(r)
         st = s["pantographs"][0]["stats"]

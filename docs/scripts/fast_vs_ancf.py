@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from pantocat.catenary.statics import find_static_equilibrium  # noqa: E402
 from pantocat.config.registry import resolve  # noqa: E402
-from pantocat.config.simulation import load_simulation  # noqa: E402
+from pantocat.config.simulation import fast_solver, load_simulation  # noqa: E402
 from pantocat.post.compare import filtered_force, statistics_table  # noqa: E402
 from pantocat.solver.linear import run_linear  # noqa: E402
 from pantocat.solver.monolithic import run_monolithic  # noqa: E402
@@ -24,8 +24,7 @@ def main(out: str) -> None:
     cfg = replace(cfg, output=replace(cfg.output, solution_file=False))
     static = find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
     ancf = run_monolithic(cfg, static=static)
-    fast = run_linear(replace(cfg, solver=replace(cfg.solver, mode="linear", wire_model="tensioned_beam")),
-                      static=static)
+    fast = run_linear(replace(cfg, solver=fast_solver(cfg.solver)), static=static)
     for r in statistics_table(fast, ancf):
         print(f"{r['quantity']:8s} ANCF {r['reference']:8.2f}  fast {r['value']:8.2f}  {100 * r['rel_diff']:+.2f} %")
     print(f"dynamics: ANCF {ancf.wall_time['dynamics']:.1f} s, fast {fast.wall_time['dynamics']:.1f} s")

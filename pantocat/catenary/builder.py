@@ -31,7 +31,6 @@ class WireHandles:
     node_x: np.ndarray
     height: float          # m, support level of the wire
     reference_y: np.ndarray  # m, height of each node in the reference configuration
-    linear_object: int | None = None  # the GenericODE2 of the linearised wire model (then no elements)
 
     def segment_at(self, x: float) -> tuple[int, float, float]:
         """(element index along the wire, xi in [0, 1], element length m) of the element that holds x."""
@@ -98,7 +97,7 @@ def _tension_only(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, forc
 
 
 def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: float,
-                profile: np.ndarray | None, tangent: WireTangent | None = None) -> WireHandles:
+                profile: np.ndarray | None, with_elements: bool = True) -> WireHandles:
     """Nodes are placed on ``height + profile`` (the expected static shape), with element lengths
     equal to the chords, so the wire starts at tension T with droppers vertical: a straight
     reference would shorten the sagging messenger by ~2 cm per span and tilt the droppers."""
@@ -109,8 +108,8 @@ def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: flo
         referenceCoordinates=[float(x), float(yy), float(tx), float(ty)], initialCoordinates=[0.0, 0.0, 0.0, 0.0],
         visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
         for x, yy, tx, ty in zip(node_x, y, dx / norm, dy / norm)]
-    if tangent is not None:  # the linearised wire model: no elements, one GenericODE2
-        return WireHandles(name, nodes, [], node_x, height, y)  # its GenericODE2 comes with the extras
+    if not with_elements:  # the tensioned-beam wire: its GenericODE2 comes with the extras
+        return WireHandles(name, nodes, [], node_x, height, y)
     eps0 = -wire.tension / wire.axial_stiffness  # unstretched length shorter: the wire starts at tension T
     elements = []
     for i in range(len(node_x) - 1):
@@ -170,8 +169,8 @@ class _NodalExtras:
         if tangent is not None:
             # the linearised wire carries its masses and gravity itself: ~10^4 coordinate loads
             # cost more per residual than the wire's sparse matrices
-            self.wire.linear_object = add_linear_wire(mbs, self.wire.nodes, tangent, self.force,
-                                                      np.repeat(self.mass, 4) * np.tile([1.0, 1.0, 0.0, 0.0], len(self.mass)))
+            add_linear_wire(mbs, self.wire.nodes, tangent, self.force,
+                            np.repeat(self.mass, 4) * np.tile([1.0, 1.0, 0.0, 0.0], len(self.mass)))
             return
         hidden = {'show': False, 'color': [-1.0] * 4, 'triangleMesh': [], 'showNodes': False,
                   'graphicsDataUserFunction': 0}
@@ -233,7 +232,8 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
     gmarker = _coordinate_marker(mbs, gnode, 0)
     mid_node = int(geo.support_nodes[len(geo.support_nodes) // 2])
 
-    cw = _build_wire(mbs, "contact_wire", model.contact_wire, geo.node_x, 0.0, cw_profile, tangents.get("contact_wire"))
+    cw = _build_wire(mbs, "contact_wire", model.contact_wire, geo.node_x, 0.0, cw_profile,
+                     "contact_wire" not in tangents)
     _tensioning(mbs, model.contact_wire, cw, gmarker, cw.nodes[mid_node])
     steady = _supports(mbs, model.steady_arms, cw, geo, form.steady_arm_preloads, gmarker)
 
@@ -243,7 +243,7 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
     keep: list = []
     if model.has_messenger:
         mw = _build_wire(mbs, "messenger_wire", model.messenger_wire, geo.node_x, model.encumbrance, mw_profile,
-                         tangents.get("messenger_wire"))
+                         "messenger_wire" not in tangents)
         _tensioning(mbs, model.messenger_wire, mw, gmarker, mw.nodes[mid_node])
         msup = _supports(mbs, model.messenger_supports, mw, geo, form.messenger_support_preloads, gmarker)
         d = model.droppers

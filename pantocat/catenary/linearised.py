@@ -46,17 +46,12 @@ _GAUSS_X, _GAUSS_W = 0.5 * (_GAUSS_X + 1.0), 0.5 * _GAUSS_W   # on [0, 1]
 
 
 def _hermite_tables(length: np.ndarray):
-    """Shape functions of the cable's y coordinates (y0, y0', y1, y1') and their first and second
-    xi-derivatives at the Gauss points: arrays (element, gauss point, 4)."""
-    x = _GAUSS_X[None, :]
-    L = length[:, None]
-    one = np.ones_like(L * x)
-    s = np.stack([1 - 3 * x**2 + 2 * x**3 + 0 * L, L * (x - 2 * x**2 + x**3), 3 * x**2 - 2 * x**3 + 0 * L,
-                  L * (-x**2 + x**3)], axis=-1)
-    ds = np.stack([-6 * x + 6 * x**2 + 0 * L, L * (1 - 4 * x + 3 * x**2), 6 * x - 6 * x**2 + 0 * L,
-                   L * (-2 * x + 3 * x**2)], axis=-1)
-    dds = np.stack([(-6 + 12 * x) * one, L * (-4 + 6 * x), (6 - 12 * x) * one, L * (-2 + 6 * x)], axis=-1)
-    return s, ds, dds
+    """The cable's shape functions (y0, y0', y1, y1') and their first and second xi-derivatives at
+    the Gauss points: arrays (element, gauss point, 4)."""
+    from .wire_point import hermite
+
+    return tuple(np.stack(np.broadcast_arrays(*f), axis=-1)
+                 for f in hermite(_GAUSS_X[None, :], np.asarray(length, dtype=float)[:, None]))
 
 
 def _integrate(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -65,10 +60,25 @@ def _integrate(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def element_properties(mbs: exu.MainSystem, elements: list[int]) -> dict[str, np.ndarray]:
-    """Length (chord), mass per length, EI, bending damping of cable elements, as arrays."""
+    """Length (chord), mass per length, EI, EA and bending damping of cable elements, as arrays."""
     p = [mbs.GetObject(e) for e in elements]
     return {k: np.array([x[k] for x in p], dtype=float)
-            for k in ("length", "massPerLength", "bendingStiffness", "bendingDamping")}
+            for k in ("length", "massPerLength", "bendingStiffness", "axialStiffness", "bendingDamping")}
+
+
+def axial_forces(mbs: exu.MainSystem, elements: list[int], lengths: np.ndarray) -> np.ndarray:
+    """Axial force (N) at the middle of each cable element in ``mbs``'s current state."""
+    return np.array([float(mbs.GetObjectOutputBody(e, exu.OutputVariableType.ForceLocal, localPosition=[0.5 * ln, 0, 0]))
+                     for e, ln in zip(elements, lengths)])
+
+
+def tensioned_beam_elements(xy: np.ndarray, props: dict[str, np.ndarray], axial: np.ndarray):
+    """(k_e, m_e, d_e) of a wire's tensioned-beam elements from its node positions ``xy`` (m, node x 2)
+    in the static state, the cable properties and the static axial force of each element."""
+    dx = np.diff(xy[:, 0])                                # horizontal extent of each element
+    H = axial * dx / np.hypot(dx, np.diff(xy[:, 1]))      # horizontal tension of each element
+    return beam_element_matrices(dx, props["length"], H, props["massPerLength"], props["bendingStiffness"],
+                                 props["bendingDamping"])
 
 
 def beam_element_matrices(dx: np.ndarray, L: np.ndarray, H: np.ndarray, rho_a: np.ndarray, EI: np.ndarray,
@@ -97,7 +107,8 @@ def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: 
     n = len(nodes)
     size = 4 * n
     f = np.zeros(size)
-    props = []
+    props = element_properties(mbs, elements)
+    axial = np.zeros(n - 1)
     for a in range(0, n - 1, _CHUNK):
         b = min(a + _CHUNK, n - 1)  # elements a .. b-1 on nodes a .. b
         SC = exu.SystemContainer()
@@ -108,7 +119,6 @@ def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: 
         objs = []
         for i in range(a, b):
             p = mbs.GetObject(elements[i])
-            props.append(p)
             objs.append(piece.AddObject(eii.ObjectANCFCable2D(
                 nodeNumbers=[local[i - a], local[i - a + 1]], length=p['length'], massPerLength=p['massPerLength'],
                 bendingStiffness=p['bendingStiffness'], axialStiffness=p['axialStiffness'],
@@ -121,18 +131,11 @@ def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: 
         s.InitializeSolver(piece, quiet)
         s.ComputeODE2RHS(piece)
         f[4 * a:4 * (b + 1)] -= np.array(s.GetSystemResidual())  # RHS = -f_int without loads
-        for o, p in zip(objs, props[len(props) - len(objs):]):
-            p['axialForce'] = float(piece.GetObjectOutputBody(o, exu.OutputVariableType.ForceLocal,
-                                                              localPosition=[0.5 * p['length'], 0.0, 0.0]))
+        axial[a:b] = axial_forces(piece, objs, props["length"][a:b])
 
-    ref = np.array([mbs.GetNodeParameter(m, 'referenceCoordinates') for m in nodes]) + q.reshape(n, 4)
-    dx = np.diff(ref[:, 0])                       # horizontal extent of each element
-    L = np.array([p['length'] for p in props])    # chord (the shape functions' length)
-    H = np.array([p['axialForce'] for p in props]) * dx / np.hypot(dx, np.diff(ref[:, 1]))
-    rho_a = np.array([p['massPerLength'] for p in props])
-    EI = np.array([p['bendingStiffness'] for p in props])
-    c_b = np.array([p['bendingDamping'] for p in props])
-    k_e, m_e, d_e = beam_element_matrices(dx, L, H, rho_a, EI, c_b)
+    xy = np.array([mbs.GetNodeParameter(m, 'referenceCoordinates') for m in nodes])[:, :2] + q.reshape(n, 4)[:, :2]
+    k_e, m_e, d_e = tensioned_beam_elements(xy, props, axial)
+    L, rho_a = props["length"], props["massPerLength"]
 
     dofs = 4 * np.arange(n - 1)[:, None] + np.array([1, 3, 5, 7])[None, :]  # y0, y0', y1, y1'
     rows = np.repeat(dofs, 4, axis=1).ravel()
@@ -145,12 +148,12 @@ def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: 
         m.sum_duplicates()
         return m
 
-    # along-track coordinates: lumped mass and a ground spring of the element's axial stiffness
-    ea_l = np.array([p['axialStiffness'] for p in props]) / L
+    # along-track coordinates (x, x'): lumped mass and a ground spring of the element's axial stiffness
+    ea_l = props["axialStiffness"] / L
     hold_k, hold_m = np.zeros(size), np.zeros(size)
-    for c, scale in ((0, 1.0), (2, 1.0)):
-        hold_k[c::4][:-1] += 0.5 * ea_l * scale
-        hold_k[c::4][1:] += 0.5 * ea_l * scale
+    for c in (0, 2):
+        hold_k[c::4][:-1] += 0.5 * ea_l
+        hold_k[c::4][1:] += 0.5 * ea_l
         hold_m[c::4][:-1] += 0.25 * rho_a * L
         hold_m[c::4][1:] += 0.25 * rho_a * L
     return WireTangent(assemble(m_e, hold_m), assemble(d_e, np.zeros(size)), assemble(k_e, hold_k), f,
@@ -178,7 +181,7 @@ def add_linear_wire(mbs: exu.MainSystem, nodes: list[int], tangent: WireTangent,
     hidden = {'show': False, 'color': [-1.0] * 4, 'triangleMesh': [], 'showNodes': False,
               'graphicsDataUserFunction': 0}
     return mbs.AddObject(eii.ObjectGenericODE2(
-        nodeNumbers=list(nodes), massMatrix=container(tangent.mass + sparse.diags(lumped_mass)), stiffnessMatrix=container(tangent.stiffness),
-        dampingMatrix=container(tangent.damping), forceVector=[float(v) for v in tangent.force_vector + loads],
+        nodeNumbers=list(nodes), massMatrix=container(tangent.mass + sparse.diags(lumped_mass)),
+        stiffnessMatrix=container(tangent.stiffness), dampingMatrix=container(tangent.damping), forceVector=[float(v) for v in tangent.force_vector + loads],
         jacobianUserFunction=no_extra_jacobian,
         visualization=hidden))

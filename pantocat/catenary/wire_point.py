@@ -23,12 +23,14 @@ _Y = (1, 3, 1, 3)
 _X = (0, 2, 0, 2)
 
 
-def hermite(xi: float, length: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
-    """Shape functions of the 2D ANCF cable and their derivatives d/dxi at xi in [0, 1]."""
+def hermite(xi, length):
+    """Shape functions of the 2D ANCF cable at xi in [0, 1] and their first and second derivatives
+    d/dxi: three 4-tuples. Works on floats (the hot path) and on broadcasting numpy arrays."""
     x2, x3 = xi * xi, xi * xi * xi
     s = (1 - 3 * x2 + 2 * x3, length * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, length * (-x2 + x3))
     ds = (-6 * xi + 6 * x2, length * (1 - 4 * xi + 3 * x2), 6 * xi - 6 * x2, length * (-2 * xi + 3 * x2))
-    return s, ds
+    dds = (-6 + 12 * xi, length * (-4 + 6 * xi), 6 - 12 * xi, length * (-2 + 6 * xi))
+    return s, ds, dds
 
 
 class WirePoint:
@@ -76,7 +78,7 @@ class WirePoint:
             for (_, k, _), m in zip(self._coords, self.markers):
                 mbs.SetMarkerParameter(m, 'nodeNumber', self.nodes[k // 2])
         self.x = x
-        self.shape, self.dshape = hermite(xi, length)
+        self.shape, self.dshape, _ = hermite(xi, length)
 
     def set_force(self, mbs: exu.MainSystem, fx: float, fy: float) -> None:
         """Apply a constant force (N) at the point until the next call."""

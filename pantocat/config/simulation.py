@@ -104,6 +104,22 @@ class SimulationConfig:
         return self.travel() / self.speed
 
 
+def fast_solver(settings: SolverSettings) -> SolverSettings:
+    """The same settings for the fast solver (solver/linear.py), which integrates tensioned-beam wires."""
+    return replace(settings, mode="linear", wire_model="tensioned_beam")
+
+
+def linear_mode_problems(pantographs, contact: ContactLaw) -> list[str]:
+    """Why the fast solver cannot run these pantographs and this contact (it integrates the vertical
+    coordinates of lumped chains); empty when it can."""
+    out = [f"mode 'linear' takes lumped pantographs only; pantograph '{pl.name}' is '{pl.model.type}' "
+           "(use mode 'monolithic' or 'cosim')" for pl in pantographs if pl.model is not None and pl.model.type != "lumped"]
+    if contact.friction:
+        out.append("mode 'linear' has no along-track motion, so no contact friction; set contact.friction to 0 "
+                   "or use mode 'monolithic'")
+    return out
+
+
 def read_simulation(data: dict, file: str) -> SimulationConfig:
     r = Reader(file, data)
     name = r.string("name", default=Path(file).stem)
@@ -170,18 +186,12 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
             mb_tolerance=s.number("mb_tolerance", default=1e-6, positive=True),
             interpolation=s.choice("interpolation", INTERPOLATIONS, default="hermite"))
         if solver.mode == "linear":
-            # the fast solver integrates vertical coordinates of tensioned-beam wires and lumped chains
             if s.has("wire_model") and solver.wire_model != "tensioned_beam":
                 s.error("wire_model", "mode 'linear' integrates the tensioned-beam wires; use mode 'monolithic' "
                                       f"for '{solver.wire_model}'")
-            solver = replace(solver, wire_model="tensioned_beam")
-            for i, pl in enumerate(placements):
-                if pl.model is not None and pl.model.type != "lumped":
-                    s.error("mode", f"mode 'linear' takes lumped pantographs only; pantograph '{pl.name}' is "
-                                    f"'{pl.model.type}' (use mode 'monolithic' or 'cosim')")
-            if contact.friction:
-                s.error("mode", "mode 'linear' has no along-track motion, so no contact friction; set "
-                                "contact.friction to 0 or use mode 'monolithic'")
+            solver = fast_solver(solver)
+            for message in linear_mode_problems(placements, contact):
+                s.error("mode", message)
         s.finish()
 
     a = r.section("analysis", required=False)

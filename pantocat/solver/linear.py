@@ -5,14 +5,11 @@ Same equations as Exudyn's monolithic solver with ``wire_model: tensioned_beam``
 matrices are the very same, catenary/linearised.py; the static state is Exudyn's ANCF statics),
 but with the vertical coordinates only and without a general solver's per-coordinate work: the
 system is linear except for a few dozen one-sided springs (slack droppers, bump stops) and the
-moving contacts. So the Newton matrix S = M + gamma' D + beta' K is factorised once, and each
-iteration is one sparse back-substitution plus the non-linear forces of those few coordinates:
-
-    x_{k+1} = S^-1 (f_nl(q(x_k), v(x_k)) - c),   x = acceleration at t_{n+1}
-
-which is modified Newton with the exact Jacobian of the linear part; its residual after an
-update is f_nl(x_k) - f_nl(x_{k+1}), the convergence measure. The time integrator is Arnold and
-Bruls' generalized-alpha with Exudyn's parameters (or Newmark), forces at t_{n+1}.
+moving contacts. So the Newton matrix S = M + gamma' D + beta' K (x = the accelerations at
+t_{n+1}) is factorised once; the tangent of the contacts and slack droppers enters Newton as a
+low-rank update of S (Woodbury), so a step costs about one sparse back-substitution plus the
+non-linear forces of those few coordinates. The time integrator is Arnold and Bruls'
+generalized-alpha with Exudyn's parameters (or Newmark), forces at t_{n+1}.
 
 tests/solver/test_linear.py compares it with the Exudyn run of the same model.
 """
@@ -22,7 +19,6 @@ import time as _time
 from dataclasses import dataclass
 from typing import Callable
 
-import exudyn as exu
 import numpy as np
 from scipy import sparse
 from scipy.linalg.lapack import dgesv, dpbtrf, dpbtrs
@@ -30,11 +26,11 @@ from scipy.sparse.csgraph import reverse_cuthill_mckee
 from scipy.sparse.linalg import splu
 
 from ..catenary.builder import nodal_extras
-from ..catenary.linearised import beam_element_matrices, element_properties
+from ..catenary.linearised import axial_forces, element_properties, tensioned_beam_elements
 from ..catenary.statics import StaticSolution, find_static_equilibrium
 from ..catenary.wire_point import hermite
 from ..config.pantograph import LumpedPantograph
-from ..config.simulation import SimulationConfig
+from ..config.simulation import SimulationConfig, linear_mode_problems
 from ..contact.moving_contact import contact_force, static_penetration
 from ..pantograph.lumped import static_deflections
 from ..errors import PantocatError
@@ -46,8 +42,8 @@ _Y = np.array([1, 3])  # y and dy/ds among a cable node's four coordinates
 
 @dataclass
 class OneSided:
-    """Springs that act on one side only: force on the coordinates -a (k u + c du/dt) for u = a.q - u0
-    beyond a threshold; the linear part (if ``linear_part``) is in K and D, the rest is a correction."""
+    """Tension-only springs (droppers) between coordinates i and j, u = q_i - q_j - u0: the taut
+    spring is in K and D; where u <= 0 its force is taken back out as a correction."""
 
     i: np.ndarray         # coordinate of the first end
     j: np.ndarray         # coordinate of the second end (-1: ground)
@@ -84,14 +80,8 @@ class LinearModel:
             r0 = np.array([static.mbs.GetNodeParameter(nd, 'referenceCoordinates') for nd in w.nodes])
             q4 = np.array([state[nd] for nd in w.nodes])
             xy = r0[:, :2] + q4[:, :2]
-            dx = np.diff(xy[:, 0])
             p = element_properties(static.mbs, w.elements)
-            axial = np.array([float(static.mbs.GetObjectOutputBody(e, exu.OutputVariableType.ForceLocal,
-                                                                   localPosition=[0.5 * ln, 0.0, 0.0]))
-                              for e, ln in zip(w.elements, p["length"])])
-            H = axial * dx / np.hypot(dx, np.diff(xy[:, 1]))  # horizontal tension of each element
-            k_e, m_e, d_e = beam_element_matrices(dx, p["length"], H, p["massPerLength"], p["bendingStiffness"],
-                                                  p["bendingDamping"])
+            k_e, m_e, d_e = tensioned_beam_elements(xy, p, axial_forces(static.mbs, w.elements, p["length"]))
             dofs = 2 * np.arange(nodes - 1)[:, None] + np.arange(4)[None, :]
             rows, cols = np.repeat(dofs, 4, axis=1).ravel(), np.tile(dofs, (1, 4)).ravel()
             blocks_k.append(sparse.csr_matrix((k_e.ravel(), (rows, cols)), shape=(2 * nodes, 2 * nodes)))
@@ -103,11 +93,10 @@ class LinearModel:
             q_s.append(q4[:, _Y].ravel())
             ref.append(r0[:, _Y].ravel())
             n += 2 * nodes
-        self.n_catenary = n
         self.reference = np.concatenate(ref)
         q_s = np.concatenate(q_s)
         self.cw = h.contact_wire
-        self._node_x = [float(v) for v in h.contact_wire.node_x]
+        self.node_x = [float(v) for v in h.contact_wire.node_x]  # floats: read every step
 
         # pantographs: one coordinate per mass, head first
         self.pantographs = []
@@ -179,30 +168,29 @@ class LinearModel:
             self.stops = (s[:, 0].astype(int), s[:, 1].astype(int), s[:, 2], s[:, 3], s[:, 4])
 
         # the catenary balances itself at q_s; the pantographs carry their uplift
-        self.q_static = np.concatenate([q_s, np.zeros(N - n)])
-        self.f = K @ self.q_static
+        q_static = np.concatenate([q_s, np.zeros(N - n)])
+        self.f = K @ q_static
         self.f[n:] = fp
         # start state: the catenary under each pantograph's mean force (linear static solve), the
         # strips pressing into the wire by the static penetration of that force
-        preload = np.zeros(N)
-        for pl, idx, _ in self.pantographs:
-            f_strip = pl.model.mean_contact_force(cfg.speed) / len(pl.model.strips)
+        strips = []  # (pantograph, force per strip, [(coordinates, shape functions) under each strip])
+        for pl, idx, dy0 in self.pantographs:
+            under = []
             for st in pl.model.strips:
                 i, xi, length = self.cw.segment_at(pl.start + st.x_offset)
-                preload[cw0 + 2 * i:cw0 + 2 * i + 4] += f_strip * np.array(hermite(xi, length)[0])
-        kc = K[:n][:, :n].tocsc()
-        self.q0 = self.q_static.copy()
-        self.q0[:n] += splu(kc).solve(preload[:n])
+                under.append((slice(cw0 + 2 * i, cw0 + 2 * i + 4), np.array(hermite(xi, length)[0])))
+            strips.append((pl.model.mean_contact_force(cfg.speed) / len(pl.model.strips), under))
+        preload = np.zeros(n)
+        for f_strip, under in strips:
+            for sl, shape in under:
+                preload[sl] += f_strip * shape
+        self.q0 = q_static.copy()
+        self.q0[:n] += splu(K[:n][:, :n].tocsc()).solve(preload)
         self.q0[n:] = qp
         heads = []
-        for pl, idx, dy0 in self.pantographs:
-            f_strip = pl.model.mean_contact_force(cfg.speed) / len(pl.model.strips)
-            ys = []
-            for st in pl.model.strips:
-                i, xi, length = self.cw.segment_at(pl.start + st.x_offset)
-                sl = slice(cw0 + 2 * i, cw0 + 2 * i + 4)
-                ys.append(float(np.array(hermite(xi, length)[0]) @ (self.reference[sl] + self.q0[sl])))
-            head = float(np.mean(ys)) + static_penetration(cfg.contact, f_strip)
+        for (pl, idx, dy0), (f_strip, under) in zip(self.pantographs, strips):
+            y_wire = np.mean([shape @ (self.reference[sl] + self.q0[sl]) for sl, shape in under])
+            head = float(y_wire) + static_penetration(cfg.contact, f_strip)
             heads.append((pl, idx, head - dy0))  # strip height = reference + head coordinate
         self.pantographs = heads
         self.support_y_static = (self.reference + q_s)[self.uplift_dofs]
@@ -213,7 +201,7 @@ class LinearModel:
         self.new[perm] = np.arange(len(perm))  # new index of each coordinate
         self.M, self.K, self.D = (X.tocsr()[perm][:, perm].tocsr() for X in (M, K, D))
         self.reference = np.concatenate([self.reference, np.zeros(N - n)])[perm]  # pantographs: displacements
-        self.f, self.q0, self.q_static = self.f[perm], self.q0[perm], self.q_static[perm]
+        self.f, self.q0 = self.f[perm], self.q0[perm]
         self.uplift_dofs = self.new[self.uplift_dofs]
         self.pantographs = [(p, [int(self.new[i]) for i in idx], ref) for p, idx, ref in self.pantographs]
         if self.droppers is not None:
@@ -222,10 +210,6 @@ class LinearModel:
         if self.stops is not None:
             i, j, k, limit, side = self.stops
             self.stops = (self.new[i], np.where(j >= 0, self.new[np.maximum(j, 0)], -1), k, limit, side)
-
-    @property
-    def node_x(self) -> list[float]:
-        return self._node_x
 
     def cw_dofs(self, element: int) -> np.ndarray:
         """Coordinates (y0, y0', y1, y1') of a contact-wire element."""
@@ -304,24 +288,19 @@ class Contact:
         self.ref_w = float(self.shape @ self.ref_dofs)
         self.w_value = np.array((1.0, -s0, -s1, -s2, -s3))
 
-    def state(self, st: State) -> tuple[float, float, float, float]:
-        """(force N, tangent dF/dx, wire height m, strip height m)."""
+    def evaluate(self, st: State, out: np.ndarray) -> None:
+        """Add -F w to ``out``; keep F and its tangent dF/dx for Newton."""
         w, idx = self.w_value, self.w_index
         wx = float(w @ st.x[idx])  # q = q* + bq x, v = v* + gv x, all along w
         gap = self.ref_s - self.ref_w + float(w @ st.qs[idx]) + st.bq * wx
         f = contact_force(self.law, gap, float(w @ st.vs[idx]) + st.gv * wx)
-        kappa = 0.0
+        self.kappa = 0.0
         if f > 0.0:
             law = self.law
             k = law.stiffness * (1.0 if law.exponent == 1.0 else law.exponent * gap ** (law.exponent - 1.0))
-            kappa = k * st.bq + law.damping * st.gv
-        ys = self.ref_s + st.qs[self.dof] + st.bq * st.x[self.dof]
-        return f, kappa, ys - gap, ys
-
-    def evaluate(self, st: State, out: np.ndarray) -> None:
-        """Add -F w to ``out``; keep F and its tangent for Newton."""
-        self.force, self.kappa = self.state(st)[:2]
-        out[self.w_index] -= self.force * self.w_value
+            self.kappa = k * st.bq + law.damping * st.gv
+        self.force = f
+        out[idx] -= f * w
 
 
 class BandedCholesky:
@@ -357,16 +336,14 @@ def _parameters(cfg: SimulationConfig) -> tuple[float, float, float, float]:
 def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] | None = None,
                solution_file=None, static=None) -> RunResult:
     """Run one simulation with the fast solver (no Exudyn solution file: nothing to replay)."""
-    for pl in cfg.pantographs:
-        if pl.model.type != "lumped" or cfg.contact.friction:
-            raise PantocatError(f"{cfg.file}: the fast solver (mode: linear) takes lumped pantographs without "
-                                f"contact friction; '{pl.name}' is '{pl.model.type}', friction "
-                                f"{cfg.contact.friction:g}: use mode 'monolithic'")
-    t_static = _time.perf_counter()
+    problems = linear_mode_problems(cfg.pantographs, cfg.contact)  # a configuration changed in Python
+    if problems:
+        raise PantocatError(f"{cfg.file}: solver.mode: " + "; ".join(problems))
+    t0 = _time.perf_counter()
     if static is None:
         static = find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
     t1 = _time.perf_counter()
-    t_static = t1 - t_static
+    t_static = t1 - t0
     model = LinearModel(cfg, static)
     contacts, series = [], []
     for p, idx, strip_ref in model.pantographs:
@@ -384,7 +361,7 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
     for ct in contacts:
         ct.place(0.0)
     fnl = np.zeros(model.size)
-    model.nonlinear(State(q, v, fnl), contacts, fnl)
+    model.nonlinear(State(q, v, np.zeros(model.size)), contacts, fnl)
     acc = splu(model.M.tocsc()).solve(model.f + fnl - model.K @ q - model.D @ v)
     a = acc.copy()
     steps = int(round(cfg.duration / h))
@@ -393,13 +370,13 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
     tol = cfg.solver.newton_tolerance * scale
     times, uplift = [0.0], [q[model.uplift_dofs]]
 
-    def record(st: State) -> None:
+    def record(q: np.ndarray) -> None:
+        """Contact force and strip height of each strip; the last force evaluation was at ``q``."""
         for ct, (_, _, forces, heights) in zip(contacts, series):
-            f, _, _, ys = ct.state(st)
-            forces.append(f)
-            heights.append(ys)
+            forces.append(ct.force)
+            heights.append(ct.ref_s + q[ct.dof])
 
-    record(State(q, v, acc))
+    record(q)
     columns: dict[int, np.ndarray] = {}
 
     def column(j: int) -> np.ndarray:
@@ -514,10 +491,7 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
         v = v_star + gv * x
         times.append(t)
         uplift.append(q[model.uplift_dofs])
-        # the last force evaluation was at the converged state
-        for ct, (_, _, forces, heights) in zip(contacts, series):
-            forces.append(ct.force)
-            heights.append(ct.ref_s + q[ct.dof])
+        record(q)
         if progress is not None and step % every == 0:
             progress(t, lead.start + cfg.speed * t)
     t_dyn = _time.perf_counter() - t0

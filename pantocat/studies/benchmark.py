@@ -7,13 +7,12 @@ import platform
 import resource
 import time
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 
 from ..config.catenary import CatenaryModel
 from ..config.registry import KINDS
-from ..config.simulation import PantographPlacement, SimulationConfig, load_simulation
+from ..config.simulation import PantographPlacement, SimulationConfig, fast_solver, load_simulation
 
 
 def _case(cfg: SimulationConfig, queue) -> None:
@@ -56,8 +55,8 @@ def with_spans(cfg: SimulationConfig, spans: int) -> SimulationConfig:
 
 
 SOLVERS = {
-    "exudyn": {},  # the reference: Exudyn's monolithic solver, ANCF wires (the default)
-    "fast": {"mode": "linear", "wire_model": "tensioned_beam"},  # solver/linear.py
+    "exudyn": lambda s: s,  # the reference: Exudyn's monolithic solver, ANCF wires (the default)
+    "fast": fast_solver,    # solver/linear.py
 }
 
 
@@ -76,7 +75,7 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = tup
     if quick:
         cases["en50318_300kmh"] = replace(base, distance=60.0)
         cases["two_pantographs"] = replace(cases["two_pantographs"], distance=60.0)
-    jobs = [(solver, name, replace(cfg, solver=replace(cfg.solver, **SOLVERS[solver])))
+    jobs = [(solver, name, replace(cfg, solver=SOLVERS[solver](cfg.solver)))
             for solver in solvers for name, cfg in cases.items()]
     results: dict[str, dict] = {}
     for i, (solver, name, cfg) in enumerate(jobs):

@@ -63,10 +63,13 @@ def with_solver_mode(study: ValidationStudy, mode: str) -> ValidationStudy:
     """The same study run by another solver (``linear``: the fast solver, tensioned-beam wires)."""
     from dataclasses import replace
 
-    extra = {"wire_model": "tensioned_beam"} if mode == "linear" else {}
-    return replace(study, cases=tuple(
-        replace(c, simulation=c.simulation.with_changes(solver=replace(c.simulation.solver, mode=mode, **extra)))
-        for c in study.cases))
+    from ..config.simulation import fast_solver
+
+    def solver(s):
+        return fast_solver(s) if mode == "linear" else replace(s, mode=mode)
+
+    return replace(study, cases=tuple(replace(c, simulation=c.simulation.with_changes(solver=solver(c.simulation.solver)))
+                                      for c in study.cases))
 
 
 def check(summary: dict, ranges: dict[str, tuple[float, float]], pantograph: int = 0) -> list[dict]:

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from pantocat.catenary.statics import find_static_equilibrium
-from pantocat.config.simulation import load_simulation
+from pantocat.config.simulation import fast_solver, load_simulation
 from pantocat.post.compare import force_difference_rms, statistics_table
 from pantocat.solver.linear import run_linear
 from pantocat.solver.monolithic import run_monolithic
@@ -28,7 +28,7 @@ def case():
 @pytest.fixture(scope="module")
 def linear(case):
     cfg, static = case
-    return run_linear(with_solver(cfg, mode="linear", wire_model="tensioned_beam"), static=static)
+    return run_linear(replace(cfg, solver=fast_solver(cfg.solver)), static=static)
 
 
 def test_linear_solver_reproduces_exudyn_on_the_same_model(case, linear):

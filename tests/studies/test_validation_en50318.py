@@ -8,6 +8,7 @@ marker must go.
 import pytest
 
 from pantocat.config.registry import resolve
+from pantocat.config.simulation import fast_solver
 from pantocat.post.summary import summarize
 from pantocat.studies.validation import check, load_validation
 
@@ -32,7 +33,7 @@ def _configuration(cfg, solver: str):
 
     cfg = replace(cfg, output=replace(cfg.output, solution_file=False))
     if solver == "fast":
-        cfg = replace(cfg, solver=replace(cfg.solver, mode="linear", wire_model="tensioned_beam"))
+        cfg = replace(cfg, solver=fast_solver(cfg.solver))
     return cfg
 
 
