@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from contextlib import contextmanager
 import time
 from pathlib import Path
 
@@ -14,6 +15,24 @@ def _progress(total: int, desc: str, unit: str = "it"):
 
     return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False,
                 disable=None, dynamic_ncols=True)
+
+
+_SIMULATED = "{desc}: {percentage:3.0f}%|{bar}| {n:.2f}/{total:.2f} s simulated [{elapsed}<{remaining}] {postfix}"
+
+
+@contextmanager
+def _cases_progress(desc: str, durations: list[float]):
+    """One bar over several simulations run one after the other: yields ``progress(i, t, x)``."""
+    done = [sum(durations[:i]) for i in range(len(durations))]
+    with _progress(0, desc) as bar:
+        bar.reset(total=round(sum(durations), 3))
+        bar.bar_format = _SIMULATED
+
+        def progress(i: int, t: float, x: float) -> None:
+            bar.n = min(round(done[i] + t, 3), bar.total)
+            bar.set_postfix_str(f"case {i + 1}/{len(durations)}, x = {x:.0f} m", refresh=True)
+
+        yield progress
 
 
 def cmd_static(args: argparse.Namespace) -> int:
@@ -73,7 +92,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     with _progress(0, "simulating") as bar:
         bar.reset(total=round(cfg.duration, 3))
         bar.unit = "s"
-        bar.bar_format = "{desc}: {percentage:3.0f}%|{bar}| {n:.2f}/{total:.2f} s simulated [{elapsed}<{remaining}] {postfix}"
+        bar.bar_format = _SIMULATED
 
         def progress(t: float, x: float) -> None:
             bar.n = min(round(t, 3), bar.total)
@@ -112,16 +131,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
     if args.mode:
         study = with_solver_mode(study, args.mode)
     out = Path(args.out)
-    total = sum(c.simulation.duration for c in study.cases)
-    with _progress(0, "validating") as bar:
-        bar.reset(total=round(total, 3))
-        bar.bar_format = "{desc}: {percentage:3.0f}%|{bar}| {n:.2f}/{total:.2f} s simulated [{elapsed}<{remaining}] {postfix}"
-        done = [sum(c.simulation.duration for c in study.cases[:i]) for i in range(len(study.cases))]
-
-        def progress(i: int, t: float, x: float) -> None:
-            bar.n = min(round(done[i] + t, 3), bar.total)
-            bar.set_postfix_str(f"case {i + 1}/{len(study.cases)}, x = {x:.0f} m", refresh=True)
-
+    with _cases_progress("validating", [c.simulation.duration for c in study.cases]) as progress:
         result = run_validation(study, out, progress)
     write_json(out / "validation.json", result)
     print(validation_table(result))
@@ -136,16 +146,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     sweep = load_sweep(resolve(args.study, "study"))
     out = Path(args.out or f"out/{Path(sweep.file).stem}")
-    total = sum(c.duration for c in sweep.cases)
-    with _progress(0, "sweep") as bar:
-        bar.reset(total=round(total, 3))
-        bar.bar_format = "{desc}: {percentage:3.0f}%|{bar}| {n:.2f}/{total:.2f} s simulated [{elapsed}<{remaining}] {postfix}"
-        done = [sum(c.duration for c in sweep.cases[:i]) for i in range(len(sweep.cases))]
-
-        def progress(i: int, t: float, x: float) -> None:
-            bar.n = min(round(done[i] + t, 3), bar.total)
-            bar.set_postfix_str(f"case {i + 1}/{len(sweep.cases)}, x = {x:.0f} m", refresh=True)
-
+    with _cases_progress("sweep", [c.duration for c in sweep.cases]) as progress:
         result = run_sweep(sweep, out, progress)
     save_figure(sweep_figure(result), out / "sweep.png")
     print(sweep_table(result))
@@ -155,12 +156,12 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 def cmd_bench(args: argparse.Namespace) -> int:
     from .post.output import write_json
-    from .studies.benchmark import benchmark
+    from .studies.benchmark import SOLVERS, benchmark
 
     def progress(i: int, n: int, name: str) -> None:
         print(f"[{i + 1}/{n}] {name} ...", file=sys.stderr, flush=True)
 
-    result = benchmark(quick=args.quick, progress=progress, solvers=tuple(args.solver or ("exudyn", "fast")))
+    result = benchmark(quick=args.quick, progress=progress, solvers=tuple(args.solver or SOLVERS))
     out = Path(args.out)
     write_json(out / "bench.json", result)
     print(f"{'case':<26} {'spans':>5} {'wall s':>8} {'dyn s':>8} {'sim s':>7} {'RTF':>6} {'RTF dyn':>8} "
@@ -227,7 +228,7 @@ def build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="performance benchmark: real-time factor, scaling, memory")
     b.add_argument("--out", default="out/bench", help="output folder (default: out/bench)")
     b.add_argument("--quick", action="store_true", help="short runs: a smoke test, not the figures")
-    b.add_argument("--solver", action="append", choices=("exudyn", "fast"),
+    b.add_argument("--solver", action="append", choices=("exudyn", "fast"),  # benchmark.SOLVERS
                    help="run only this solver's cases (repeatable; default: both)")
     b.set_defaults(func=cmd_bench)
 

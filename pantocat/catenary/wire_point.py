@@ -36,9 +36,8 @@ def hermite(xi, length):
 class WirePoint:
     """A point at x on ``wire``; :meth:`place` moves it (once per step), the loads follow.
 
-    ``force``: either a function ``f(mbs) -> (fx, fy)`` evaluated from the current state inside
-    Newton (monolithic contact), or ``None`` for a force set once per step with :meth:`set_force`
-    (the FE side of a co-simulation).
+    ``force``: a function ``f(mbs) -> (fx, fy)``, evaluated from the current state inside Newton
+    (the contact), applied at the point; ``None``: the point only reads the wire.
     """
 
     def __init__(self, mbs: exu.MainSystem, wire: WireHandles, x: float,
@@ -52,10 +51,8 @@ class WirePoint:
                         for _, k, c in self._coords]
         hidden = {'show': False}
         self.loads = []
-        for j, ((d, k, _), m) in enumerate(zip(self._coords, self.markers)):
-            if force is None:
-                self.loads.append(mbs.AddLoad(eii.LoadCoordinate(markerNumber=m, load=0.0, visualization=hidden)))
-            else:
+        if force is not None:
+            for j, ((d, k, _), m) in enumerate(zip(self._coords, self.markers)):
                 # the first load evaluates the force; the others (evaluated after it, in load order,
                 # within the same residual) reuse it
                 uf = self._driver if j == 0 else (lambda d, k: lambda mbs_, t, load: self.value[d] * self.shape[k])(d, k)
@@ -79,12 +76,6 @@ class WirePoint:
                 mbs.SetMarkerParameter(m, 'nodeNumber', self.nodes[k // 2])
         self.x = x
         self.shape, self.dshape, _ = hermite(xi, length)
-
-    def set_force(self, mbs: exu.MainSystem, fx: float, fy: float) -> None:
-        """Apply a constant force (N) at the point until the next call."""
-        self.value = (fy, fx)
-        for (d, k, _), load in zip(self._coords, self.loads):
-            mbs.SetLoadParameter(load, 'load', self.value[d] * self.shape[k])
 
     def kinematics(self, mbs: exu.MainSystem, slope: bool = False) -> tuple[float, ...]:
         """(height m, vertical velocity m/s) of the wire at the point; with ``slope``, also dy/dx."""

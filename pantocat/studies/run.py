@@ -80,3 +80,13 @@ def run_to_folder(cfg: SimulationConfig, out: str | Path,
     write_json(out / "resolved_config.json", resolved_configuration(cfg))
     write_run_outputs(result, out, summary)
     return summary
+
+
+def run_or_resume(cfg: SimulationConfig, out: str | Path,
+                  progress: Callable[[float, float], None] | None = None) -> tuple[dict, bool]:
+    """(summary, resumed): the finished result of this configuration in ``out`` if there is one,
+    else a fresh run into ``out``. What makes an interrupted study resume case by case."""
+    summary = cached_summary(cfg, out)
+    if summary is not None:
+        return summary, True
+    return run_to_folder(cfg, out, progress), False

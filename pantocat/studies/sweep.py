@@ -66,16 +66,13 @@ def run_sweep(sweep: Sweep, out: str | Path, progress: Callable[[int, float, flo
     """Run every case into ``out/NN-...``; a case whose folder holds a complete result of the same
     configuration is read back, not run again. Returns the per-case statistics."""
     from ..post.output import write_json
-    from .run import cached_summary, run_to_folder
+    from .run import run_or_resume
 
     rows = []
     for i, cfg in enumerate(sweep.cases):
         cb = (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None
         folder = case_folder(out, sweep, i)
-        summary = cached_summary(cfg, folder)
-        resumed = summary is not None
-        if summary is None:
-            summary = run_to_folder(cfg, folder, cb)
+        summary, resumed = run_or_resume(cfg, folder, cb)
         rows.append({"speed_kmh": summary["speed_kmh"], "folder": folder.name, "resumed": resumed,
                      "uplift_max_mm": summary["uplift_max_mm"], "wall_time_s": summary["wall_time_s"],
                      "pantographs": [{"name": p["name"], **p["stats"]} for p in summary["pantographs"]]})

@@ -90,7 +90,7 @@ def run_validation(study: ValidationStudy, out: str | Path | None = None,
 
     A case whose folder already holds a complete result of the same configuration (summary.json is
     written last, atomically) is not run again: an interrupted study resumes where it stopped."""
-    from .run import cached_summary, run_to_folder, simulate
+    from .run import run_or_resume, simulate
     from ..post.summary import summarize
 
     cases = []
@@ -98,7 +98,7 @@ def run_validation(study: ValidationStudy, out: str | Path | None = None,
         cb = (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None
         if out is not None:
             folder = Path(out) / f"{case.simulation.speed * 3.6:.0f}kmh"
-            summary = cached_summary(case.simulation, folder) or run_to_folder(case.simulation, folder, cb)
+            summary = run_or_resume(case.simulation, folder, cb)[0]
         else:
             summary = summarize(simulate(case.simulation, cb))
         cases.append({"speed_kmh": summary["speed_kmh"], "simulation": case.simulation.file,

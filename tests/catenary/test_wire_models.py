@@ -63,14 +63,12 @@ def test_wire_point_load_is_the_consistent_point_load():
                 mbs.AddObject(eii.CoordinateConstraint(markerNumbers=[ground, m]))
         x = 13.3  # inside an element, not on a node
         if kind == "wire_point":
-            point = WirePoint(mbs, wire, x)
+            WirePoint(mbs, wire, x, force=lambda mbs_: (0.0, 500.0))
         else:
             e, s = wire.element_at(x)
             mk = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=e, localPosition=[s, 0.0, 0.0]))
             mbs.AddLoad(eii.LoadForceVector(markerNumber=mk, loadVector=[0.0, 500.0, 0.0]))
         mbs.Assemble()
-        if kind == "wire_point":
-            point.set_force(mbs, 0.0, 500.0)
         solve_static(mbs, static_settings(load_steps=2), "point load")
         deflections.append(np.asarray(mbs.systemData.GetODE2Coordinates()))
     assert np.max(np.abs(deflections[0])) > 1e-3  # the load did something
