@@ -10,9 +10,8 @@ import pytest
 
 from pantocat.catenary.statics import find_static_equilibrium
 from pantocat.config.registry import resolve
-from pantocat.config.simulation import fast_solver, load_simulation
-from pantocat.solver.linear import run_linear
-from pantocat.solver.monolithic import run_monolithic
+from pantocat.config.simulation import load_simulation, with_mode
+from pantocat.solver.registry import simulate
 
 CFG = load_simulation(resolve("en50318-300kmh", "study"))
 CFG = replace(CFG, output=replace(CFG.output, solution_file=False))
@@ -23,14 +22,11 @@ def test_form_finding(benchmark):
     benchmark.extra_info["max_height_error_mm"] = sol.max_height_error() * 1e3
 
 
-@pytest.mark.parametrize("solver", ["exudyn", "fast"])
+@pytest.mark.parametrize("solver", ["monolithic", "fast"])
 @pytest.mark.parametrize("distance", [40.0])
 def test_dynamics_real_time_factor(benchmark, distance, solver):
-    cfg = replace(CFG, distance=distance)
-    run = run_monolithic
-    if solver == "fast":
-        cfg, run = replace(cfg, solver=fast_solver(cfg.solver)), run_linear
-    result = benchmark.pedantic(run, args=(cfg,), rounds=1)
+    cfg = replace(CFG, distance=distance, solver=with_mode(CFG.solver, solver))
+    result = benchmark.pedantic(simulate, args=(cfg,), rounds=1)
     sim = float(result.time[-1] - result.time[0])
     benchmark.extra_info["simulated_s"] = sim
     benchmark.extra_info["rtf_dynamics"] = result.wall_time["dynamics"] / sim

@@ -1,4 +1,4 @@
-"""Command line: ``pantocat static|run|validate|sweep|bench|frf|view``. User errors exit with code 2."""
+"""Command line: ``pantocat static|run|validate|sweep|bench|frf|static-force|view``. User errors exit with code 2."""
 from __future__ import annotations
 
 import argparse
@@ -7,6 +7,7 @@ from contextlib import contextmanager
 import time
 from pathlib import Path
 
+from .config.solvers import SOLVERS  # names only: no solver is imported before a command runs
 from .errors import PantocatError
 
 
@@ -156,12 +157,12 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 def cmd_bench(args: argparse.Namespace) -> int:
     from .post.output import write_json
-    from .studies.benchmark import SOLVERS, benchmark
+    from .studies.benchmark import DEFAULT_SOLVERS, benchmark
 
     def progress(i: int, n: int, name: str) -> None:
         print(f"[{i + 1}/{n}] {name} ...", file=sys.stderr, flush=True)
 
-    result = benchmark(quick=args.quick, progress=progress, solvers=tuple(args.solver or SOLVERS))
+    result = benchmark(quick=args.quick, progress=progress, solvers=tuple(args.solver or DEFAULT_SOLVERS))
     out = Path(args.out)
     write_json(out / "bench.json", result)
     print(f"{'case':<26} {'spans':>5} {'wall s':>8} {'dyn s':>8} {'sim s':>7} {'RTF':>6} {'RTF dyn':>8} "
@@ -181,12 +182,30 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 def cmd_frf(args: argparse.Namespace) -> int:
     from .config.registry import resolve
-    from .studies.frf import frf_command
+    from .studies.impedance import frf_command
 
     path = resolve(args.pantograph, "pantograph")
     summary = frf_command(str(path), args.out, identify=not args.no_identify)
     fit = summary.get("fit_error_percent")
     print(f"FRF of {path.name} written to {args.out}" + (f"; equivalent 3-mass fit error {fit:.2f} %" if fit is not None else ""))
+    return 0
+
+
+def cmd_static_force(args: argparse.Namespace) -> int:
+    from .config.registry import resolve
+    from .errors import ConfigError, Problem
+    from .studies.static_force import static_force_command
+    from .units import UnitError, parse_quantity
+
+    path = resolve(args.pantograph, "pantograph")
+    try:
+        speed = parse_quantity(args.speed, "m/s") if args.speed else 0.0
+    except UnitError as exc:
+        raise ConfigError([Problem("command line", "--speed", str(exc))]) from None
+    summary = static_force_command(str(path), args.out, speed=speed)
+    print(f"static contact force of {path.name} over its working range: mean {summary['mean_N']:.1f} N, "
+          f"flatness {summary['flatness_percent']:.2f} %; wrote "
+          f"{', '.join(Path(f).name for f in summary['files'])} to {args.out}")
     return 0
 
 
@@ -216,8 +235,8 @@ def build_parser() -> argparse.ArgumentParser:
     v = sub.add_parser("validate", help="run a validation study and compare with its acceptance ranges")
     v.add_argument("study", help="en50318, or a validation study YAML file")
     v.add_argument("--out", default="out/validation", help="output folder (default: out/validation)")
-    v.add_argument("--mode", choices=("monolithic", "cosim", "linear"),
-                   help="run every case with this solver (linear: the fast solver); default: as the study says")
+    v.add_argument("--mode", choices=tuple(SOLVERS),
+                   help="run every case with this solver (fast: the fast solver); default: as the study says")
     v.set_defaults(func=cmd_validate)
 
     sw = sub.add_parser("sweep", help="run a simulation at several speeds (resumes an interrupted sweep)")
@@ -228,8 +247,8 @@ def build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="performance benchmark: real-time factor, scaling, memory")
     b.add_argument("--out", default="out/bench", help="output folder (default: out/bench)")
     b.add_argument("--quick", action="store_true", help="short runs: a smoke test, not the figures")
-    b.add_argument("--solver", action="append", choices=("exudyn", "fast"),  # benchmark.SOLVERS
-                   help="run only this solver's cases (repeatable; default: both)")
+    b.add_argument("--solver", action="append", choices=tuple(SOLVERS),
+                   help="run only this solver's cases (repeatable; default: monolithic and fast)")
     b.set_defaults(func=cmd_bench)
 
     f = sub.add_parser("frf", help="dynamic impedance of a pantograph at its strips, 0-20 Hz, and a 3-mass fit")
@@ -237,6 +256,13 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--out", default="out/frf", help="output folder (default: out/frf)")
     f.add_argument("--no-identify", action="store_true", help="skip the equivalent 3-mass identification")
     f.set_defaults(func=cmd_frf)
+
+    sf = sub.add_parser("static-force", help="static contact force of a multibody pantograph over its working range")
+    sf.add_argument("pantograph", help="multibody pantograph YAML file or shipped name")
+    sf.add_argument("--out", default="out/static-force", help="output folder (default: out/static-force)")
+    sf.add_argument("--speed", help="train speed for the pressure set-point and aerodynamic force, e.g. '300 km/h' "
+                                    "(default: at rest)")
+    sf.set_defaults(func=cmd_static_force)
 
     w = sub.add_parser("view", help="play a run's solution.sol in Exudyn's viewer (needs a display)")
     w.add_argument("simulation", help="the simulation file the run was made with")

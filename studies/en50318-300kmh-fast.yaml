@@ -9,7 +9,7 @@ speed: 300 km/h
 contact:
   stiffness: {value: 50 kN/m, provenance: assumed, source: "penalty stiffness commonly used (EN 50318 secondary)"}
 solver:
-  mode: linear
+  mode: fast
   time_step: 1 ms
   integrator: generalized_alpha
   spectral_radius: 0.5

@@ -2,8 +2,9 @@
 55 m case, error against the FE step, linear vs Hermite interpolation, cost.
 
 Run from a scratch directory (takes ~30 min on one core):
-    PYTHONPATH=<repo> python <repo>/docs/scripts/cosim_measurements.py
-Writes docs/img/cosim-vs-monolithic.png and docs/img/cosim-measurements.json.
+    PYTHONPATH=<repo> python <repo>/docs/scripts/cosim_measurements.py [IMG_DIR] [--quick]
+Writes IMG_DIR (default docs/img)/cosim-vs-monolithic.png and cosim-measurements.json; ``--quick``
+runs every part on a short stretch with the leading pantograph only (a smoke test, not the figures).
 """
 from __future__ import annotations
 
@@ -17,11 +18,21 @@ from pantocat.config.simulation import load_simulation
 from pantocat.post.compare import force_difference_rms, overlay_figure, statistics_table
 from pantocat.post.output import save_figure
 from pantocat.post.summary import summarize
-from pantocat.solver.cosim import run_cosim
-from pantocat.solver.monolithic import run_monolithic
+from pantocat.solver import cosim as cosim_solver
+from pantocat.solver.registry import simulate
+from pantocat.solver.scaffold import RunScaffold
+from _quick import positional, quick_requested, shorten
 
 ROOT = Path(__file__).resolve().parents[2]
 IMG = ROOT / "docs" / "img"
+
+
+def run_monolithic(cfg, static):
+    return simulate(cfg, static=static)
+
+
+def run_cosim(cfg, static, coupling: str = "strip"):
+    return cosim_solver.run(cfg, RunScaffold(cfg), static, coupling=coupling)
 
 
 def no_files(cfg):
@@ -32,10 +43,12 @@ def with_solver(cfg, **kw):
     return replace(cfg, solver=replace(cfg.solver, **kw))
 
 
-def main() -> None:
+def main(img: Path = IMG, quick: bool = False) -> None:
     out: dict = {}
     mono_cfg = no_files(load_simulation(ROOT / "studies" / "benchmark55-two-pantographs.yaml"))
     cosim_cfg = no_files(load_simulation(ROOT / "studies" / "benchmark55-two-pantographs-cosim.yaml"))
+    if quick:
+        mono_cfg, cosim_cfg = shorten(mono_cfg, 15.0), shorten(cosim_cfg, 15.0)
     static = find_static_equilibrium(mono_cfg.catenary, mono_cfg.solver.element_length, n_probes=2)
 
     mono = run_monolithic(mono_cfg, static=static)
@@ -71,12 +84,12 @@ def main() -> None:
     out["full"]["wall_dynamics_s"]["monolithic_same_newton"] = mono_same.wall_time["dynamics"]
     out["full"]["cost_ratio_same_newton"] = cos.wall_time["dynamics"] / mono_same.wall_time["dynamics"]
     out["full"]["monolithic_same_newton_vs_monolithic_N"] = force_difference_rms(mono_same, mono)
-    IMG.mkdir(parents=True, exist_ok=True)
+    img.mkdir(parents=True, exist_ok=True)
     save_figure(overlay_figure({"monolithic": mono, "co-simulation (contact law in the FE step)": cos}, 20.0,
                                "55 m line, two 3-mass pantographs 200 m apart, 300 km/h: 20 Hz filtered force"),
-                IMG / "cosim-vs-monolithic.png")
+                img / "cosim-vs-monolithic.png")
     print(json.dumps({k: out[k] for k in ("full", "full_force", "full_lagged")}, indent=1), flush=True)
-    save(out)
+    save(out, img)
 
     # the full case's statistics against the FE step: is the monolithic reference itself converged?
     # (the trailing minimum sits at the edge of contact loss)
@@ -95,10 +108,10 @@ def main() -> None:
                         for (name, k), r in runs.items()]
     print(json.dumps(out["full_vs_h"], indent=1), flush=True)
     del runs
-    save(out)
+    save(out, img)
 
     # error against the FE step on a short case; reference: monolithic at h/4
-    short = replace(mono_cfg, distance=80.0)
+    short = mono_cfg if quick else replace(mono_cfg, distance=80.0)
     h = short.solver.time_step
     ref = run_monolithic(with_solver(short, time_step=h / 4), static=static)
     conv = []
@@ -124,13 +137,13 @@ def main() -> None:
                             "linear_err_N": force_difference_rms(lin, ref),
                             "hermite_err_N": force_difference_rms(her, ref)}
     print(out["interpolation"], flush=True)
-    save(out)
+    save(out, img)
 
 
-def save(out: dict) -> None:
+def save(out: dict, img: Path) -> None:
     """Written after every part: a long run that stops late keeps what it measured."""
-    (IMG / "cosim-measurements.json").write_text(json.dumps(out, indent=1))
+    (img / "cosim-measurements.json").write_text(json.dumps(out, indent=1))
 
 
 if __name__ == "__main__":
-    main()
+    main(Path(positional(str(IMG))), quick_requested())

@@ -1,9 +1,8 @@
-"""Figure and table for docs/performance.md: the fast solver (tensioned-beam wires, mode: linear)
+"""Figure and table for docs/performance.md: the fast solver (tensioned-beam wires, mode: fast)
 against Exudyn's monolithic solver with ANCF wires on the EN 50318 case at 300 km/h.
 
-    python docs/scripts/fast_vs_ancf.py docs/img/fast-vs-ancf-300kmh.png
+    python docs/scripts/fast_vs_ancf.py docs/img/fast-vs-ancf-300kmh.png   [--quick: a short stretch]
 """
-import sys
 from dataclasses import replace
 
 import matplotlib
@@ -13,18 +12,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from pantocat.catenary.statics import find_static_equilibrium  # noqa: E402
 from pantocat.config.registry import resolve  # noqa: E402
-from pantocat.config.simulation import fast_solver, load_simulation  # noqa: E402
+from pantocat.config.simulation import load_simulation, with_mode  # noqa: E402
 from pantocat.post.compare import filtered_force, statistics_table  # noqa: E402
-from pantocat.solver.linear import run_linear  # noqa: E402
-from pantocat.solver.monolithic import run_monolithic  # noqa: E402
+from pantocat.solver.registry import simulate  # noqa: E402
+from _quick import positional, quick_requested, shorten  # noqa: E402
 
 
-def main(out: str) -> None:
+def main(out: str, quick: bool = False) -> None:
     cfg = load_simulation(resolve("en50318-300kmh", "study"))
     cfg = replace(cfg, output=replace(cfg.output, solution_file=False))
+    if quick:
+        cfg = shorten(cfg)
     static = find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
-    ancf = run_monolithic(cfg, static=static)
-    fast = run_linear(replace(cfg, solver=fast_solver(cfg.solver)), static=static)
+    ancf = simulate(cfg, static=static)
+    fast = simulate(replace(cfg, solver=with_mode(cfg.solver, "fast")), static=static)
     for r in statistics_table(fast, ancf):
         print(f"{r['quantity']:8s} ANCF {r['reference']:8.2f}  fast {r['value']:8.2f}  {100 * r['rel_diff']:+.2f} %")
     print(f"dynamics: ANCF {ancf.wall_time['dynamics']:.1f} s, fast {fast.wall_time['dynamics']:.1f} s")
@@ -44,4 +45,4 @@ def main(out: str) -> None:
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "fast-vs-ancf-300kmh.png")
+    main(positional("fast-vs-ancf-300kmh.png"), quick_requested())

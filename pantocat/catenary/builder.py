@@ -6,79 +6,19 @@ state away when a system is assembled again.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 from exudyn.utilities import CreateSymbolicUserFunction
 
 from ..config.catenary import CatenaryModel, SupportModel, WireModel
+from .cable2d import PLANAR
 from .form_finding import FormFinding
 from .geometry import LineGeometry
+from .handles import CatenaryHandles, DropperHandles, SupportHandles, WireHandles
 from .linearised import WireTangent, add_linear_wire
 
 esym = exu.symbolic
-
-
-@dataclass
-class WireHandles:
-    """Exudyn indices of one wire, in order along the line."""
-
-    name: str
-    nodes: list[int]
-    elements: list[int]
-    node_x: np.ndarray
-    height: float          # m, support level of the wire
-    reference_y: np.ndarray  # m, height of each node in the reference configuration
-
-    def segment_at(self, x: float) -> tuple[int, float, float]:
-        """(element index along the wire, xi in [0, 1], element length m) of the element that holds x."""
-        i = int(np.searchsorted(self.node_x, x, side="right") - 1)
-        i = min(max(i, 0), len(self.node_x) - 2)
-        # elements are chords of the reference shape; the local coordinate is along the chord
-        dx = self.node_x[i + 1] - self.node_x[i]
-        chord = float(np.hypot(dx, self.reference_y[i + 1] - self.reference_y[i]))
-        return i, float((x - self.node_x[i]) / dx), chord
-
-    def element_at(self, x: float) -> tuple[int, float]:
-        """(Exudyn object index, local position in m) of the cable element that holds x."""
-        i, xi, chord = self.segment_at(x)
-        return self.elements[i], xi * chord
-
-
-@dataclass
-class SupportHandles:
-    x: float
-    node: int
-    spring: int
-    preload_load: int
-
-
-@dataclass
-class DropperHandles:
-    x: float
-    span: int
-    connector: int
-    cw_node: int
-    mw_node: int
-
-
-@dataclass
-class CatenaryHandles:
-    """What :func:`build_catenary` created; post-processing and contact look things up here."""
-
-    model: CatenaryModel
-    geometry: LineGeometry
-    contact_wire: WireHandles
-    messenger_wire: WireHandles | None
-    droppers: list[DropperHandles]
-    steady_arms: list[SupportHandles]
-    messenger_supports: list[SupportHandles]
-    probe_markers: list[int]
-    probe_loads: list[int]
-    ground_coordinate_marker: int
-    _keep_alive: list = field(default_factory=list, repr=False)  # symbolic user functions
 
 
 def _dropper_law(mbs, symbolic: bool, keep: list):
@@ -104,22 +44,18 @@ def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: flo
     y = height + (np.zeros_like(node_x) if profile is None else np.asarray(profile, dtype=float))
     dx, dy = np.gradient(node_x), np.gradient(y)
     norm = np.hypot(dx, dy)
-    nodes = [mbs.AddNode(eii.NodePoint2DSlope1(
-        referenceCoordinates=[float(x), float(yy), float(tx), float(ty)], initialCoordinates=[0.0, 0.0, 0.0, 0.0],
-        visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
-        for x, yy, tx, ty in zip(node_x, y, dx / norm, dy / norm)]
+    cable = PLANAR
+    nodes = [cable.add_node(mbs, (x, yy), (tx, ty)) for x, yy, tx, ty in zip(node_x, y, dx / norm, dy / norm)]
     if not with_elements:  # the tensioned-beam wire: its GenericODE2 comes with the extras
-        return WireHandles(name, nodes, [], node_x, height, y)
-    eps0 = -wire.tension / wire.axial_stiffness  # unstretched length shorter: the wire starts at tension T
-    elements = []
-    for i in range(len(node_x) - 1):
-        e = mbs.AddObject(eii.ObjectANCFCable2D(
-            nodeNumbers=[nodes[i], nodes[i + 1]], length=float(np.hypot(node_x[i + 1] - node_x[i], y[i + 1] - y[i])),
-            massPerLength=wire.mass_per_length, bendingStiffness=wire.bending_stiffness,
-            axialStiffness=wire.axial_stiffness, bendingDamping=wire.bending_damping,
-            axialDamping=wire.axial_damping, referenceAxialStrain=eps0))
-        elements.append(e)
-    return WireHandles(name, nodes, elements, node_x, height, y)
+        return WireHandles(name, nodes, [], node_x, height, y, cable)
+    properties = dict(massPerLength=wire.mass_per_length, bendingStiffness=wire.bending_stiffness,
+                      axialStiffness=wire.axial_stiffness, bendingDamping=wire.bending_damping,
+                      axialDamping=wire.axial_damping,
+                      # unstretched length shorter: the wire starts at tension T
+                      referenceAxialStrain=-wire.tension / wire.axial_stiffness)
+    elements = [cable.add_element(mbs, [nodes[i], nodes[i + 1]], np.hypot(node_x[i + 1] - node_x[i], y[i + 1] - y[i]),
+                                  properties) for i in range(len(node_x) - 1)]
+    return WireHandles(name, nodes, elements, node_x, height, y, cable)
 
 
 def _coordinate_marker(mbs, node: int, coordinate: int) -> int:
@@ -129,14 +65,14 @@ def _coordinate_marker(mbs, node: int, coordinate: int) -> int:
 def _tensioning(mbs, wire: WireModel, handles: WireHandles, ground_marker: int, mid_node: int) -> None:
     ends = ((handles.nodes[0], -1.0), (handles.nodes[-1], 1.0))
     for (node, sign), kind in zip(ends, wire.tensioning):
-        m = _coordinate_marker(mbs, node, 0)
+        m = _coordinate_marker(mbs, node, handles.cable.X)
         if kind == "fixed_anchor":
             mbs.AddObject(eii.CoordinateConstraint(markerNumbers=[ground_marker, m]))
         else:  # balance weight: constant force along the track
             mbs.AddLoad(eii.LoadCoordinate(markerNumber=m, load=sign * wire.tension))
     if wire.tensioning == ("balance_weight", "balance_weight"):
         # weights at both ends: a mid-point anchor fixes the line along the track
-        m = _coordinate_marker(mbs, mid_node, 0)
+        m = _coordinate_marker(mbs, mid_node, handles.cable.X)
         mbs.AddObject(eii.CoordinateConstraint(markerNumbers=[ground_marker, m]))
 
 
@@ -147,41 +83,50 @@ class _NodalExtras:
 
     def __init__(self, wire: WireHandles, wire_model: WireModel, gravity: float):
         self.wire = wire
+        c = self.cable = wire.cable
         n = len(wire.nodes)
-        self.force = np.zeros(4 * n)
+        self.force = np.zeros(c.per_node * n)
         self.mass = np.zeros(n)
         w = wire_model.mass_per_length * gravity
         for i in range(n - 1):
             L = float(np.hypot(wire.node_x[i + 1] - wire.node_x[i], wire.reference_y[i + 1] - wire.reference_y[i]))
             # cubic Hermite shape functions: y forces wL/2, y-slope moments -/+ wL^2/12
-            self.force[4 * i + 1] -= w * L / 2
-            self.force[4 * i + 3] -= w * L ** 2 / 12
-            self.force[4 * (i + 1) + 1] -= w * L / 2
-            self.force[4 * (i + 1) + 3] += w * L ** 2 / 12
+            self.force[c.index(i, c.Y)] -= w * L / 2
+            self.force[c.index(i, c.Y_S)] -= w * L ** 2 / 12
+            self.force[c.index(i + 1, c.Y)] -= w * L / 2
+            self.force[c.index(i + 1, c.Y_S)] += w * L ** 2 / 12
         self.gravity = gravity
 
     def add_mass(self, node_index: int, mass: float) -> None:
         if mass > 0:
             self.mass[node_index] += mass
-            self.force[4 * node_index + 1] -= mass * self.gravity
+            self.force[self.cable.index(node_index, self.cable.Y)] -= mass * self.gravity
+
+    def mass_per_coordinate(self) -> np.ndarray:
+        """The lumped masses on every coordinate of the wire (kg): on positions, not on slopes."""
+        c = self.cable
+        on_position = np.zeros(c.per_node)
+        on_position[[c.X, c.Y]] = 1.0
+        return np.repeat(self.mass, c.per_node) * np.tile(on_position, len(self.mass))
 
     def build(self, mbs, tangent: WireTangent | None = None) -> None:
         if tangent is not None:
             # the linearised wire carries its masses and gravity itself: ~10^4 coordinate loads
             # cost more per residual than the wire's sparse matrices
-            add_linear_wire(mbs, self.wire.nodes, tangent, self.force,
-                            np.repeat(self.mass, 4) * np.tile([1.0, 1.0, 0.0, 0.0], len(self.mass)))
+            add_linear_wire(mbs, self.wire.nodes, tangent, self.force, self.mass_per_coordinate())
             return
         hidden = {'show': False, 'color': [-1.0] * 4, 'triangleMesh': [], 'showNodes': False,
                   'graphicsDataUserFunction': 0}
+        per_coordinate = self.mass_per_coordinate().reshape(len(self.mass), self.cable.per_node)
         for i in np.nonzero(self.mass)[0]:
-            mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=[self.wire.nodes[i]],
-                                                massMatrix=np.diag([self.mass[i], self.mass[i], 0.0, 0.0]),
+            mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=[self.wire.nodes[i]], massMatrix=np.diag(per_coordinate[i]),
                                                 visualization=hidden))
         # gravity as constant coordinate loads: one GenericODE2 over the whole wire would carry a
         # dense local Jacobian (10^8 entries at 0.5 m elements) and make every static solve crawl
+        per_node = self.cable.per_node
         for k in np.nonzero(self.force)[0]:
-            marker = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=self.wire.nodes[k // 4], coordinate=int(k % 4)))
+            marker = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=self.wire.nodes[k // per_node],
+                                                            coordinate=int(k % per_node)))
             mbs.AddLoad(eii.LoadCoordinate(markerNumber=marker, load=float(self.force[k])))
 
 
@@ -209,7 +154,7 @@ def _supports(mbs, support: SupportModel, wire: WireHandles, geo: LineGeometry, 
     out = []
     for x, inode, f0 in zip(geo.support_x, geo.support_nodes, preloads):
         node = wire.nodes[inode]
-        m = _coordinate_marker(mbs, node, 1)
+        m = _coordinate_marker(mbs, node, wire.cable.Y)
         spring = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
             markerNumbers=[ground_marker, m], stiffness=support.stiffness, damping=support.damping,
             visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))

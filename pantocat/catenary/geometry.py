@@ -29,15 +29,6 @@ class LineGeometry:
     def element_lengths(self) -> np.ndarray:
         return np.diff(self.node_x)
 
-    def locate(self, x: float) -> tuple[int, float]:
-        """Element index and local coordinate (m from the element start) of position x."""
-        i = int(np.searchsorted(self.node_x, x, side="right") - 1)
-        i = min(max(i, 0), len(self.node_x) - 2)
-        return i, float(x - self.node_x[i])
-
-    def span_of(self, x: float) -> int:
-        return int(min(max(np.searchsorted(self.support_x, x, side="right") - 1, 0), len(self.support_x) - 2))
-
 
 def line_geometry(model: CatenaryModel, element_length: float | None = None,
                   support_grading: float | None = None) -> LineGeometry:

@@ -22,6 +22,8 @@ import exudyn.itemInterface as eii
 import numpy as np
 from scipy import sparse
 
+from .cable2d import PLANAR, PlanarCable, hermite
+
 _CHUNK = 64  # elements per system that evaluates the ANCF internal force at the static state
 
 
@@ -48,8 +50,6 @@ _GAUSS_X, _GAUSS_W = 0.5 * (_GAUSS_X + 1.0), 0.5 * _GAUSS_W   # on [0, 1]
 def _hermite_tables(length: np.ndarray):
     """The cable's shape functions (y0, y0', y1, y1') and their first and second xi-derivatives at
     the Gauss points: arrays (element, gauss point, 4)."""
-    from .wire_point import hermite
-
     return tuple(np.stack(np.broadcast_arrays(*f), axis=-1)
                  for f in hermite(_GAUSS_X[None, :], np.asarray(length, dtype=float)[:, None]))
 
@@ -93,9 +93,39 @@ def beam_element_matrices(dx: np.ndarray, L: np.ndarray, H: np.ndarray, rho_a: n
     return k_e, m_e, c_b[:, None, None] * bend
 
 
-def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: np.ndarray) -> WireTangent:
+def _static_internal_force(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: np.ndarray,
+                           lengths: np.ndarray, cable: PlanarCable) -> tuple[np.ndarray, np.ndarray]:
+    """(f_int at ``q`` on every node coordinate N, axial force of every element N) of the ANCF wire,
+    evaluated piece by piece in small private systems (one big one would need the whole line)."""
+    n, per = len(nodes), cable.per_node
+    f = np.zeros(per * n)
+    axial = np.zeros(n - 1)
+    for a in range(0, n - 1, _CHUNK):
+        b = min(a + _CHUNK, n - 1)  # elements a .. b-1 on nodes a .. b
+        SC = exu.SystemContainer()
+        piece = SC.AddSystem()
+        local = [cable.add_reference_node(piece, mbs.GetNodeParameter(nodes[i], 'referenceCoordinates'),
+                                          q[per * i:per * i + per]) for i in range(a, b + 1)]
+        objs = []
+        for i in range(a, b):
+            p = mbs.GetObject(elements[i])
+            objs.append(cable.add_element(piece, [local[i - a], local[i - a + 1]], p['length'],
+                                          cable.element_properties(p)))
+        piece.Assemble()
+        s = exu.MainSolverStatic()
+        quiet = exu.SimulationSettings()
+        quiet.staticSolver.verboseMode = 0  # else a banner per piece
+        s.InitializeSolver(piece, quiet)
+        s.ComputeODE2RHS(piece)
+        f[per * a:per * (b + 1)] -= np.array(s.GetSystemResidual())  # RHS = -f_int without loads
+        axial[a:b] = axial_forces(piece, objs, lengths[a:b])
+    return f, axial
+
+
+def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: np.ndarray,
+                 cable: PlanarCable = PLANAR) -> WireTangent:
     """The wire's vertical dynamics as a tensioned Euler-Bernoulli beam about the static state ``q``
-    (node coordinates of ``mbs``'s ANCF wire, 4 per node, in node order).
+    (node coordinates of ``mbs``'s ANCF wire, ``cable.per_node`` per node, in node order).
 
     Vertical (y, y') coordinates: stiffness H int w_x^2 dx + EI int w_xx^2 dx with H the horizontal
     component of each element's static axial force, consistent mass rho A int w^2 ds, bending damping;
@@ -104,40 +134,18 @@ def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: 
     dynamics to first order. The static internal force of the ANCF elements at ``q`` is kept, so the
     start state is an exact equilibrium of the linear model too.
     """
-    n = len(nodes)
-    size = 4 * n
-    f = np.zeros(size)
+    n, per = len(nodes), cable.per_node
+    size = per * n
     props = element_properties(mbs, elements)
-    axial = np.zeros(n - 1)
-    for a in range(0, n - 1, _CHUNK):
-        b = min(a + _CHUNK, n - 1)  # elements a .. b-1 on nodes a .. b
-        SC = exu.SystemContainer()
-        piece = SC.AddSystem()
-        local = [piece.AddNode(eii.NodePoint2DSlope1(
-            referenceCoordinates=list(mbs.GetNodeParameter(nodes[i], 'referenceCoordinates')),
-            initialCoordinates=[float(v) for v in q[4 * i:4 * i + 4]])) for i in range(a, b + 1)]
-        objs = []
-        for i in range(a, b):
-            p = mbs.GetObject(elements[i])
-            objs.append(piece.AddObject(eii.ObjectANCFCable2D(
-                nodeNumbers=[local[i - a], local[i - a + 1]], length=p['length'], massPerLength=p['massPerLength'],
-                bendingStiffness=p['bendingStiffness'], axialStiffness=p['axialStiffness'],
-                bendingDamping=p['bendingDamping'], axialDamping=p['axialDamping'],
-                referenceAxialStrain=p['referenceAxialStrain'])))
-        piece.Assemble()
-        s = exu.MainSolverStatic()
-        quiet = exu.SimulationSettings()
-        quiet.staticSolver.verboseMode = 0  # else a banner per piece
-        s.InitializeSolver(piece, quiet)
-        s.ComputeODE2RHS(piece)
-        f[4 * a:4 * (b + 1)] -= np.array(s.GetSystemResidual())  # RHS = -f_int without loads
-        axial[a:b] = axial_forces(piece, objs, props["length"][a:b])
-
-    xy = np.array([mbs.GetNodeParameter(m, 'referenceCoordinates') for m in nodes])[:, :2] + q.reshape(n, 4)[:, :2]
+    f, axial = _static_internal_force(mbs, nodes, elements, q, props["length"], cable)
+    position = [cable.X, cable.Y]
+    xy = (np.array([mbs.GetNodeParameter(m, 'referenceCoordinates') for m in nodes])[:, position]
+          + q.reshape(n, per)[:, position])
     k_e, m_e, d_e = tensioned_beam_elements(xy, props, axial)
     L, rho_a = props["length"], props["massPerLength"]
 
-    dofs = 4 * np.arange(n - 1)[:, None] + np.array([1, 3, 5, 7])[None, :]  # y0, y0', y1, y1'
+    dofs = cable.element_dofs(n, cable.vertical)  # y0, y0', y1, y1'
+
     rows = np.repeat(dofs, 4, axis=1).ravel()
     cols = np.tile(dofs, (1, 4)).ravel()
 
@@ -151,11 +159,11 @@ def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: 
     # along-track coordinates (x, x'): lumped mass and a ground spring of the element's axial stiffness
     ea_l = props["axialStiffness"] / L
     hold_k, hold_m = np.zeros(size), np.zeros(size)
-    for c in (0, 2):
-        hold_k[c::4][:-1] += 0.5 * ea_l
-        hold_k[c::4][1:] += 0.5 * ea_l
-        hold_m[c::4][:-1] += 0.25 * rho_a * L
-        hold_m[c::4][1:] += 0.25 * rho_a * L
+    for c in cable.along:
+        hold_k[c::per][:-1] += 0.5 * ea_l
+        hold_k[c::per][1:] += 0.5 * ea_l
+        hold_m[c::per][:-1] += 0.25 * rho_a * L
+        hold_m[c::per][1:] += 0.25 * rho_a * L
     return WireTangent(assemble(m_e, hold_m), assemble(d_e, np.zeros(size)), assemble(k_e, hold_k), f,
                        np.asarray(q, dtype=float))
 

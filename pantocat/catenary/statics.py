@@ -9,7 +9,9 @@ import numpy as np
 
 from ..config.catenary import CatenaryModel
 from ..errors import SolverError
-from .builder import CatenaryHandles, build_catenary
+from ..exudyn_settings import quiet_settings
+from .builder import build_catenary
+from .handles import CatenaryHandles, WireHandles
 from .form_finding import FormFinding, initial_form, string_sag_under_point_loads
 from .geometry import LineGeometry, line_geometry
 
@@ -17,15 +19,13 @@ HEIGHT_TOLERANCE = 1e-4  # m: form-finding stops when every dropper point is thi
 
 
 def static_settings(load_steps: int = 1) -> exu.SimulationSettings:
-    ss = exu.SimulationSettings()
+    ss = quiet_settings()
     ss.linearSolver.solverType = exu.LinearSolverType.EigenSparse
     ss.staticSolver.newton.relativeTolerance = 1e-7  # 1e-8 is below round-off with EA ~1e7 N
     ss.staticSolver.newton.absoluteTolerance = 1e-6
     ss.staticSolver.newton.maxIterations = 40
     ss.staticSolver.newton.adaptInitialResidual = False  # else a diverged step can pass as converged
     ss.staticSolver.numberOfLoadSteps = load_steps
-    ss.staticSolver.verboseMode = 0
-    ss.solution.file.write = False
     ss.solution.file.writeInitialValues = False
     return ss
 
@@ -81,8 +81,8 @@ class StaticSolution:
     mw_profile: np.ndarray | None   # must be built on the same ones to reuse this state
 
     # -- state access ---------------------------------------------------------------------
-    def _y_index(self, nodes) -> np.ndarray:
-        return np.array([self.mbs.GetNodeODE2Index(n) + 1 for n in nodes])
+    def _y_index(self, wire: WireHandles) -> np.ndarray:
+        return np.array([self.mbs.GetNodeODE2Index(n) + wire.cable.Y for n in wire.nodes])
 
     def node_state(self) -> dict[int, np.ndarray]:
         """ODE2 coordinates per catenary node: the initial state for a dynamic model."""
@@ -93,14 +93,14 @@ class StaticSolution:
                 continue
             for n in wire.nodes:
                 i = self.mbs.GetNodeODE2Index(n)
-                out[n] = np.array(q[i:i + 4])
+                out[n] = np.array(q[i:i + wire.cable.per_node])
         return out
 
     def wire_dy(self, which: str = "contact_wire") -> np.ndarray:
         """Vertical displacement (m) of every node of a wire from its support level."""
         wire = getattr(self.handles, which)
         q = self.mbs.systemData.GetODE2Coordinates()
-        return np.asarray(q)[self._y_index(wire.nodes)] + wire.reference_y - wire.height
+        return np.asarray(q)[self._y_index(wire)] + wire.reference_y - wire.height
 
     def cw_height_at_droppers(self) -> np.ndarray:
         return self.wire_dy("contact_wire")[self.geometry.dropper_nodes]
@@ -126,10 +126,9 @@ class StaticSolution:
 
     def uplift_under_force(self, x: float, force: float) -> float:
         """Static uplift (m) of the contact wire at x under an upward force (N) applied there."""
-        e, s = self.handles.contact_wire.element_at(x)
-        y0 = self._cw_y(e, s)
+        y0 = self.contact_wire_height(x)
         with self.point_loads([(x, force)], f"elasticity at x = {x:g} m"):
-            return self._cw_y(e, s) - y0
+            return self.contact_wire_height(x) - y0
 
     @contextmanager
     def point_loads(self, loads: list[tuple[float, float]], what: str):
@@ -151,9 +150,11 @@ class StaticSolution:
                 self.mbs.SetLoadParameter(load, 'loadVector', [0.0, 0.0, 0.0])
             self.mbs.systemData.SetODE2Coordinates(q0, configuration=exu.ConfigurationType.Current)
 
-    def _cw_y(self, element: int, s: float) -> float:
-        return float(self.mbs.GetObjectOutputBody(element, exu.OutputVariableType.Position,
-                                                  localPosition=[s, 0, 0], configuration=exu.ConfigurationType.Current)[1])
+    def contact_wire_height(self, x: float) -> float:
+        """Height (m) of the contact wire at x in the current static state."""
+        element, s = self.handles.contact_wire.element_at(x)
+        return float(self.mbs.GetObjectOutputBody(element, exu.OutputVariableType.Position, localPosition=[s, 0, 0],
+                                                  configuration=exu.ConfigurationType.Current)[self.handles.contact_wire.cable.Y])
 
 
 def find_static_equilibrium(model: CatenaryModel, element_length: float | None = None,

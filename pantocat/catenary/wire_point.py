@@ -13,24 +13,11 @@ from typing import Callable
 import exudyn as exu
 import exudyn.itemInterface as eii
 
-from .builder import WireHandles
+from .cable2d import hermite
+from .handles import WireHandles
 
 _Q = exu.OutputVariableType.Coordinates
 _QT = exu.OutputVariableType.Coordinates_t
-# NodePoint2DSlope1 coordinates: x, y, dx/ds, dy/ds; Hermite shape k acts on node k // 2,
-# on the position (k even) or the slope (k odd) coordinate
-_Y = (1, 3, 1, 3)
-_X = (0, 2, 0, 2)
-
-
-def hermite(xi, length):
-    """Shape functions of the 2D ANCF cable at xi in [0, 1] and their first and second derivatives
-    d/dxi: three 4-tuples. Works on floats (the hot path) and on broadcasting numpy arrays."""
-    x2, x3 = xi * xi, xi * xi * xi
-    s = (1 - 3 * x2 + 2 * x3, length * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, length * (-x2 + x3))
-    ds = (-6 * xi + 6 * x2, length * (1 - 4 * xi + 3 * x2), 6 * xi - 6 * x2, length * (-2 * xi + 3 * x2))
-    dds = (-6 + 12 * xi, length * (-4 + 6 * xi), 6 - 12 * xi, length * (-2 + 6 * xi))
-    return s, ds, dds
 
 
 class WirePoint:
@@ -45,7 +32,9 @@ class WirePoint:
         self.wire, self._force = wire, force
         self.value = (0.0, 0.0)  # (vertical, along the track) N, the force now applied
         self.segment = -1
-        dirs = (_Y, _X) if along else (_Y,)
+        c = wire.cable
+        dirs = (c.shape_coordinates(c.vertical), c.shape_coordinates(c.along)) if along else \
+            (c.shape_coordinates(c.vertical),)
         self._coords = [(d, k, c) for d, cs in enumerate(dirs) for k, c in enumerate(cs)]
         self.markers = [mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=wire.nodes[k // 2], coordinate=c))
                         for _, k, c in self._coords]
@@ -83,11 +72,14 @@ class WirePoint:
         q0, q1 = mbs.GetNodeOutput(self.nodes[0], _Q), mbs.GetNodeOutput(self.nodes[1], _Q)
         v0, v1 = mbs.GetNodeOutput(self.nodes[0], _QT), mbs.GetNodeOutput(self.nodes[1], _QT)
         r0, r1 = self._ref
-        y = (s[0] * (r0[1] + q0[1]) + s[1] * (r0[3] + q0[3]) + s[2] * (r1[1] + q1[1]) + s[3] * (r1[3] + q1[3]))
-        vy = s[0] * v0[1] + s[1] * v0[3] + s[2] * v1[1] + s[3] * v1[3]
+        c = self.wire.cable
+        Y, YS = c.Y, c.Y_S
+        y = (s[0] * (r0[Y] + q0[Y]) + s[1] * (r0[YS] + q0[YS]) + s[2] * (r1[Y] + q1[Y]) + s[3] * (r1[YS] + q1[YS]))
+        vy = s[0] * v0[Y] + s[1] * v0[YS] + s[2] * v1[Y] + s[3] * v1[YS]
         if not slope:
             return y, vy
         d = self.dshape
-        dy = d[0] * (r0[1] + q0[1]) + d[1] * (r0[3] + q0[3]) + d[2] * (r1[1] + q1[1]) + d[3] * (r1[3] + q1[3])
-        dx = d[0] * (r0[0] + q0[0]) + d[1] * (r0[2] + q0[2]) + d[2] * (r1[0] + q1[0]) + d[3] * (r1[2] + q1[2])
+        X, XS = c.X, c.X_S
+        dy = d[0] * (r0[Y] + q0[Y]) + d[1] * (r0[YS] + q0[YS]) + d[2] * (r1[Y] + q1[Y]) + d[3] * (r1[YS] + q1[YS])
+        dx = d[0] * (r0[X] + q0[X]) + d[1] * (r0[XS] + q0[XS]) + d[2] * (r1[X] + q1[X]) + d[3] * (r1[XS] + q1[XS])
         return y, vy, dy / dx

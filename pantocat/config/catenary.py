@@ -134,28 +134,121 @@ def _support(r: Reader | None) -> SupportModel | None:
     return s
 
 
+def _read_spans(r: Reader) -> list[float]:
+    spans = r.section("spans")
+    span_lengths: list[float] = []
+    if spans is None:
+        return span_lengths
+    if spans.has("lengths"):
+        span_lengths = spans.quantity_list("lengths", "m", positive=True)
+        if not span_lengths:
+            spans.error("lengths", "needs at least one span")
+        if spans.has("count") or spans.has("length"):
+            spans.error(None, "give either 'lengths' or 'count' with 'length', not both")
+    else:
+        count = spans.integer("count", minimum=1)
+        length = spans.parameter("length", "m", positive=True)
+        span_lengths = [length] * max(count, 0)
+    spans.finish()
+    return span_lengths
+
+
+def _read_dropper_positions(d: Reader, r: Reader, file: str, span_lengths: list[float]) -> list[tuple[float, ...]]:
+    if d.has("positions_per_span"):
+        raw = d.data["positions_per_span"]
+        if not isinstance(raw, list) or len(raw) != len(span_lengths):
+            d.error("positions_per_span", f"expected one list per span ({len(span_lengths)} lists)")
+            return [()] * len(span_lengths)
+        sub = Reader(file, {f"{i}": v for i, v in enumerate(raw)}, d.key_path("positions_per_span"),
+                     r.problems, r.provenance)
+        return [tuple(sub.quantity_list(f"{i}", "m", minimum=0.0)) for i in range(len(raw))]
+    pos = tuple(d.quantity_list("positions", "m", minimum=0.0))
+    return [pos] * len(span_lengths)
+
+
+def _read_dropper_model(d: Reader) -> DropperModel:
+    k = ea = m = rho = None
+    if d.has("axial_stiffness"):
+        ea = d.parameter("axial_stiffness", "N", positive=True)
+    if d.has("stiffness") or ea is None:
+        k = d.parameter("stiffness", "N/m", positive=True)
+    if (k is None) == (ea is None):
+        d.error(None, "give either 'stiffness' (N/m per dropper) or 'axial_stiffness' (EA in N), not both")
+    if d.has("mass_per_length"):
+        rho = d.parameter("mass_per_length", "kg/m", minimum=0.0)
+    if d.has("mass") or rho is None:
+        m = d.parameter("mass", "kg", minimum=0.0)
+    if (m is None) == (rho is None):
+        d.error(None, "give either 'mass' (kg per dropper) or 'mass_per_length' (kg/m), not both")
+    return DropperModel(stiffness=k, axial_stiffness=ea, mass=m, mass_per_length=rho,
+                        damping=d.parameter("damping", "N*s/m", minimum=0.0),
+                        clamp_mass_contact_wire=d.parameter("clamp_mass_contact_wire", "kg", minimum=0.0),
+                        clamp_mass_messenger_wire=d.parameter("clamp_mass_messenger_wire", "kg", minimum=0.0))
+
+
+def _read_droppers(r: Reader, file: str, kind: str, span_lengths: list[float]):
+    """(dropper positions per span, dropper model or None)."""
+    d = r.section("droppers", required=(kind == "simple"))
+    if kind == "trolley" and d is not None:
+        r.error("droppers", "a trolley line has no droppers; use type: simple")
+    if d is None:
+        return [()] * len(span_lengths), None
+    dropper_positions = _read_dropper_positions(d, r, file, span_lengths)
+    dm = _read_dropper_model(d)
+    d.finish()
+    where = "positions_per_span" if d.has("positions_per_span") else "positions"
+    for i, (pos, length) in enumerate(zip(dropper_positions, span_lengths)):
+        if list(pos) != sorted(pos) or len(set(pos)) != len(pos):
+            d.error(where, f"span {i + 1}: dropper positions must be strictly increasing")
+        for x in pos:
+            if not 0.0 < x < length:
+                d.error(where, f"span {i + 1}: dropper at {x:g} m lies outside its span (0, {length:g}) m")
+    return dropper_positions, dm
+
+
+def _read_presag(r: Reader, dropper_positions, span_lengths: list[float]) -> list[tuple[float, ...]]:
+    presag = [tuple(0.0 for _ in pos) for pos in dropper_positions]
+    p = r.section("presag", required=False)
+    if p is None:
+        return presag
+    if p.has("at_droppers"):
+        values = p.quantity_list("at_droppers", "m")
+        if p.has("midspan"):
+            p.error(None, "give either 'midspan' or 'at_droppers', not both")
+        for i, pos in enumerate(dropper_positions):
+            if len(values) != len(pos):
+                p.error("at_droppers", f"span {i + 1} has {len(pos)} droppers, got {len(values)} pre-sag values")
+                break
+        else:
+            presag = [tuple(values) for _ in dropper_positions]
+    else:
+        mid = p.parameter("midspan", "m", minimum=0.0)
+        presag = [tuple(4.0 * mid * x * (L - x) / L ** 2 for x in pos)
+                  for pos, L in zip(dropper_positions, span_lengths)]
+    p.string("provenance", default="")
+    p.string("source", default="")
+    p.finish()
+    return presag
+
+
+def _read_mesh(r: Reader) -> tuple[float, float]:
+    """(element length m, support grading m)."""
+    mesh = r.section("mesh")
+    if mesh is None:
+        return 1.0, 0.125
+    element_length = mesh.quantity("element_length", "m", positive=True)
+    grading = mesh.quantity("support_grading", "m", default=element_length / 8, minimum=0.0)
+    mesh.finish()
+    return element_length, grading
+
+
 def read_catenary(data: dict, file: str) -> CatenaryModel:
     """Validate a catenary mapping; raises :class:`ConfigError` listing every problem."""
     r = Reader(file, data)
     name = r.string("name", default=Path(file).stem)
     r.string("description", default="")
     kind = r.choice("type", CATENARY_TYPES)
-
-    spans = r.section("spans")
-    span_lengths: list[float] = []
-    if spans is not None:
-        if spans.has("lengths"):
-            span_lengths = spans.quantity_list("lengths", "m", positive=True)
-            if not span_lengths:
-                spans.error("lengths", "needs at least one span")
-            if spans.has("count") or spans.has("length"):
-                spans.error(None, "give either 'lengths' or 'count' with 'length', not both")
-        else:
-            count = spans.integer("count", minimum=1)
-            length = spans.parameter("length", "m", positive=True)
-            span_lengths = [length] * max(count, 0)
-        spans.finish()
-
+    span_lengths = _read_spans(r)
     encumbrance = r.parameter("encumbrance", "m", positive=True) if kind == "simple" else \
         r.parameter("encumbrance", "m", default=0.0, minimum=0.0)
     stagger = r.parameter("stagger", "m", default=0.0, minimum=0.0)
@@ -167,79 +260,11 @@ def read_catenary(data: dict, file: str) -> CatenaryModel:
     mw = _wire(r.section("messenger_wire", required=(kind == "simple")))
     if kind == "trolley" and mw is not None:
         r.error("messenger_wire", "a trolley line has no messenger wire; use type: simple")
-
-    dropper_positions: list[tuple[float, ...]] = [()] * len(span_lengths)
-    dm = None
-    d = r.section("droppers", required=(kind == "simple"))
-    if kind == "trolley" and d is not None:
-        r.error("droppers", "a trolley line has no droppers; use type: simple")
-    if d is not None:
-        if d.has("positions_per_span"):
-            raw = d.data["positions_per_span"]
-            if not isinstance(raw, list) or len(raw) != len(span_lengths):
-                d.error("positions_per_span", f"expected one list per span ({len(span_lengths)} lists)")
-            else:
-                sub = Reader(file, {f"{i}": v for i, v in enumerate(raw)}, d.key_path("positions_per_span"),
-                             r.problems, r.provenance)
-                dropper_positions = [tuple(sub.quantity_list(f"{i}", "m", minimum=0.0)) for i in range(len(raw))]
-        else:
-            pos = tuple(d.quantity_list("positions", "m", minimum=0.0))
-            dropper_positions = [pos] * len(span_lengths)
-        k = ea = m = rho = None
-        if d.has("axial_stiffness"):
-            ea = d.parameter("axial_stiffness", "N", positive=True)
-        if d.has("stiffness") or ea is None:
-            k = d.parameter("stiffness", "N/m", positive=True)
-        if (k is None) == (ea is None):
-            d.error(None, "give either 'stiffness' (N/m per dropper) or 'axial_stiffness' (EA in N), not both")
-        if d.has("mass_per_length"):
-            rho = d.parameter("mass_per_length", "kg/m", minimum=0.0)
-        if d.has("mass") or rho is None:
-            m = d.parameter("mass", "kg", minimum=0.0)
-        if (m is None) == (rho is None):
-            d.error(None, "give either 'mass' (kg per dropper) or 'mass_per_length' (kg/m), not both")
-        dm = DropperModel(stiffness=k, axial_stiffness=ea, mass=m, mass_per_length=rho,
-                          damping=d.parameter("damping", "N*s/m", minimum=0.0),
-                          clamp_mass_contact_wire=d.parameter("clamp_mass_contact_wire", "kg", minimum=0.0),
-                          clamp_mass_messenger_wire=d.parameter("clamp_mass_messenger_wire", "kg", minimum=0.0))
-        d.finish()
-        for i, (pos, length) in enumerate(zip(dropper_positions, span_lengths)):
-            where = "positions_per_span" if d.has("positions_per_span") else "positions"
-            if list(pos) != sorted(pos) or len(set(pos)) != len(pos):
-                d.error(where, f"span {i + 1}: dropper positions must be strictly increasing")
-            for x in pos:
-                if not 0.0 < x < length:
-                    d.error(where, f"span {i + 1}: dropper at {x:g} m lies outside its span (0, {length:g}) m")
-
-    presag = [tuple(0.0 for _ in pos) for pos in dropper_positions]
-    p = r.section("presag", required=False)
-    if p is not None:
-        if p.has("at_droppers"):
-            values = p.quantity_list("at_droppers", "m")
-            if p.has("midspan"):
-                p.error(None, "give either 'midspan' or 'at_droppers', not both")
-            for i, pos in enumerate(dropper_positions):
-                if len(values) != len(pos):
-                    p.error("at_droppers", f"span {i + 1} has {len(pos)} droppers, got {len(values)} pre-sag values")
-                    break
-            else:
-                presag = [tuple(values) for _ in dropper_positions]
-        else:
-            mid = p.parameter("midspan", "m", minimum=0.0)
-            presag = [tuple(4.0 * mid * x * (L - x) / L ** 2 for x in pos)
-                      for pos, L in zip(dropper_positions, span_lengths)]
-        p.string("provenance", default="")
-        p.string("source", default="")
-        p.finish()
-
+    dropper_positions, dm = _read_droppers(r, file, kind, span_lengths)
+    presag = _read_presag(r, dropper_positions, span_lengths)
     msup = _support(r.section("messenger_supports", required=(kind == "simple")))
     sarm = _support(r.section("steady_arms"))
-    mesh = r.section("mesh")
-    element_length, grading = 1.0, 0.125
-    if mesh is not None:
-        element_length = mesh.quantity("element_length", "m", positive=True)
-        grading = mesh.quantity("support_grading", "m", default=element_length / 8, minimum=0.0)
-        mesh.finish()
+    element_length, grading = _read_mesh(r)
     gravity = r.quantity("gravity", "m/s**2", default=9.81, minimum=0.0)
     r.finish()
 

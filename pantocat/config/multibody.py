@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from .fields import Provenance, Reader
-from .pantograph import StripModel, read_aerodynamic
+from .pantograph_base import StripModel, read_aerodynamic
 
 BODY_KINDS = ("rigid",)            # "flexible" (Craig-Bampton) is planned: same record, one more builder
 JOINT_TYPES = ("revolute", "bushing")
@@ -116,7 +116,7 @@ class MultibodyPantograph:
     actuation: Actuation
     control: ControlModel
     static_uplift: float                  # N, static contact force at nominal pressure (cam design)
-    nominal_working_height: float         # m, strip height above the roof datum used for mean_contact_force
+    nominal_working_height: float         # m, strip height above the roof datum of the nominal mean force
     aero_v2: float                        # N/(m/s)^2 on the bow
     aero_v1: float                        # N/(m/s)
     type: str = "multibody"
@@ -141,12 +141,6 @@ class MultibodyPantograph:
         """Aerodynamic uplift (N) on the bow at a train speed in m/s."""
         return self.aero_v2 * speed ** 2 + self.aero_v1 * speed
 
-    def mean_contact_force(self, speed: float) -> float:
-        """Static contact force at the pressure set-point for this speed plus the aerodynamic uplift
-        (N), at the nominal working height. The builder reports the exact value at its height."""
-        from ..pantograph.cam import static_contact_force  # noqa: PLC0415 - geometry lives there
-        h = self.nominal_working_height
-        return static_contact_force(self, h, self.control.setpoint(speed)) + self.aerodynamic_force(speed)
 
 
 def _read_points(r: Reader) -> dict[str, tuple[float, float]]:
@@ -174,19 +168,8 @@ def _read_suspension(r: Reader | None) -> HeadSuspension:
     return s
 
 
-def read_multibody(data: dict, file: str) -> MultibodyPantograph:
-    """Validate a ``type: multibody`` mapping; every problem is reported with its key path."""
-    r = Reader(file, data)
-    name = r.string("name", default=Path(file).stem)
-    r.string("description", default="")
-    r.choice("type", ("multibody",))
-    points = _read_points(r)
-
-    def need_point(rd: Reader, key: str, value: str) -> None:
-        if value and value not in points:
-            rd.error(key, f"point '{value}' is not defined under 'points'")
-
-    # base frame: fixed to the car roof, optionally moved vertically
+def _read_base(r: Reader) -> tuple[str, float, BaseExcitation]:
+    """The base frame: fixed to the car roof, optionally moved vertically."""
     base = r.section("base")
     base_name, roof, exc = "base", float("nan"), BaseExcitation()
     if base is not None:
@@ -198,7 +181,10 @@ def read_multibody(data: dict, file: str) -> MultibodyPantograph:
                                  ex.quantity("frequency", "Hz", default=0.0, minimum=0.0))
             ex.finish()
         base.finish()
+    return base_name, roof, exc
 
+
+def _read_bodies(r: Reader, base_name: str) -> list[BodyModel]:
     bodies = []
     for b in r.sections("bodies"):
         com = b.quantity_list("centre_of_mass", "m", length=2)
@@ -213,23 +199,28 @@ def read_multibody(data: dict, file: str) -> MultibodyPantograph:
         r.error("bodies", f"body names must be unique, got {body_names}")
     if base_name in body_names:
         r.error("bodies", f"'{base_name}' is the base frame; do not list it as a moving body")
-    known_bodies = set(body_names) | {base_name}
+    return bodies
 
+
+def _read_joint_bodies(j: Reader, known_bodies: set[str]) -> tuple[str, str]:
+    pair = j.data.get("bodies") if j.has("bodies") else None
+    if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(p, str) for p in pair)):
+        j.error("bodies", "expected a list of two body names")
+        return "", ""
+    for i, p in enumerate(pair):
+        if p not in known_bodies:
+            j.error(f"bodies[{i}]", f"body '{p}' does not exist; known bodies: {', '.join(sorted(known_bodies))}")
+    if pair[0] == pair[1]:
+        j.error("bodies", "a joint needs two different bodies")
+    return pair[0], pair[1]
+
+
+def _read_joints(r: Reader, known_bodies: set[str], need_point, n_bodies: int) -> list[JointModel]:
     joints = []
     for j in r.sections("joints"):
         jname = j.string("name")
         jtype = j.choice("type", JOINT_TYPES)
-        pair = j.data.get("bodies") if j.has("bodies") else None
-        if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(p, str) for p in pair)):
-            j.error("bodies", "expected a list of two body names")
-            pair = ["", ""]
-        else:
-            for i, p in enumerate(pair):
-                if p not in known_bodies:
-                    j.error(f"bodies[{i}]", f"body '{p}' does not exist; known bodies: "
-                                            f"{', '.join(sorted(known_bodies))}")
-            if pair[0] == pair[1]:
-                j.error("bodies", "a joint needs two different bodies")
+        pair = _read_joint_bodies(j, known_bodies)
         pt = j.string("point")
         need_point(j, "point", pt)
         k = c = 0.0
@@ -237,106 +228,145 @@ def read_multibody(data: dict, file: str) -> MultibodyPantograph:
             k = j.parameter("stiffness", "N/m", positive=True)
             c = j.parameter("damping", "N*s/m", minimum=0.0)
         j.finish()
-        joints.append(JointModel(jname, jtype, (pair[0], pair[1]), pt, k, c))
+        joints.append(JointModel(jname, jtype, pair, pt, k, c))
     jnames = [j.name for j in joints]
     if len(set(jnames)) != len(jnames):
         r.error("joints", f"joint names must be unique, got {jnames}")
-    if bodies and joints and 3 * len(bodies) - 2 * len(joints) != 1:
-        r.error("joints", f"the linkage must have one degree of freedom: {len(bodies)} moving bodies "
-                          f"and {len(joints)} pin joints give {3 * len(bodies) - 2 * len(joints)}")
+    if n_bodies and joints and 3 * n_bodies - 2 * len(joints) != 1:
+        r.error("joints", f"the linkage must have one degree of freedom: {n_bodies} moving bodies "
+                          f"and {len(joints)} pin joints give {3 * n_bodies - 2 * len(joints)}")
+    return joints
 
+
+def _read_horns(head: Reader, r: Reader, file: str) -> list[tuple]:
+    raw_horns = (head.data.get("horns") or []) if head.has("horns") else []
+    if not isinstance(raw_horns, list):
+        head.error("horns", "expected a list of polylines (lists of [x, y, z])")
+        return []
+    horns = []
+    for i, line in enumerate(raw_horns):
+        pts = []
+        if not isinstance(line, list) or len(line) < 2:
+            head.error(f"horns[{i}]", "a horn is a polyline of at least two [x, y, z] points")
+            continue
+        for k_, xy in enumerate(line):
+            sub2 = Reader(file, {"xy": xy}, head.key_path(f"horns[{i}][{k_}]"), r.problems, r.provenance)
+            v = sub2.quantity_list("xy", "m", length=3)
+            if len(v) == 3:
+                pts.append((v[0], v[1], v[2]))
+        horns.append(tuple(pts))
+    return horns
+
+
+def _read_head(r: Reader, file: str, body_names: list[str], need_point) -> tuple[str, list[StripBody], list]:
+    """The bow, its strips on their spring boxes, and the horns."""
     head = r.section("head")
-    head_body, strip_bodies, horns = "", [], []
-    if head is not None:
-        head_body = head.string("body")
-        if head_body and head_body not in body_names:
-            head.error("body", f"body '{head_body}' does not exist")
-        for s in head.sections("strips"):
-            sb = StripBody(
-                name=s.string("name"), base_point=s.string("base_point"),
-                height=s.parameter("height", "m", positive=True),
-                mass=s.parameter("mass", "kg", positive=True),
-                inertia=s.parameter("inertia", "kg*m**2", positive=True),
-                suspension=_read_suspension(s.section("suspension")))
-            need_point(s, "base_point", sb.base_point)
-            s.finish()
-            strip_bodies.append(sb)
-        snames = [s.name for s in strip_bodies]
-        if len(set(snames)) != len(snames):
-            head.error("strips", f"strip names must be unique, got {snames}")
-        raw_horns = (head.data.get("horns") or []) if head.has("horns") else []
-        if not isinstance(raw_horns, list):
-            head.error("horns", "expected a list of polylines (lists of [x, y, z])")
-            raw_horns = []
-        for i, line in enumerate(raw_horns):
-            pts = []
-            if not isinstance(line, list) or len(line) < 2:
-                head.error(f"horns[{i}]", "a horn is a polyline of at least two [x, y, z] points")
-                continue
-            for k_, xy in enumerate(line):
-                sub2 = Reader(file, {"xy": xy}, head.key_path(f"horns[{i}][{k_}]"), r.problems, r.provenance)
-                v = sub2.quantity_list("xy", "m", length=3)
-                if len(v) == 3:
-                    pts.append((v[0], v[1], v[2]))
-            horns.append(tuple(pts))
-        head.finish()
+    if head is None:
+        return "", [], []
+    head_body = head.string("body")
+    if head_body and head_body not in body_names:
+        head.error("body", f"body '{head_body}' does not exist")
+    strip_bodies = []
+    for s in head.sections("strips"):
+        sb = StripBody(
+            name=s.string("name"), base_point=s.string("base_point"),
+            height=s.parameter("height", "m", positive=True),
+            mass=s.parameter("mass", "kg", positive=True),
+            inertia=s.parameter("inertia", "kg*m**2", positive=True),
+            suspension=_read_suspension(s.section("suspension")))
+        need_point(s, "base_point", sb.base_point)
+        s.finish()
+        strip_bodies.append(sb)
+    snames = [s.name for s in strip_bodies]
+    if len(set(snames)) != len(snames):
+        head.error("strips", f"strip names must be unique, got {snames}")
+    horns = _read_horns(head, r, file)
+    head.finish()
+    return head_body, strip_bodies, horns
 
+
+def _read_actuation(r: Reader, body_names: list[str], joints: list[JointModel], base_name: str) -> Actuation | None:
     act = r.section("actuation")
-    actuation = None
-    if act is not None:
-        abody, ajoint = act.string("body"), act.string("joint")
-        if abody and abody not in body_names:
-            act.error("body", f"body '{abody}' does not exist")
-        if ajoint and ajoint not in jnames:
-            act.error("joint", f"joint '{ajoint}' does not exist")
-        elif ajoint:
-            jj = joints[jnames.index(ajoint)]
-            if set(jj.bodies) != {abody, base_name}:
-                act.error("joint", f"joint '{ajoint}' must join '{abody}' to the base '{base_name}'")
-        wr = act.quantity_list("working_range", "m", length=2, positive=True)
-        if len(wr) == 2 and not wr[0] < wr[1]:
-            act.error("working_range", "expected [lowest, highest] strip height above the roof datum")
-        damper = act.section("base_damper")
-        cr = cl = float("nan")
-        if damper is not None:
-            cr = damper.parameter("raising", "N*m*s/rad", minimum=0.0)
-            cl = damper.parameter("lowering", "N*m*s/rad", minimum=0.0)
-            damper.finish()
-        actuation = Actuation(abody, ajoint, act.parameter("piston_area", "m**2", positive=True),
-                              act.parameter("nominal_pressure", "Pa", positive=True),
-                              (wr[0], wr[1]) if len(wr) == 2 else (float("nan"), float("nan")),
-                              act.integer("cam_degree", default=5, minimum=1), cr, cl)
-        act.finish()
+    if act is None:
+        return None
+    jnames = [j.name for j in joints]
+    abody, ajoint = act.string("body"), act.string("joint")
+    if abody and abody not in body_names:
+        act.error("body", f"body '{abody}' does not exist")
+    if ajoint and ajoint not in jnames:
+        act.error("joint", f"joint '{ajoint}' does not exist")
+    elif ajoint:
+        jj = joints[jnames.index(ajoint)]
+        if set(jj.bodies) != {abody, base_name}:
+            act.error("joint", f"joint '{ajoint}' must join '{abody}' to the base '{base_name}'")
+    wr = act.quantity_list("working_range", "m", length=2, positive=True)
+    if len(wr) == 2 and not wr[0] < wr[1]:
+        act.error("working_range", "expected [lowest, highest] strip height above the roof datum")
+    damper = act.section("base_damper")
+    cr = cl = float("nan")
+    if damper is not None:
+        cr = damper.parameter("raising", "N*m*s/rad", minimum=0.0)
+        cl = damper.parameter("lowering", "N*m*s/rad", minimum=0.0)
+        damper.finish()
+    actuation = Actuation(abody, ajoint, act.parameter("piston_area", "m**2", positive=True),
+                          act.parameter("nominal_pressure", "Pa", positive=True),
+                          (wr[0], wr[1]) if len(wr) == 2 else (float("nan"), float("nan")),
+                          act.integer("cam_degree", default=5, minimum=1), cr, cl)
+    act.finish()
+    return actuation
 
+
+def _read_control(r: Reader) -> ControlModel | None:
+    """The electronic card's speed -> pressure table, the PID and the pneumatic chamber."""
     ctl = r.section("control")
-    control = None
-    if ctl is not None:
-        speeds, pressures = [], []
-        for row in ctl.sections("setpoint"):
-            speeds.append(row.quantity("speed", "m/s", minimum=0.0))
-            pressures.append(row.quantity("pressure", "Pa", positive=True))
-            row.finish()
-        if any(b <= a for a, b in zip(speeds, speeds[1:])):
-            ctl.error("setpoint", "speeds must increase down the table")
-        pid = ctl.section("pid")
-        kp = ki = kd = float("nan")
-        if pid is not None:
-            kp = pid.number("kp", minimum=0.0)
-            ki = pid.quantity("ki", "1/s", minimum=0.0)
-            kd = pid.quantity("kd", "s", default=0.0, minimum=0.0)
-            pid.finish()
-        pn = ctl.section("pneumatic")
-        tau = vol = sup = float("nan")
-        poly = 0.0
-        if pn is not None:
-            tau = pn.parameter("time_constant", "s", positive=True)
-            vol = pn.parameter("dead_volume", "m**3", positive=True)
-            sup = pn.parameter("supply_pressure", "Pa", positive=True)
-            poly = pn.parameter("polytropic_index", "1", default=0.0, minimum=0.0, maximum=1.4)
-            pn.finish()
-        control = ControlModel(tuple(speeds), tuple(pressures), kp, ki, kd, tau, vol, sup, poly)
-        ctl.finish()
+    if ctl is None:
+        return None
+    speeds, pressures = [], []
+    for row in ctl.sections("setpoint"):
+        speeds.append(row.quantity("speed", "m/s", minimum=0.0))
+        pressures.append(row.quantity("pressure", "Pa", positive=True))
+        row.finish()
+    if any(b <= a for a, b in zip(speeds, speeds[1:])):
+        ctl.error("setpoint", "speeds must increase down the table")
+    pid = ctl.section("pid")
+    kp = ki = kd = float("nan")
+    if pid is not None:
+        kp = pid.number("kp", minimum=0.0)
+        ki = pid.quantity("ki", "1/s", minimum=0.0)
+        kd = pid.quantity("kd", "s", default=0.0, minimum=0.0)
+        pid.finish()
+    pn = ctl.section("pneumatic")
+    tau = vol = sup = float("nan")
+    poly = 0.0
+    if pn is not None:
+        tau = pn.parameter("time_constant", "s", positive=True)
+        vol = pn.parameter("dead_volume", "m**3", positive=True)
+        sup = pn.parameter("supply_pressure", "Pa", positive=True)
+        poly = pn.parameter("polytropic_index", "1", default=0.0, minimum=0.0, maximum=1.4)
+        pn.finish()
+    ctl.finish()
+    return ControlModel(tuple(speeds), tuple(pressures), kp, ki, kd, tau, vol, sup, poly)
 
+
+def read_multibody(data: dict, file: str) -> MultibodyPantograph:
+    """Validate a ``type: multibody`` mapping; every problem is reported with its key path."""
+    r = Reader(file, data)
+    name = r.string("name", default=Path(file).stem)
+    r.string("description", default="")
+    r.choice("type", ("multibody",))
+    points = _read_points(r)
+
+    def need_point(rd: Reader, key: str, value: str) -> None:
+        if value and value not in points:
+            rd.error(key, f"point '{value}' is not defined under 'points'")
+
+    base_name, roof, exc = _read_base(r)
+    bodies = _read_bodies(r, base_name)
+    body_names = [b.name for b in bodies]
+    joints = _read_joints(r, set(body_names) | {base_name}, need_point, len(bodies))
+    head_body, strip_bodies, horns = _read_head(r, file, body_names, need_point)
+    actuation = _read_actuation(r, body_names, joints, base_name)
+    control = _read_control(r)
     uplift = r.parameter("static_uplift", "N", positive=True)
     wh = r.quantity("nominal_working_height", "m", positive=True)
     a2, a1 = read_aerodynamic(r)

@@ -1,7 +1,6 @@
-"""Pantograph model files (``models/pantographs/*.yaml``).
-
-``type: lumped`` files are read here; ``type: multibody`` files by
-:mod:`pantocat.config.multibody` (registered in :data:`PANTOGRAPH_READERS`).
+"""Pantograph model files (``models/pantographs/*.yaml``): the reader registry, and the
+``type: lumped`` model (a chain of masses). ``type: multibody`` files are read by
+:mod:`pantocat.config.multibody`; both are registered in :data:`PANTOGRAPH_READERS`.
 """
 from __future__ import annotations
 
@@ -10,14 +9,11 @@ from pathlib import Path
 from typing import Callable
 
 from .fields import Provenance, Reader, load_yaml_file
+from .multibody import read_multibody
+from .pantograph_base import PantographModel, StripModel, read_aerodynamic, read_strips
 
-
-@dataclass(frozen=True)
-class StripModel:
-    """A contact strip: where it sits along the track relative to the pantograph's position."""
-
-    name: str
-    x_offset: float  # m, + ahead in the running direction
+__all__ = ["LumpedMass", "LumpedPantograph", "PantographModel", "StripModel", "PANTOGRAPH_READERS",
+           "load_pantograph", "read_pantograph"]
 
 
 @dataclass(frozen=True)
@@ -49,31 +45,6 @@ class LumpedPantograph:
         """Aerodynamic uplift (N) at a train speed in m/s."""
         return self.aero_v2 * speed ** 2 + self.aero_v1 * speed
 
-    def mean_contact_force(self, speed: float) -> float:
-        """Force balance: what the mean contact force must be at this speed (N)."""
-        return self.static_uplift + self.aerodynamic_force(speed)
-
-
-def read_strips(r: Reader, default_name: str = "strip") -> tuple[StripModel, ...]:
-    strips = []
-    for s in r.sections("strips", required=False):
-        strips.append(StripModel(s.string("name"), s.quantity("x_offset", "m", default=0.0)))
-        s.finish()
-    names = [s.name for s in strips]
-    if len(set(names)) != len(names):
-        r.error("strips", f"strip names must be unique, got {names}")
-    return tuple(strips) or (StripModel(default_name, 0.0),)
-
-
-def read_aerodynamic(r: Reader) -> tuple[float, float]:
-    """Aerodynamic uplift F = a v^2 + b v on the head: (a, b) in SI units, zero when absent."""
-    aero = r.section("aerodynamic", required=False)
-    if aero is None:
-        return 0.0, 0.0
-    a2 = aero.parameter("v2_coefficient", "N*s**2/m**2", default=0.0)
-    a1 = aero.parameter("v1_coefficient", "N*s/m", default=0.0)
-    aero.finish()
-    return a2, a1
 
 
 def read_lumped(data: dict, file: str) -> LumpedPantograph:
@@ -107,18 +78,15 @@ def read_lumped(data: dict, file: str) -> LumpedPantograph:
     return LumpedPantograph(name, file, tuple(masses), uplift, a2, a1, strips, provenance=dict(r.provenance))
 
 
-def _read_multibody(data: dict, file: str):
-    from .multibody import read_multibody  # noqa: PLC0415 - optional fidelity level
-    return read_multibody(data, file)
-
-
-PANTOGRAPH_READERS: dict[str, Callable[[dict, str], object]] = {
+# one reader per model kind (``type:`` in the file); the kind's physics is registered under the
+# same name in pantocat.pantograph.KINDS
+PANTOGRAPH_READERS: dict[str, Callable[[dict, str], PantographModel]] = {
     "lumped": read_lumped,
-    "multibody": _read_multibody,
+    "multibody": read_multibody,
 }
 
 
-def read_pantograph(data: dict, file: str):
+def read_pantograph(data: dict, file: str) -> PantographModel:
     kind = data.get("type", "lumped")
     reader = PANTOGRAPH_READERS.get(kind)
     if reader is None:
@@ -128,6 +96,6 @@ def read_pantograph(data: dict, file: str):
     return reader(data, file)
 
 
-def load_pantograph(path: str | Path):
+def load_pantograph(path: str | Path) -> PantographModel:
     """Load and validate a pantograph model file of any supported type."""
     return read_pantograph(dict(load_yaml_file(path)), str(path))

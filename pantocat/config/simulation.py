@@ -7,20 +7,20 @@ from pathlib import Path
 
 from .catenary import CatenaryModel, load_catenary
 from .fields import Provenance, Reader, load_yaml_file
-from .pantograph import load_pantograph
+from .pantograph import PantographModel, load_pantograph
 from .registry import resolve
+from .solvers import ALIASES, SOLVERS, WIRE_MODELS
 from ..errors import ConfigError, Problem
 
 INTEGRATORS = ("generalized_alpha", "newmark")
-MODES = ("monolithic", "cosim", "linear")
+MODES = tuple(SOLVERS)
 INTERPOLATIONS = ("linear", "hermite")
-WIRE_MODELS = ("ancf", "tensioned_beam")
 
 
 @dataclass(frozen=True)
 class PantographPlacement:
     name: str
-    model: object          # LumpedPantograph or MultibodyPantograph
+    model: PantographModel  # any registered kind (lumped, multibody)
     start: float           # m along the line at t = 0
 
 
@@ -104,36 +104,14 @@ class SimulationConfig:
         return self.travel() / self.speed
 
 
-def fast_solver(settings: SolverSettings) -> SolverSettings:
-    """The same settings for the fast solver (solver/linear.py), which integrates tensioned-beam wires."""
-    return replace(settings, mode="linear", wire_model="tensioned_beam")
+def with_mode(settings: SolverSettings, mode: str) -> SolverSettings:
+    """The same settings for another solver (by name or alias); the wire model becomes that solver's
+    default where it does not integrate the one set (the fast solver: tensioned beams)."""
+    spec = SOLVERS[ALIASES.get(mode, mode)]
+    return replace(settings, mode=spec.name, wire_model=spec.settings_wire_model(settings.wire_model))
 
 
-def linear_mode_problems(pantographs, contact: ContactLaw) -> list[str]:
-    """Why the fast solver cannot run these pantographs and this contact (it integrates the vertical
-    coordinates of lumped chains); empty when it can."""
-    out = [f"mode 'linear' takes lumped pantographs only; pantograph '{pl.name}' is '{pl.model.type}' "
-           "(use mode 'monolithic' or 'cosim')" for pl in pantographs if pl.model is not None and pl.model.type != "lumped"]
-    if contact.friction:
-        out.append("mode 'linear' has no along-track motion, so no contact friction; set contact.friction to 0 "
-                   "or use mode 'monolithic'")
-    return out
-
-
-def read_simulation(data: dict, file: str) -> SimulationConfig:
-    r = Reader(file, data)
-    name = r.string("name", default=Path(file).stem)
-    r.string("description", default="")
-    problems_before = len(r.problems)
-    catenary = None
-    cat_name = r.string("catenary")
-    if cat_name:
-        try:
-            catenary = load_catenary(resolve(cat_name, "catenary", file, file, "catenary"))
-        except ConfigError as exc:
-            r.problems.extend(exc.problems)
-    speed = r.quantity("speed", "m/s", positive=True)
-
+def _read_pantographs(r: Reader, file: str, catenary: CatenaryModel | None) -> list[PantographPlacement]:
     placements = []
     for p in r.sections("pantographs"):
         pname = p.string("name", default=f"pantograph {len(placements) + 1}")
@@ -152,82 +130,122 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
     names = [pl.name for pl in placements]
     if len(set(names)) != len(names):
         r.error("pantographs", f"pantograph names must be unique, got {names}")
+    return placements
 
-    distance = None
+
+def _read_distance(r: Reader, speed: float) -> float | None:
     if r.has("distance") and r.has("duration"):
         r.error("duration", "give either 'distance' or 'duration', not both")
     if r.has("distance"):
-        distance = r.quantity("distance", "m", positive=True)
-    elif r.has("duration"):
-        distance = r.quantity("duration", "s", positive=True) * speed
+        return r.quantity("distance", "m", positive=True)
+    if r.has("duration"):
+        return r.quantity("duration", "s", positive=True) * speed
+    return None
 
+
+def _read_contact(r: Reader) -> ContactLaw:
     c = r.section("contact", required=False)
-    contact = ContactLaw()
-    if c is not None:
-        contact = ContactLaw(stiffness=c.parameter("stiffness", "N/m", default=50e3, positive=True),
-                             exponent=c.number("exponent", default=1.0, minimum=1.0, maximum=2.0),
-                             damping=c.parameter("damping", "N*s/m", default=0.0, minimum=0.0),
-                             friction=c.number("friction", default=0.0, minimum=0.0, maximum=1.0))
-        c.finish()
+    if c is None:
+        return ContactLaw()
+    contact = ContactLaw(stiffness=c.parameter("stiffness", "N/m", default=50e3, positive=True),
+                         exponent=c.number("exponent", default=1.0, minimum=1.0, maximum=2.0),
+                         damping=c.parameter("damping", "N*s/m", default=0.0, minimum=0.0),
+                         friction=c.number("friction", default=0.0, minimum=0.0, maximum=1.0))
+    c.finish()
+    return contact
 
+
+def _read_solver(r: Reader, placements: list[PantographPlacement], contact: ContactLaw) -> SolverSettings:
     s = r.section("solver", required=False)
-    solver = SolverSettings()
-    if s is not None:
-        solver = SolverSettings(
-            mode=s.choice("mode", MODES, default="monolithic"),
-            time_step=s.quantity("time_step", "s", default=1e-3, positive=True, maximum=0.05),
-            integrator=s.choice("integrator", INTEGRATORS, default="generalized_alpha"),
-            spectral_radius=s.number("spectral_radius", default=0.5, minimum=0.0, maximum=1.0),
-            element_length=s.quantity("element_length", "m", default=None, positive=True),
-            newton_tolerance=s.number("newton_tolerance", default=1e-5, positive=True),
-            modified_newton=s.flag("modified_newton", default=True),
-            wire_model=s.choice("wire_model", WIRE_MODELS, default="ancf"),
-            mb_max_step=s.quantity("mb_max_step", "s", default=None, positive=True),
-            mb_tolerance=s.number("mb_tolerance", default=1e-6, positive=True),
-            interpolation=s.choice("interpolation", INTERPOLATIONS, default="hermite"))
-        if solver.mode == "linear":
-            if s.has("wire_model") and solver.wire_model != "tensioned_beam":
-                s.error("wire_model", "mode 'linear' integrates the tensioned-beam wires; use mode 'monolithic' "
-                                      f"for '{solver.wire_model}'")
-            solver = fast_solver(solver)
-            for message in linear_mode_problems(placements, contact):
-                s.error("mode", message)
-        s.finish()
+    if s is None:
+        return SolverSettings()
+    if s.has("mode") and s.data["mode"] in ALIASES:   # an older name of a solver
+        s.data["mode"] = ALIASES[s.data["mode"]]
+    mode = s.choice("mode", MODES, default="monolithic")
+    spec = SOLVERS.get(mode, SOLVERS["monolithic"])
+    solver = SolverSettings(
+        mode=mode,
+        time_step=s.quantity("time_step", "s", default=1e-3, positive=True, maximum=0.05),
+        integrator=s.choice("integrator", INTEGRATORS, default="generalized_alpha"),
+        spectral_radius=s.number("spectral_radius", default=0.5, minimum=0.0, maximum=1.0),
+        element_length=s.quantity("element_length", "m", default=None, positive=True),
+        newton_tolerance=s.number("newton_tolerance", default=1e-5, positive=True),
+        modified_newton=s.flag("modified_newton", default=True),
+        wire_model=s.choice("wire_model", WIRE_MODELS, default=spec.default_wire_model),
+        mb_max_step=s.quantity("mb_max_step", "s", default=None, positive=True),
+        mb_tolerance=s.number("mb_tolerance", default=1e-6, positive=True),
+        interpolation=s.choice("interpolation", INTERPOLATIONS, default="hermite"))
+    if mode in SOLVERS:
+        for key, message in spec.problems(placements, contact, solver.wire_model):
+            s.error(key, message)
+    s.finish()
+    return solver
 
+
+def _read_analysis(r: Reader, catenary: CatenaryModel | None) -> AnalysisSettings:
     a = r.section("analysis", required=False)
-    analysis = AnalysisSettings()
-    if a is not None:
-        section = None
-        if a.has("section"):
-            sec = a.quantity_list("section", "m", minimum=0.0, length=2)
-            if len(sec) == 2 and sec[0] == sec[0] and sec[1] == sec[1]:
-                if not sec[0] < sec[1]:
-                    a.error("section", f"start must be before end, got {sec[0]:g} m to {sec[1]:g} m")
-                elif catenary is not None and sec[1] > catenary.length:
-                    a.error("section", f"ends at {sec[1]:g} m, beyond the line ({catenary.length:g} m)")
-                section = (sec[0], sec[1])
-        analysis = AnalysisSettings(section=section,
-                                    filter_hz=a.quantity("filter", "Hz", default=20.0, positive=True))
-        a.finish()
+    if a is None:
+        return AnalysisSettings()
+    section = None
+    if a.has("section"):
+        sec = a.quantity_list("section", "m", minimum=0.0, length=2)
+        if len(sec) == 2 and sec[0] == sec[0] and sec[1] == sec[1]:
+            if not sec[0] < sec[1]:
+                a.error("section", f"start must be before end, got {sec[0]:g} m to {sec[1]:g} m")
+            elif catenary is not None and sec[1] > catenary.length:
+                a.error("section", f"ends at {sec[1]:g} m, beyond the line ({catenary.length:g} m)")
+            section = (sec[0], sec[1])
+    analysis = AnalysisSettings(section=section, filter_hz=a.quantity("filter", "Hz", default=20.0, positive=True))
+    a.finish()
+    return analysis
 
+
+def _read_outputs(r: Reader) -> OutputSettings:
     o = r.section("outputs", required=False)
-    output = OutputSettings()
-    if o is not None:
-        output = OutputSettings(solution_file=o.flag("solution_file", default=True),
-                                write_period=o.quantity("write_period", "s", default=0.01, positive=True))
-        o.finish()
-    r.finish()
+    if o is None:
+        return OutputSettings()
+    output = OutputSettings(solution_file=o.flag("solution_file", default=True),
+                            write_period=o.quantity("write_period", "s", default=0.01, positive=True))
+    o.finish()
+    return output
 
+
+def _check_against_line(r: Reader, catenary: CatenaryModel, speed: float, distance: float | None,
+                        placements: list[PantographPlacement]) -> None:
+    """Speed below the wave speed, every pantograph on the line for the whole run."""
+    c_wave = catenary.contact_wire.wave_speed
+    if speed >= c_wave:
+        r.error("speed", f"{speed * 3.6:.0f} km/h is at or above the contact wire's wave speed "
+                         f"sqrt(T/rho) = {c_wave * 3.6:.0f} km/h: no steady contact is possible")
+    if distance is not None:
+        for pl in placements:
+            if pl.start + distance > catenary.length:
+                r.error("distance", f"pantograph '{pl.name}' would run off the line: start {pl.start:g} m "
+                                    f"+ {distance:g} m > {catenary.length:g} m")
+
+
+def read_simulation(data: dict, file: str) -> SimulationConfig:
+    r = Reader(file, data)
+    name = r.string("name", default=Path(file).stem)
+    r.string("description", default="")
+    problems_before = len(r.problems)
+    catenary = None
+    cat_name = r.string("catenary")
+    if cat_name:
+        try:
+            catenary = load_catenary(resolve(cat_name, "catenary", file, file, "catenary"))
+        except ConfigError as exc:
+            r.problems.extend(exc.problems)
+    speed = r.quantity("speed", "m/s", positive=True)
+    placements = _read_pantographs(r, file, catenary)
+    distance = _read_distance(r, speed)
+    contact = _read_contact(r)
+    solver = _read_solver(r, placements, contact)
+    analysis = _read_analysis(r, catenary)
+    output = _read_outputs(r)
+    r.finish()
     if catenary is not None and speed == speed and len(r.problems) == problems_before:
-        c_wave = catenary.contact_wire.wave_speed
-        if speed >= c_wave:
-            r.error("speed", f"{speed * 3.6:.0f} km/h is at or above the contact wire's wave speed "
-                             f"sqrt(T/rho) = {c_wave * 3.6:.0f} km/h: no steady contact is possible")
-        if distance is not None:
-            for pl in placements:
-                if pl.start + distance > catenary.length:
-                    r.error("distance", f"pantograph '{pl.name}' would run off the line: start {pl.start:g} m "
-                                        f"+ {distance:g} m > {catenary.length:g} m")
+        _check_against_line(r, catenary, speed, distance, placements)
     r.raise_if_problems()
     cfg = SimulationConfig(name=name, file=file, catenary=catenary, pantographs=tuple(placements), speed=speed,
                            distance=distance, contact=contact, solver=solver, analysis=analysis, output=output,

@@ -15,7 +15,7 @@ from typing import Callable
 import exudyn as exu
 import exudyn.itemInterface as eii
 
-from ..catenary.builder import WireHandles
+from ..catenary.handles import WireHandles
 from ..catenary.wire_point import WirePoint
 from ..config.simulation import ContactLaw
 from ..pantograph.base import StripHandles

@@ -1,26 +1,62 @@
-"""Pantograph builders. :func:`build_pantograph` picks the builder for a model's type."""
+"""Pantograph builders, one per model kind, and the physics a kind owns beyond its data.
+
+:data:`KINDS` is the registry: a model's ``type`` (the same names as the readers in
+:data:`pantocat.config.pantograph.PANTOGRAPH_READERS`) gives its builder and its static force law.
+A new kind is one module with a builder plus one entry here.
+"""
 from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
 
 import exudyn as exu
 
+from ..config.pantograph import PantographModel
 from .base import PantographHandles, StripHandles
+from . import lumped, multibody
+from .multibody import MultibodyHandles
 
 
-def build_pantograph(mbs: exu.MainSystem, model, *, name: str, x0: float, speed: float, head_height: float,
-                     keep: list, rail_level: float = 0.0) -> PantographHandles:
-    """Add a pantograph of any supported type to ``mbs``, strips at ``head_height`` in static
+@dataclass(frozen=True)
+class PantographKind:
+    """What the solvers need of a model kind."""
+
+    # (mbs, model, *, name, x0, speed, head_height, keep, rail_level) -> PantographHandles
+    build: Callable[..., PantographHandles]
+    # (model, speed m/s) -> N: the mean contact force the pantograph holds at that speed (force balance)
+    mean_contact_force: Callable[[PantographModel, float], float]
+    # (model) -> m: the strip height above the rail at the model's nominal working point
+    nominal_height: Callable[[PantographModel], float]
+
+
+KINDS: dict[str, PantographKind] = {
+    # a lumped chain has no working height of its own: the EN 50318 contact wire height
+    "lumped": PantographKind(lumped.build_lumped, lumped.mean_contact_force, lambda model: 5.3),
+    "multibody": PantographKind(multibody.build_multibody, multibody.mean_contact_force,
+                                lambda model: model.roof_height + model.nominal_working_height),
+}
+
+
+def kind_of(model: PantographModel) -> PantographKind:
+    try:
+        return KINDS[model.type]
+    except KeyError:
+        raise ValueError(f"unknown pantograph type {model.type!r}; known: {', '.join(KINDS)}") from None
+
+
+def mean_contact_force(model: PantographModel, speed: float) -> float:
+    """Force balance: the mean contact force (N) of ``model`` at ``speed`` (m/s)."""
+    return kind_of(model).mean_contact_force(model, speed)
+
+
+def build_pantograph(mbs: exu.MainSystem, model: PantographModel, *, name: str, x0: float, speed: float,
+                     head_height: float, keep: list, rail_level: float = 0.0) -> PantographHandles:
+    """Add a pantograph of any registered kind to ``mbs``, strips at ``head_height`` in static
     equilibrium under its mean contact force. ``rail_level``: y of the rail (m; the contact wire's
     support level is y = 0), which fixes the working height of a multibody linkage."""
-    if model.type == "lumped":
-        from .lumped import build_lumped
-
-        return build_lumped(mbs, model, name=name, x0=x0, speed=speed, head_height=head_height, keep=keep)
-    if model.type == "multibody":
-        from .multibody import build_multibody
-
-        return build_multibody(mbs, model, name=name, x0=x0, speed=speed, head_height=head_height, keep=keep,
-                               rail_level=rail_level)
-    raise ValueError(f"unknown pantograph type {model.type!r}")
+    return kind_of(model).build(mbs, model, name=name, x0=x0, speed=speed, head_height=head_height, keep=keep,
+                                rail_level=rail_level)
 
 
-__all__ = ["PantographHandles", "StripHandles", "build_pantograph"]
+__all__ = ["KINDS", "MultibodyHandles", "PantographHandles", "PantographKind", "StripHandles", "build_pantograph",
+           "kind_of", "mean_contact_force"]

@@ -1,4 +1,5 @@
-"""What every pantograph builder returns, whatever its fidelity (lumped or multibody).
+"""What every pantograph builder returns, whatever its fidelity (lumped or multibody); a builder
+may return a subclass with typed extras of its kind (:class:`~pantocat.pantograph.multibody.MultibodyHandles`).
 
 The contact element and post-processing only see :class:`PantographHandles`: each contact strip
 is one Exudyn node coordinate (its vertical displacement) with a marker on it, so a strip can be
@@ -45,4 +46,7 @@ class PantographHandles:
     pre_step: list[Callable[[exu.MainSystem, float], None]] = field(default_factory=list)
     # scalar signals to record per step: name -> f(mbs) (pressure, piston stroke, ...)
     signals: dict[str, Callable[[exu.MainSystem], float]] = field(default_factory=dict)
-    extra: dict = field(default_factory=dict)
+    # named points a study may measure (knee, upper arm): (body object, local position m)
+    probes: dict[str, tuple[int, list[float]]] = field(default_factory=dict)
+    # put controllers back into their state at build time (an FRF starts every frequency alike)
+    reset: list[Callable[[exu.MainSystem], None]] = field(default_factory=list)

@@ -1,6 +1,8 @@
 """Lumped-mass pantograph: a vertical chain of masses, springs, dampers and bump stops."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
@@ -26,6 +28,48 @@ def _stop_law(up: float, down: float, k_stop: float):
     return law
 
 
+@dataclass(frozen=True)
+class Link:
+    """The spring-damper under mass ``upper`` (head = 0), to mass ``lower`` (-1: the car roof)."""
+
+    upper: int
+    lower: int
+    stiffness: float                 # N/m
+    damping: float                   # N s/m
+    stop_up: float | None = None     # m, free stroke upwards before the bump stop
+    stop_down: float | None = None   # m, free stroke downwards
+    stop_stiffness: float = 0.0      # N/m
+
+
+def chain_links(model: LumpedPantograph) -> list[Link]:
+    """The chain's links, head first: what the Exudyn builder, the fast solver and the FRF assemble."""
+    n = len(model.masses)
+    return [Link(i, i + 1 if i + 1 < n else -1, m.stiffness, m.damping, m.stop_up, m.stop_down, m.stop_stiffness)
+            for i, m in enumerate(model.masses)]
+
+
+def chain_matrices(model: LumpedPantograph) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Mass, damping and stiffness matrices of the chain (head first, the last link to the roof)."""
+    n = len(model.masses)
+    m = np.diag([x.mass for x in model.masses])
+    k = np.zeros((n, n))
+    c = np.zeros((n, n))
+    for link in chain_links(model):
+        i, j = link.upper, link.lower
+        for mat, val in ((k, link.stiffness), (c, link.damping)):
+            mat[i, i] += val
+            if j >= 0:
+                mat[j, j] += val
+                mat[i, j] -= val
+                mat[j, i] -= val
+    return m, c, k
+
+
+def mean_contact_force(model: LumpedPantograph, speed: float) -> float:
+    """Force balance: the mean contact force (N) at a train speed (m/s)."""
+    return model.static_uplift + model.aerodynamic_force(speed)
+
+
 def static_deflections(model: LumpedPantograph, contact_force: float, speed: float) -> np.ndarray:
     """Displacement (m) of each mass, head first, from the unstressed chain when the head carries
     ``contact_force``. Gravity is not applied: the static uplift of a lumped model is the net
@@ -41,10 +85,11 @@ def static_deflections(model: LumpedPantograph, contact_force: float, speed: flo
 
 
 def build_lumped(mbs: exu.MainSystem, model: LumpedPantograph, *, name: str, x0: float, speed: float,
-                 head_height: float, keep: list) -> PantographHandles:
+                 head_height: float, keep: list, rail_level: float = 0.0) -> PantographHandles:
     """Add the chain to ``mbs`` in static equilibrium under the mean contact force, the head at
-    ``head_height`` (m). Masses move on vertical 1D coordinates."""
-    mean = model.mean_contact_force(speed)
+    ``head_height`` (m). Masses move on vertical 1D coordinates; a chain has no working height, so
+    ``rail_level`` does not matter."""
+    mean = mean_contact_force(model, speed)
     dy = static_deflections(model, mean, speed)
     ground = mbs.AddNode(eii.NodePointGround(visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
     gmarker = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=ground, coordinate=0))
@@ -58,17 +103,17 @@ def build_lumped(mbs: exu.MainSystem, model: LumpedPantograph, *, name: str, x0:
                                        referenceRotation=to_vertical, visualization={'show': False, 'graphicsData': []}))
         nodes.append(node)
         markers.append(mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=0)))
-    for i, m in enumerate(model.masses):
-        below = markers[i + 1] if i + 1 < len(markers) else gmarker
+    for link in chain_links(model):
+        below = markers[link.lower] if link.lower >= 0 else gmarker
         law = 0
-        if m.stop_up is not None:
-            law = CreateSymbolicUserFunction(mbs, _stop_law(m.stop_up, m.stop_down, m.stop_stiffness),
+        if link.stop_up is not None:
+            law = CreateSymbolicUserFunction(mbs, _stop_law(link.stop_up, link.stop_down, link.stop_stiffness),
                                              'springForceUserFunction',
                                              itemTypeName='ObjectConnectorCoordinateSpringDamper')
             keep.append(law)
         # force k (q_i - q_below): links are unstressed at zero coordinates
         mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
-            markerNumbers=[below, markers[i]], stiffness=m.stiffness, damping=m.damping,
+            markerNumbers=[below, markers[link.upper]], stiffness=link.stiffness, damping=link.damping,
             springForceUserFunction=law, visualization=_HIDDEN))
     mbs.AddLoad(eii.LoadCoordinate(markerNumber=markers[-1], load=model.static_uplift))
     aero = model.aerodynamic_force(speed)

@@ -9,6 +9,7 @@ coordinate and the strips are rigid by design.)
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -19,13 +20,27 @@ from exudyn.utilities import CreateSymbolicUserFunction
 
 from ..config.multibody import BodyModel, MultibodyPantograph, StripBody
 from ..errors import PantocatError, SolverError
+from ..exudyn_settings import quiet_settings
+from . import bodies2d
 from .base import PantographHandles, StripHandles
-from .cam import CamProfile, design_cam
+from .bodies2d import BodyItems
+from .cam import CamProfile, design_cam, static_contact_force
 from .control import PressureController
 from .linkage import GRAVITY, Linkage
 
 esym = exu.symbolic
 _HIDDEN = {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
+
+
+@dataclass(kw_only=True)
+class MultibodyHandles(PantographHandles):
+    """The multibody pantograph in a system: the common handles plus what its tests and studies use."""
+
+    controller: PressureController
+    set_speed: Callable[[exu.MainSystem, float], None]   # new train speed (m/s): set-point and aero force
+    layout: "Layout"
+    built: "Built"
+    static_strip_forces: list[float]   # N per strip at the static start
 
 
 @dataclass
@@ -133,35 +148,10 @@ def _base_motion(amplitude: float, frequency: float):
 
 
 # -- bodies ---------------------------------------------------------------------------------
-@dataclass
-class BodyItems:
-    """What a body builder created. Joints, springs and loads only use ``marker``, so a flexible
-    (Craig-Bampton) body is one more builder returning super-element markers."""
-
-    node: int                 # the body's reference node
-    obj: int
-    nodes: list[int]          # every node it created, in order (initial coordinates follow it)
-    marker: Callable[[np.ndarray, bool], int]   # (point in the drawing pose, with orientation?) -> marker
-
-
 def _rigid_body(mbs: exu.MainSystem, body: BodyModel, ref: np.ndarray, init: Callable[[int], np.ndarray],
                 graphics: list) -> BodyItems:
-    node = mbs.AddNode(eii.NodeRigidBody2D(referenceCoordinates=[float(v) for v in ref],
-                                           initialCoordinates=[float(v) for v in init(3)],
-                                           initialVelocities=[0.0, 0.0, 0.0]))
-    obj = mbs.AddObject(eii.ObjectRigidBody2D(nodeNumber=node, mass=body.mass, inertia=body.inertia,
-                                              visualization=eii.VObjectRigidBody2D(graphicsData=graphics)))
-    mbs.AddLoad(eii.LoadMassProportional(markerNumber=mbs.AddMarker(eii.MarkerBodyMass(bodyNumber=obj)),
-                                         loadVector=[0.0, -GRAVITY, 0.0]))
-    return BodyItems(node, obj, [node], _rigid_markers(mbs, obj, np.array(body.centre_of_mass)))
-
-
-def _rigid_markers(mbs: exu.MainSystem, obj: int, c0: np.ndarray) -> Callable[[np.ndarray, bool], int]:
-    def marker(p_draw: np.ndarray, rigid: bool = False) -> int:
-        local = [float(v) for v in (np.asarray(p_draw, float) - c0)] + [0.0]
-        cls = eii.MarkerBodyRigid if rigid else eii.MarkerBodyPosition
-        return mbs.AddMarker(cls(bodyNumber=obj, localPosition=local))
-    return marker
+    return bodies2d.rigid_body(mbs, body.mass, body.inertia, ref, init(bodies2d.COORDINATES),
+                               np.array(body.centre_of_mass), graphics)
 
 
 def _body_graphics(model: MultibodyPantograph, body: str, c0: np.ndarray) -> list:
@@ -180,120 +170,130 @@ def _body_graphics(model: MultibodyPantograph, body: str, c0: np.ndarray) -> lis
             for line in lines]
 
 
+# one builder per body kind (config.multibody.BODY_KINDS): a flexible body is one more entry
 _BODY_BUILDERS = {"rigid": _rigid_body}
+
+
+class _Assembly:
+    """Adds the pantograph's items to ``mbs`` step by step (base, bodies, joints, actuation, strips,
+    aerodynamic load), in the order that numbers them; ``initial`` are node coordinates
+    (displacements) in creation order."""
+
+    def __init__(self, mbs: exu.MainSystem, layout: Layout, keep: list, initial: list | None):
+        self.mbs, self.layout, self.keep, self.m = mbs, layout, keep, layout.model
+        self.link = Linkage(self.m)
+        self.pts = self.link.points
+        self.out = Built()
+        self.items: dict[str, BodyItems] = {}
+        self._init = iter(initial) if initial is not None else None
+
+    def init(self, n: int) -> np.ndarray:
+        return np.asarray(next(self._init), float) if self._init is not None else np.zeros(n)
+
+    def marker(self, body: str, p_draw: np.ndarray, rigid: bool = False) -> int:
+        return self.items[body].marker(p_draw, rigid)
+
+    def _register(self, name: str, body: BodyItems) -> None:
+        self.items[name] = body
+        self.out.nodes.extend(body.nodes)
+        self.out.body_nodes[name] = body.node
+        self.out.bodies[name] = body.obj
+
+    def base(self) -> None:
+        """Ground, and the base frame held to the roof; its height may follow the car body."""
+        mbs, m, out = self.mbs, self.m, self.out
+        gnode = mbs.AddNode(eii.NodePointGround(visualization=_HIDDEN))
+        out.ground_coordinate = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=gnode, coordinate=0))
+        base_ref = np.array([self.layout.shift[0], self.layout.shift[1], 0.0])
+        initial = self.init(bodies2d.COORDINATES)
+        motion = 0
+        if m.excitation.active:
+            motion = CreateSymbolicUserFunction(mbs, _base_motion(m.excitation.amplitude, m.excitation.frequency),
+                                                'offsetUserFunction', itemTypeName='ObjectConnectorCoordinate')
+            self.keep.append(motion)
+        self._register(m.base_name, bodies2d.held_frame(mbs, base_ref, initial, out.ground_coordinate, motion))
+
+    def bodies(self) -> None:
+        for i, b in enumerate(self.m.bodies):
+            graphics = _body_graphics(self.m, b.name, np.array(b.centre_of_mass))
+            self._register(b.name, _BODY_BUILDERS[b.kind](self.mbs, b, self.layout.pose_q[i], self.init, graphics))
+
+    def joints(self) -> None:
+        for j in self.m.joints:
+            mk = [self.marker(b, self.pts[j.point]) for b in j.bodies]
+            if j.type == "revolute":
+                bodies2d.revolute(self.mbs, mk)
+            else:
+                self.out.bushings.append(bodies2d.bushing(self.mbs, mk, j.stiffness, j.damping))
+
+    def actuation(self) -> None:
+        """Piston torque through the cam and the base damper on the lower arm's rotation; its sensor."""
+        mbs, m, out, layout = self.mbs, self.m, self.out, self.layout
+        arm = out.body_nodes[m.actuation.body]
+        arm_rot = bodies2d.coordinate_marker(mbs, arm, bodies2d.ROTATION)
+        piston_fn = CreateSymbolicUserFunction(mbs, _piston_law(layout.cam, layout.phi), 'springForceUserFunction',
+                                               itemTypeName='ObjectConnectorCoordinateSpringDamper')
+        damper_fn = CreateSymbolicUserFunction(mbs, _damper_law(m.actuation.damper_raising,
+                                                                m.actuation.damper_lowering),
+                                               'springForceUserFunction',
+                                               itemTypeName='ObjectConnectorCoordinateSpringDamper')
+        self.keep.extend([piston_fn, damper_fn])
+        out.piston = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
+            markerNumbers=[out.ground_coordinate, arm_rot], stiffness=layout.pressure * m.actuation.piston_area,
+            springForceUserFunction=piston_fn, visualization=_HIDDEN))
+        mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
+            markerNumbers=[out.ground_coordinate, arm_rot], springForceUserFunction=damper_fn, visualization=_HIDDEN))
+        out.sensor_arm = mbs.AddSensor(eii.SensorNode(nodeNumber=arm, outputVariableType=exu.OutputVariableType.Coordinates,
+                                                      storeInternal=True, writeToFile=False))
+
+    def strips(self) -> None:
+        """Strips: rigid bodies sliding on the bow's vertical axis, each on its own spring box."""
+        mbs, m, layout, out = self.mbs, self.m, self.layout, self.out
+        head_i = [b.name for b in m.bodies].index(m.head_body)
+        bow_rot = float(layout.pose_q[head_i, 2])
+        rot = np.array([[np.cos(bow_rot), -np.sin(bow_rot)], [np.sin(bow_rot), np.cos(bow_rot)]])
+        axis = rot @ np.array([0.0, 1.0])
+        for s in m.strip_bodies:
+            base_pt = self.link.body_point(layout.pose_q - np.r_[layout.shift, 0.0], m.head_body,
+                                           self.pts[s.base_point]) + layout.shift
+            along = (layout.head_height - base_pt[1]) / axis[1]
+            node, obj = bodies2d.sliding_strip(mbs, base_pt + along * axis, bow_rot, self.init(bodies2d.COORDINATES),
+                                               s.mass, s.inertia,
+                                               lambda s=s: self.marker(m.head_body, self.pts[s.base_point], rigid=True))
+            out.nodes.append(node)
+            self._suspension(s, obj, along)
+            out.strip_nodes.append(node)
+            out.strip_markers.append(bodies2d.coordinate_marker(mbs, node, bodies2d.Y))
+
+    def _suspension(self, s: StripBody, strip_obj: int, along: float) -> None:
+        """The spring box under one strip: it carries its share of the contact force and the strip weight."""
+        mbs, m = self.mbs, self.m
+        preload = self.layout.contact_force / len(m.strip_bodies) + s.mass * GRAVITY
+        law = CreateSymbolicUserFunction(mbs, _suspension_law(preload, s), 'springForceUserFunction',
+                                         itemTypeName='ObjectConnectorSpringDamper')
+        self.keep.append(law)
+        spring = mbs.AddObject(eii.ObjectConnectorSpringDamper(
+            markerNumbers=[self.marker(m.head_body, self.pts[s.base_point]), bodies2d.centre_marker(mbs, strip_obj)],
+            referenceLength=float(along), springForceUserFunction=law, visualization=_HIDDEN))
+        self.out.suspensions.append((spring, preload))
+
+    def aerodynamic_load(self) -> None:
+        """Aerodynamic uplift on the bow, at the centre of the strips."""
+        centre = np.mean([self.pts[s.base_point] for s in self.m.strip_bodies], axis=0)
+        self.out.aero_load = self.mbs.AddLoad(eii.LoadForceVector(markerNumber=self.marker(self.m.head_body, centre),
+                                                                  loadVector=[0.0, self.layout.aero, 0.0]))
 
 
 def _add_pantograph(mbs: exu.MainSystem, layout: Layout, keep: list, initial: list | None) -> Built:
     """Add every item; ``initial`` are node coordinates (displacements) in creation order."""
-    m = layout.model
-    link = Linkage(m)
-    pts = link.points
-    out = Built()
-    init_iter = iter(initial) if initial is not None else None
-
-    def init(n: int) -> np.ndarray:
-        return np.asarray(next(init_iter), float) if init_iter is not None else np.zeros(n)
-
-    gnode = mbs.AddNode(eii.NodePointGround(visualization=_HIDDEN))
-    out.ground_coordinate = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=gnode, coordinate=0))
-
-    # base frame: a body held to the roof on x, y, rotation; y may follow the car body
-    base_ref = np.array([layout.shift[0], layout.shift[1], 0.0])
-    base_node = mbs.AddNode(eii.NodeRigidBody2D(referenceCoordinates=list(base_ref), initialCoordinates=list(init(3)),
-                                                initialVelocities=[0.0, 0.0, 0.0]))
-    out.nodes.append(base_node)
-    base_obj = mbs.AddObject(eii.ObjectRigidBody2D(nodeNumber=base_node, mass=1.0, inertia=1.0))
-    exc = m.excitation
-    for coord in range(3):
-        mk = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=base_node, coordinate=coord))
-        ufun = 0
-        if coord == 1 and exc.active:
-            ufun = CreateSymbolicUserFunction(mbs, _base_motion(exc.amplitude, exc.frequency), 'offsetUserFunction',
-                                              itemTypeName='ObjectConnectorCoordinate')
-            keep.append(ufun)
-        mbs.AddObject(eii.ObjectConnectorCoordinate(markerNumbers=[out.ground_coordinate, mk], offsetUserFunction=ufun,
-                                                    visualization=_HIDDEN))
-    out.body_nodes[m.base_name] = base_node
-    out.bodies[m.base_name] = base_obj
-    items = {m.base_name: BodyItems(base_node, base_obj, [base_node], _rigid_markers(mbs, base_obj, np.zeros(2)))}
-
-    for i, b in enumerate(m.bodies):
-        body = _BODY_BUILDERS[b.kind](mbs, b, layout.pose_q[i], init,
-                                      _body_graphics(m, b.name, np.array(b.centre_of_mass)))
-        items[b.name] = body
-        out.nodes.extend(body.nodes)
-        out.body_nodes[b.name] = body.node
-        out.bodies[b.name] = body.obj
-
-    def body_marker(body: str, p_draw: np.ndarray, rigid: bool = False) -> int:
-        return items[body].marker(p_draw, rigid)
-
-    for j in m.joints:
-        mk = [body_marker(b, pts[j.point]) for b in j.bodies]
-        if j.type == "revolute":
-            mbs.AddObject(eii.ObjectJointRevolute2D(markerNumbers=mk, visualization=_HIDDEN))
-        else:  # bushing: a stiff radial spring-damper where real pantographs have rubber eyes
-            out.bushings.append(mbs.AddObject(eii.ObjectConnectorCartesianSpringDamper(
-                markerNumbers=mk, stiffness=[j.stiffness, j.stiffness, 0.0], damping=[j.damping, j.damping, 0.0],
-                visualization=_HIDDEN)))
-
-    # lower arm: piston torque through the cam, and the base damper, on its rotation coordinate
-    arm = out.body_nodes[m.actuation.body]
-    arm_rot = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=arm, coordinate=2))
-    piston_fn = CreateSymbolicUserFunction(mbs, _piston_law(layout.cam, layout.phi), 'springForceUserFunction',
-                                           itemTypeName='ObjectConnectorCoordinateSpringDamper')
-    damper_fn = CreateSymbolicUserFunction(mbs, _damper_law(m.actuation.damper_raising, m.actuation.damper_lowering),
-                                           'springForceUserFunction', itemTypeName='ObjectConnectorCoordinateSpringDamper')
-    keep.extend([piston_fn, damper_fn])
-    out.piston = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
-        markerNumbers=[out.ground_coordinate, arm_rot], stiffness=layout.pressure * m.actuation.piston_area,
-        springForceUserFunction=piston_fn, visualization=_HIDDEN))
-    mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
-        markerNumbers=[out.ground_coordinate, arm_rot], springForceUserFunction=damper_fn, visualization=_HIDDEN))
-    out.sensor_arm = mbs.AddSensor(eii.SensorNode(nodeNumber=arm, outputVariableType=exu.OutputVariableType.Coordinates,
-                                                  storeInternal=True, writeToFile=False))
-
-    # strips: rigid bodies sliding on the bow's vertical axis, each on its own spring box
-    head_i = [b.name for b in m.bodies].index(m.head_body)
-    bow_rot = float(layout.pose_q[head_i, 2])
-    n_strips = len(m.strip_bodies)
-    rot = np.array([[np.cos(bow_rot), -np.sin(bow_rot)], [np.sin(bow_rot), np.cos(bow_rot)]])
-    axis = rot @ np.array([0.0, 1.0])
-    for s in m.strip_bodies:
-        base_pt = link.body_point(layout.pose_q - np.r_[layout.shift, 0.0], m.head_body, pts[s.base_point]) + layout.shift
-        along = (layout.head_height - base_pt[1]) / axis[1]
-        pos = base_pt + along * axis
-        node = mbs.AddNode(eii.NodeRigidBody2D(referenceCoordinates=[float(pos[0]), float(pos[1]), bow_rot],
-                                               initialCoordinates=list(init(3)), initialVelocities=[0.0, 0.0, 0.0]))
-        out.nodes.append(node)
-        strip_drawing = [exu.graphics.Brick(centerPoint=[0.0, -0.01, 0.0], size=[0.06, 0.02, 0.05],
-                                            color=exu.graphics.color.grey)]
-        obj = mbs.AddObject(eii.ObjectRigidBody2D(nodeNumber=node, mass=s.mass, inertia=s.inertia,
-                                                  visualization=eii.VObjectRigidBody2D(graphicsData=strip_drawing)))
-        mbs.AddLoad(eii.LoadMassProportional(markerNumber=mbs.AddMarker(eii.MarkerBodyMass(bodyNumber=obj)),
-                                             loadVector=[0.0, -GRAVITY, 0.0]))
-        on_bow = body_marker(m.head_body, pts[s.base_point], rigid=True)
-        on_strip = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=obj, localPosition=[0.0, 0.0, 0.0]))
-        mbs.AddObject(eii.ObjectJointPrismatic2D(markerNumbers=[on_bow, on_strip], axisMarker0=[0.0, 1.0, 0.0],
-                                                 normalMarker1=[1.0, 0.0, 0.0], visualization=_HIDDEN))
-        # preload: the spring box carries its share of the contact force and the strip weight
-        preload = layout.contact_force / n_strips + s.mass * GRAVITY
-        law = CreateSymbolicUserFunction(mbs, _suspension_law(preload, s), 'springForceUserFunction',
-                                         itemTypeName='ObjectConnectorSpringDamper')
-        keep.append(law)
-        spring = mbs.AddObject(eii.ObjectConnectorSpringDamper(
-            markerNumbers=[body_marker(m.head_body, pts[s.base_point]),
-                           mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=obj, localPosition=[0.0, 0.0, 0.0]))],
-            referenceLength=float(along), springForceUserFunction=law, visualization=_HIDDEN))
-        out.suspensions.append((spring, preload))
-        out.strip_nodes.append(node)
-        out.strip_markers.append(mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=1)))
-
-    # aerodynamic uplift on the bow, at the centre of the strips
-    centre = np.mean([pts[s.base_point] for s in m.strip_bodies], axis=0)
-    out.aero_load = mbs.AddLoad(eii.LoadForceVector(markerNumber=body_marker(m.head_body, centre),
-                                                    loadVector=[0.0, layout.aero, 0.0]))
-    return out
+    a = _Assembly(mbs, layout, keep, initial)
+    a.base()
+    a.bodies()
+    a.joints()
+    a.actuation()
+    a.strips()
+    a.aerodynamic_load()
+    return a.out
 
 
 # -- statics --------------------------------------------------------------------------------
@@ -303,13 +303,9 @@ class StaticState:
     strip_forces: list[float]       # N, contact force of each strip (pushing the wire up +)
 
 
-def static_settings() -> exu.SimulationSettings:
-    ss = exu.SimulationSettings()
-    ss.solution.file.write = False
+def linkage_static_settings() -> exu.SimulationSettings:
+    ss = quiet_settings()
     ss.solution.sensors.writeHeader = False
-    ss.staticSolver.verboseMode = 0
-    ss.show.computationTime = False
-    ss.show.statistics = False
     ss.staticSolver.newton.relativeTolerance = 1e-10
     ss.staticSolver.newton.absoluteTolerance = 1e-8
     return ss
@@ -325,7 +321,7 @@ def solve_static_state(layout: Layout) -> StaticState:
     holds = [mbs.AddObject(eii.ObjectConnectorCoordinate(markerNumbers=[built.ground_coordinate, mk],
                                                          visualization=_HIDDEN)) for mk in built.strip_markers]
     mbs.Assemble()
-    ss = static_settings()
+    ss = linkage_static_settings()
     ok = mbs.SolveStatic(ss)
     residual = mbs.sys['staticSolver'].conv.residual if hasattr(mbs.sys['staticSolver'], 'conv') else 0.0
     if not ok:
@@ -340,7 +336,7 @@ def solve_static_state(layout: Layout) -> StaticState:
 
 # -- the builder ----------------------------------------------------------------------------
 def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: str, x0: float, speed: float,
-                    head_height: float, keep: list, rail_level: float = 0.0) -> PantographHandles:
+                    head_height: float, keep: list, rail_level: float = 0.0) -> MultibodyHandles:
     """Add the multibody pantograph to ``mbs`` in static equilibrium with its strips at
     ``head_height`` (m) and the pressure at the set-point for ``speed`` (m/s). The linkage's working
     height is ``head_height - rail_level - model.roof_height``: pass ``rail_level`` (y of the rail
@@ -384,11 +380,42 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
         "piston_stroke": lambda mbs_: cam.stroke(arm_rotation(mbs_)),
         "lower_arm_rotation": arm_rotation,
     }
-    return PantographHandles(
-        name=name, x0=x0, strips=strips, mean_force=float(sum(static.strip_forces)), nodes=list(built.nodes),
-        pre_step=[pressure_control], signals=signals,
-        extra={"controller": controller, "set_speed": set_speed, "layout": layout, "built": built,
-               "static_strip_forces": static.strip_forces})
+    start_state = dataclasses.asdict(controller)
+
+    def reset_controller(mbs_: exu.MainSystem) -> None:
+        for key, value in start_state.items():
+            if key != "control":
+                setattr(controller, key, value)
+        mbs_.SetObjectParameter(piston, "stiffness", controller.force)
+
+    c0 = {b.name: np.array(b.centre_of_mass) for b in model.bodies}
+    probes = {key: (built.bodies[body], [*(p - c0[body]), 0.0]) for key, (body, p) in response_points(model).items()}
+    return MultibodyHandles(
+        name, x0, strips, float(sum(static.strip_forces)), list(built.nodes), [pressure_control], signals, probes,
+        [reset_controller], controller=controller, set_speed=set_speed, layout=layout, built=built,
+        static_strip_forces=static.strip_forces)
+
+
+def mean_contact_force(model: MultibodyPantograph, speed: float) -> float:
+    """Static contact force (N) at the pressure set-point for this speed (m/s) plus the aerodynamic
+    uplift, at the nominal working height; the builder reports the exact value at its own height."""
+    h = model.nominal_working_height
+    return static_contact_force(model, h, model.control.setpoint(speed)) + model.aerodynamic_force(speed)
+
+
+def response_points(model: MultibodyPantograph) -> dict[str, tuple[str, np.ndarray]]:
+    """Knee (the joint of that name) and the upper arm's centre of mass, where the model has them:
+    (body, point in the drawing pose)."""
+    pts = model.point_map
+    out: dict[str, tuple[str, np.ndarray]] = {}
+    names = [b.name for b in model.bodies]
+    knee = next((j for j in model.joints if j.name == "knee"), None)
+    if knee is not None:
+        body = knee.bodies[1] if knee.bodies[1] in names else knee.bodies[0]
+        out["knee"] = (body, pts[knee.point])
+    if "upper_arm" in names:
+        out["upper_arm"] = ("upper_arm", np.array(model.body("upper_arm").centre_of_mass))
+    return out
 
 
 def install_pre_step(mbs: exu.MainSystem, handles: list[PantographHandles]) -> None:

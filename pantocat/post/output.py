@@ -27,14 +27,14 @@ def _atomic(path: Path, write: Callable[[Path], None]) -> Path:
     return path
 
 
-def _plain(obj: Any) -> Any:
+def plain(obj: Any) -> Any:
     """numpy scalars/arrays → JSON types; NaN → None (JSON has no NaN)."""
     if isinstance(obj, dict):
-        return {str(k): _plain(v) for k, v in obj.items()}
+        return {str(k): plain(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
-        return [_plain(v) for v in obj]
+        return [plain(v) for v in obj]
     if isinstance(obj, np.ndarray):
-        return _plain(obj.tolist())
+        return plain(obj.tolist())
     if isinstance(obj, (np.floating, float)):
         v = float(obj)
         return v if np.isfinite(v) else None
@@ -46,7 +46,7 @@ def _plain(obj: Any) -> Any:
 
 
 def write_json(path: str | Path, data: Any) -> Path:
-    text = json.dumps(_plain(data), indent=2)
+    text = json.dumps(plain(data), indent=2)
     return _atomic(Path(path), lambda p: p.write_text(text + "\n", encoding="utf-8"))
 
 

@@ -8,6 +8,7 @@ import numpy as np
 from ..solver.result import RunResult
 from .output import save_figure, write_csv, write_json
 from .statistics import force_statistics, lowpass, max_uplift_at_supports
+from ..pantograph import mean_contact_force
 
 QUANTITIES = ("mean_N", "std_N", "stat_max_N", "stat_min_N", "max_N", "min_N", "contact_loss_pct", "uplift_max_mm")
 
@@ -22,7 +23,7 @@ def summarize(result: RunResult) -> dict:
         total = force_statistics(result.time, result.total_force(p.name), result.positions[p.name], section,
                                  cfg.analysis.filter_hz)
         entry = {"name": p.name, "model": p.model.name, "start_m": p.start,
-                 "expected_mean_N": p.model.mean_contact_force(cfg.speed), "stats": total.as_dict()}
+                 "expected_mean_N": mean_contact_force(p.model, cfg.speed), "stats": total.as_dict()}
         if len(strips) > 1:
             entry["strips"] = [{"name": s.strip, "stats": force_statistics(
                 result.time, s.force, result.positions[p.name] + s.x_offset, section,

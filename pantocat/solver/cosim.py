@@ -37,22 +37,24 @@ at the edge of contact loss, 32 % off the monolithic run (docs/cosimulation.md).
 from __future__ import annotations
 
 import time as _time
-from dataclasses import replace
-from pathlib import Path
-from typing import Callable
+from dataclasses import dataclass, replace
 
 import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
-from ..catenary.builder import CatenaryHandles, WireHandles, build_catenary
+from ..catenary.builder import build_catenary
+from ..catenary.cable2d import hermite
+from ..catenary.handles import CatenaryHandles, WireHandles
 from ..catenary.statics import StaticSolution
 from ..config.simulation import ContactLaw, SimulationConfig, SolverSettings
 from ..contact.moving_contact import contact_force
+from ..exudyn_settings import quiet_settings
 from ..pantograph import PantographHandles, StripHandles, build_pantograph
 from .monolithic import dynamic_settings, set_initial_state
 from .result import RunResult, StripSeries
-from .start import divergence_error, static_start, write_solution_to
+from .scaffold import RunScaffold, SignalRecorder
+from .start import StaticStart, static_start
 
 _POS = exu.OutputVariableType.Position
 _VEL = exu.OutputVariableType.Velocity
@@ -100,10 +102,8 @@ class InterfaceElement:
         v = self.v0 + s * (self.v1 - self.v0)
         if not self.hermite:
             return self.y0 + s * (self.y1 - self.y0), v
-        s2, s3 = s * s, s * s * s
-        y = ((2 * s3 - 3 * s2 + 1) * self.y0 + (s3 - 2 * s2 + s) * h * self.d0
-             + (-2 * s3 + 3 * s2) * self.y1 + (s3 - s2) * h * self.d1)
-        return y, v
+        n = hermite(s, h)[0]  # the cable's shape functions, on time
+        return n[0] * self.y0 + n[1] * self.d0 + n[2] * self.y1 + n[3] * self.d1, v
 
 
 def extrapolate_motion(history: list[tuple[float, float, float]], t: float) -> tuple[float, float]:
@@ -115,10 +115,9 @@ def extrapolate_motion(history: list[tuple[float, float, float]], t: float) -> t
         return y1 + v1 * (t - t1), v1
     t0, y0, v0 = history[-2]
     h = t1 - t0
-    s = (t - t0) / h
-    s2, s3 = s * s, s * s * s
-    y = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * h * v0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * h * v1
-    v = (6 * s2 - 6 * s) * (y0 - y1) / h + (3 * s2 - 4 * s + 1) * v0 + (3 * s2 - 2 * s) * v1
+    n, dn, _ = hermite((t - t0) / h, h)  # the cable's shape functions, on time
+    y = n[0] * y0 + n[1] * v0 + n[2] * y1 + n[3] * v1
+    v = (dn[0] * y0 + dn[1] * v0 + dn[2] * y1 + dn[3] * v1) / h
     return y, v
 
 
@@ -219,7 +218,7 @@ class CoupledStrip:
 def mb_settings(solver: SolverSettings, end_time: float) -> exu.SimulationSettings:
     """Explicit DOPRI5 with automatic step size, at most ``mb_max_step``."""
     h = solver.time_step
-    ss = exu.SimulationSettings()
+    ss = quiet_settings()
     ti = ss.timeIntegration
     ti.startTime, ti.endTime = 0.0, end_time
     # the solver's largest step is fixed at initialisation as endTime / numberOfSteps
@@ -230,11 +229,7 @@ def mb_settings(solver: SolverSettings, end_time: float) -> exu.SimulationSettin
     ti.absoluteTolerance = solver.mb_tolerance
     ti.initialStepSize = mb_max_step(solver)
     ti.minimumStepSize = 1e-9
-    ti.verboseMode = 0
-    ss.solution.file.write = False
     ss.solution.sensors.writePeriod = h
-    ss.show.statistics = False  # 1.13 name of displayStatistics
-    ss.show.computationTime = False
     return ss
 
 
@@ -255,15 +250,23 @@ def mb_max_step(solver: SolverSettings) -> float:
     return solver.mb_max_step if solver.mb_max_step is not None else solver.time_step / 4
 
 
-def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | None = None,
-              solution_file: str | Path | None = None, static: StaticSolution | None = None,
-              coupling: str = "strip") -> RunResult:
-    """Run one simulation as an FE-MB co-simulation. Same result as :func:`run_monolithic`;
-    ``solution_file`` (if given) holds the catenary system only. ``static``: a form-found
-    catenary to reuse (it is left unchanged). ``coupling``: how the FE step sees the contact
-    (:data:`COUPLINGS`)."""
-    if coupling not in COUPLINGS:
-        raise ValueError(f"coupling must be one of {COUPLINGS}, not {coupling!r}")
+@dataclass
+class CosimSystems:
+    """The two Exudyn systems of a co-simulation and the strips that couple them."""
+
+    SC: exu.SystemContainer
+    fe: exu.MainSystem
+    mb: exu.MainSystem
+    catenary: CatenaryHandles
+    pantographs: list[PantographHandles]
+    strips: list[CoupledStrip]
+    start: StaticStart
+    keep: list
+    t_build: float
+
+
+def build_cosim(cfg: SimulationConfig, static: StaticSolution | None, coupling: str) -> CosimSystems:
+    """Static start, then the catenary (FE) and the pantographs (MB) in two systems, assembled."""
     start = static_start(cfg, static)
     t1 = _time.perf_counter()
     SC = exu.SystemContainer()
@@ -272,7 +275,7 @@ def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | 
     cat: CatenaryHandles = build_catenary(fe, cfg.catenary, start.static.geometry, start.static.form,
                                           start.static.cw_profile, start.static.mw_profile, n_probes=0)
     set_initial_state(fe, cat, start.static, start.state)
-    keep = list(cat._keep_alive)
+    keep = list(cat.keep_alive)
     pantos: list[PantographHandles] = []
     strips: list[CoupledStrip] = []
     for p, head in zip(cfg.pantographs, start.head_heights):
@@ -284,12 +287,13 @@ def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | 
                                        cfg.speed, cfg.solver.interpolation, coupling))
     fe.Assemble()
     mb.Assemble()
-    t_build = _time.perf_counter() - t1
+    return CosimSystems(SC, fe, mb, cat, pantos, strips, start, keep, _time.perf_counter() - t1)
 
-    h = cfg.solver.time_step
-    end = cfg.duration
-    ss_fe = dynamic_settings(cfg.solver, end)
-    tmp_solution = write_solution_to(ss_fe, solution_file, cfg.output.write_period)
+
+def fe_settings(cfg: SimulationConfig, scaffold: RunScaffold) -> exu.SimulationSettings:
+    """The catenary side: the monolithic solver's settings at a fixed step, a laxer Newton refresh."""
+    ss_fe = dynamic_settings(cfg.solver, cfg.duration)
+    scaffold.write_solution(ss_fe)
     # fixed FE step: a retried (smaller) step would need the MB window redone
     ss_fe.timeIntegration.adaptiveStep = False
     # The contact load is not in the FE Jacobian and (with the fixed-force couplings) jumps between
@@ -298,120 +302,131 @@ def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | 
     # pantograph (3x the monolithic cost), with (0.9, 12) once, at the same tolerance.
     ss_fe.timeIntegration.newton.modifiedNewtonContractivity = 0.9
     ss_fe.timeIntegration.newton.maxModifiedNewtonIterations = 12
-    ss_mb = mb_settings(cfg.solver, end)
-    mb_steps = [0]
+    return ss_fe
 
-    def count_mb_step(mb_, t):
-        mb_steps[0] += 1
+
+class _Coupler:
+    """Steps 2-4 of the scheme after every FE step (see the module docstring), from the FE
+    solver's pre-step function, and what is recorded at the coupling times."""
+
+    def __init__(self, c: CosimSystems, cfg: SimulationConfig, scaffold: RunScaffold):
+        self.c, self.cfg, self.scaffold = c, cfg, scaffold
+        self.h = cfg.solver.time_step
+        self.mb_steps = 0
+        c.mb.SetPreStepUserFunction(self._count_mb_step)
+        self.mb_solver, self.ss_mb, self.mb_method = pantograph_solver(c.mb, cfg.solver, cfg.duration)
+        self.mb_solver.InitializeSolver(c.mb, self.ss_mb)
+        self.hooks = [hk for ph in c.pantographs for hk in ph.pre_step]
+        self.signals = SignalRecorder(c.pantographs)
+        self.support_nodes = [sa.node for sa in c.catenary.steady_arms]
+        self.times: list[float] = []
+        self.uplift: list[np.ndarray] = []
+        self.why, self.t_mb, self.t = "", 0.0, 0.0
+        # action vs reaction at the coupling times: the FE step's load at its end vs the MB side's force
+        self.mismatch = {"sq": 0.0, "n": 0, "max": 0.0}
+
+    def _count_mb_step(self, mb_, t):
+        self.mb_steps += 1
         return True
 
-    mb.SetPreStepUserFunction(count_mb_step)
-    mb_solver, ss_mb, mb_method = pantograph_solver(mb, cfg.solver, end)
-    mb_solver.InitializeSolver(mb, ss_mb)
+    def start(self) -> None:
+        for st in self.c.strips:
+            st.interface.start(0.0, *st.wire_under_strip(self.c.fe, 0.0))
+        self.record(0.0)
 
-    hooks = [hk for ph in pantos for hk in ph.pre_step]
-    signal_values = {ph.name: {k: [] for k in ph.signals} for ph in pantos}
-    lead = max(cfg.pantographs, key=lambda p: p.start)
-    every = max(1, int(0.02 / h))
-    support_nodes = [sa.node for sa in cat.steady_arms]
-    times: list[float] = []
-    uplift: list[np.ndarray] = []
-    status = {"why": "", "t_mb": 0.0, "t": 0.0}
-    # action vs reaction at the coupling times: the FE step's load at its end vs the MB side's force
-    mismatch = {"sq": 0.0, "n": 0, "max": 0.0}
-
-    def record(t: float) -> None:
-        times.append(t)
-        for st in strips:
+    def record(self, t: float) -> None:
+        mb, fe = self.c.mb, self.c.fe
+        self.times.append(t)
+        for st in self.c.strips:
             f, ys = st.contact(mb, t)
             st.previous, st.force = st.force, f
             st.strip_history = st.strip_history[-1:] + [(t, *st.strip_state(mb))]
             st.forces.append(f)
             st.heights.append(ys)
-        for ph in pantos:
-            for k, fn in ph.signals.items():
-                signal_values[ph.name][k].append(fn(mb))
-        uplift.append(np.array([fe.GetNodeOutput(n, exu.OutputVariableType.Displacement)[1]
-                                for n in support_nodes]))
+        self.signals.record(mb)
+        self.uplift.append(np.array([fe.GetNodeOutput(n, exu.OutputVariableType.Displacement)[1]
+                                     for n in self.support_nodes]))
 
-    def mb_window(t_end: float) -> bool:
+    def mb_window(self, t_end: float) -> bool:
         """Steps 2-4 for the FE step that just ended at t_end (the FE state is at t_end)."""
-        t_start = times[-1]
+        fe, mb, h = self.c.fe, self.c.mb, self.h
+        t_start = self.times[-1]
         applied = []
-        for st in strips:
+        for st in self.c.strips:
             y, dydt, v = st.wire_under_strip(fe, t_end)
             st.interface.advance(t_end, y, dydt, v)
             applied.append(st.wire_load_at_step_end(t_end, y, v))
-        for hk in hooks:
+        for hk in self.hooks:
             hk(mb, t_end)
         c0 = _time.perf_counter()
-        mb_solver.it.startTime, mb_solver.it.endTime = t_start, t_end
-        mb_solver.it.numberOfSteps = max(1, int(np.ceil((t_end - t_start) / mb_max_step(cfg.solver) - 1e-9)))
-        ok = mb_solver.SolveSteps(mb, ss_mb)
-        status["t_mb"] += _time.perf_counter() - c0
+        self.mb_solver.it.startTime, self.mb_solver.it.endTime = t_start, t_end
+        self.mb_solver.it.numberOfSteps = max(1, int(np.ceil((t_end - t_start) / mb_max_step(self.cfg.solver) - 1e-9)))
+        ok = self.mb_solver.SolveSteps(mb, self.ss_mb)
+        self.t_mb += _time.perf_counter() - c0
         if not ok or abs(mb.systemData.GetTime() - t_end) > 1e-6 * h:
-            status["why"] = f"the pantograph side ({mb_method}) failed: step size collapsed or no convergence"
+            self.why = f"the pantograph side ({self.mb_method}) failed: step size collapsed or no convergence"
             return False
-        record(t_end)
-        status["t"] = t_end
-        for st, f in zip(strips, applied):
+        self.record(t_end)
+        self.t = t_end
+        for st, f in zip(self.c.strips, applied):
             d = abs(st.force - f)
-            mismatch["sq"] += d * d
-            mismatch["n"] += 1
-            mismatch["max"] = max(mismatch["max"], d)
-        if not all(np.isfinite(st.force) for st in strips):
-            status["why"] = "the contact force is not finite"
+            self.mismatch["sq"] += d * d
+            self.mismatch["n"] += 1
+            self.mismatch["max"] = max(self.mismatch["max"], d)
+        if not all(np.isfinite(st.force) for st in self.c.strips):
+            self.why = "the contact force is not finite"
             return False
         return True
 
-    def fe_pre_step(fe_, t_next):
+    def fe_pre_step(self, fe_, t_next):
         # called before each FE step with t_next = its END time; the FE state is the previous
         # step's end, t_n: finish the coupling of the step that ended there, then load the wire
-        if t_next > times[-1] + 1.5 * h:
-            if not mb_window(t_next - h):
+        if t_next > self.times[-1] + 1.5 * self.h:
+            if not self.mb_window(t_next - self.h):
                 return False
-            n = len(times) - 1
-            if progress is not None and n % every == 0:
-                progress(times[-1], lead.start + cfg.speed * times[-1])
-        for st in strips:
+            self.scaffold.report(len(self.times) - 1, self.times[-1])
+        for st in self.c.strips:
             st.load_wire(fe_, t_next)
         return True
 
-    for st in strips:
-        st.interface.start(0.0, *st.wire_under_strip(fe, 0.0))
-    record(0.0)
-    fe.SetPreStepUserFunction(fe_pre_step)
+    def info(self, fe_solver, coupling: str) -> dict:
+        m = self.mismatch
+        return {"mb_wall_time_s": self.t_mb, "mb_steps": self.mb_steps, "mb_max_step_s": mb_max_step(self.cfg.solver),
+                "mb_method": self.mb_method, "fe_jacobians": int(fe_solver.it.newtonJacobiCount),
+                "interpolation": self.cfg.solver.interpolation, "coupling": coupling,
+                "force_mismatch_rms_N": float(np.sqrt(m["sq"] / max(m["n"], 1))), "force_mismatch_max_N": m["max"]}
+
+
+def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None,
+        coupling: str = "strip") -> RunResult:
+    """Run one simulation as an FE-MB co-simulation. Same result as the monolithic solver; the
+    solution file holds the catenary system only. ``static``: a form-found catenary to reuse (it
+    is left unchanged). ``coupling``: how the FE step sees the contact (:data:`COUPLINGS`)."""
+    if coupling not in COUPLINGS:
+        raise ValueError(f"coupling must be one of {COUPLINGS}, not {coupling!r}")
+    c = build_cosim(cfg, static, coupling)
+    ss_fe = fe_settings(cfg, scaffold)
+    coupler = _Coupler(c, cfg, scaffold)
+    coupler.start()
+    c.fe.SetPreStepUserFunction(coupler.fe_pre_step)
     fe_solver = exu.MainSolverImplicitSecondOrder()
     loop_start = _time.perf_counter()
-    ok = True
-    try:
-        ok = fe_solver.SolveSystem(fe, ss_fe)
-        if ok and not status["why"]:
-            ok = mb_window(fe.systemData.GetTime())  # the last FE step's MB window
-    except Exception as exc:  # Exudyn reports divergence as RuntimeError
-        if "USER FUNCTION" in str(exc):
-            raise  # a bug in our code, not a diverging model
-        ok, status["why"] = False, " ".join(str(exc).split()) or type(exc).__name__
+    outcome = {"ok": True, "why": ""}
+    with scaffold.solving(outcome):
+        outcome["ok"] = fe_solver.SolveSystem(c.fe, ss_fe)
+        if outcome["ok"] and not coupler.why:
+            outcome["ok"] = coupler.mb_window(c.fe.systemData.GetTime())  # the last FE step's MB window
     t_dyn = _time.perf_counter() - loop_start
-    mb_solver.FinalizeSolver(mb, ss_mb)
-    if not ok or status["why"] or abs(times[-1] - end) > 0.5 * h:
-        if tmp_solution is not None:
-            tmp_solution.unlink(missing_ok=True)
-        raise divergence_error(cfg, status["t"], status["why"] or "Newton did not converge on the catenary side")
-    if tmp_solution is not None:
-        tmp_solution.replace(solution_file)
+    coupler.mb_solver.FinalizeSolver(c.mb, coupler.ss_mb)
+    h = cfg.solver.time_step
+    if not outcome["ok"] or coupler.why or abs(coupler.times[-1] - cfg.duration) > 0.5 * h:
+        raise scaffold.diverged(coupler.t, coupler.why or outcome["why"] or "Newton did not converge on the catenary side")
+    scaffold.keep_solution()
 
-    t = np.array(times)
-    up = np.array(uplift) - start.static_support_dy[None, :]
-    positions = {p.name: p.start + cfg.speed * t for p in cfg.pantographs}
+    t = np.array(coupler.times)
+    up = np.array(coupler.uplift) - c.start.static_support_dy[None, :]
     series = [StripSeries(st.pantograph.name, st.strip.name, st.strip.x_offset, np.array(st.forces),
-                          np.array(st.heights)) for st in strips]
-    signals = {k: {n: np.array(v) for n, v in d.items()} for k, d in signal_values.items() if d}
-    info = {"mb_wall_time_s": status["t_mb"], "mb_steps": mb_steps[0], "mb_max_step_s": mb_max_step(cfg.solver),
-            "mb_method": mb_method, "fe_jacobians": int(fe_solver.it.newtonJacobiCount),
-            "interpolation": cfg.solver.interpolation, "coupling": coupling,
-            "force_mismatch_rms_N": float(np.sqrt(mismatch["sq"] / max(mismatch["n"], 1))),
-            "force_mismatch_max_N": mismatch["max"]}
-    return RunResult(cfg, t, positions, series, np.array(cfg.catenary.support_x), up,
-                     {"static": start.wall_time, "build": t_build, "dynamics": t_dyn},
-                     int(fe_solver.it.currentStepIndex), int(fe_solver.it.newtonStepsCount), signals, str(solution_file) if solution_file else None, info)
+                          np.array(st.heights)) for st in c.strips]
+    return scaffold.result(t, series, up, {"static": c.start.wall_time, "build": c.t_build, "dynamics": t_dyn},
+                           int(fe_solver.it.currentStepIndex), int(fe_solver.it.newtonStepsCount),
+                           coupler.signals.arrays(), coupler.info(fe_solver, coupling))

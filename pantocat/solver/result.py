@@ -17,7 +17,7 @@ class StripSeries:
     height: np.ndarray   # m, strip height per recorded step
 
 
-@dataclass
+@dataclass(kw_only=True)
 class RunResult:
     config: SimulationConfig
     time: np.ndarray                       # s

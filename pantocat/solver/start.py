@@ -11,7 +11,7 @@ from ..catenary.linearised import WireTangent, wire_tangent
 from ..catenary.statics import StaticSolution, find_static_equilibrium
 from ..config.simulation import SimulationConfig
 from ..contact.moving_contact import static_penetration
-from ..errors import SolverError
+from ..pantograph import mean_contact_force
 
 
 @dataclass
@@ -34,15 +34,15 @@ def static_start(cfg: SimulationConfig, static: StaticSolution | None = None) ->
 
     loads = []
     for p in cfg.pantographs:
-        f = p.model.mean_contact_force(cfg.speed) / len(p.model.strips)
+        f = mean_contact_force(p.model, cfg.speed) / len(p.model.strips)
         loads += [(p.start + s.x_offset, f) for s in p.model.strips]
     with static.point_loads(loads, "catenary under the pantographs' static force"):
         state = static.node_state()
-        wire_y = [static._cw_y(*static.handles.contact_wire.element_at(x)) for x, _ in loads]
+        wire_y = [static.contact_wire_height(x) for x, _ in loads]
 
     heads, k = [], 0
     for p in cfg.pantographs:
-        f_strip = p.model.mean_contact_force(cfg.speed) / len(p.model.strips)
+        f_strip = mean_contact_force(p.model, cfg.speed) / len(p.model.strips)
         # strips of one pantograph sit at the mean wire height under them
         ys = wire_y[k:k + len(p.model.strips)]
         heads.append(float(np.mean(ys)) + static_penetration(cfg.contact, f_strip))
@@ -56,38 +56,5 @@ def static_tangents(static: StaticSolution, state: dict[int, np.ndarray]) -> dic
     for wire in (static.handles.contact_wire, static.handles.messenger_wire):
         if wire is not None:
             q = np.concatenate([state[n] for n in wire.nodes])
-            out[wire.name] = wire_tangent(static.mbs, wire.nodes, wire.elements, q)
+            out[wire.name] = wire_tangent(static.mbs, wire.nodes, wire.elements, q, wire.cable)
     return out
-
-
-def divergence_error(cfg: SimulationConfig, t_fail: float, why: str) -> SolverError:
-    """A divergence reported the same way by every solver: when, where, what to try."""
-    lead = max(cfg.pantographs, key=lambda p: p.start)
-    h = cfg.solver.time_step
-    x = lead.start + cfg.speed * t_fail
-    span = 1 + int(np.searchsorted(cfg.catenary.support_x, x, side="right")) - 1
-    hint = ""
-    if cfg.solver.mode == "cosim":
-        hint = (f" In co-simulation also try a smaller solver.mb_tolerance (now {cfg.solver.mb_tolerance:g}) "
-                "or solver.mb_max_step.")
-    return SolverError(
-        f"the dynamic solver diverged at t = {t_fail:.4f} s, pantograph '{lead.name}' at x = {x:.1f} m "
-        f"(span {span}) [{why}]. Try a smaller solver.time_step (now {h * 1e3:g} ms), more numerical "
-        f"damping (solver.spectral_radius lower than {cfg.solver.spectral_radius:g}), or a softer "
-        "contact stiffness." + hint)
-
-
-def write_solution_to(ss, solution_file, write_period: float):
-    """Let Exudyn write the viewer's solution file to ``solution_file + '.part'`` (binary, every
-    ``write_period`` s); the caller renames it once the run has finished. Returns that path."""
-    from pathlib import Path
-
-    if solution_file is None:
-        return None
-    tmp = Path(str(solution_file) + ".part")
-    ss.solution.file.write = True
-    ss.solution.file.binary = True
-    ss.solution.file.name = str(tmp)
-    ss.solution.file.writePeriod = write_period
-    ss.solution.file.writeInitialValues = True
-    return tmp

@@ -12,12 +12,11 @@ import numpy as np
 
 from ..config.catenary import CatenaryModel
 from ..config.registry import KINDS
-from ..config.simulation import PantographPlacement, SimulationConfig, fast_solver, load_simulation
+from ..config.simulation import PantographPlacement, SimulationConfig, load_simulation, with_mode
+from .run import simulate
 
 
 def _case(cfg: SimulationConfig, queue) -> None:
-    from .run import simulate
-
     t0 = time.perf_counter()
     try:
         r = simulate(cfg)
@@ -54,13 +53,11 @@ def with_spans(cfg: SimulationConfig, spans: int) -> SimulationConfig:
     return replace(cfg, catenary=cat, analysis=replace(cfg.analysis, section=None), distance=None)
 
 
-SOLVERS = {
-    "exudyn": lambda s: s,  # the reference: Exudyn's monolithic solver, ANCF wires (the default)
-    "fast": fast_solver,    # solver/linear.py
-}
+# the reference (Exudyn's monolithic solver, ANCF wires) and the fast solver
+DEFAULT_SOLVERS = ("monolithic", "fast")
 
 
-def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = tuple(SOLVERS)) -> dict:
+def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEFAULT_SOLVERS) -> dict:
     """All cases for each solver; ``quick`` shortens the runs (for a smoke test, not for the figures)."""
     base = load_simulation(KINDS["study"] / "en50318-300kmh.yaml")
     base = replace(base, output=replace(base.output, solution_file=False))
@@ -75,7 +72,7 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = tup
     if quick:
         cases["en50318_300kmh"] = replace(base, distance=60.0)
         cases["two_pantographs"] = replace(cases["two_pantographs"], distance=60.0)
-    jobs = [(solver, name, replace(cfg, solver=SOLVERS[solver](cfg.solver)))
+    jobs = [(solver, name, replace(cfg, solver=with_mode(cfg.solver, solver)))
             for solver in solvers for name, cfg in cases.items()]
     results: dict[str, dict] = {}
     for i, (solver, name, cfg) in enumerate(jobs):

@@ -10,7 +10,6 @@ Dynamic stiffness K = F/U (N/m, complex); apparent mass M = F/A = -K/w^2 (kg).
 """
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,9 +18,10 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
-from ..config.multibody import MultibodyPantograph
-from ..config.pantograph import LumpedPantograph, load_pantograph
-from ..pantograph import build_pantograph
+from ..config.pantograph import LumpedPantograph, PantographModel
+from ..exudyn_settings import quiet_settings
+from ..pantograph import build_pantograph, kind_of
+from ..pantograph.lumped import chain_matrices
 from ..post.output import save_figure, write_text
 
 DEFAULT_FREQUENCIES = np.geomspace(0.5, 20.0, 40)   # Hz
@@ -45,26 +45,10 @@ class FRFResult:
 
 
 # -- lumped: analytic -------------------------------------------------------------------------
-def lumped_matrices(model: LumpedPantograph) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Mass, damping and stiffness matrices of the chain (head first, the last link to the roof)."""
-    n = len(model.masses)
-    m = np.diag([x.mass for x in model.masses])
-    k = np.zeros((n, n))
-    c = np.zeros((n, n))
-    for i, x in enumerate(model.masses):
-        for mat, val in ((k, x.stiffness), (c, x.damping)):
-            mat[i, i] += val
-            if i + 1 < n:
-                mat[i + 1, i + 1] += val
-                mat[i, i + 1] -= val
-                mat[i + 1, i] -= val
-    return m, c, k
-
-
 def frf_lumped(model: LumpedPantograph, frequencies_hz: np.ndarray | None = None) -> FRFResult:
     """Analytic FRF of a lumped chain with the head displacement imposed (bump stops ignored)."""
     f = np.asarray(DEFAULT_FREQUENCIES if frequencies_hz is None else frequencies_hz, float)
-    m, c, k = lumped_matrices(model)
+    m, c, k = chain_matrices(model)
     w = 2 * np.pi * f[:, None, None]
     z = k[None] + 1j * w * c[None] - w ** 2 * m[None]      # dynamic stiffness matrix per frequency
     resp = {}
@@ -89,31 +73,21 @@ def _harmonic_fit(t: np.ndarray, y: np.ndarray, w: float) -> tuple[complex, floa
     return complex(coef[1], coef[2]), res
 
 
-def _response_points(model: MultibodyPantograph) -> dict[str, tuple[str, np.ndarray]]:
-    """Knee (the joint of that name) and the upper arm's centre of mass, where the model has them."""
-    pts = model.point_map
-    out: dict[str, tuple[str, np.ndarray]] = {}
-    names = [b.name for b in model.bodies]
-    knee = next((j for j in model.joints if j.name == "knee"), None)
-    if knee is not None:
-        body = knee.bodies[1] if knee.bodies[1] in names else knee.bodies[0]
-        out["knee"] = (body, pts[knee.point])
-    if "upper_arm" in names:
-        out["upper_arm"] = ("upper_arm", np.array(model.body("upper_arm").centre_of_mass))
-    return out
+@dataclass
+class _Rig:
+    """A pantograph on a test rig: its strips driven in displacement from the ground, the driving
+    forces and the probe points sensed."""
+
+    mbs: exu.MainSystem
+    drives: list[int]
+    force_sensors: list[int]
+    point_sensors: dict[str, int]
+    reset: list
+    initial: list
+    keep: tuple = ()   # the system container and symbolic functions must outlive the runs
 
 
-def frf_time_domain(model, frequencies_hz: np.ndarray | None = None, *,
-                    amplitude: float = 0.002, head_height: float | None = None, speed: float = 0.0,
-                    fit_periods: int = 3, steps_per_period: int = 50, max_step: float = 0.0025,
-                    settle_time: float = 1.0) -> FRFResult:
-    """FRF by time integration of any pantograph model, built by its own builder into a private
-    Exudyn system, around its static working point, strips driven together. The builder's
-    per-step hooks run (a multibody model's pressure loop and chamber air spring act, set-point
-    for ``speed``)."""
-    f_list = np.asarray(DEFAULT_FREQUENCIES if frequencies_hz is None else frequencies_hz, float)
-    if head_height is None:
-        head_height = model.roof_height + model.nominal_working_height if model.type == "multibody" else 5.3
+def _build_rig(model: PantographModel, head_height: float, speed: float, displacement) -> _Rig:
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     keep: list = []
@@ -126,23 +100,11 @@ def frf_time_domain(model, frequencies_hz: np.ndarray | None = None, *,
               for mk in driven.values()]
     sensors = [mbs.AddSensor(eii.SensorObject(objectNumber=d, outputVariableType=exu.OutputVariableType.Force,
                                               storeInternal=True, writeToFile=False)) for d in drives]
-    point_sensors = {}
-    if model.type == "multibody":
-        built = handles.extra["built"]
-        c0 = {b.name: np.array(b.centre_of_mass) for b in model.bodies}
-        point_sensors = {
-            key: mbs.AddSensor(eii.SensorBody(bodyNumber=built.bodies[body], localPosition=[*(p - c0[body]), 0.0],
-                                              outputVariableType=exu.OutputVariableType.Position,
-                                              storeInternal=True, writeToFile=False))
-            for key, (body, p) in _response_points(model).items()}
-    drive = {"w": 1.0, "ramp": 1.0}
+    point_sensors = {key: mbs.AddSensor(eii.SensorBody(bodyNumber=body, localPosition=local,
+                                                       outputVariableType=exu.OutputVariableType.Position,
+                                                       storeInternal=True, writeToFile=False))
+                     for key, (body, local) in handles.probes.items()}
     hooks = list(handles.pre_step)
-    controller = handles.extra.get("controller")
-    start = dataclasses.asdict(controller) if controller is not None else None
-
-    def displacement(t: float) -> float:
-        ramp = 0.5 * (1 - math.cos(math.pi * t / drive["ramp"])) if t < drive["ramp"] else 1.0
-        return amplitude * ramp * math.sin(drive["w"] * t)
 
     def pre_step(mbs_, t):
         u = displacement(t)
@@ -157,9 +119,50 @@ def frf_time_domain(model, frequencies_hz: np.ndarray | None = None, *,
     sd = mbs.systemData
     init = [sd.GetODE2Coordinates(exu.ConfigurationType.Initial), sd.GetODE2Coordinates_t(exu.ConfigurationType.Initial),
             sd.GetAECoordinates(exu.ConfigurationType.Initial)]
+    return _Rig(mbs, drives, sensors, point_sensors, list(handles.reset), init, (sc, keep))
 
+
+def _rig_settings(t_end: float, dt: float) -> exu.SimulationSettings:
+    ss = quiet_settings()
+    ss.solution.sensors.writePeriod = dt
+    ss.timeIntegration.endTime = t_end
+    ss.timeIntegration.numberOfSteps = int(math.ceil(t_end / dt))
+    ss.timeIntegration.generalizedAlpha.spectralRadius = 0.9
+    return ss
+
+
+def _restart(rig: _Rig) -> None:
+    """Every frequency starts from the static state, the drives at zero, the controllers as built."""
+    sd = rig.mbs.systemData
+    sd.SetODE2Coordinates(rig.initial[0], exu.ConfigurationType.Initial)
+    sd.SetODE2Coordinates_t(rig.initial[1], exu.ConfigurationType.Initial)
+    sd.SetAECoordinates(rig.initial[2], exu.ConfigurationType.Initial)
+    for d in rig.drives:
+        rig.mbs.SetObjectParameter(d, "offset", 0.0)
+    for reset in rig.reset:
+        reset(rig.mbs)
+
+
+def frf_time_domain(model: PantographModel, frequencies_hz: np.ndarray | None = None, *,
+                    amplitude: float = 0.002, head_height: float | None = None, speed: float = 0.0,
+                    fit_periods: int = 3, steps_per_period: int = 50, max_step: float = 0.0025,
+                    settle_time: float = 1.0) -> FRFResult:
+    """FRF by time integration of any pantograph model, built by its own builder into a private
+    Exudyn system, around its static working point, strips driven together. The builder's
+    per-step hooks run (a multibody model's pressure loop and chamber air spring act, set-point
+    for ``speed``)."""
+    f_list = np.asarray(DEFAULT_FREQUENCIES if frequencies_hz is None else frequencies_hz, float)
+    if head_height is None:
+        head_height = kind_of(model).nominal_height(model)
+    drive = {"w": 1.0, "ramp": 1.0}
+
+    def displacement(t: float) -> float:
+        ramp = 0.5 * (1 - math.cos(math.pi * t / drive["ramp"])) if t < drive["ramp"] else 1.0
+        return amplitude * ramp * math.sin(drive["w"] * t)
+
+    rig = _build_rig(model, head_height, speed, displacement)
     kdyn = np.zeros(len(f_list), complex)
-    resp = {k: np.zeros(len(f_list), complex) for k in point_sensors}
+    resp = {k: np.zeros(len(f_list), complex) for k in rig.point_sensors}
     residual = np.zeros(len(f_list))
     for i, fi in enumerate(f_list):
         period = 1.0 / fi
@@ -168,26 +171,9 @@ def frf_time_domain(model, frequencies_hz: np.ndarray | None = None, *,
         dt = min(period / steps_per_period, max_step)
         t_fit0 = drive["ramp"] + max(settle_time, period)
         t_end = t_fit0 + fit_periods * period
-        ss = exu.SimulationSettings()
-        ss.solution.file.write = False
-        ss.solution.sensors.writePeriod = dt
-        ss.timeIntegration.verboseMode = 0
-        ss.show.computationTime = False
-        ss.timeIntegration.endTime = t_end
-        ss.timeIntegration.numberOfSteps = int(math.ceil(t_end / dt))
-        ss.timeIntegration.generalizedAlpha.spectralRadius = 0.9
-        sd.SetODE2Coordinates(init[0], exu.ConfigurationType.Initial)
-        sd.SetODE2Coordinates_t(init[1], exu.ConfigurationType.Initial)
-        sd.SetAECoordinates(init[2], exu.ConfigurationType.Initial)
-        for d in drives:
-            mbs.SetObjectParameter(d, "offset", 0.0)
-        if controller is not None:   # each frequency starts from the same controller state
-            for key, value in start.items():
-                if key != "control":
-                    setattr(controller, key, value)
-            mbs.SetObjectParameter(handles.extra["built"].piston, "stiffness", controller.force)
-        mbs.SolveDynamic(ss)
-        data = [mbs.GetSensorStoredData(s) for s in sensors]
+        _restart(rig)
+        rig.mbs.SolveDynamic(_rig_settings(t_end, dt))
+        data = [rig.mbs.GetSensorStoredData(s) for s in rig.force_sensors]
         t = data[0][:, 0]
         sel = t >= t_fit0 - 1e-12
         # after a dynamic solve the constraint's Force is minus the force it applies to the strip
@@ -196,19 +182,33 @@ def frf_time_domain(model, frequencies_hz: np.ndarray | None = None, *,
         u_ph, _ = _harmonic_fit(t[sel], np.array([displacement(x) for x in t[sel]]), drive["w"])
         kdyn[i] = f_ph / u_ph
         residual[i] = res
-        for key, s in point_sensors.items():
-            d = mbs.GetSensorStoredData(s)
+        for key, s in rig.point_sensors.items():
+            d = rig.mbs.GetSensorStoredData(s)
             p_ph, _ = _harmonic_fit(d[sel, 0], d[sel, 2], drive["w"])
             resp[key][i] = p_ph / u_ph
     return FRFResult(model.name, model.file, f_list, kdyn, resp, amplitude, residual)
 
 
-def frf(model, frequencies_hz: np.ndarray | None = None, **kwargs) -> FRFResult:
+@dataclass(frozen=True)
+class FRFMethod:
+    """How the FRF of a model kind is computed, and whether an equivalent 3-mass chain is worth
+    identifying from it (not for a chain that is one already)."""
+
+    compute: object   # (model, frequencies Hz or None, **options) -> FRFResult
+    identify: bool
+
+
+# per pantograph kind (the ``type`` of its file)
+FRF_METHODS: dict[str, FRFMethod] = {
+    "lumped": FRFMethod(lambda model, f=None, **kw: frf_lumped(model, f), identify=False),
+    "multibody": FRFMethod(frf_time_domain, identify=True),
+}
+
+
+def frf(model: PantographModel, frequencies_hz: np.ndarray | None = None, **kwargs) -> FRFResult:
     """FRF of any pantograph model: multibody by time integration, lumped analytically
     (:func:`frf_time_domain` also runs a lumped chain, e.g. to check the two against each other)."""
-    if getattr(model, "type", "") == "multibody":
-        return frf_time_domain(model, frequencies_hz, **kwargs)
-    return frf_lumped(model, frequencies_hz)
+    return FRF_METHODS[model.type].compute(model, frequencies_hz, **kwargs)
 
 
 # -- files ------------------------------------------------------------------------------------
@@ -262,29 +262,3 @@ def write_frf(result: FRFResult, out_dir: str | Path, stem: str = "frf",
     fig.tight_layout()
     png = save_figure(fig, out / f"{stem}.png", dpi=110)
     return [csv, png]
-
-
-def frf_command(pantograph_path: str, out_dir: str, identify: bool = True) -> dict:
-    """``pantocat frf PANTOGRAPH.yaml --out DIR``: FRF files, and for a multibody model the
-    identified equivalent 3-mass model (``equivalent-3mass.yaml``) with its fit error."""
-    model = load_pantograph(pantograph_path)
-    result = frf(model)
-    out = Path(out_dir)
-    summary: dict = {"pantograph": model.name, "file": str(pantograph_path), "type": model.type,
-                     "frequencies_Hz": [float(result.frequencies[0]), float(result.frequencies[-1])],
-                     "points": len(result.frequencies)}
-    if result.fit_residual is not None:
-        summary["max_force_fit_residual"] = float(np.max(result.fit_residual))
-    compare = None
-    if identify and model.type == "multibody":
-        from .identify import identify_three_mass, write_lumped_yaml  # noqa: PLC0415
-        ident = identify_three_mass(result, model)
-        path = write_lumped_yaml(ident, out / "equivalent-3mass.yaml")
-        compare = frf_lumped(ident.model, result.frequencies)
-        compare = dataclasses.replace(compare, name="equivalent 3-mass")
-        summary.update({"equivalent_yaml": str(path), "fit_error_percent": ident.max_error_percent,
-                        "phase_error_deg": ident.max_phase_error_deg,
-                        "equivalent": ident.parameters})
-    files = write_frf(result, out, compare=compare)
-    summary["files"] = [str(p) for p in files] + ([summary["equivalent_yaml"]] if "equivalent_yaml" in summary else [])
-    return summary

@@ -13,6 +13,7 @@ from scipy.optimize import differential_evolution, minimize
 from ..config.pantograph import LumpedMass, LumpedPantograph, StripModel, load_pantograph
 from .frf import FRFResult, frf_lumped
 from ..post.output import write_text
+from ..pantograph import mean_contact_force
 
 MASS_NAMES = ("head", "frame", "base")
 # search box (log10): masses 0.3-100 kg, stiffnesses 1-1e6 N/m, dampings 0.1-3000 N s/m
@@ -44,7 +45,7 @@ def _errors(x, target: FRFResult, ctx) -> np.ndarray:
 def identify_three_mass(target: FRFResult, source_model, *, seed: int = 1, maxiter: int = 300) -> Identification:
     """Fit a head / frame / base chain to ``|target.dynamic_stiffness|``. ``source_model`` gives
     the static uplift (at the nominal working height, speed 0), aerodynamic coefficients and strips."""
-    uplift = float(source_model.mean_contact_force(0.0))
+    uplift = float(mean_contact_force(source_model, 0.0))
     ctx = (uplift, source_model.aero_v2, source_model.aero_v1, tuple(source_model.strips))
 
     def cost(x):

@@ -2,12 +2,14 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 from pathlib import Path
 from typing import Callable
 
 from ..config.simulation import SimulationConfig
-from ..post.output import write_json
+from ..post.output import plain, write_json
 from ..post.summary import summarize, write_run_outputs
+from ..solver import registry
 from ..solver.result import RunResult
 
 
@@ -32,38 +34,20 @@ def resolved_configuration(cfg: SimulationConfig) -> dict:
 
 def simulate(cfg: SimulationConfig, progress: Callable[[float, float], None] | None = None,
              solution_file: str | Path | None = None) -> RunResult:
-    """Run a simulation with the solver its configuration names."""
-    if cfg.solver.mode == "cosim":
-        from ..solver.cosim import run_cosim
-
-        return run_cosim(cfg, progress=progress, solution_file=solution_file)
-    if cfg.solver.mode == "linear":
-        from ..solver.linear import run_linear
-
-        return run_linear(cfg, progress=progress)
-    from ..solver.monolithic import run_monolithic
-
-    return run_monolithic(cfg, progress=progress, solution_file=solution_file)
+    """Run a simulation with the solver its configuration names (:mod:`pantocat.solver.registry`)."""
+    return registry.simulate(cfg, progress, solution_file)
 
 
 def cached_summary(cfg: SimulationConfig, out: str | Path) -> dict | None:
     """The summary of a finished run of exactly this configuration in ``out``, else None."""
-    import json
-
     out = Path(out)
     try:
         summary = json.loads((out / "summary.json").read_text())
         resolved = json.loads((out / "resolved_config.json").read_text())
     except (OSError, ValueError):
         return None
-    same = json.loads(json.dumps(_plain_json(resolved_configuration(cfg)))) == resolved
+    same = json.loads(json.dumps(plain(resolved_configuration(cfg)))) == resolved
     return summary if same else None
-
-
-def _plain_json(data):
-    from ..post.output import _plain
-
-    return _plain(data)
 
 
 def run_to_folder(cfg: SimulationConfig, out: str | Path,

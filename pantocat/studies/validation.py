@@ -1,13 +1,13 @@
 """Validation studies: simulations checked against acceptance ranges (EN 50318)."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Callable
 
 from ..config.fields import Reader, load_yaml_file
 from ..config.registry import resolve
-from ..config.simulation import SimulationConfig, load_simulation
+from ..config.simulation import SimulationConfig, load_simulation, with_mode
 from ..post.summary import QUANTITIES
 
 UNITS = {"mean_N": "N", "std_N": "N", "stat_max_N": "N", "stat_min_N": "N", "max_N": "N", "min_N": "N",
@@ -60,16 +60,9 @@ def load_validation(path: str | Path) -> ValidationStudy:
 
 
 def with_solver_mode(study: ValidationStudy, mode: str) -> ValidationStudy:
-    """The same study run by another solver (``linear``: the fast solver, tensioned-beam wires)."""
-    from dataclasses import replace
-
-    from ..config.simulation import fast_solver
-
-    def solver(s):
-        return fast_solver(s) if mode == "linear" else replace(s, mode=mode)
-
-    return replace(study, cases=tuple(replace(c, simulation=c.simulation.with_changes(solver=solver(c.simulation.solver)))
-                                      for c in study.cases))
+    """The same study run by another solver (``fast``: the fast solver, tensioned-beam wires)."""
+    return replace(study, cases=tuple(replace(c, simulation=c.simulation.with_changes(
+        solver=with_mode(c.simulation.solver, mode))) for c in study.cases))
 
 
 def check(summary: dict, ranges: dict[str, tuple[float, float]], pantograph: int = 0) -> list[dict]:

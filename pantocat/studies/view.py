@@ -4,29 +4,28 @@ from __future__ import annotations
 from dataclasses import replace
 from pathlib import Path
 
+from exudyn.utilities import LoadSolutionFile
+
 from ..config.simulation import SimulationConfig
 from ..errors import PantocatError
+from ..solver.monolithic import build_monolithic
 
 
 def load_for_viewer(cfg: SimulationConfig, solution_file: str | Path):
     """(SystemContainer, MainSystem, solution) ready for ``exudyn.interactive.SolutionViewer``."""
-    from exudyn.utilities import LoadSolutionFile
-
-    from ..solver.monolithic import build_monolithic
-
     path = Path(solution_file)
     if not path.is_file():
         raise PantocatError(f"{path}: solution file not found (Exudyn runs write DIR/solution.sol; the fast solver, "
-                            "mode: linear, writes none)")
+                            "mode: fast, writes none)")
     # the tensioned-beam wires have nothing to draw; the ANCF model has the same nodes and coordinates
     m = build_monolithic(cfg.with_changes(solver=replace(cfg.solver, wire_model="ancf")))
-    m["mbs"].Assemble()
+    m.mbs.Assemble()
     solution = LoadSolutionFile(str(path), verbose=False)
-    n_model, n_file = m["mbs"].systemData.ODE2Size(), int(solution["columnsExported"][0])
+    n_model, n_file = m.mbs.systemData.ODE2Size(), int(solution["columnsExported"][0])
     if n_model != n_file:
         raise PantocatError(f"{path}: {n_file} coordinates per frame, but '{cfg.file}' builds a system with "
                             f"{n_model}: give the simulation file this solution was made with")
-    return m["SC"], m["mbs"], solution
+    return m.SC, m.mbs, solution
 
 
 def view(cfg: SimulationConfig, solution_file: str | Path) -> None:

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy.linalg import eigh
 
-from pantocat.catenary.builder import WireHandles
+from pantocat.catenary.handles import WireHandles
 from pantocat.catenary.linearised import wire_tangent
 from pantocat.catenary.statics import solve_static, static_settings
 from pantocat.catenary.wire_point import WirePoint

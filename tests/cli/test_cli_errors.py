@@ -32,3 +32,16 @@ def test_negative_mass(tmp_path):
     assert "neg.yaml: steady_arms.mass.value: must be >= 0 kg, got -1 kg" in r.stderr
     assert "Traceback" not in r.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_static_force_command_writes_the_curve_and_refuses_a_bad_speed(tmp_path):
+    r = run_cli("static-force", "generic-highspeed-multibody", "--out", str(tmp_path / "o"), cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert {"static-force.csv", "static-force.png", "linkage.png"} <= {p.name for p in (tmp_path / "o").iterdir()}
+    rows = (tmp_path / "o" / "static-force.csv").read_text().splitlines()[1:]
+    forces = [float(row.split(",")[1]) for row in rows]
+    assert max(forces) / min(forces) - 1 < 0.05  # the cam holds the force flat over the working range
+    bad = run_cli("static-force", "generic-highspeed-multibody", "--speed", "300", "--out", str(tmp_path / "b"),
+                  cwd=tmp_path)
+    assert bad.returncode == 2 and "--speed: '300' needs a unit" in bad.stderr and "Traceback" not in bad.stderr
+    assert not (tmp_path / "b").exists()

@@ -31,11 +31,15 @@ def sim(tmp_path, **changes) -> str:
     ({"solver.time_step": "0 ms"}, "solver.time_step: must be > 0 s"),
     ({"solver.integrator": "euler"}, "solver.integrator: got 'euler'; allowed values: generalized_alpha, newmark"),
     ({"speeed": "300 km/h"}, "unknown key 'speeed'"),
-    ({"solver.mode": "fast"}, "solver.mode: got 'fast'; allowed values: monolithic, cosim, linear"),
-    ({"solver.mode": "linear", "pantographs.0.model": str(MODELS / "pantographs" / "generic-highspeed-multibody.yaml")},
-     "solver.mode: mode 'linear' takes lumped pantographs only; pantograph 'pantograph' is 'multibody'"),
-    ({"solver.mode": "linear", "contact.friction": 0.2}, "solver.mode: mode 'linear' has no along-track motion"),
-    ({"solver.mode": "linear", "solver.wire_model": "ancf"}, "solver.wire_model: mode 'linear' integrates the tensioned-beam"),
+    ({"solver.mode": "explicit"}, "solver.mode: got 'explicit'; allowed values: monolithic, cosim, fast"),
+    ({"solver.mode": "fast", "pantographs.0.model": str(MODELS / "pantographs" / "generic-highspeed-multibody.yaml")},
+     "solver.mode: mode 'fast' takes lumped pantographs only; pantograph 'pantograph' is 'multibody' "
+     "(use mode 'monolithic' or 'cosim')"),
+    ({"solver.mode": "fast", "contact.friction": 0.2}, "solver.mode: mode 'fast' has no along-track motion"),
+    ({"solver.mode": "fast", "solver.wire_model": "ancf"}, "solver.wire_model: mode 'fast' integrates the tensioned_beam"),
+    ({"solver.mode": "linear", "contact.friction": 0.2}, "solver.mode: mode 'fast' has no along-track motion"),
+    ({"solver.mode": "cosim", "solver.wire_model": "tensioned_beam"},
+     "solver.wire_model: mode 'cosim' integrates the ancf wires; use mode 'monolithic' or 'fast' for 'tensioned_beam'"),
     ({"solver.wire_model": "string"}, "solver.wire_model: got 'string'; allowed values: ancf, tensioned_beam"),
 ])
 def test_bad_simulation_input(tmp_path, changes, expected):

@@ -9,7 +9,7 @@ import pytest
 from pantocat.config.multibody import BaseExcitation
 from pantocat.config.pantograph import load_pantograph
 from pantocat.pantograph import build_pantograph
-from pantocat.pantograph.multibody import static_settings
+from pantocat.pantograph.multibody import linkage_static_settings
 from tests.conftest import MODELS
 
 from .wire import add_wire_springs, dynamic_settings
@@ -29,7 +29,7 @@ def _strip_force_curve(model, strokes):
         sc = exu.SystemContainer()
         mbs = sc.AddSystem()
         h = build_pantograph(mbs, model, name="p", x0=0.0, speed=0.0, head_height=5.3, keep=[])
-        built = h.extra["built"]
+        built = h.built
         arm = built.body_nodes[model.actuation.body]
         q_arm = mbs.GetNodeParameter(arm, "initialCoordinates")[2]
         ground = built.ground_coordinate
@@ -39,7 +39,7 @@ def _strip_force_curve(model, strokes):
         holds = [mbs.AddObject(eii.ObjectConnectorCoordinate(markerNumbers=[ground, s.marker], offset=float(u)))
                  for s in h.strips]
         mbs.Assemble()
-        ss = static_settings()
+        ss = linkage_static_settings()
         ss.staticSolver.numberOfLoadSteps = 5
         assert mbs.SolveStatic(ss)
         # static solve: Force is what the hold applies to the strip; the strip pushes with minus that
@@ -64,8 +64,8 @@ def test_car_body_motion_moves_the_base(model):
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     h = build_pantograph(mbs, m, name="p", x0=0.0, speed=0.0, head_height=5.3, keep=[])
-    add_wire_springs(mbs, h, h.extra["static_strip_forces"])
-    base = h.extra["built"].body_nodes[m.base_name]
+    add_wire_springs(mbs, h, h.static_strip_forces)
+    base = h.built.body_nodes[m.base_name]
     rec = []
 
     def pre_step(mbs_, t):

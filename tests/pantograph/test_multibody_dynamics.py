@@ -33,14 +33,14 @@ def test_speed_step_pid_reaches_new_setpoint(model):
     mbs = sc.AddSystem()
     keep: list = []
     h = build_pantograph(mbs, m, name="p", x0=0.0, speed=0.0, head_height=5.3, keep=keep)
-    f0 = h.extra["static_strip_forces"]
+    f0 = h.static_strip_forces
     add_wire_springs(mbs, h, f0, K_WIRE)
     t_step, speed = 0.5, 300 / 3.6
     rec = []
 
     def pre_step(mbs_, t):
-        if t >= t_step and h.extra["controller"].speed != speed:
-            h.extra["set_speed"](mbs_, speed)
+        if t >= t_step and h.controller.speed != speed:
+            h.set_speed(mbs_, speed)
         for hook in h.pre_step:
             hook(mbs_, t)
         contact = sum(fs + K_WIRE * (s.height(mbs_)[0] - 5.3) for s, fs in zip(h.strips, f0))
@@ -78,7 +78,7 @@ def _no_dampers(model):
 
 def _energy(mbs, h, m, f0) -> float:
     """Kinetic + gravity + spring-box + bushing + piston (-F s) + wire-spring energy (J)."""
-    built, layout = h.extra["built"], h.extra["layout"]
+    built, layout = h.built, h.layout
     e = 0.0
     bodies = [(built.body_nodes[b.name], b.mass, b.inertia) for b in m.bodies]
     bodies += [(n, s.mass, s.inertia) for n, s in zip(built.strip_nodes, m.strip_bodies)]
@@ -108,7 +108,7 @@ def test_energy_of_free_vibration(model, dampers):
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     h = build_pantograph(mbs, m, name="p", x0=0.0, speed=0.0, head_height=5.3, keep=[])
-    f0 = h.extra["static_strip_forces"]
+    f0 = h.static_strip_forces
     add_wire_springs(mbs, h, f0, K_WIRE)
     mbs.Assemble()
     e_static = _energy(mbs, h, m, f0)

@@ -8,7 +8,7 @@ from pantocat.config.pantograph import load_pantograph
 from pantocat.config.registry import resolve
 from pantocat.config.simulation import PantographPlacement, load_simulation
 from pantocat.post.summary import summarize
-from pantocat.solver.monolithic import run_monolithic
+from pantocat.solver.registry import simulate
 from tests.conftest import MODELS
 
 
@@ -16,7 +16,7 @@ from tests.conftest import MODELS
 def multibody_run():
     cfg = load_simulation(resolve("en50318-300kmh-multibody", "study"))
     cfg = replace(cfg, output=replace(cfg.output, solution_file=False))
-    res = run_monolithic(cfg)
+    res = simulate(cfg)
     return cfg, res, summarize(res)
 
 
@@ -33,13 +33,13 @@ def test_multibody_study_runs_with_force_balance_and_pressure_at_set_point(multi
 
 @pytest.mark.slow
 def test_identified_three_mass_model_reproduces_the_multibody_sigma(multibody_run, tmp_path):
-    from pantocat.studies.frf import frf_command
+    from pantocat.studies.impedance import frf_command
 
     cfg, _, summary = multibody_run
     frf_command(str(MODELS / "pantographs" / "generic-highspeed-multibody.yaml"), str(tmp_path), identify=True)
     lumped = load_pantograph(tmp_path / "equivalent-3mass.yaml")
     eq = replace(cfg, pantographs=(PantographPlacement("equivalent", lumped, cfg.pantographs[0].start),))
-    sigma_eq = summarize(run_monolithic(eq))["pantographs"][0]["stats"]["std_N"]
+    sigma_eq = summarize(simulate(eq))["pantographs"][0]["stats"]["std_N"]
     sigma_mb = summary["pantographs"][0]["stats"]["std_N"]
     print(f"sigma multibody {sigma_mb:.2f} N, identified 3-mass {sigma_eq:.2f} N")
     assert sigma_eq == pytest.approx(sigma_mb, rel=0.05)

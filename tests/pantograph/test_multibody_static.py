@@ -13,6 +13,7 @@ from pantocat.studies.static_force import flatness, static_force_curve, write_st
 from tests.conftest import MODELS
 
 from .wire import add_wire_springs, dynamic_settings
+from pantocat.pantograph import mean_contact_force
 
 MB_FILE = MODELS / "pantographs" / "generic-highspeed-multibody.yaml"
 
@@ -61,9 +62,9 @@ def test_built_state_is_an_equilibrium_at_speed(model):
     h = build_pantograph(mbs, model, name="p", x0=50.0, speed=speed, head_height=5.3, keep=keep)
     assert [s.coordinate for s in h.strips] == [1, 1]
     assert len({s.node for s in h.strips}) == 2           # two independent strips
-    assert h.mean_force == pytest.approx(model.mean_contact_force(speed), rel=0.01)
-    assert h.mean_force > model.mean_contact_force(0.0) + 0.9 * model.aerodynamic_force(speed)
-    add_wire_springs(mbs, h, h.extra["static_strip_forces"])
+    assert h.mean_force == pytest.approx(mean_contact_force(model, speed), rel=0.01)
+    assert h.mean_force > mean_contact_force(model, 0.0) + 0.9 * model.aerodynamic_force(speed)
+    add_wire_springs(mbs, h, h.static_strip_forces)
     install_pre_step(mbs, [h])
     mbs.Assemble()
     mbs.SolveDynamic(dynamic_settings(0.5, 1e-3))

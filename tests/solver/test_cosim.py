@@ -9,8 +9,10 @@ from pantocat.catenary.statics import find_static_equilibrium
 from pantocat.config.simulation import load_simulation
 from pantocat.errors import SolverError
 from pantocat.post.compare import force_difference_rms, statistics_table
-from pantocat.solver.cosim import InterfaceElement, extrapolate_motion, run_cosim
-from pantocat.solver.monolithic import run_monolithic
+from pantocat.solver import cosim as cosim_solver
+from pantocat.solver.cosim import InterfaceElement, extrapolate_motion
+from pantocat.solver.registry import simulate
+from pantocat.solver.scaffold import RunScaffold
 from pantocat.studies.run import run_to_folder
 from tests.conftest import STUDIES
 
@@ -77,7 +79,8 @@ def test_strip_prediction_is_exact_for_a_cubic_motion():
 
 def test_unknown_coupling_is_refused_before_any_work():
     with pytest.raises(ValueError, match="coupling"):
-        run_cosim(load_simulation(COSIM_FILE), coupling="jacobi")
+        cfg = load_simulation(COSIM_FILE)
+        cosim_solver.run(cfg, RunScaffold(cfg), coupling="jacobi")
 
 
 # -- the two-pantograph benchmark: monolithic vs co-simulation ------------------------------
@@ -89,12 +92,12 @@ def static55():
 
 @pytest.fixture(scope="module")
 def monolithic55(static55):
-    return run_monolithic(no_files(load_simulation(MONO_FILE)), static=static55)
+    return simulate(no_files(load_simulation(MONO_FILE)), static=static55)
 
 
 @pytest.fixture(scope="module")
 def cosim55(static55):
-    return run_cosim(no_files(load_simulation(COSIM_FILE)), static=static55)
+    return simulate(no_files(load_simulation(COSIM_FILE)), static=static55)
 
 
 @pytest.mark.slow
@@ -130,13 +133,13 @@ def short55(static55):
 
 @pytest.fixture(scope="module")
 def short_cosim_1ms(short55, static55):
-    return run_cosim(with_solver(short55, mode="cosim"), static=static55)
+    return simulate(with_solver(short55, mode="cosim"), static=static55)
 
 
 def test_cosim_error_falls_when_the_fe_step_is_halved(short55, static55, short_cosim_1ms):
     h = short55.solver.time_step
-    reference = run_monolithic(with_solver(short55, time_step=h / 4), static=static55)
-    half = run_cosim(with_solver(short55, mode="cosim", time_step=h / 2), static=static55)
+    reference = simulate(with_solver(short55, time_step=h / 4), static=static55)
+    half = simulate(with_solver(short55, mode="cosim", time_step=h / 2), static=static55)
     e_h, e_h2 = force_difference_rms(short_cosim_1ms, reference), force_difference_rms(half, reference)
     print(f"\nRMS of the 20 Hz filtered force difference to monolithic at h/4: h {e_h:.3f} N, h/2 {e_h2:.3f} N, "
           f"observed order {np.log2(e_h / e_h2):.2f}")
@@ -145,14 +148,15 @@ def test_cosim_error_falls_when_the_fe_step_is_halved(short55, static55, short_c
 
 @pytest.fixture(scope="module")
 def short_mono_1ms(short55, static55):
-    return run_monolithic(short55, static=static55)
+    return simulate(short55, static=static55)
 
 
 def test_contact_law_in_the_fe_step_couples_closer_than_a_predicted_force(short55, static55, short_cosim_1ms,
                                                                            short_mono_1ms):
     """Coupling error = co-simulation vs monolithic at the same h: the "strip" coupling (contact law
     in the FE Newton loop, strip motion predicted) against the fixed, extrapolated force."""
-    force = run_cosim(with_solver(short55, mode="cosim"), static=static55, coupling="force")
+    force_cfg = with_solver(short55, mode="cosim")
+    force = cosim_solver.run(force_cfg, RunScaffold(force_cfg), static55, coupling="force")
     e_strip = force_difference_rms(short_cosim_1ms, short_mono_1ms)
     e_force = force_difference_rms(force, short_mono_1ms)
     info = short_cosim_1ms.info
@@ -165,7 +169,7 @@ def test_contact_law_in_the_fe_step_couples_closer_than_a_predicted_force(short5
 
 
 def test_linear_and_hermite_interpolation_both_run_close_to_each_other(short55, static55, short_cosim_1ms):
-    linear = run_cosim(with_solver(short55, mode="cosim", interpolation="linear"), static=static55)
+    linear = simulate(with_solver(short55, mode="cosim", interpolation="linear"), static=static55)
     diff = force_difference_rms(linear, short_cosim_1ms)
     mean = float(np.mean(short_cosim_1ms.total_force("leading")))
     print(f"\nlinear vs Hermite interface: RMS filtered force difference {diff:.4f} N (mean force {mean:.0f} N)")
@@ -189,14 +193,12 @@ def test_a_diverging_cosim_names_time_position_and_what_to_try(short55, static55
     cfg = replace(with_solver(short55, mode="cosim", time_step=0.02),
                   contact=replace(short55.contact, stiffness=2e6))
     with pytest.raises(SolverError, match=r"diverged at t = .* x = .* m .*time_step"):
-        run_cosim(cfg, static=static55)
+        simulate(cfg, static=static55)
 
 
 @pytest.mark.slow
 def test_multibody_pantograph_cosim_follows_the_monolithic_run():
     """The linkage has joints: the MB side falls back to implicit sub-steps and still agrees."""
-    import pantocat.solver.cosim as cosim
-    import pantocat.solver.monolithic as mono
     from pantocat.config.pantograph import load_pantograph
     from pantocat.config.simulation import PantographPlacement
     from tests.conftest import MODELS
@@ -205,8 +207,8 @@ def test_multibody_pantograph_cosim_follows_the_monolithic_run():
     cfg = replace(no_files(load_simulation(MONO_FILE)), pantographs=(PantographPlacement("mb", model, 210.0),),
                   distance=20.0)
     static = find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=2)
-    m = mono.run_monolithic(cfg, static=static)
-    c = cosim.run_cosim(with_solver(cfg, mode="cosim"), static=static)
+    m = simulate(cfg, static=static)
+    c = simulate(with_solver(cfg, mode="cosim"), static=static)
     diff = force_difference_rms(c, m)
     mean = float(np.mean(m.total_force("mb")))
     print(f"\nmultibody: MB side {c.info['mb_method']}, RMS filtered difference {diff:.2f} N, "

@@ -9,8 +9,9 @@ from pantocat.config.catenary import load_catenary
 from pantocat.config.pantograph import LumpedMass, LumpedPantograph, StripModel
 from pantocat.config.simulation import PantographPlacement, SimulationConfig, load_simulation
 from pantocat.post.summary import summarize
-from pantocat.solver.monolithic import run_monolithic
+from pantocat.solver.registry import simulate
 from tests.conftest import MODELS, STUDIES
+from pantocat.pantograph import mean_contact_force
 
 
 def no_files(cfg: SimulationConfig) -> SimulationConfig:
@@ -25,7 +26,7 @@ def test_slow_constant_force_lifts_the_wire_by_its_static_elasticity():
     x_mid = cat.support_x[3] + 15.0
     cfg = SimulationConfig("quasi-static", "test", cat, (PantographPlacement("p", soft, x_mid - 3.0),),
                            speed=2.0, distance=3.0)
-    r = run_monolithic(no_files(cfg))
+    r = simulate(no_files(cfg))
     static = find_static_equilibrium(cat)
     uplift_static = static.uplift_under_force(x_mid, 100.0)
     uplift_dynamic = r.strips[0].height[-1] - static.wire_dy("contact_wire")[np.argmin(np.abs(static.geometry.node_x - x_mid))]
@@ -38,14 +39,14 @@ def test_slow_constant_force_lifts_the_wire_by_its_static_elasticity():
 @pytest.fixture(scope="module")
 def en50318_300():
     cfg = no_files(load_simulation(STUDIES / "en50318-300kmh.yaml"))
-    return cfg, summarize(run_monolithic(cfg))
+    return cfg, summarize(simulate(cfg))
 
 
 @pytest.mark.slow
 def test_halving_the_time_step_changes_sigma_by_less_than_2_percent(en50318_300):
     cfg, coarse = en50318_300
     fine_cfg = replace(cfg, solver=replace(cfg.solver, time_step=cfg.solver.time_step / 2))
-    fine = summarize(run_monolithic(fine_cfg))
+    fine = summarize(simulate(fine_cfg))
     s0, s1 = coarse["pantographs"][0]["stats"], fine["pantographs"][0]["stats"]
     print(f"sigma {s0['std_N']:.3f} N at {cfg.solver.time_step * 1e3:g} ms, {s1['std_N']:.3f} N at half the step")
     assert s1["std_N"] == pytest.approx(s0["std_N"], rel=0.02)
@@ -57,9 +58,9 @@ def test_two_pantographs_200m_apart_on_the_55m_line():
     """Shipped study: both run, plausible statistics, and the trailing pantograph, riding on the
     waves the leading one leaves, sees the larger standard deviation."""
     cfg = no_files(load_simulation(STUDIES / "benchmark55-two-pantographs.yaml"))
-    s = summarize(run_monolithic(cfg))
+    s = summarize(simulate(cfg))
     lead, trail = (next(p for p in s["pantographs"] if p["name"] == n)["stats"] for n in ("leading", "trailing"))
-    expected = cfg.pantographs[0].model.mean_contact_force(cfg.speed)
+    expected = mean_contact_force(cfg.pantographs[0].model, cfg.speed)
     for st in (lead, trail):
         assert st["mean_N"] == pytest.approx(expected, rel=0.02)   # force balance, each pantograph
         assert 0.05 * expected < st["std_N"] < 0.6 * expected      # neither rigid nor chaotic

@@ -10,7 +10,7 @@ from pantocat.studies.benchmark import benchmark
 def test_quick_benchmark_reports_every_case():
     r = benchmark(quick=True)
     names = {"en50318_300kmh", "spans_5", "spans_10", "spans_20", "two_pantographs"}
-    assert set(r["cases"]) == {f"{s}/{n}" for s in ("exudyn", "fast") for n in names}
+    assert set(r["cases"]) == {f"{s}/{n}" for s in ("monolithic", "fast") for n in names}
     for name, c in r["cases"].items():
         assert "error" not in c, (name, c)
         assert c["rtf"] == pytest.approx(c["wall_s"] / c["simulated_s"])
@@ -19,4 +19,4 @@ def test_quick_benchmark_reports_every_case():
     assert all(math.isfinite(e) for e in r["cost_exponent_5_to_20_spans"].values())
     # the fast solver runs the same physics: the same mean force within 1 %
     for n in names:
-        assert r["cases"][f"fast/{n}"]["mean_force_N"] == pytest.approx(r["cases"][f"exudyn/{n}"]["mean_force_N"], rel=0.01)
+        assert r["cases"][f"fast/{n}"]["mean_force_N"] == pytest.approx(r["cases"][f"monolithic/{n}"]["mean_force_N"], rel=0.01)

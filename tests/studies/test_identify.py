@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from pantocat.config.pantograph import LumpedPantograph, load_pantograph
-from pantocat.studies.frf import frf_command, frf_lumped
+from pantocat.studies.frf import frf_lumped
+from pantocat.studies.impedance import frf_command
 from tests.conftest import MODELS
 
 MB_FILE = MODELS / "pantographs" / "generic-highspeed-multibody.yaml"

@@ -8,33 +8,31 @@ marker must go.
 import pytest
 
 from pantocat.config.registry import resolve
-from pantocat.config.simulation import fast_solver
+from pantocat.config.simulation import with_mode
 from pantocat.post.summary import summarize
 from pantocat.studies.validation import check, load_validation
 
 STUDY = load_validation(resolve("validation-en50318", "study"))
 
 # (solver, speed, quantity) -> measured value at the default settings, where it misses the range
-# (see docs/validation.md). "exudyn": the monolithic solver with ANCF wires (the default); "fast":
-# mode linear, tensioned-beam wires.
+# (see docs/validation.md). "monolithic": Exudyn's monolithic solver with ANCF wires (the default);
+# "fast": the fast solver, tensioned-beam wires.
 KNOWN_MISSES: dict[tuple[str, int, str], str] = {
-    ("exudyn", 300, "min_N"): "actual minimum 21.6 N at 300 km/h against 30-55 N: one near-loss event between "
+    ("monolithic", 300, "min_N"): "actual minimum 21.6 N at 300 km/h against 30-55 N: one near-loss event between "
                               "two droppers at x = 260.7 m (raw force down to 3 N); the value is not converged in "
                               "the time step (32.1 N at 0.5 ms) - see docs/validation.md",
     ("fast", 300, "min_N"): "actual minimum 22.7 N against 30-55 N: the same near-loss event as the ANCF model",
     ("fast", 250, "uplift_max_mm"): "uplift 55.3 mm against 48-55 mm: the tensioned-beam wires lift 0.7 mm more "
                                     "than the ANCF wires (54.6 mm) - see docs/validation.md",
 }
-SOLVERS = ("exudyn", "fast")
+SOLVERS = ("monolithic", "fast")
 
 
 def _configuration(cfg, solver: str):
     from dataclasses import replace
 
     cfg = replace(cfg, output=replace(cfg.output, solution_file=False))
-    if solver == "fast":
-        cfg = replace(cfg, solver=fast_solver(cfg.solver))
-    return cfg
+    return replace(cfg, solver=with_mode(cfg.solver, solver))
 
 
 @pytest.fixture(scope="module")
@@ -69,7 +67,7 @@ def test_fast_solver_statistics_close_to_the_ancf_model(summaries, speed):
     """The tensioned-beam model (fast solver) against the ANCF wires (Exudyn): mean and sigma within
     1 % at 300 km/h (the performance issue's criterion), within 2 % at every speed."""
     fast = summaries["fast", speed]["pantographs"][0]["stats"]
-    ref = summaries["exudyn", speed]["pantographs"][0]["stats"]
+    ref = summaries["monolithic", speed]["pantographs"][0]["stats"]
     limit = 0.01 if speed == 300 else 0.02
     for q in ("mean_N", "std_N"):
         assert fast[q] == pytest.approx(ref[q], rel=limit), (q, fast[q], ref[q])

@@ -1,19 +1,22 @@
-"""The fast solver (mode: linear) against Exudyn's monolithic solver on the same tensioned-beam model."""
+"""The fast solver (mode: fast) against Exudyn's monolithic solver on the same tensioned-beam model."""
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from pantocat.catenary.statics import find_static_equilibrium
-from pantocat.config.simulation import fast_solver, load_simulation
+from pantocat.config.simulation import load_simulation, with_mode
 from pantocat.post.compare import force_difference_rms, statistics_table
-from pantocat.solver.linear import run_linear
-from pantocat.solver.monolithic import run_monolithic
+from pantocat.solver.registry import simulate
 from tests.conftest import STUDIES
 
 
 def with_solver(cfg, **kw):
     return replace(cfg, solver=replace(cfg.solver, **kw))
+
+
+def fast(cfg, **kw):
+    return replace(cfg, solver=replace(with_mode(cfg.solver, "fast"), **kw))
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +31,7 @@ def case():
 @pytest.fixture(scope="module")
 def linear(case):
     cfg, static = case
-    return run_linear(replace(cfg, solver=fast_solver(cfg.solver)), static=static)
+    return simulate(replace(cfg, solver=with_mode(cfg.solver, "fast")), static=static)
 
 
 def test_linear_solver_reproduces_exudyn_on_the_same_model(case, linear):
@@ -37,7 +40,7 @@ def test_linear_solver_reproduces_exudyn_on_the_same_model(case, linear):
     state under the pantograph, the fast solver about the unloaded state with the pantograph's
     force applied to the linear model (measured: 0.21 N RMS on 115 N, mean +0.05 %, sigma -0.03 %)."""
     cfg, static = case
-    exudyn = run_monolithic(with_solver(cfg, wire_model="tensioned_beam"), static=static)
+    exudyn = simulate(with_solver(cfg, wire_model="tensioned_beam"), static=static)
     rms = force_difference_rms(linear, exudyn)
     mean = float(np.mean(exudyn.total_force("pantograph")))
     rows = {r["quantity"]: r for r in statistics_table(linear, exudyn)}
@@ -66,7 +69,7 @@ def test_linear_solver_error_falls_with_the_time_step(case):
     cfg, static = case
     cfg = replace(cfg, distance=40.0)
     h = cfg.solver.time_step
-    runs = {k: run_linear(with_solver(cfg, mode="linear", time_step=h / k), static=static) for k in (1, 2, 4, 16)}
+    runs = {k: simulate(fast(cfg, time_step=h / k), static=static) for k in (1, 2, 4, 16)}
     e = [force_difference_rms(runs[k], runs[16]) for k in (1, 2, 4)]
     print(f"\nRMS error of the 20 Hz force against h/16: h {e[0]:.3f} N, h/2 {e[1]:.3f} N, h/4 {e[2]:.3f} N")
     assert e[0] > e[1] > e[2]
@@ -77,15 +80,15 @@ def test_linear_solver_keeps_the_static_state_at_rest(case):
     """The start state is an exact equilibrium of the linear model: at 1 um/s (0.2 s) the contact
     force and the wire at the supports do not move."""
     cfg, static = case
-    slow = replace(with_solver(cfg, mode="linear"), speed=1e-6, distance=2e-7)
-    r = run_linear(slow, static=static)
+    slow = replace(fast(cfg), speed=1e-6, distance=2e-7)
+    r = simulate(slow, static=static)
     f = r.total_force("pantograph")
     assert np.max(np.abs(f - f[0])) < 1e-6 * abs(f[0])
     assert np.max(np.abs(r.support_uplift - r.support_uplift[0])) < 1e-9
 
 
 def test_fast_study_runs_through_the_run_pipeline(tmp_path):
-    """studies/en50318-300kmh-fast.yaml is the default case with `mode: linear` (and its name); it
+    """studies/en50318-300kmh-fast.yaml is the default case with `mode: fast` (and its name); it
     writes the run files, no viewer file (and removes a stale one), over a shortened run."""
     import json
 
@@ -94,7 +97,7 @@ def test_fast_study_runs_through_the_run_pipeline(tmp_path):
     from pantocat.studies.run import run_to_folder
 
     fast, default = (yaml.safe_load((STUDIES / f).read_text()) for f in ("en50318-300kmh-fast.yaml", "en50318-300kmh.yaml"))
-    assert fast["solver"].pop("mode") == "linear" and fast.pop("name") != default.pop("name")
+    assert fast["solver"].pop("mode") == "fast" and fast.pop("name") != default.pop("name")
     assert fast == default
     cfg = load_simulation(STUDIES / "en50318-300kmh-fast.yaml")
     cfg = replace(cfg, distance=60.0, analysis=replace(cfg.analysis, section=(20.0, 68.0)))

@@ -1,0 +1,70 @@
+"""The solvers pantocat has, as data: their names (``solver: mode:`` in simulation files, ``--mode``
+of ``pantocat validate``, ``--solver`` of ``pantocat bench``) and which configurations each accepts.
+
+The implementation of a solver is the module named here (``pantocat.solver.registry`` imports it
+when a run asks for it); it provides ``run(cfg, scaffold, static) -> RunResult``. Adding a solver
+is that module plus one entry in :data:`SOLVERS`.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+WIRE_MODELS = ("ancf", "tensioned_beam")
+
+
+@dataclass(frozen=True)
+class SolverSpec:
+    name: str
+    module: str                                   # implementation: pantocat.solver.<name>
+    summary: str
+    pantograph_types: tuple[str, ...] | None = None   # None: every pantograph kind
+    friction: bool = True                         # can it carry contact friction (along-track motion)?
+    wire_models: tuple[str, ...] = WIRE_MODELS    # dynamic wire models it integrates
+    default_wire_model: str = "ancf"
+    solution_file: bool = True                    # does it write Exudyn's solution file for the viewer?
+
+    def problems(self, pantographs, contact, wire_model: str) -> list[tuple[str, str]]:
+        """Why this solver cannot run these pantographs (placements), this contact law and wire
+        model, as (key under ``solver``, message); empty when it can."""
+        out = []
+        if self.pantograph_types is not None:
+            allowed = ", ".join(self.pantograph_types)
+            out += [("mode", f"mode '{self.name}' takes {allowed} pantographs only; pantograph '{pl.name}' is "
+                             f"'{pl.model.type}' (use mode {_others(self, pl.model.type)})")
+                    for pl in pantographs if pl.model is not None and pl.model.type not in self.pantograph_types]
+        if contact.friction and not self.friction:
+            out.append(("mode", f"mode '{self.name}' has no along-track motion, so no contact friction; set "
+                                f"contact.friction to 0 or use mode {_others(self, None)}"))
+        if wire_model not in self.wire_models:
+            out.append(("wire_model", f"mode '{self.name}' integrates the {' or '.join(self.wire_models)} wires; use "
+                                      f"mode {_others(self, None, wire_model)} for '{wire_model}'"))
+        return out
+
+    def settings_wire_model(self, wire_model: str) -> str:
+        """The wire model a run with this solver uses when the settings name ``wire_model``."""
+        return wire_model if wire_model in self.wire_models else self.default_wire_model
+
+
+def _others(spec: SolverSpec, pantograph_type: str | None, wire_model: str | None = None) -> str:
+    names = [s.name for s in SOLVERS.values() if s is not spec
+             and (pantograph_type is None or s.pantograph_types is None or pantograph_type in s.pantograph_types)
+             and (wire_model is None or wire_model in s.wire_models)]
+    return " or ".join(f"'{n}'" for n in names) or "(none)"
+
+
+SOLVERS: dict[str, SolverSpec] = {
+    "monolithic": SolverSpec(
+        "monolithic", "pantocat.solver.monolithic",
+        "Exudyn, catenary, pantographs and contacts in one system; ANCF or tensioned-beam wires, any pantograph"),
+    "cosim": SolverSpec(
+        "cosim", "pantocat.solver.cosim",
+        "FE-MB co-simulation: catenary and pantographs in two Exudyn systems (docs/cosimulation.md)",
+        wire_models=("ancf",)),
+    "fast": SolverSpec(
+        "fast", "pantocat.solver.fast",
+        "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",
+        pantograph_types=("lumped",), friction=False, wire_models=("tensioned_beam",),
+        default_wire_model="tensioned_beam", solution_file=False),
+}
+# names files written before a solver was renamed may still use
+ALIASES = {"linear": "fast"}

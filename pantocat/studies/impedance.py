@@ -1,0 +1,37 @@
+"""``pantocat frf``: the dynamic impedance of a pantograph at its strips written to files, and for a
+model that is not a lumped chain already, the identified equivalent 3-mass model."""
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+
+from ..config.pantograph import load_pantograph
+from .frf import FRF_METHODS, frf, frf_lumped, write_frf
+from .identify import identify_three_mass, write_lumped_yaml
+
+
+def frf_command(pantograph_path: str, out_dir: str, identify: bool = True) -> dict:
+    """``pantocat frf PANTOGRAPH.yaml --out DIR``: FRF files, and for a multibody model the
+    identified equivalent 3-mass model (``equivalent-3mass.yaml``) with its fit error."""
+    model = load_pantograph(pantograph_path)
+    result = frf(model)
+    out = Path(out_dir)
+    summary: dict = {"pantograph": model.name, "file": str(pantograph_path), "type": model.type,
+                     "frequencies_Hz": [float(result.frequencies[0]), float(result.frequencies[-1])],
+                     "points": len(result.frequencies)}
+    if result.fit_residual is not None:
+        summary["max_force_fit_residual"] = float(np.max(result.fit_residual))
+    compare = None
+    if identify and FRF_METHODS[model.type].identify:
+        ident = identify_three_mass(result, model)
+        path = write_lumped_yaml(ident, out / "equivalent-3mass.yaml")
+        compare = frf_lumped(ident.model, result.frequencies)
+        compare = dataclasses.replace(compare, name="equivalent 3-mass")
+        summary.update({"equivalent_yaml": str(path), "fit_error_percent": ident.max_error_percent,
+                        "phase_error_deg": ident.max_phase_error_deg,
+                        "equivalent": ident.parameters})
+    files = write_frf(result, out, compare=compare)
+    summary["files"] = [str(p) for p in files] + ([summary["equivalent_yaml"]] if "equivalent_yaml" in summary else [])
+    return summary

@@ -1,0 +1,139 @@
+"""The package's shape, checked on its source: no import cycle (module level or inside functions,
+the CLI's lazy imports aside), the layers import downwards only, no function longer than a screen
+or two. These are the seams docs/architecture.md describes."""
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[2] / "pantocat"
+# lowest first: a layer may import its own and lower layers only
+LAYERS = ["errors|units|exudyn_settings", "config", "catenary|pantograph|contact", "solver", "post", "studies", "cli"]
+MAX_LINES = 80
+
+
+def _module_name(path: Path) -> str:
+    rel = path.relative_to(PACKAGE.parent).with_suffix("")
+    parts = list(rel.parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+def _modules() -> dict[str, Path]:
+    return {_module_name(p): p for p in sorted(PACKAGE.rglob("*.py"))}
+
+
+def _imports(name: str, path: Path, modules: set[str]) -> set[str]:
+    """pantocat modules that ``name`` imports anywhere in its body (``from . import x`` is an
+    import of the submodule x, not of the package's own ``__init__``)."""
+    tree = ast.parse(path.read_text())
+    package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[:len(base) - node.level + 1]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            subs = [f"{mod}.{a.name}" for a in node.names if f"{mod}.{a.name}" in modules]
+            targets = subs if len(subs) == len(node.names) else [mod] + subs
+        elif isinstance(node, ast.Import):
+            targets = [a.name for a in node.names]
+        else:
+            continue
+        out.update(t for t in targets if t.startswith("pantocat"))
+    return out
+
+
+def import_graph() -> dict[str, set[str]]:
+    mods = _modules()
+    graph = {}
+    for name, path in mods.items():
+        if name == "pantocat.cli":
+            graph[name] = set()  # the CLI imports lazily, per command: it sits on top of everything
+            continue
+        graph[name] = {t for t in _imports(name, path, set(mods)) if t in mods and t != name}
+    return graph
+
+
+def _layer(module: str) -> int:
+    top = module.split(".")[1] if "." in module else ""
+    for i, layer in enumerate(LAYERS):
+        if top in layer.split("|"):
+            return i
+    return -1  # pantocat/__init__, __main__
+
+
+def test_no_import_cycle():
+    graph = import_graph()
+    state: dict[str, int] = {}
+    stack: list[str] = []
+    cycles = []
+
+    def visit(m: str) -> None:
+        state[m] = 1
+        stack.append(m)
+        for n in sorted(graph[m]):
+            if state.get(n) == 1:
+                cycles.append(stack[stack.index(n):] + [n])
+            elif n not in state:
+                visit(n)
+        stack.pop()
+        state[m] = 2
+
+    for m in sorted(graph):
+        if m not in state:
+            visit(m)
+    assert not cycles, "import cycles:\n" + "\n".join(" -> ".join(c) for c in cycles)
+
+
+def test_layers_import_downwards_only():
+    bad = [f"{m} ({LAYERS[_layer(m)]}) imports {n} ({LAYERS[_layer(n)]})"
+           for m, deps in import_graph().items() for n in deps
+           if _layer(m) >= 0 and _layer(n) >= 0 and _layer(n) > _layer(m)]
+    assert not bad, "\n".join(bad)
+
+
+def test_builders_do_not_import_each_other_across_kinds():
+    """Catenary, pantograph and contact builders are siblings; contact may read both."""
+    bad = [f"{m} imports {n}" for m, deps in import_graph().items() for n in deps
+           if m.split(".")[1:2] == ["catenary"] and n.split(".")[1:2] in (["pantograph"], ["contact"])
+           or m.split(".")[1:2] == ["pantograph"] and n.split(".")[1:2] in (["catenary"], ["contact"])]
+    assert not bad, "\n".join(bad)
+
+
+def long_functions() -> list[str]:
+    out = []
+    for name, path in _modules().items():
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                n = node.end_lineno - node.lineno + 1
+                if n > MAX_LINES:
+                    out.append(f"{name}.{node.name}: {n} lines")
+    return out
+
+
+def test_no_function_longer_than_a_screen_or_two():
+    assert not long_functions(), "\n".join(long_functions())
+
+
+def test_the_checker_sees_cycles_and_long_functions(tmp_path, monkeypatch):
+    """The checks above would fail on a cycle and on a long function (they are not vacuous)."""
+    pkg = tmp_path / "pantocat"
+    (pkg / "config").mkdir(parents=True)
+    (pkg / "solver").mkdir()
+    for d in (pkg, pkg / "config", pkg / "solver"):
+        (d / "__init__.py").write_text("")
+    (pkg / "config" / "a.py").write_text("from ..solver import b\n")
+    (pkg / "solver" / "b.py").write_text("def f():\n    from ..config import a\n" + "    x = 1\n" * 90)
+    monkeypatch.setattr(__import__(__name__, fromlist=["PACKAGE"]), "PACKAGE", pkg)
+    with pytest.raises(AssertionError, match="cycles"):
+        test_no_import_cycle()
+    with pytest.raises(AssertionError, match="imports pantocat.solver"):
+        test_layers_import_downwards_only()
+    assert long_functions() == ["pantocat.solver.b.f: 92 lines"]

@@ -1,0 +1,44 @@
+"""The scripts behind the figures in docs/ run end to end (``--quick``: a short stretch; the
+figures in the docs come from their full runs)."""
+import json
+import re
+import subprocess
+import sys
+
+import pytest
+
+from tests.conftest import ROOT
+
+SCRIPTS = ROOT / "docs" / "scripts"
+
+
+def run_script(name: str, *args: str, cwd) -> str:
+    env = {"PYTHONPATH": str(ROOT), "MPLBACKEND": "Agg", "EXUDYN_SUPPRESS_UI_WINDOW_OPEN": "1", "PATH": "/usr/bin:/bin"}
+    done = subprocess.run([sys.executable, str(SCRIPTS / name), *args, "--quick"], cwd=cwd, env=env,
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return done.stdout
+
+
+def test_fast_vs_ancf_script_compares_the_two_solvers(tmp_path):
+    out = run_script("fast_vs_ancf.py", str(tmp_path / "fig.png"), cwd=tmp_path)
+    assert (tmp_path / "fig.png").stat().st_size > 10_000
+    mean = re.search(r"mean_N\s+ANCF\s+([\d.]+)\s+fast\s+([\d.]+)\s+([-+][\d.]+) %", out)
+    assert mean and abs(float(mean.group(3))) < 5.0, out
+
+
+def test_fast_solver_accuracy_script_prints_its_table(tmp_path):
+    out = run_script("fast_solver_accuracy.py", cwd=tmp_path)
+    rows = [line for line in out.splitlines() if re.match(r"\| [\d.]+ \| [\d.]+ \|", line)]
+    assert len(rows) == 2
+    sigmas = [float(r.split("|")[3]) for r in rows]
+    assert all(s > 0 for s in sigmas)
+
+
+@pytest.mark.extended
+def test_cosim_measurements_script_writes_its_json_and_figure(tmp_path):
+    run_script("cosim_measurements.py", str(tmp_path / "img"), cwd=tmp_path)
+    data = json.loads((tmp_path / "img" / "cosim-measurements.json").read_text())
+    assert {"full", "full_force", "full_lagged", "full_vs_h", "convergence", "interpolation"} <= set(data)
+    assert (tmp_path / "img" / "cosim-vs-monolithic.png").is_file()
+    assert data["full"]["rms_filtered_diff_N"] < 5.0

@@ -1,0 +1,59 @@
+"""Each example in studies/ doubles as a test: every file is loaded and run over a short stretch
+with its own solver, and the mean contact force of every pantograph is checked against its force
+balance (static uplift plus aerodynamic force). The full-length runs are the validation tests."""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import yaml
+
+from pantocat.config.simulation import SimulationConfig, load_simulation
+from pantocat.pantograph import mean_contact_force
+from pantocat.solver.registry import simulate
+from pantocat.studies.sweep import load_sweep
+from pantocat.studies.validation import load_validation
+from tests.conftest import STUDIES
+
+STRETCH = 30.0  # m per pantograph: past a dropper or two at 300 km/h
+
+
+def kind(path) -> str:
+    data = yaml.safe_load(path.read_text())
+    if "sweep" in data:
+        return "sweep"
+    if "cases" in data:
+        return "validation"
+    return "simulation"
+
+
+def simulations(path) -> list[SimulationConfig]:
+    """The simulations a study file stands for: itself, or its cases."""
+    k = kind(path)
+    if k == "sweep":
+        return list(load_sweep(path).cases)
+    if k == "validation":
+        return [c.simulation for c in load_validation(path).cases]
+    return [load_simulation(path)]
+
+
+def short(cfg: SimulationConfig) -> SimulationConfig:
+    starts = [p.start for p in cfg.pantographs]
+    lead = max(starts)
+    # analyse the lead pantograph's stretch only, past its first metres
+    return replace(cfg, distance=STRETCH, output=replace(cfg.output, solution_file=False),
+                   analysis=replace(cfg.analysis, section=(lead + 0.3 * STRETCH, lead + STRETCH)))
+
+
+@pytest.mark.parametrize("path", sorted(STUDIES.glob("*.yaml")), ids=lambda p: p.stem)
+def test_study_file_runs_a_short_stretch_with_its_own_solver(path):
+    cfgs = simulations(path)
+    assert cfgs, f"{path.name} stands for no simulation"
+    cfg = short(cfgs[-1])  # the last case: the fastest in the shipped sweeps and validation
+    r = simulate(cfg)
+    assert r.config.solver.mode == cfgs[-1].solver.mode
+    for p in cfg.pantographs:
+        f = r.total_force(p.name)
+        expected = mean_contact_force(p.model, cfg.speed)
+        assert np.all(np.isfinite(f)) and np.min(f) >= 0.0
+        # a short stretch is not a whole span: the mean is near, not at, the force balance
+        assert abs(np.mean(f) / expected - 1.0) < 0.15, (p.name, float(np.mean(f)), expected)
