@@ -44,7 +44,6 @@ import exudyn.itemInterface as eii
 import numpy as np
 
 from ..catenary.builder import build_catenary
-from ..catenary.cable2d import hermite
 from ..catenary.handles import CatenaryHandles, WireHandles
 from ..catenary.statics import StaticSolution
 from ..config.simulation import ContactLaw, SimulationConfig, SolverSettings
@@ -102,8 +101,13 @@ class InterfaceElement:
         v = self.v0 + s * (self.v1 - self.v0)
         if not self.hermite:
             return self.y0 + s * (self.y1 - self.y0), v
-        n = hermite(s, h)[0]  # the cable's shape functions, on time
-        return n[0] * self.y0 + n[1] * self.d0 + n[2] * self.y1 + n[3] * self.d1, v
+        # the cable's Hermite shape functions (catenary/cable2d.hermite) on time, written out in the
+        # order the co-simulation was validated with: hermite() itself moves the trailing minimum
+        # by 3e-9 relative (round-off at the edge of contact loss)
+        s2, s3 = s * s, s * s * s
+        y = ((2 * s3 - 3 * s2 + 1) * self.y0 + (s3 - 2 * s2 + s) * h * self.d0
+             + (-2 * s3 + 3 * s2) * self.y1 + (s3 - s2) * h * self.d1)
+        return y, v
 
 
 def extrapolate_motion(history: list[tuple[float, float, float]], t: float) -> tuple[float, float]:
@@ -115,9 +119,10 @@ def extrapolate_motion(history: list[tuple[float, float, float]], t: float) -> t
         return y1 + v1 * (t - t1), v1
     t0, y0, v0 = history[-2]
     h = t1 - t0
-    n, dn, _ = hermite((t - t0) / h, h)  # the cable's shape functions, on time
-    y = n[0] * y0 + n[1] * v0 + n[2] * y1 + n[3] * v1
-    v = (dn[0] * y0 + dn[1] * v0 + dn[2] * y1 + dn[3] * v1) / h
+    s = (t - t0) / h
+    s2, s3 = s * s, s * s * s  # the Hermite basis as in InterfaceElement.height
+    y = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * h * v0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * h * v1
+    v = (6 * s2 - 6 * s) * (y0 - y1) / h + (3 * s2 - 4 * s + 1) * v0 + (3 * s2 - 2 * s) * v1
     return y, v
 
 
