@@ -34,6 +34,7 @@ from ..config.simulation import SimulationConfig, linear_mode_problems
 from ..contact.moving_contact import contact_force, static_penetration
 from ..pantograph.lumped import static_deflections
 from ..errors import PantocatError
+from .drawing import describe_linear
 from .result import RunResult, StripSeries
 from .start import divergence_error
 
@@ -377,6 +378,10 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
             heights.append(ct.ref_s + q[ct.dof])
 
     record(q)
+    # frames for pictures (no Exudyn solution file here): heights of the nodes every write period
+    drawing, drawn = describe_linear(cfg, static, model) if cfg.output.solution_file else (None, None)
+    frame_every = max(1, int(round(cfg.output.write_period / h)))
+    frames_t, frames_q = [0.0], [q[drawn]] if drawing else []
     columns: dict[int, np.ndarray] = {}
 
     def column(j: int) -> np.ndarray:
@@ -492,9 +497,14 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
         times.append(t)
         uplift.append(q[model.uplift_dofs])
         record(q)
+        if drawing and step % frame_every == 0:
+            frames_t.append(t)
+            frames_q.append(q[drawn])
         if progress is not None and step % every == 0:
             progress(t, lead.start + cfg.speed * t)
     t_dyn = _time.perf_counter() - t0
+    if drawing:
+        drawing["frames"] = {"time": np.array(frames_t), "coordinates": np.array(frames_q)}
 
     tt = np.array(times)
     up = np.array(uplift) + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
@@ -502,5 +512,5 @@ def run_linear(cfg: SimulationConfig, progress: Callable[[float, float], None] |
     strips = [StripSeries(name, s.name, s.x_offset, np.array(fs), np.array(hs)) for name, s, fs, hs in series]
     return RunResult(cfg, tt, positions, strips, np.array(cfg.catenary.support_x), up,
                      {"static": t_static, "build": t_build, "dynamics": t_dyn}, steps, iterations, {},
-                     None, {"coordinates": model.size, "bandwidth": lu.bandwidth})
+                     None, {"coordinates": model.size, "bandwidth": lu.bandwidth}, drawing=drawing)
 

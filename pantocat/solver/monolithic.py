@@ -17,6 +17,7 @@ from ..config.simulation import SimulationConfig, SolverSettings
 from ..contact.moving_contact import MovingContact
 from ..pantograph import PantographHandles, build_pantograph
 from .result import RunResult, StripSeries
+from .drawing import describe_system, unloaded_heights
 from .start import divergence_error, static_start, static_tangents, write_solution_to
 
 
@@ -149,6 +150,7 @@ def run_monolithic(cfg: SimulationConfig, progress: Callable[[float, float], Non
 
     mbs.SetPreStepUserFunction(pre_step)
     mbs.Assemble()
+    drawing = describe_system(mbs, cfg, m["catenary"], pantos, unloaded_heights(m["static"])) if solution_file else None
     ss = dynamic_settings(cfg.solver, end)
     tmp_solution = write_solution_to(ss, solution_file, cfg.output.write_period)
     solver = exu.MainSolverImplicitSecondOrder()
@@ -183,4 +185,4 @@ def run_monolithic(cfg: SimulationConfig, progress: Callable[[float, float], Non
     return RunResult(cfg, t, positions, series, np.array(cfg.catenary.support_x), uplift,
                      {"static": m["t_static"], "build": m["t_build"], "dynamics": t_dyn},
                      int(solver.it.currentStepIndex), int(solver.it.newtonStepsCount), signals,
-                     str(solution_file) if solution_file else None)
+                     str(solution_file) if solution_file else None, drawing=drawing)

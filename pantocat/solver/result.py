@@ -32,6 +32,9 @@ class RunResult:
     solution_file: str | None = None
     # solver-specific facts (co-simulation: MB steps, FE/MB wall-time split); not post-processed
     info: dict = field(default_factory=dict)
+    # what pictures need (solver/drawing.py): node columns, references, static heights; the fast
+    # solver adds its recorded frames ("frames": {"time", "coordinates"}); None: nothing to draw
+    drawing: dict | None = None
 
     def strips_of(self, pantograph: str) -> list[StripSeries]:
         return [s for s in self.strips if s.pantograph == pantograph]

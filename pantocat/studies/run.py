@@ -76,8 +76,21 @@ def run_to_folder(cfg: SimulationConfig, out: str | Path,
     result = simulate(cfg, progress, solution)
     if solution is not None and result.solution_file is None:
         solution.unlink(missing_ok=True)  # the fast solver writes none: no stale file from an older run
+    return write_result_folder(result, out)
+
+
+def write_result_folder(result: RunResult, out: str | Path) -> dict:
+    """Every result file of a finished simulation into ``out`` (summary.json last); returns the summary."""
+    from ..post.geometry import FRAMES, GEOMETRY, write_drawing
+
+    out = Path(out)
     summary = summarize(result)
-    write_json(out / "resolved_config.json", resolved_configuration(cfg))
+    write_json(out / "resolved_config.json", resolved_configuration(result.config))
+    if result.drawing is not None:
+        write_drawing(result.drawing, out)  # what `pantocat render` and `export` read
+    else:
+        for stale in (GEOMETRY, FRAMES):
+            (out / stale).unlink(missing_ok=True)
     write_run_outputs(result, out, summary)
     return summary
 
