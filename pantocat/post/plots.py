@@ -1,4 +1,7 @@
-"""Figures people look at: static geometry, elasticity, contact force along the line, uplift."""
+"""Figures people look at: static geometry, elasticity, contact force along the line, uplift, speed
+sweeps. One style for all of them (:data:`STYLE`, applied on import): units in brackets on every
+axis, the analysis section shaded the same way everywhere (:func:`mark_section`), text sizes that
+stay readable when a figure is shown at report width (~1000 px)."""
 from __future__ import annotations
 
 import matplotlib
@@ -6,6 +9,26 @@ import matplotlib
 matplotlib.use("Agg")  # headless: files only
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+STYLE = {
+    "font.size": 11, "axes.titlesize": 11, "axes.labelsize": 11, "xtick.labelsize": 10, "ytick.labelsize": 10,
+    "legend.fontsize": 9, "legend.framealpha": 0.85, "axes.grid": True, "grid.alpha": 0.3, "lines.linewidth": 1.2,
+    "savefig.dpi": 120, "figure.dpi": 120, "axes.spines.top": False, "axes.spines.right": False,
+}
+SECTION = {"color": "tab:green", "alpha": 0.08}
+
+
+def apply_style() -> None:
+    """The project's plot style (also applied when this module is imported)."""
+    matplotlib.rcParams.update(STYLE)
+
+
+apply_style()
+
+
+def mark_section(ax, section: tuple[float, float], label: str | None = "analysis section") -> None:
+    """Shade the analysis section on an axis whose x is a position along the line (m)."""
+    ax.axvspan(*section, **SECTION, label=label, zorder=0)
 
 
 def static_geometry_figure(report, sag_scale: float | None = None):
@@ -76,7 +99,7 @@ def contact_force_figure(result, summary: dict):
         ax.plot(x, raw, color="0.65", lw=0.6, label="raw")
         ax.plot(x, lowpass(raw, dt, cfg.analysis.filter_hz), color="tab:blue", lw=1.2,
                 label=f"filtered {cfg.analysis.filter_hz:g} Hz")
-        ax.axvspan(*section, color="tab:green", alpha=0.08, label="analysis section")
+        mark_section(ax, section)
         st = entry["stats"]
         for v, style in ((st["mean_N"], "-"), (st["stat_max_N"], "--"), (st["stat_min_N"], "--")):
             ax.hlines(v, *section, colors="tab:green", linestyles=style, lw=1)
@@ -105,7 +128,8 @@ def uplift_figure(result, summary: dict):
     sel = np.where((result.support_x >= section[0] - 1e-9) & (result.support_x <= section[1] + 1e-9))[0]
     for j in sel:
         ax.plot(x, result.support_uplift[:, j] * 1e3, lw=1, label=f"support at {result.support_x[j]:g} m")
-    ax.set_xlabel(f"position of '{lead.name}' [m]")
+    mark_section(ax, section, label=None)
+    ax.set_xlabel(f"position of '{lead.name}' [m] (shaded: analysis section)")
     ax.set_ylabel("uplift at support [mm]")
     ax.set_title(f"contact wire uplift at the supports (max {summary['uplift_max_mm']:.1f} mm)", fontsize=10)
     if len(sel):  # a section may hold no support
@@ -113,8 +137,31 @@ def uplift_figure(result, summary: dict):
     ax.grid(alpha=0.3)
     ax2.bar(result.support_x, result.support_uplift.max(axis=0) * 1e3, width=0.4 * np.min(np.diff(result.support_x)),
             color=["tab:blue" if j in sel else "0.7" for j in range(len(result.support_x))])
-    ax2.set_xlabel("support position [m]")
+    ax2.set_xlabel("support position [m] (blue: in the section)")
     ax2.set_ylabel("max uplift [mm]")
     ax2.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+def sweep_figure(result: dict):
+    """Mean, mean +- 3 sigma, actual max and min of each pantograph's force, and uplift, against speed."""
+    v = np.array([c["speed_kmh"] for c in result["cases"]])
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, gridspec_kw={"height_ratios": [3, 1.4]})
+    for k, name in enumerate(p["name"] for p in result["cases"][0]["pantographs"]):
+        st = {q: np.array([c["pantographs"][k][q] for c in result["cases"]]) for q in ("mean_N", "std_N", "max_N", "min_N")}
+        color = f"C{k}"
+        ax.plot(v, st["mean_N"], "o-", color=color, label=f"{name}: mean")
+        ax.fill_between(v, st["mean_N"] - 3 * st["std_N"], st["mean_N"] + 3 * st["std_N"], color=color, alpha=0.15,
+                        label=f"{name}: mean +- 3 sigma")
+        ax.plot(v, st["max_N"], "^--", color=color, lw=0.8, label=f"{name}: actual max / min")
+        ax.plot(v, st["min_N"], "v--", color=color, lw=0.8)
+    ax.axhline(0.0, color="k", lw=0.6)
+    ax.set_ylabel("contact force, 20 Hz [N]")
+    ax.set_title(f"{result['sweep']} (statistics over each case's analysis section)")
+    ax.legend()
+    ax2.plot(v, [c["uplift_max_mm"] for c in result["cases"]], "s-", color="tab:green")
+    ax2.set_ylabel("max uplift at supports [mm]")
+    ax2.set_xlabel("train speed [km/h]")
     fig.tight_layout()
     return fig

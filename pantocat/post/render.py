@@ -115,11 +115,11 @@ def _scene(geo: RunGeometry, frame: int, ex: Exaggeration, base: dict) -> tuple[
         if not len(pts):
             continue
         y = ex.y(pts[:, 1], base[p.name][:, 1])
-        head = int(np.argmax(y))
-        drawn[p.name] = (float(pts[head, 0]), float(y[head]))
+        head = int(np.argmax(y))  # the highest node: the head (lumped) or a strip (multibody)
+        drawn[p.name] = (p.x0 + p.speed * t, float(y[head]))
         roof = float(np.min(y)) - 0.8
-        x_mid = float(np.mean(pts[:, 0]))
-        g.append(gr.Lines([[x_mid, roof, 0.0], [float(pts[head, 0]), float(y[head]), 0.0]], color=_PANTO))
+        x_mid = drawn[p.name][0]
+        g.append(gr.Lines([[x_mid, roof, 0.0], [x_mid, float(y[head]), 0.0]], color=_PANTO))
         g.append(gr.Brick(centerPoint=[x_mid, roof - 0.1, 0.0], size=[3.0, 0.2, 0.1], color=_PANTO))
         for k, (x, yy) in enumerate(zip(pts[:, 0], y)):
             if k != head:

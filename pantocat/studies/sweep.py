@@ -82,34 +82,10 @@ def run_sweep(sweep: Sweep, out: str | Path, progress: Callable[[int, float, flo
 
 
 def sweep_figure(result: dict):
-    """Mean, mean +- 3 sigma, actual max and min of each pantograph's force, and uplift, against speed."""
-    import matplotlib
+    """The sweep's figure; drawn in post/plots.py with the other figures."""
+    from ..post.plots import sweep_figure as figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import numpy as np
-
-    v = np.array([c["speed_kmh"] for c in result["cases"]])
-    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, gridspec_kw={"height_ratios": [3, 1.4]})
-    for k, name in enumerate(p["name"] for p in result["cases"][0]["pantographs"]):
-        st = {q: np.array([c["pantographs"][k][q] for c in result["cases"]]) for q in ("mean_N", "std_N", "max_N", "min_N")}
-        color = f"C{k}"
-        ax.plot(v, st["mean_N"], "o-", color=color, label=f"{name}: mean")
-        ax.fill_between(v, st["mean_N"] - 3 * st["std_N"], st["mean_N"] + 3 * st["std_N"], color=color, alpha=0.15,
-                        label=f"{name}: mean +- 3 sigma")
-        ax.plot(v, st["max_N"], "^--", color=color, lw=0.8, label=f"{name}: actual max / min")
-        ax.plot(v, st["min_N"], "v--", color=color, lw=0.8)
-    ax.axhline(0.0, color="k", lw=0.6)
-    ax.set_ylabel("contact force, 20 Hz [N]")
-    ax.set_title(result["sweep"])
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    ax2.plot(v, [c["uplift_max_mm"] for c in result["cases"]], "s-", color="tab:green")
-    ax2.set_ylabel("max uplift at supports [mm]")
-    ax2.set_xlabel("train speed [km/h]")
-    ax2.grid(alpha=0.3)
-    fig.tight_layout()
-    return fig
+    return figure(result)
 
 
 def sweep_table(result: dict) -> str:
