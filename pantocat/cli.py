@@ -1,4 +1,4 @@
-"""Command line: ``pantocat static|run|validate|sweep|bench|frf|view``. User errors exit with code 2."""
+"""Command line: ``pantocat static|run|validate|sweep|bench|frf|view|render|export``. User errors exit with code 2."""
 from __future__ import annotations
 
 import argparse
@@ -100,7 +100,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
         summary = run_to_folder(cfg, out, progress)
     print(_run_table(summary))
-    print(f"wrote {out}/summary.json, timeseries.csv, contact_force.png, uplift.png"
+    print(f"wrote {out}/summary.json, report.html, timeseries.csv, contact_force.png, uplift.png"
           + (", solution.sol" if (out / "solution.sol").exists() else ""))
     return 0
 
@@ -134,8 +134,9 @@ def cmd_validate(args: argparse.Namespace) -> int:
     with _cases_progress("validating", [c.simulation.duration for c in study.cases]) as progress:
         result = run_validation(study, out, progress)
     write_json(out / "validation.json", result)
+    _study_report(out, "validation", ["validate", args.study] + (["--mode", args.mode] if args.mode else []))
     print(validation_table(result))
-    print(f"wrote {out / 'validation.json'} and one result folder per case")
+    print(f"wrote {out / 'validation.json'}, {out / 'report.html'} and one result folder per case")
     return 0
 
 
@@ -149,8 +150,17 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     with _cases_progress("sweep", [c.duration for c in sweep.cases]) as progress:
         result = run_sweep(sweep, out, progress)
     save_figure(sweep_figure(result), out / "sweep.png")
+    _study_report(out, "sweep", ["sweep", args.study])
     print(sweep_table(result))
-    print(f"wrote {out / 'sweep.json'}, {out / 'sweep.png'} and one result folder per case")
+    print(f"wrote {out / 'sweep.json'}, {out / 'sweep.png'}, {out / 'report.html'} and one result folder per case")
+
+
+def _study_report(out: Path, kind: str, argv: list[str]) -> None:
+    import shlex
+
+    from .post.report import write_study_report
+
+    write_study_report(out, kind, " ".join(shlex.quote(a) for a in ["pantocat", *argv, "--out", str(out)]))
     return 0
 
 
@@ -199,6 +209,54 @@ def cmd_view(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_render(args: argparse.Namespace) -> int:
+    from .post.render import Exaggeration, RenderOptions, render_run
+
+    run = Path(args.run)
+    for flag, value, low in (("--every", args.every, 1), ("--width", args.width, 16), ("--height", args.height, 16)):
+        if value < low:
+            raise PantocatError(f"{flag} {value}: must be at least {low}")
+    for flag, value in (("--exaggerate", args.exaggerate), ("--height-scale", args.height_scale),
+                        ("--view-width", args.view_width), ("--fps", args.fps)):
+        if not value > 0:
+            raise PantocatError(f"{flag} {value:g}: must be positive")
+    opt = RenderOptions(width_px=args.width, height_px=args.height, view_width_m=args.view_width,
+                        pantograph=args.pantograph, every=args.every, start_s=args.start, end_s=args.end,
+                        exaggeration=Exaggeration(args.height_scale, args.exaggerate), animation=args.animation,
+                        fps=args.fps, keep_frames=args.frames)
+    out = Path(args.out) if args.out else run / "render"
+    from .post.render import check_render_inputs, _frames_to_render
+
+    geo, _, _ = check_render_inputs(run, opt)  # bad input: one message, nothing written
+    with _progress(len(_frames_to_render(geo, opt)), "rendering", "frame") as bar:
+        meta = render_run(run, out, opt, progress=lambda n, total: bar.update(1))
+    if out.resolve() == (run / "render").resolve() and (run / "report.html").is_file():
+        from .post.report import write_run_report
+
+        write_run_report(run)  # the report shows the still
+    anim = {"mp4": "animation.mp4, ", "gif": "animation.gif, "}.get(opt.animation, "")
+    print(f"{len(meta['frames'])} frames of '{meta['pantograph']}' at {opt.width_px}x{opt.height_px}, "
+          f"{meta['seconds_per_frame']:.2f} s per frame ({meta['renderer']})")
+    print(f"wrote {out}/{anim}still_max_force.png (t = {meta['still']['time_s']:.3f} s), render.json"
+          + (", frames/" if opt.keep_frames else ""))
+    return 0
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    from .post.vtk import export_run
+
+    run = Path(args.run)
+    out = Path(args.out) if args.out else run / "vtk"
+    with _progress(0, "exporting", "step") as bar:
+        def progress(n: int, total: int) -> None:
+            bar.total = total
+            bar.update(1)
+
+        pvd = export_run(run, out, args.format, progress)
+    print(f"wrote {pvd} and one .vtu per output time (open {pvd.name} in ParaView)")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pantocat", description="Pantograph-catenary interaction on Exudyn.")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
@@ -242,6 +300,30 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("simulation", help="the simulation file the run was made with")
     w.add_argument("out", help="the run's output folder")
     w.set_defaults(func=cmd_view)
+
+    rd = sub.add_parser("render", help="frames, animation and a still of a run without a display (Exudyn ray tracer)")
+    rd.add_argument("run", help="the run's output folder (made by pantocat run with the solution file on)")
+    rd.add_argument("--out", help="output folder (default: RUN/render)")
+    rd.add_argument("--pantograph", help="the pantograph the camera follows (default: the leading one)")
+    rd.add_argument("--exaggerate", type=float, default=20.0,
+                    help="factor on the vertical motion from the start state (default 20)")
+    rd.add_argument("--height-scale", type=float, default=6.0, help="factor on the line's heights (default 6)")
+    rd.add_argument("--view-width", type=float, default=40.0, help="width of the view along the line, m (default 40)")
+    rd.add_argument("--every", type=int, default=1, help="render every n-th output time (default 1)")
+    rd.add_argument("--from", dest="start", type=float, help="first time to render, s")
+    rd.add_argument("--to", dest="end", type=float, help="last time to render, s")
+    rd.add_argument("--width", type=int, default=1280, help="image width, px (default 1280)")
+    rd.add_argument("--height", type=int, default=720, help="image height, px (default 720)")
+    rd.add_argument("--animation", default="mp4", help="mp4, gif or none (default mp4)")
+    rd.add_argument("--fps", type=float, default=25.0, help="frames per second of the animation (default 25)")
+    rd.add_argument("--frames", action="store_true", help="also write every frame as PNG into OUT/frames/")
+    rd.set_defaults(func=cmd_render)
+
+    ex = sub.add_parser("export", help="a run as a ParaView time series (.pvd + .vtu)")
+    ex.add_argument("run", help="the run's output folder")
+    ex.add_argument("--format", default="vtk", help="vtk (the only one so far)")
+    ex.add_argument("--out", help="output folder (default: RUN/vtk)")
+    ex.set_defaults(func=cmd_export)
     return p
 
 

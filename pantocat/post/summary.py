@@ -75,12 +75,14 @@ def timeseries_columns(result: RunResult) -> dict[str, np.ndarray]:
 
 
 def write_run_outputs(result: RunResult, out: Path, summary: dict) -> list[Path]:
-    """timeseries.csv, plots and summary.json (written last: its presence means complete)."""
+    """timeseries.csv, plots, report.html and summary.json (written last: its presence means complete)."""
     from .plots import contact_force_figure, uplift_figure
+    from .report import write_run_report
 
     out = Path(out)
     files = [write_csv(out / "timeseries.csv", timeseries_columns(result)),
              save_figure(contact_force_figure(result, summary), out / "contact_force.png"),
              save_figure(uplift_figure(result, summary), out / "uplift.png")]
+    files.append(write_run_report(out, summary))
     files.append(write_json(out / "summary.json", summary))
     return files
