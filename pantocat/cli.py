@@ -236,7 +236,8 @@ def cmd_render(args: argparse.Namespace) -> int:
         write_run_report(run)  # the report shows the still
     anim = {"mp4": "animation.mp4, ", "gif": "animation.gif, "}.get(opt.animation, "")
     print(f"{len(meta['frames'])} frames of '{meta['pantograph']}' at {opt.width_px}x{opt.height_px}, "
-          f"{meta['seconds_per_frame']:.2f} s per frame ({meta['renderer']})")
+          f"{meta['seconds_per_frame']:.2f} s per frame in {meta['renderer']}, "
+          f"{meta['wall_seconds_per_frame']:.2f} s with scene, caption and encoding")
     print(f"wrote {out}/{anim}still_max_force.png (t = {meta['still']['time_s']:.3f} s), render.json"
           + (", frames/" if opt.keep_frames else ""))
     return 0

@@ -131,7 +131,10 @@ def uplift_figure(result, summary: dict):
     mark_section(ax, section, label=None)
     ax.set_xlabel(f"position of '{lead.name}' [m] (shaded: analysis section)")
     ax.set_ylabel("uplift at support [mm]")
-    ax.set_title(f"contact wire uplift at the supports (max {summary['uplift_max_mm']:.1f} mm)", fontsize=10)
+    peak = summary["uplift_max_mm"]
+    ax.set_title("contact wire uplift at the supports of the section " + (
+        f"(max {peak:.1f} mm)" if peak is not None and np.isfinite(peak) else "(the section holds no support)"),
+        fontsize=10)
     if len(sel):  # a section may hold no support
         ax.legend(fontsize=8)
     ax.grid(alpha=0.3)

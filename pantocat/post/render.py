@@ -90,9 +90,16 @@ class RunSeries:
     def at(self, name: str, t: float) -> float:
         return float(np.interp(t, self.columns["time_s"], self.columns[name]))
 
+    def head_height(self, pantograph: str, t: float) -> float:
+        """Highest strip height (m) of a pantograph at time t."""
+        cols = [c for c in self.columns if c.startswith(f"{pantograph}_") and c.endswith("_strip_height_m")]
+        return max(self.at(c, t) for c in cols)
 
-def _scene(geo: RunGeometry, frame: int, ex: Exaggeration, base: dict) -> tuple[list, dict]:
-    """Graphics of one frame and the drawn positions of every pantograph head."""
+
+def _scene(geo: RunGeometry, frame: int, ex: Exaggeration, base: dict, series: "RunSeries") -> tuple[list, dict]:
+    """Graphics of one frame and the drawn positions of every pantograph head. A pantograph whose
+    bodies are not in the frames (co-simulation: the solution file holds the catenary) is drawn
+    from the time series: its head at the highest strip height."""
     import exudyn.graphics as gr
 
     q, t = geo.coordinates[frame], float(geo.time[frame])
@@ -110,13 +117,18 @@ def _scene(geo: RunGeometry, frame: int, ex: Exaggeration, base: dict) -> tuple[
     for s in geo.supports:
         x, y, _ = wire_pts[s["wire"]][s["node"]]
         g.append(gr.Brick(centerPoint=[x, y + 0.25, -0.1], size=[0.2, 0.5, 0.05], color=_BLACK))
+    cw0 = base["contact_wire"]
     for p in geo.pantographs:
+        x_p = p.x0 + p.speed * t
         pts = p.points(q, t)
-        if not len(pts):
-            continue
-        y = ex.y(pts[:, 1], base[p.name][:, 1])
-        head = int(np.argmax(y))  # the highest node: the head (lumped) or a strip (multibody)
-        drawn[p.name] = (p.x0 + p.speed * t, float(y[head]))
+        if len(pts):
+            rest = base[p.name][:, 1]
+        else:
+            pts = np.array([[x_p, series.head_height(p.name, t), 0.0]])
+            rest = np.array([series.head_height(p.name, float(geo.time[0]))])
+        y = _pantograph_y(pts[:, 1], rest, float(np.interp(x_p, cw0[:, 0], cw0[:, 1])), ex)
+        head = int(np.argmax(pts[:, 1]))  # the highest node: the head (lumped) or a strip (multibody)
+        drawn[p.name] = (x_p, float(y[head]))
         roof = float(np.min(y)) - 0.8
         x_mid = drawn[p.name][0]
         g.append(gr.Lines([[x_mid, roof, 0.0], [x_mid, float(y[head]), 0.0]], color=_PANTO))
@@ -127,6 +139,16 @@ def _scene(geo: RunGeometry, frame: int, ex: Exaggeration, base: dict) -> tuple[
         g.append(gr.Brick(centerPoint=[drawn[p.name][0], drawn[p.name][1], 0.05], size=[1.6, 0.35, 0.1],
                           color=_MAGENTA))
     return g, drawn
+
+
+def _pantograph_y(y: np.ndarray, rest: np.ndarray, wire_rest: float, ex: Exaggeration) -> np.ndarray:
+    """Drawn heights of a pantograph's nodes. Its head moves with the wire, so its start state is the
+    wire's start height under it (``wire_rest``, at the pantograph's current position): head and
+    wire then meet in the picture. The other nodes keep their offsets from the head at rest
+    (scaled by S) and their motion relative to the head (scaled by F)."""
+    head = int(np.argmax(y))
+    head_drawn = ex.y(y[head], wire_rest)
+    return head_drawn + ex.y(y - y[head], rest - rest[head])
 
 
 def _caption(img: np.ndarray, lines: list[str]) -> np.ndarray:
@@ -243,7 +265,7 @@ def render_run(folder: str | Path, out: str | Path, opt: RenderOptions = RenderO
         t = float(geo.time[k])
         x = follow.x0 + follow.speed * t
         cam = Camera(x + opt.look_ahead * opt.view_width_m, center_y, half, opt.width_px, opt.height_px)
-        g, drawn = _scene(geo, k, ex, base)
+        g, drawn = _scene(geo, k, ex, base, series)
         t0 = _time.perf_counter()
         img = rt.image(g, cam)
         seconds = _time.perf_counter() - t0
@@ -259,6 +281,7 @@ def render_run(folder: str | Path, out: str | Path, opt: RenderOptions = RenderO
         if opt.keep_frames:
             (tmp / "frames").mkdir()
         writer = _animation_writer(tmp, opt)
+        t_loop = _time.perf_counter()
         for n, k in enumerate(idx):
             img = draw(int(k))
             if writer is not None:
@@ -269,6 +292,7 @@ def render_run(folder: str | Path, out: str | Path, opt: RenderOptions = RenderO
                 progress(n + 1, len(idx))
         if writer is not None:
             writer.close()
+        wall_per_frame = (_time.perf_counter() - t_loop) / len(idx)
         t_max = max_force_time(series, name)
         k_max = int(np.argmin(np.abs(geo.time - t_max)))
         _save_png(draw(k_max), tmp / "still_max_force.png")
@@ -277,7 +301,9 @@ def render_run(folder: str | Path, out: str | Path, opt: RenderOptions = RenderO
                 "size_px": [opt.width_px, opt.height_px], "exaggeration": asdict(ex),
                 "frames": frames_meta[:-1], "still": {"frame": k_max, "time_s": float(geo.time[k_max]),
                                                       "max_force_time_s": t_max, **frames_meta[-1]},
-                "seconds_per_frame": float(np.mean(seconds)), "animation": opt.animation}
+                # ray tracer alone, and everything per frame (scene, caption, encoding, PNG if kept)
+                "seconds_per_frame": float(np.mean(seconds)), "wall_seconds_per_frame": wall_per_frame,
+                "animation": opt.animation}
         (tmp / "render.json").write_text(json.dumps(meta, indent=2) + "\n")
         _move_into(tmp, out)
     finally:

@@ -41,11 +41,11 @@ def _page(title: str, body: list[str]) -> str:
             + "\n".join(body) + "\n</body></html>\n")
 
 
-def _table(header: list[str], rows: list[list[str]], left: int = 1) -> str:
+def _table(header: list[str] | None, rows: list[list[str]], left: int = 1) -> str:
     def cells(tag, values):
         return "".join(f'<{tag}{" class=l" if i < left else ""}>{v}</{tag}>' for i, v in enumerate(values))
 
-    return ("<table><tr>" + cells("th", header) + "</tr>"
+    return ("<table>" + ("<tr>" + cells("th", header) + "</tr>" if header else "")
             + "".join("<tr>" + cells("td", r) + "</tr>" for r in rows) + "</table>")
 
 
@@ -87,7 +87,7 @@ def run_report_html(folder: str | Path, summary: dict | None = None) -> str:
     resolved = folder / "resolved_config.json"
     body = [f"<h1>{html.escape(summary['name'])}</h1>",
             f'<p class="muted">pantocat run report · {html.escape(str(folder))}</p>',
-            "<h2>Summary</h2>", _table(["", ""], summary_rows(summary)),
+            "<h2>Summary</h2>", _table(None, summary_rows(summary)),
             "<h2>EN 50317 contact-force statistics (analysis section, filtered)</h2>",
             _table(["pantograph"] + [f"{label} [{unit}]" for _, label, unit in STATS], statistics_rows(summary)),
             "<h2>Figures</h2>"]

@@ -51,6 +51,7 @@ from ..config.simulation import ContactLaw, SimulationConfig, SolverSettings
 from ..contact.moving_contact import contact_force
 from ..pantograph import PantographHandles, StripHandles, build_pantograph
 from .monolithic import dynamic_settings, set_initial_state
+from .drawing import describe_system, unloaded_heights
 from .result import RunResult, StripSeries
 from .start import divergence_error, static_start, write_solution_to
 
@@ -284,6 +285,8 @@ def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | 
                                        cfg.speed, cfg.solver.interpolation, coupling))
     fe.Assemble()
     mb.Assemble()
+    drawing = (describe_system(fe, cfg, cat, pantos, unloaded_heights(start.static), bodies=False)
+               if solution_file else None)  # the solution file holds the FE system only
     t_build = _time.perf_counter() - t1
 
     h = cfg.solver.time_step
@@ -414,4 +417,5 @@ def run_cosim(cfg: SimulationConfig, progress: Callable[[float, float], None] | 
             "force_mismatch_max_N": mismatch["max"]}
     return RunResult(cfg, t, positions, series, np.array(cfg.catenary.support_x), up,
                      {"static": start.wall_time, "build": t_build, "dynamics": t_dyn},
-                     int(fe_solver.it.currentStepIndex), int(fe_solver.it.newtonStepsCount), signals, str(solution_file) if solution_file else None, info)
+                     int(fe_solver.it.currentStepIndex), int(fe_solver.it.newtonStepsCount), signals, str(solution_file) if solution_file else None, info,
+                     drawing=drawing)

@@ -58,15 +58,16 @@ def _pantograph_nodes(mbs: exu.MainSystem, nodes: list[int], masses: dict[int, l
 
 
 def describe_system(mbs: exu.MainSystem, cfg: SimulationConfig, catenary: CatenaryHandles, pantographs: list,
-                    static_y: dict[str, np.ndarray], source: str = "solution.sol") -> dict:
+                    static_y: dict[str, np.ndarray], source: str = "solution.sol", bodies: bool = True) -> dict:
     """The drawing description of an assembled system. ``static_y``: wire name -> unloaded static
-    height of every node (m, absolute y), the reference of the uplift."""
+    height of every node (m, absolute y), the reference of the uplift. ``bodies=False``: the
+    pantographs are not in ``mbs`` (co-simulation); pictures draw them from the time series."""
     wires = [(catenary.contact_wire, cfg.catenary.contact_wire)]
     if catenary.messenger_wire is not None:
         wires.append((catenary.messenger_wire, cfg.catenary.messenger_wire))
     cw_index = {n: i for i, n in enumerate(catenary.contact_wire.nodes)}
     mw_index = {n: i for i, n in enumerate(catenary.messenger_wire.nodes)} if catenary.messenger_wire else {}
-    masses = _mass_positions(mbs) if any(p.nodes for p in pantographs) else {}
+    masses = _mass_positions(mbs) if bodies and any(p.nodes for p in pantographs) else {}
     return {
         "version": 1,
         "source": source,
@@ -76,7 +77,7 @@ def describe_system(mbs: exu.MainSystem, cfg: SimulationConfig, catenary: Catena
         + [{"wire": "messenger_wire", "node": mw_index[s.node], "x": s.x} for s in catenary.messenger_supports],
         "droppers": [[cw_index[d.cw_node], mw_index[d.mw_node]] for d in catenary.droppers],
         "pantographs": [{"name": p.name, "x0": p.x0, "speed": cfg.speed,
-                         "nodes": _pantograph_nodes(mbs, p.nodes, masses)} for p in pantographs],
+                         "nodes": _pantograph_nodes(mbs, p.nodes, masses) if bodies else []} for p in pantographs],
     }
 
 
