@@ -10,7 +10,7 @@ from __future__ import annotations
 import exudyn as exu
 import numpy as np
 
-from ..catenary.builder import CatenaryHandles, WireHandles
+from ..catenary.handles import CatenaryHandles, WireHandles
 from ..config.simulation import SimulationConfig
 
 # Exudyn node type -> (kind, coordinates that make the reference position)
@@ -92,7 +92,7 @@ def unloaded_heights(static) -> dict[str, np.ndarray]:
 
 
 def describe_linear(cfg: SimulationConfig, static, model) -> tuple[dict, np.ndarray]:
-    """The drawing description of the fast solver's model (solver/linear.py ``LinearModel``) and the
+    """The drawing description of the fast solver's model (solver/fast.py ``LinearModel``) and the
     model coordinates to record per frame, in the order of the description's columns: the height
     coordinate of every wire node (kind ``height2d``: x stays at the reference), then every mass."""
     heights = unloaded_heights(static)
@@ -101,7 +101,7 @@ def describe_linear(cfg: SimulationConfig, static, model) -> tuple[dict, np.ndar
                  (static.handles.messenger_wire, cfg.catenary.messenger_wire)):
         if w is None:
             continue
-        idx = model.new[model.offset[w.name] + 2 * np.arange(len(w.nodes))]
+        idx = model.new[model._height_dofs(w.name, np.arange(len(w.nodes)))]
         wires.append({"name": w.name, "kind": "height2d", "columns": list(range(len(sel), len(sel) + len(idx))),
                       "reference": [[float(x), float(y)] for x, y in zip(w.node_x, model.reference[idx])],
                       "static_y": [float(v) for v in heights[w.name]],
