@@ -52,6 +52,7 @@ from ..exudyn_settings import quiet_settings
 from ..pantograph import PantographHandles, StripHandles, build_pantograph
 from .monolithic import dynamic_settings, set_initial_state
 from .result import RunResult, StripSeries
+from .drawing import describe_system, unloaded_heights
 from .scaffold import RunScaffold, SignalRecorder
 from .start import StaticStart, static_start
 
@@ -410,6 +411,8 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     if coupling not in COUPLINGS:
         raise ValueError(f"coupling must be one of {COUPLINGS}, not {coupling!r}")
     c = build_cosim(cfg, static, coupling)
+    drawing = (describe_system(c.fe, cfg, c.catenary, c.pantographs, unloaded_heights(c.start.static), bodies=False)
+               if scaffold.solution_file else None)  # the solution file holds the FE system only
     ss_fe = fe_settings(cfg, scaffold)
     coupler = _Coupler(c, cfg, scaffold)
     coupler.start()
@@ -434,4 +437,4 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
                           np.array(st.heights)) for st in c.strips]
     return scaffold.result(t, series, up, {"static": c.start.wall_time, "build": c.t_build, "dynamics": t_dyn},
                            int(fe_solver.it.currentStepIndex), int(fe_solver.it.newtonStepsCount),
-                           coupler.signals.arrays(), coupler.info(fe_solver, coupling))
+                           coupler.signals.arrays(), coupler.info(fe_solver, coupling), drawing=drawing)

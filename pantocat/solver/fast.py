@@ -33,6 +33,7 @@ from ..config.simulation import SimulationConfig
 from ..contact.moving_contact import contact_force, static_penetration
 from ..pantograph.lumped import chain_links, mean_contact_force, static_deflections
 from .result import RunResult, StripSeries
+from .drawing import describe_linear
 from .scaffold import RunScaffold, divergence_error
 
 
@@ -537,7 +538,8 @@ class _Integrator:
 
 
 def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None) -> RunResult:
-    """Run one simulation with the fast solver (no Exudyn solution file: nothing to replay)."""
+    """Run one simulation with the fast solver (no Exudyn solution file: with ``output:
+    solution_file`` on, the node heights are recorded every write period for pictures instead)."""
     t0 = _time.perf_counter()
     if static is None:
         static = find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
@@ -563,6 +565,9 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     record(integrator.q)
     h = cfg.solver.time_step
     steps = int(round(cfg.duration / h))
+    drawing, drawn = describe_linear(cfg, static, model) if cfg.output.solution_file else (None, None)
+    frame_every = max(1, int(round(cfg.output.write_period / h)))
+    frames_t, frames_q = [0.0], [integrator.q[drawn]] if drawing else []
     t0 = _time.perf_counter()
     for step in range(1, steps + 1):
         t = step * h
@@ -570,12 +575,17 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
         times.append(t)
         uplift.append(integrator.q[model.uplift_dofs])
         record(integrator.q)
+        if drawing and step % frame_every == 0:
+            frames_t.append(t)
+            frames_q.append(integrator.q[drawn])
         scaffold.report(step, t)
     t_dyn = _time.perf_counter() - t0
+    if drawing:
+        drawing["frames"] = {"time": np.array(frames_t), "coordinates": np.array(frames_q)}
 
     tt = np.array(times)
     up = np.array(uplift) + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
     strips = [StripSeries(name, s.name, s.x_offset, np.array(fs), np.array(hs)) for name, s, fs, hs in series]
     return scaffold.result(tt, strips, up, {"static": t_static, "build": t_build, "dynamics": t_dyn}, steps,
                            integrator.iterations, {},
-                           {"coordinates": model.size, "bandwidth": integrator.lu.bandwidth})
+                           {"coordinates": model.size, "bandwidth": integrator.lu.bandwidth}, drawing=drawing)

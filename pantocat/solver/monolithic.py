@@ -17,6 +17,7 @@ from ..contact.moving_contact import MovingContact
 from ..exudyn_settings import quiet_settings
 from ..pantograph import PantographHandles, StripHandles, build_pantograph
 from .result import RunResult, StripSeries
+from .drawing import describe_system, unloaded_heights
 from .scaffold import RunScaffold, SignalRecorder
 from .start import static_start, static_tangents
 
@@ -173,6 +174,8 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     stepping = _Stepping(m, scaffold, signals)
     m.mbs.SetPreStepUserFunction(stepping)
     m.mbs.Assemble()
+    drawing = (describe_system(m.mbs, cfg, m.catenary, m.pantographs, unloaded_heights(m.static))
+               if scaffold.solution_file else None)  # what pictures of the solution file need
     h, end = cfg.solver.time_step, cfg.duration
     ss = dynamic_settings(cfg.solver, end)
     scaffold.write_solution(ss)
@@ -193,4 +196,5 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
                           np.array(st.heights)) for st in m.strips]
     return scaffold.result(t, series, _support_uplift(m, t), {"static": m.t_static, "build": m.t_build,
                                                             "dynamics": t_dyn},
-                           int(solver.it.currentStepIndex), int(solver.it.newtonStepsCount), signals.arrays())
+                           int(solver.it.currentStepIndex), int(solver.it.newtonStepsCount), signals.arrays(),
+                           drawing=drawing)

@@ -116,11 +116,11 @@ class RunScaffold:
     # -- the result ----------------------------------------------------------------------------
     def result(self, time: np.ndarray, strips: list[StripSeries], support_uplift: np.ndarray,
                wall_time: dict[str, float], steps: int, newton_iterations: int,
-               signals: dict | None = None, info: dict | None = None) -> RunResult:
+               signals: dict | None = None, info: dict | None = None, drawing: dict | None = None) -> RunResult:
         cfg = self.cfg
         positions = {p.name: p.start + cfg.speed * time for p in cfg.pantographs}
         solution = str(self.solution_file) if self._tmp is not None else None
         return RunResult(config=cfg, time=time, positions=positions, strips=strips,
                          support_x=np.array(cfg.catenary.support_x), support_uplift=support_uplift,
                          wall_time=wall_time, steps=steps, newton_iterations=newton_iterations,
-                         signals=signals or {}, solution_file=solution, info=info or {})
+                         signals=signals or {}, solution_file=solution, info=info or {}, drawing=drawing)
