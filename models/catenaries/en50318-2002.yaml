@@ -9,7 +9,10 @@ spans:
   length: {value: 60 m, provenance: secondary, source: "EN 50318:2002 reference model as quoted in two public codes"}
 encumbrance: {value: 1.2 m, provenance: assumed, source: "not given by the secondary sources; typical system height"}
 contact_wire_height: {value: 5.3 m, provenance: assumed, source: "nominal contact wire height above rail (EN 50119 range 5.0-5.75 m)"}
-stagger: {value: 0.2 m, provenance: assumed, source: "kept for 3D work; no effect in 2D"}
+# 3D only (dimensions: 3): zig-zag +0.2 m at the first support, then -0.2, +0.2, ...; both wires
+stagger:
+  contact_wire:
+    alternating: {value: 0.2 m, provenance: assumed, source: "not in the EN 50318 secondary sources; +-200 mm on straight track is common practice (Indian Railways, secondary; Bane NOR <= 300 mm above 200 km/h)"}
 presag:
   midspan: {value: 0 mm, provenance: secondary, source: "reference model has no pre-sag"}
 
@@ -43,11 +46,13 @@ messenger_supports:
   stiffness: {value: 5e4 N/m, provenance: secondary, source: "EN 50318 reference model (secondary)"}
   damping: {value: 0 N*s/m, provenance: assumed, source: "no damping given"}
   mass: {value: 0 kg, provenance: assumed, source: "support mass not given"}
+  lateral_stiffness: {value: 1e6 N/m, provenance: assumed, source: "3D only: messenger clamp on the cantilever, order of magnitude"}
 
 steady_arms:
   stiffness: {value: 300 N/m, provenance: secondary, source: "EN 50318 reference model (secondary)"}
   damping: {value: 0 N*s/m, provenance: assumed, source: "no damping given"}
   mass: {value: 1.0 kg, provenance: assumed, source: "vertical share of a hinged steady arm, typical 0.5-1.5 kg"}
+  lateral_stiffness: {value: 1e6 N/m, provenance: assumed, source: "3D only: axial stiffness of a ~1 m registration arm and its hinge, order of magnitude"}
 
 mesh:
   # 0.5 m: sigma within 0.5 % of the mesh-converged value (docs/performance.md, accuracy study);

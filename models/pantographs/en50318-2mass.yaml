@@ -14,4 +14,10 @@ static_uplift: {value: 120 N, provenance: assumed, source: "recalled value, not 
 aerodynamic:
   v2_coefficient: {value: 0 N*s**2/m**2, provenance: assumed, source: "the reference case has no aerodynamic force"}
 strips:
-  - {name: head, x_offset: 0 m}
+  - name: head
+    x_offset: 0 m
+    # 3D only (dimensions: 3): the reference model is vertical; head geometry of a typical high-speed bow
+    length: {value: 1.1 m, provenance: assumed, source: "working length of a typical high-speed strip (1.0-1.2 m)"}
+horns:       # 3D only
+  bow_width: {value: 1.95 m, provenance: secondary, source: "1 950 mm pantograph head (TSI Energy, Regulation (EU) 1301/2014, 4.2.9.2; secondary)"}
+  drop: {value: 0.2 m, provenance: assumed, source: "fall of the horn from strip end to tip, typical bow drawing"}

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .fields import Provenance, Reader, load_yaml_file
+from .fields import PROVENANCE_LABELS, Provenance, Reader, load_yaml_file
 
 CATENARY_TYPES = ("simple", "trolley")
 TENSIONING = ("balance_weight", "fixed_anchor")
@@ -64,6 +64,17 @@ class SupportModel:
     stiffness: float  # N/m
     damping: float    # N s/m
     mass: float       # kg
+    lateral_stiffness: float | None = None  # N/m, 3D only: holds the wire laterally (None: not given)
+
+
+@dataclass(frozen=True)
+class LateralLayout:
+    """3D-only data of a line: the lateral position z (m, + right looking in the running direction)
+    of each wire at every support, and the lateral stiffness of the holds there."""
+
+    contact_wire: tuple[float, ...]            # m, one per support
+    messenger_wire: tuple[float, ...] | None   # m, one per support (None: no messenger)
+    given: bool = False                        # False: no stagger in the file (zero everywhere)
 
 
 @dataclass(frozen=True)
@@ -76,7 +87,7 @@ class CatenaryModel:
     presag_at_droppers: tuple[tuple[float, ...], ...]  # m, positive downwards
     encumbrance: float                           # m, MW above CW at the supports
     contact_wire_height: float                   # m, CW above the rail at the supports (y = 0 here)
-    stagger: float                               # m, kept for the lateral (3D) work
+    stagger: float                               # m, largest |CW stagger| (details: ``lateral``)
     contact_wire: WireModel
     messenger_wire: WireModel | None
     droppers: DropperModel | None
@@ -85,6 +96,7 @@ class CatenaryModel:
     element_length: float                        # m, target FE element length
     support_grading: float                       # m, first element next to a support (0: none)
     gravity: float = 9.81
+    lateral: LateralLayout | None = None         # 3D only (catenary/builder3d.py); ignored in 2D
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     @property
@@ -129,7 +141,8 @@ def _support(r: Reader | None) -> SupportModel | None:
         return None
     s = SupportModel(stiffness=r.parameter("stiffness", "N/m", positive=True),
                      damping=r.parameter("damping", "N*s/m", minimum=0.0),
-                     mass=r.parameter("mass", "kg", minimum=0.0))
+                     mass=r.parameter("mass", "kg", minimum=0.0),
+                     lateral_stiffness=r.parameter("lateral_stiffness", "N/m", default=None, positive=True))
     r.finish()
     return s
 
@@ -158,7 +171,8 @@ def read_catenary(data: dict, file: str) -> CatenaryModel:
 
     encumbrance = r.parameter("encumbrance", "m", positive=True) if kind == "simple" else \
         r.parameter("encumbrance", "m", default=0.0, minimum=0.0)
-    stagger = r.parameter("stagger", "m", default=0.0, minimum=0.0)
+    stagger_raw = r.data.get("stagger")
+    r.has("stagger")
     cw_height = r.parameter("contact_wire_height", "m", default=None, positive=True)
     if cw_height is None:  # where pantographs stand: only the multibody model needs it
         cw_height = 5.3
@@ -241,16 +255,74 @@ def read_catenary(data: dict, file: str) -> CatenaryModel:
         grading = mesh.quantity("support_grading", "m", default=element_length / 8, minimum=0.0)
         mesh.finish()
     gravity = r.quantity("gravity", "m/s**2", default=9.81, minimum=0.0)
+    lateral = read_stagger(r, stagger_raw, len(span_lengths) + 1, kind == "simple")
     r.finish()
 
     r.raise_if_problems()
     return CatenaryModel(
         name=name, file=file, type=kind, span_lengths=tuple(span_lengths),
         dropper_positions=tuple(tuple(p) for p in dropper_positions),
-        presag_at_droppers=tuple(presag), encumbrance=encumbrance, stagger=stagger,
+        presag_at_droppers=tuple(presag), encumbrance=encumbrance,
+        stagger=max((abs(z) for z in lateral.contact_wire), default=0.0), lateral=lateral,
         contact_wire_height=cw_height,
         contact_wire=cw, messenger_wire=mw, droppers=dm, messenger_supports=msup, steady_arms=sarm,
         element_length=element_length, support_grading=grading, gravity=gravity, provenance=dict(r.provenance))
+
+
+def _stagger_of(r: Reader, key: str, raw, n_supports: int) -> tuple[float, ...] | None:
+    """One wire's stagger: ``{alternating: {value: '0.2 m', ...}}`` (+value at the first support, then
+    -value, +value, ...) or ``{at_supports: ['0.2 m', '-0.2 m', ...], provenance: ..., source: ...}``
+    (one value per support)."""
+    if not isinstance(raw, dict):
+        r.error(key, "expected {alternating: {value: '0.2 m', provenance: ..., source: ...}} or "
+                     "{at_supports: ['0.2 m', '-0.2 m', ...], provenance: ..., source: ...}")
+        return None
+    w = Reader(r.file, raw, r.key_path(key), r.problems, r.provenance)
+    if w.has("alternating") == w.has("at_supports"):
+        w.error(None, "give either 'alternating' (one value, sign alternating from support to support) or "
+                      f"'at_supports' (a list of {n_supports} values, one per support)")
+        w.finish()
+        return None
+    if w.has("alternating"):
+        v = w.parameter("alternating", "m", minimum=0.0)
+        w.finish()
+        return tuple(v if i % 2 == 0 else -v for i in range(n_supports))
+    values = w.quantity_list("at_supports", "m")
+    label = w.choice("provenance", PROVENANCE_LABELS)
+    r.provenance[w.key_path("at_supports")] = Provenance(label, w.string("source", default=""))
+    w.finish()
+    if len(values) != n_supports:
+        w.error("at_supports", f"expected one value per support: {n_supports} values for "
+                               f"{n_supports - 1} spans, got {len(values)}")
+        return None
+    return tuple(values)
+
+
+def read_stagger(r: Reader, raw, n_supports: int, has_messenger: bool) -> LateralLayout:
+    """The ``stagger`` key (3D only). Old form ``stagger: {value: '0.2 m', ...}``: the contact wire
+    alternates +-value; new form ``stagger: {contact_wire: ..., messenger_wire: ...}`` (see
+    :func:`_stagger_of`; the messenger follows the contact wire unless given)."""
+    zero = tuple(0.0 for _ in range(n_supports))
+    if raw is None:
+        return LateralLayout(zero, zero if has_messenger else None, False)
+    if isinstance(raw, dict) and "value" in raw:  # one value: alternating, both wires
+        v = r.parameter("stagger", "m", minimum=0.0)
+        cw = tuple(v if i % 2 == 0 else -v for i in range(n_supports))
+        return LateralLayout(cw, cw if has_messenger else None, True)
+    s = r.section("stagger")
+    if s is None:
+        return LateralLayout(zero, zero if has_messenger else None, False)
+    cw = _stagger_of(s, "contact_wire", s.data.get("contact_wire"), n_supports) if s.has("contact_wire") else None
+    if not s.has("contact_wire"):
+        s.error("contact_wire", "missing required key")
+    mw = cw
+    if s.has("messenger_wire"):
+        if not has_messenger:
+            s.error("messenger_wire", "a trolley line has no messenger wire")
+        mw = _stagger_of(s, "messenger_wire", s.data.get("messenger_wire"), n_supports)
+    s.finish()
+    cw = cw or zero
+    return LateralLayout(cw, (mw or cw) if has_messenger else None, True)
 
 
 def load_catenary(path: str | Path) -> CatenaryModel:

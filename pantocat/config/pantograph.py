@@ -18,6 +18,17 @@ class StripModel:
 
     name: str
     x_offset: float  # m, + ahead in the running direction
+    length: float | None = None  # m, working length across the track (3D only; None: not given)
+    crown: float = 0.0           # m, 3D profile: the strip ends lie this much below its centre (parabola)
+
+
+@dataclass(frozen=True)
+class HornModel:
+    """The horns of a bow (3D only): beyond each strip's working length the head surface falls
+    linearly by ``drop`` until the bow ends at +-``bow_width``/2."""
+
+    bow_width: float  # m, across the horn tips
+    drop: float       # m, fall of the horn surface from the strip end to the horn tip
 
 
 @dataclass(frozen=True)
@@ -43,6 +54,7 @@ class LumpedPantograph:
     aero_v1: float               # N/(m/s) on the head
     strips: tuple[StripModel, ...]
     type: str = "lumped"
+    horns: HornModel | None = None  # 3D only
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     def aerodynamic_force(self, speed: float) -> float:
@@ -57,12 +69,28 @@ class LumpedPantograph:
 def read_strips(r: Reader, default_name: str = "strip") -> tuple[StripModel, ...]:
     strips = []
     for s in r.sections("strips", required=False):
-        strips.append(StripModel(s.string("name"), s.quantity("x_offset", "m", default=0.0)))
+        strips.append(StripModel(s.string("name"), s.quantity("x_offset", "m", default=0.0),
+                                 length=s.parameter("length", "m", default=None, positive=True),
+                                 crown=s.parameter("crown", "m", default=0.0, minimum=0.0)))
         s.finish()
     names = [s.name for s in strips]
     if len(set(names)) != len(names):
         r.error("strips", f"strip names must be unique, got {names}")
     return tuple(strips) or (StripModel(default_name, 0.0),)
+
+
+def read_horns(r: Reader, strips: tuple[StripModel, ...]) -> HornModel | None:
+    """``horns: {bow_width: ..., drop: ...}`` (3D only; absent: the bow ends with the strips)."""
+    h = r.section("horns", required=False)
+    if h is None:
+        return None
+    horns = HornModel(h.parameter("bow_width", "m", positive=True), h.parameter("drop", "m", positive=True))
+    h.finish()
+    longest = max((s.length for s in strips if s.length is not None), default=0.0)
+    if horns.bow_width == horns.bow_width and horns.bow_width <= longest:
+        h.error("bow_width", f"{horns.bow_width:g} m: the bow across the horns must be wider than the strips' "
+                             f"working length ({longest:g} m)")
+    return horns
 
 
 def read_aerodynamic(r: Reader) -> tuple[float, float]:
@@ -100,11 +128,13 @@ def read_lumped(data: dict, file: str) -> LumpedPantograph:
     uplift = r.parameter("static_uplift", "N", positive=True)
     a2, a1 = read_aerodynamic(r)
     strips = read_strips(r, "head")
+    horns = read_horns(r, strips)
     r.finish()
     if masses and masses[-1].stiffness <= 0 and uplift > 0:
         r.error("masses", "the lowest mass needs a spring to the car roof (stiffness > 0)")
     r.raise_if_problems()
-    return LumpedPantograph(name, file, tuple(masses), uplift, a2, a1, strips, provenance=dict(r.provenance))
+    return LumpedPantograph(name, file, tuple(masses), uplift, a2, a1, strips, horns=horns,
+                            provenance=dict(r.provenance))
 
 
 def _read_multibody(data: dict, file: str):

@@ -9,6 +9,7 @@ from .catenary import CatenaryModel, load_catenary
 from .fields import Provenance, Reader, load_yaml_file
 from .pantograph import load_pantograph
 from .registry import resolve
+from .three_d import LateralInput, check_dimensions, read_dimensions, read_lateral_input
 from ..errors import ConfigError, Problem
 
 INTEGRATORS = ("generalized_alpha", "newmark")
@@ -22,6 +23,7 @@ class PantographPlacement:
     name: str
     model: object          # LumpedPantograph or MultibodyPantograph
     start: float           # m along the line at t = 0
+    lateral: LateralInput = LateralInput()  # 3D only: offset and sway of the centre line
 
 
 @dataclass(frozen=True)
@@ -76,6 +78,8 @@ class SimulationConfig:
     solver: SolverSettings = SolverSettings()
     analysis: AnalysisSettings = AnalysisSettings()
     output: OutputSettings = OutputSettings()
+    dimensions: int = 2               # 2: planar model; 3: 3D line and heads (config/three_d.py)
+    notes: tuple[str, ...] = ()       # what the run ignored or assumed (resolved_config.json)
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     def with_changes(self, **kw) -> "SimulationConfig":
@@ -139,6 +143,7 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
         pname = p.string("name", default=f"pantograph {len(placements) + 1}")
         model_name = p.string("model")
         start = p.quantity("start", "m", minimum=0.0)
+        lateral = read_lateral_input(p)
         p.finish()
         model = None
         if model_name:
@@ -148,7 +153,7 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
                 r.problems.extend(exc.problems)
         if catenary is not None and start == start and not 0.0 <= start < catenary.length:
             p.error("start", f"{start:g} m is outside the line (0 to {catenary.length:g} m)")
-        placements.append(PantographPlacement(pname, model, start))
+        placements.append(PantographPlacement(pname, model, start, lateral))
     names = [pl.name for pl in placements]
     if len(set(names)) != len(names):
         r.error("pantographs", f"pantograph names must be unique, got {names}")
@@ -216,6 +221,8 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
         output = OutputSettings(solution_file=o.flag("solution_file", default=True),
                                 write_period=o.quantity("write_period", "s", default=0.01, positive=True))
         o.finish()
+    dimensions = read_dimensions(r)
+    notes = check_dimensions(r, dimensions, catenary, placements, solver)
     r.finish()
 
     if catenary is not None and speed == speed and len(r.problems) == problems_before:
@@ -231,7 +238,7 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
     r.raise_if_problems()
     cfg = SimulationConfig(name=name, file=file, catenary=catenary, pantographs=tuple(placements), speed=speed,
                            distance=distance, contact=contact, solver=solver, analysis=analysis, output=output,
-                           provenance=dict(r.provenance))
+                           dimensions=dimensions, notes=notes, provenance=dict(r.provenance))
     for pl in placements:
         if pl.start + cfg.travel() > catenary.length:
             raise ConfigError([Problem(file, "pantographs", f"pantograph '{pl.name}' starting at {pl.start:g} m "
