@@ -47,13 +47,15 @@ def cmd_static(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     span = len(model.span_lengths) // 2
     with _progress(len(elasticity_points(model, span)), "elasticity", "point") as bar:
-        report = static_analysis(model, probe_force=args.force, progress=bar.update)
+        report = static_analysis(model, probe_force=args.force, progress=bar.update, dimensions=args.dimensions)
     data = report.to_dict()
     data["wall_time_s"] = time.perf_counter() - t0
     save_figure(static_geometry_figure(report), out / "static_geometry.png")
     save_figure(elasticity_figure(report), out / "elasticity.png")
     write_json(out / "static.json", data)
     print(_static_table(data))
+    if "registration_arm_pull_off_N" in data:
+        print(_lateral_table(data))
     print(f"wrote {out / 'static.json'}, static_geometry.png, elasticity.png ({data['wall_time_s']:.1f} s)")
     return 0
 
@@ -70,6 +72,15 @@ def _static_table(d: dict) -> str:
     e = [p["value"] for p in d["elasticity_mm_per_N"]]
     lines.append(f"  elasticity in span {d['elasticity_span']}: min {min(e):.3f}, max {max(e):.3f} mm/N, "
                  f"non-uniformity {100 * d['elasticity_nonuniformity']:.1f} %")
+    return "\n".join(lines)
+
+
+def _lateral_table(d: dict) -> str:
+    lines = ["  support   stagger [m]   CW z [m]   arm pull-off [N]   T·Δθ [N]"]
+    for i, (s, z, f, c) in enumerate(zip(d["cw_stagger_m"], d["cw_lateral_at_supports_m"],
+                                         d["registration_arm_pull_off_N"], d["registration_arm_pull_off_closed_form_N"])):
+        lines.append(f"  {i + 1:7d}   {s:11.3f}   {z:8.4f}   {f:16.1f}   {c:8.1f}")
+    lines.append(f"  max CW lateral error at supports: {d['max_cw_lateral_error_mm']:.3f} mm")
     return "\n".join(lines)
 
 
@@ -206,6 +217,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("catenary", help="catenary YAML file, or the name of a shipped model (en50318-2002)")
     s.add_argument("--out", default="out/static", help="output folder (default: out/static)")
     s.add_argument("--force", type=float, default=100.0, help="probe force for the elasticity, N (default 100)")
+    s.add_argument("--dimensions", type=int, choices=(2, 3), default=2,
+                   help="3: the 3D line with its stagger and the registration arms' pull-off forces (default 2)")
     s.set_defaults(func=cmd_static)
 
     r = sub.add_parser("run", help="dynamic simulation from a simulation file (default: EN 50318, 300 km/h)")

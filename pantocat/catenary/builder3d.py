@@ -1,0 +1,179 @@
+"""Build a 3D catenary into an Exudyn system: 3D ANCF cable wires (``ObjectANCFCable``) laid on
+their stagger, droppers between the two wires (inclined where the wires are offset), steady arms
+that hold the contact wire vertically (as in the planar model) and laterally (the registration arm:
+a lateral spring whose force is the pull-off force), messenger supports that hold the messenger
+vertically and laterally.
+
+The vertical items (tensioning, vertical supports with their preloads, dropper law) are the planar
+builder's (:mod:`pantocat.catenary.builder`), applied to the same x and y coordinates of the 3D
+nodes; what is new here is the lateral coordinate z. Between supports a wire runs straight in plan
+view from one stagger to the next (the tension pulls it so), so the reference shape is the planar
+one plus z interpolated linearly between the supports.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import exudyn as exu
+import exudyn.itemInterface as eii
+import numpy as np
+
+from ..config.catenary import CatenaryModel, WireModel
+from .builder import (CatenaryHandles, DropperHandles, SupportHandles, _coordinate_marker, _dropper_law,
+                      _supports, _tensioning, nodal_extras)
+from .cable3d import COORDINATES, SLOPE, Y, Z, WireHandles3D
+from .form_finding import FormFinding
+from .geometry import LineGeometry
+
+# lateral stiffness of a hold when the catenary file gives none (assumed: a registration arm is a
+# ~1 m bar loaded along its axis; its hinge and bracket make it the order of 1e6 N/m)
+DEFAULT_LATERAL_STIFFNESS = 1e6  # N/m
+_HIDDEN = {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
+
+
+@dataclass
+class LateralHold:
+    """A lateral spring on a wire's z at a support: a registration arm (CW) or a messenger clamp."""
+
+    x: float
+    node: int
+    spring: int
+    z: float  # m, the stagger it holds the wire at
+
+
+@dataclass
+class CatenaryHandles3D(CatenaryHandles):
+    """What :func:`build_catenary_3d` created: the planar record plus the lateral holds."""
+
+    registration_arms: list[LateralHold] = field(default_factory=list)
+    messenger_holds: list[LateralHold] = field(default_factory=list)
+
+
+def lateral_layout(model: CatenaryModel, geo: LineGeometry, which: str) -> np.ndarray:
+    """z (m) of every node of a wire: the stagger at the supports, straight in between."""
+    stagger = getattr(model.lateral, which) if model.lateral is not None else None
+    if stagger is None:
+        return np.zeros_like(geo.node_x)
+    return np.interp(geo.node_x, geo.support_x, np.asarray(stagger, dtype=float))
+
+
+def _build_wire_3d(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: float, profile: np.ndarray | None,
+                   z: np.ndarray) -> WireHandles3D:
+    """As the planar ``_build_wire``: nodes on the expected static shape, elements as long as their
+    chords and pre-strained to tension T; here with the lateral position z."""
+    y = height + (np.zeros_like(node_x) if profile is None else np.asarray(profile, dtype=float))
+    t = np.column_stack([np.gradient(node_x), np.gradient(y), np.gradient(z)])
+    t /= np.linalg.norm(t, axis=1)[:, None]
+    nodes = [mbs.AddNode(eii.NodePointSlope1(referenceCoordinates=[float(x), float(yy), float(zz), *map(float, tt)],
+                                             initialCoordinates=[0.0] * COORDINATES, visualization=_HIDDEN))
+             for x, yy, zz, tt in zip(node_x, y, z, t)]
+    handles = WireHandles3D(name, nodes, [], node_x, height, y, reference_z=np.asarray(z, dtype=float))
+    eps0 = -wire.tension / wire.axial_stiffness
+    for i, length in enumerate(handles.chords()):
+        handles.elements.append(mbs.AddObject(eii.ObjectANCFCable(
+            nodeNumbers=[nodes[i], nodes[i + 1]], length=float(length),
+            massPerLength=wire.mass_per_length, bendingStiffness=wire.bending_stiffness,
+            axialStiffness=wire.axial_stiffness, bendingDamping=wire.bending_damping,
+            axialDamping=wire.axial_damping, referenceAxialStrain=eps0,
+            visualization={'show': True, 'radius': 0.02, 'color': [-1.0] * 4})))
+    return handles
+
+
+def _gravity_and_masses(mbs, wire: WireHandles3D, wire_model: WireModel, lumped: np.ndarray, gravity: float) -> None:
+    """Consistent nodal gravity of the cable (y and y-slope coordinates) and the wire's lumped
+    masses (clamps, arms: the planar :func:`~pantocat.catenary.builder.nodal_extras` places them),
+    as in the planar builder, on the 3D node layout."""
+    n = len(wire.nodes)
+    force = np.zeros(COORDINATES * n)
+    w = wire_model.mass_per_length * gravity
+    for i, L in enumerate(wire.chords()):
+        a, b = COORDINATES * i, COORDINATES * (i + 1)
+        force[a + Y] -= w * L / 2
+        force[a + SLOPE + Y] -= w * L ** 2 / 12
+        force[b + Y] -= w * L / 2
+        force[b + SLOPE + Y] += w * L ** 2 / 12
+    hidden = {'show': False, 'color': [-1.0] * 4, 'triangleMesh': [], 'showNodes': False,
+              'graphicsDataUserFunction': 0}
+    for i in np.nonzero(lumped)[0]:
+        m = float(lumped[i])
+        force[COORDINATES * i + Y] -= m * gravity
+        mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=[wire.nodes[i]], massMatrix=np.diag([m, m, m, 0.0, 0.0, 0.0]),
+                                            visualization=hidden))
+    for k in np.nonzero(force)[0]:
+        marker = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=wire.nodes[k // COORDINATES],
+                                                        coordinate=int(k % COORDINATES)))
+        mbs.AddLoad(eii.LoadCoordinate(markerNumber=marker, load=float(force[k])))
+
+
+def _lateral_holds(mbs, wire: WireHandles3D, geo: LineGeometry, stiffness: float | None, damping: float,
+                   ground_marker: int) -> list[LateralHold]:
+    k = stiffness if stiffness is not None else DEFAULT_LATERAL_STIFFNESS
+    out = []
+    for x, inode in zip(geo.support_x, geo.support_nodes):
+        node = wire.nodes[inode]
+        m = _coordinate_marker(mbs, node, Z)
+        # force k q_z: the wire's reference z is the stagger, so the spring is unstressed there
+        spring = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
+            markerNumbers=[ground_marker, m], stiffness=float(k), damping=float(damping), visualization=_HIDDEN))
+        out.append(LateralHold(float(x), node, spring, float(wire.reference_z[inode])))
+    return out
+
+
+def inclined_dropper_lengths(form: FormFinding, dz: np.ndarray) -> np.ndarray:
+    """Unstretched lengths of droppers between wires offset laterally by ``dz`` (m, per dropper),
+    from the planar (vertical) design: geometric length sqrt(gap^2 + dz^2) less the stretch under
+    the force whose vertical component is the design dropper force."""
+    gap = form.dropper_lengths + form.dropper_forces / form.dropper_stiffness  # vertical, stretched
+    d = np.sqrt(gap ** 2 + dz ** 2)
+    return d - form.dropper_forces * d / gap / form.dropper_stiffness
+
+
+def build_catenary_3d(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry, form: FormFinding,
+                      cw_profile: np.ndarray | None = None, mw_profile: np.ndarray | None = None,
+                      n_probes: int = 1) -> CatenaryHandles3D:
+    """Add the 3D catenary to ``mbs`` (not assembled). ``form.dropper_lengths`` are the (3D)
+    unstretched lengths; see :func:`inclined_dropper_lengths`."""
+    mbs.AddObject(eii.ObjectGround())
+    gnode = mbs.AddNode(eii.NodePointGround())
+    gmarker = _coordinate_marker(mbs, gnode, 0)
+    mid_node = int(geo.support_nodes[len(geo.support_nodes) // 2])
+
+    cw = _build_wire_3d(mbs, "contact_wire", model.contact_wire, geo.node_x, 0.0, cw_profile,
+                        lateral_layout(model, geo, "contact_wire"))
+    _tensioning(mbs, model.contact_wire, cw, gmarker, cw.nodes[mid_node])
+    steady = _supports(mbs, model.steady_arms, cw, geo, form.steady_arm_preloads, gmarker)
+    arms = _lateral_holds(mbs, cw, geo, model.steady_arms.lateral_stiffness, model.steady_arms.damping, gmarker)
+
+    mw, msup, mholds, droppers, keep = None, [], [], [], []
+    if model.has_messenger:
+        mw = _build_wire_3d(mbs, "messenger_wire", model.messenger_wire, geo.node_x, model.encumbrance, mw_profile,
+                            lateral_layout(model, geo, "messenger_wire"))
+        _tensioning(mbs, model.messenger_wire, mw, gmarker, mw.nodes[mid_node])
+        ms = model.messenger_supports
+        msup = _supports(mbs, ms, mw, geo, form.messenger_support_preloads, gmarker)
+        mholds = _lateral_holds(mbs, mw, geo, ms.lateral_stiffness, ms.damping, gmarker)
+        d = model.droppers
+        for x, inode, span, length, k in zip(geo.dropper_x, geo.dropper_nodes, geo.dropper_span,
+                                             form.dropper_lengths, form.dropper_stiffness):
+            m_top = mbs.AddMarker(eii.MarkerNodePosition(nodeNumber=mw.nodes[inode]))
+            m_bot = mbs.AddMarker(eii.MarkerNodePosition(nodeNumber=cw.nodes[inode]))
+            c = mbs.AddObject(eii.ObjectConnectorSpringDamper(
+                markerNumbers=[m_top, m_bot], referenceLength=float(length), stiffness=float(k),
+                damping=d.damping, springForceUserFunction=_dropper_law(mbs, True, keep),
+                visualization={'show': True, 'drawSize': 0.01, 'color': [0.3, 0.3, 0.3, 1.0]}))
+            droppers.append(DropperHandles(float(x), int(span), c, cw.nodes[inode], mw.nodes[inode]))
+
+    # lumped masses per node as the planar builder places them (its gravity vector is not used)
+    cw_extras, mw_extras = nodal_extras(model, geo, form, cw, mw)
+    if mw is not None:
+        _gravity_and_masses(mbs, mw, model.messenger_wire, mw_extras.mass, model.gravity)
+    _gravity_and_masses(mbs, cw, model.contact_wire, cw_extras.mass, model.gravity)
+    probe_markers = [mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=cw.elements[0], localPosition=[0.0, 0.0, 0.0]))
+                     for _ in range(n_probes)]
+    probe_loads = [mbs.AddLoad(eii.LoadForceVector(markerNumber=m, loadVector=[0.0, 0.0, 0.0])) for m in probe_markers]
+    return CatenaryHandles3D(model, geo, cw, mw, droppers, steady, msup, probe_markers, probe_loads, gmarker, keep,
+                             registration_arms=arms, messenger_holds=mholds)
+
+
+__all__ = ["CatenaryHandles3D", "DEFAULT_LATERAL_STIFFNESS", "LateralHold", "SupportHandles", "build_catenary_3d",
+           "inclined_dropper_lengths", "lateral_layout"]

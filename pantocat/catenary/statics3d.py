@@ -1,0 +1,150 @@
+"""Static equilibrium of a 3D catenary: the planar form-finding (the same first estimate and the
+same dropper corrections until the CW sits at its design height at every dropper) plus the lateral
+equilibrium, in which the registration arms carry the pull-off force of the zig-zag.
+
+Closed form for the pull-off: a wire at tension T that changes direction in plan view by Δθ at a
+support pulls the arm sideways with T·Δθ (2 T sin(Δθ/2) exactly); with a stagger ±s on spans L,
+Δθ = 2 atan(2 s / L).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import exudyn as exu
+import numpy as np
+
+from ..config.catenary import CatenaryModel
+from ..errors import SolverError
+from .builder3d import CatenaryHandles3D, build_catenary_3d, inclined_dropper_lengths, lateral_layout
+from .cable3d import COORDINATES, Z
+from .form_finding import initial_form
+from .geometry import line_geometry
+from .statics import HEIGHT_TOLERANCE, StaticSolution, _hold_point_profile, _messenger_profile, solve_static, \
+    static_settings
+
+
+@dataclass
+class StaticSolution3D(StaticSolution):
+    """A 3D catenary in static equilibrium (the planar record; node states have six coordinates)."""
+
+    handles: CatenaryHandles3D
+
+    def node_state(self) -> dict[int, np.ndarray]:
+        q = self.mbs.systemData.GetODE2Coordinates()
+        out = {}
+        for wire in (self.handles.contact_wire, self.handles.messenger_wire):
+            if wire is None:
+                continue
+            for n in wire.nodes:
+                i = self.mbs.GetNodeODE2Index(n)
+                out[n] = np.array(q[i:i + COORDINATES])
+        return out
+
+    def wire_z(self, which: str = "contact_wire") -> np.ndarray:
+        """Lateral position (m) of every node of a wire."""
+        wire = getattr(self.handles, which)
+        q = np.asarray(self.mbs.systemData.GetODE2Coordinates())
+        return q[[self.mbs.GetNodeODE2Index(n) + Z for n in wire.nodes]] + wire.reference_z
+
+    def pull_off_forces(self, which: str = "registration_arms") -> np.ndarray:
+        """Lateral force (N) each hold exerts on its wire (+: towards +z), per support."""
+        return np.array([-float(np.ravel(self.mbs.GetObjectOutput(h.spring, exu.OutputVariableType.Force))[0])
+                         for h in getattr(self.handles, which)])
+
+    def dropper_inclination_deg(self) -> np.ndarray:
+        geo = self.geometry
+        if not len(geo.dropper_x):
+            return np.zeros(0)
+        dz = self.wire_z("messenger_wire")[geo.dropper_nodes] - self.wire_z("contact_wire")[geo.dropper_nodes]
+        dy = (self.wire_dy("messenger_wire") - self.wire_dy("contact_wire"))[geo.dropper_nodes] + self.model.encumbrance
+        return np.degrees(np.arctan2(dz, dy))
+
+
+def pull_off_closed_form(tension: float, z_left: float, z: float, z_right: float, l_left: float,
+                         l_right: float) -> float:
+    """Lateral force (N, +z) a support must exert on a wire at tension T whose plan-view direction
+    changes there: T (sin θ_right - sin θ_left), θ the angle of each straight span to the track."""
+    a_left = np.arctan2(z - z_left, l_left)
+    a_right = np.arctan2(z_right - z, l_right)
+    return float(tension * (np.sin(a_left) - np.sin(a_right)))
+
+
+def find_static_equilibrium_3d(model: CatenaryModel, element_length: float | None = None,
+                               max_iterations: int = 12, tolerance: float = HEIGHT_TOLERANCE,
+                               n_probes: int = 4) -> StaticSolution3D:
+    """Form-finding of the 3D line: dropper lengths and support preloads that put the CW at its
+    design heights, with the wires on their stagger."""
+    geo = line_geometry(model, element_length)
+    form = initial_form(model, geo)
+    cw = model.contact_wire
+    cw_dy = _hold_point_profile(geo, cw.mass_per_length * model.gravity, cw.tension)
+    mw_dy = _messenger_profile(model, geo, form) if model.has_messenger else None
+
+    SC = exu.SystemContainer()
+    mbs = SC.AddSystem()
+    # the dropper lengths of the planar design, made inclined where the wires are offset
+    if model.has_messenger:
+        dz = (lateral_layout(model, geo, "messenger_wire") - lateral_layout(model, geo, "contact_wire"))[geo.dropper_nodes]
+        form = form.with_changes(dropper_lengths=inclined_dropper_lengths(form, dz))
+    handles = build_catenary_3d(mbs, model, geo, form, cw_dy, mw_dy, n_probes=n_probes)
+    mbs.Assemble()
+    sol = StaticSolution3D(model, geo, form, SC, mbs, handles, 0, cw_dy, mw_dy)
+    name = f"3D catenary '{model.name}'"
+    try:
+        solve_static(mbs, static_settings(load_steps=1), name)
+    except SolverError:
+        mbs.systemData.SetODE2Coordinates(mbs.systemData.GetODE2Coordinates(exu.ConfigurationType.Initial),
+                                          configuration=exu.ConfigurationType.Current)
+        solve_static(mbs, static_settings(load_steps=3), name)
+    sol._commit_state()
+
+    for it in range(max_iterations + 1):
+        e_drop = sol.cw_height_at_droppers() - geo.design_height_at_droppers
+        sol.iterations = it
+        if not model.has_messenger or np.max(np.abs(e_drop)) < tolerance:
+            break
+        if it == max_iterations:
+            raise SolverError(f"form-finding of {name} did not reach the design height: "
+                              f"{np.max(np.abs(e_drop)) * 1e3:.2f} mm off after {it} corrections.")
+        # as in the planar form-finding; an inclined dropper changes the height by cos(angle) of its length
+        cos = np.cos(np.radians(sol.dropper_inclination_deg()))
+        form = form.with_changes(dropper_lengths=form.dropper_lengths + e_drop * cos)
+        for dh, length in zip(handles.droppers, form.dropper_lengths):
+            mbs.SetObjectParameter(dh.connector, 'referenceLength', float(length))
+        solve_static(mbs, static_settings(load_steps=1), f"{name} (form-finding {it + 1})")
+        sol._commit_state()
+    sol.form = form.with_changes(dropper_forces=sol.dropper_forces()) if model.has_messenger else form
+    return sol
+
+
+__all__ = ["StaticSolution3D", "find_static_equilibrium_3d", "inclined_dropper_lengths", "pull_off_closed_form"]
+
+
+def lateral_static_dict(sol: StaticSolution3D) -> dict:
+    """The lateral part of ``static.json``: wire positions at the supports against their stagger,
+    the registration-arm pull-off forces against the closed form T·Δθ, messenger holds, droppers."""
+    model, geo = sol.model, sol.geometry
+    xs, zs = np.asarray(model.support_x), np.asarray(model.lateral.contact_wire)
+    T = model.contact_wire.tension
+    closed = [pull_off_closed_form(T, zs[i - 1] if i else zs[i], zs[i], zs[i + 1] if i + 1 < len(zs) else zs[i],
+                                   xs[i] - xs[i - 1] if i else 1.0, xs[i + 1] - xs[i] if i + 1 < len(zs) else 1.0)
+              for i in range(len(zs))]
+    z_cw = sol.wire_z("contact_wire")[geo.support_nodes]
+    out = {
+        "dimensions": 3,
+        "cw_stagger_m": zs,
+        "cw_lateral_at_supports_m": z_cw,
+        "max_cw_lateral_error_mm": float(np.max(np.abs(z_cw - zs)) * 1e3),
+        "registration_arm_pull_off_N": sol.pull_off_forces("registration_arms"),
+        "registration_arm_pull_off_closed_form_N": closed,
+        "pull_off_closed_form": "T (sin θ_left - sin θ_right), θ: plan-view angle of each span (≈ T·Δθ)",
+    }
+    if model.has_messenger:
+        out.update({
+            "mw_stagger_m": model.lateral.messenger_wire,
+            "mw_lateral_at_supports_m": sol.wire_z("messenger_wire")[geo.support_nodes],
+            "messenger_hold_lateral_force_N": sol.pull_off_forces("messenger_holds"),
+            "dropper_inclination_deg": [list(sol.dropper_inclination_deg()[geo.dropper_span == j])
+                                        for j in range(len(model.span_lengths))],
+        })
+    return out
