@@ -28,6 +28,13 @@ class LateralInput:
             return self.offset
         return self.offset + self.amplitude * math.sin(2.0 * math.pi * self.frequency * t)
 
+    def rate(self, t: float) -> float:
+        """Lateral velocity (m/s) of the centre line."""
+        if not self.amplitude:
+            return 0.0
+        w = 2.0 * math.pi * self.frequency
+        return self.amplitude * w * math.cos(w * t)
+
     @property
     def given(self) -> bool:
         return bool(self.offset or self.amplitude)

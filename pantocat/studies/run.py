@@ -32,7 +32,11 @@ def resolved_configuration(cfg: SimulationConfig) -> dict:
 
 def simulate(cfg: SimulationConfig, progress: Callable[[float, float], None] | None = None,
              solution_file: str | Path | None = None) -> RunResult:
-    """Run a simulation with the solver its configuration names."""
+    """Run a simulation with the solver its configuration names (and in the dimensions it names)."""
+    if cfg.dimensions == 3:  # config/three_d.py lets only the monolithic solver through
+        from ..solver.monolithic3d import run_monolithic_3d
+
+        return run_monolithic_3d(cfg, progress=progress, solution_file=solution_file)
     if cfg.solver.mode == "cosim":
         from ..solver.cosim import run_cosim
 
