@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from ..solver.result import RunResult
+from .lateral import lateral_block, lateral_columns, lateral_figure, strip_use_figure
 from .output import save_figure, write_csv, write_json
 from .statistics import force_statistics, lowpass, max_uplift_at_supports
 
@@ -27,11 +28,14 @@ def summarize(result: RunResult) -> dict:
             entry["strips"] = [{"name": s.strip, "stats": force_statistics(
                 result.time, s.force, result.positions[p.name] + s.x_offset, section,
                 cfg.analysis.filter_hz).as_dict()} for s in strips]
+        if cfg.dimensions == 3:
+            entry["lateral"] = lateral_block(result, p.name)
         panto.append(entry)
     uplift = max_uplift_at_supports(result.support_x, result.support_uplift, section)
     simulated = float(result.time[-1] - result.time[0])
     wall = float(sum(result.wall_time.values()))
     return {
+        **({"dimensions": 3} if cfg.dimensions == 3 else {}),
         "name": cfg.name,
         "file": cfg.file,
         "catenary": cfg.catenary.name,
@@ -68,6 +72,7 @@ def timeseries_columns(result: RunResult) -> dict[str, np.ndarray]:
                 cols[f"{prefix}_force_N"] = s.force
                 cols[f"{prefix}_force_filtered_N"] = lowpass(s.force, dt, cfg.analysis.filter_hz)
             cols[f"{prefix}_strip_height_m"] = s.height
+        cols.update(lateral_columns(result, p.name))
     for k, v in result.signals.items():
         for name, values in v.items():
             cols[f"{k}_{name}"] = values
@@ -82,5 +87,8 @@ def write_run_outputs(result: RunResult, out: Path, summary: dict) -> list[Path]
     files = [write_csv(out / "timeseries.csv", timeseries_columns(result)),
              save_figure(contact_force_figure(result, summary), out / "contact_force.png"),
              save_figure(uplift_figure(result, summary), out / "uplift.png")]
+    if result.config.dimensions == 3:
+        files += [save_figure(lateral_figure(result), out / "lateral.png"),
+                  save_figure(strip_use_figure(summary), out / "strip_use.png")]
     files.append(write_json(out / "summary.json", summary))
     return files

@@ -1,0 +1,101 @@
+"""3D runs: zero stagger reproduces the planar model, the contact follows the zig-zag, horns push
+sideways, a wire off the bow is reported, and the 3D outputs are written."""
+import json
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from pantocat.config.catenary import LateralLayout
+from pantocat.config.simulation import load_simulation
+from pantocat.config.three_d import LateralInput
+from pantocat.pantograph.head3d import OFF_BOW, ON_HORN, ON_STRIP
+from pantocat.post.summary import summarize
+from pantocat.solver.monolithic import run_monolithic
+from pantocat.solver.monolithic3d import run_monolithic_3d
+from tests.conftest import STUDIES
+
+
+def short(cfg, start: float, distance: float):
+    pl = replace(cfg.pantographs[0], start=start)
+    return replace(cfg, pantographs=(pl,), distance=distance, output=replace(cfg.output, solution_file=False),
+                   analysis=replace(cfg.analysis, section=(start, start + distance)))
+
+
+def en3d(start=10.0, distance=20.0, zero_stagger=False, lateral=None):
+    cfg = short(load_simulation(STUDIES / "en50318-300kmh-3d.yaml"), start, distance)
+    if zero_stagger:
+        z = (0.0,) * len(cfg.catenary.support_x)
+        cfg = replace(cfg, catenary=replace(cfg.catenary, lateral=LateralLayout(z, z, True)))
+    if lateral is not None:
+        cfg = replace(cfg, pantographs=(replace(cfg.pantographs[0], lateral=lateral),))
+    return cfg
+
+
+def test_zero_stagger_3d_run_is_the_planar_run():
+    cfg = en3d(zero_stagger=True)
+    r3, r2 = run_monolithic_3d(cfg), run_monolithic(replace(cfg, dimensions=2))
+    assert r3.time == pytest.approx(r2.time)
+    assert np.max(np.abs(r3.strips[0].force - r2.strips[0].force)) < 1e-3  # N
+    assert np.max(np.abs(r3.support_uplift - r2.support_uplift)) < 1e-6    # m
+    assert np.max(np.abs(r3.strips[0].lateral)) < 1e-9
+    assert np.all(r3.strips[0].zone == ON_STRIP)
+
+
+def test_contact_position_follows_the_zig_zag_at_a_support():
+    cfg = en3d(start=50.0, distance=20.0)  # passes the support at 60 m (stagger -0.2 m)
+    r = run_monolithic_3d(cfg)
+    s = r.strips[0]
+    i = int(np.argmin(np.abs(r.positions["pantograph"] - 60.0)))
+    assert abs(r.positions["pantograph"][i] - 60.0) < 0.1
+    assert s.lateral[i] == pytest.approx(-0.2, abs=5e-3)
+    # straight in plan view between supports: 0.4 m over 60 m
+    j = int(np.argmin(np.abs(r.positions["pantograph"] - 54.0)))
+    assert s.lateral[j] == pytest.approx(-0.2 + 0.4 * 6 / 60, abs=5e-3)
+
+
+def test_wire_on_a_horn_gets_a_lateral_force_from_the_horn_normal():
+    # wire at z ~ +0.13 m at x = 10 m; the centre line 0.6 m to the left puts it 0.73 m out, on the right horn
+    cfg = en3d(distance=5.0, lateral=LateralInput(offset=-0.6))
+    r = run_monolithic_3d(cfg)
+    s = r.strips[0]
+    assert np.all(s.zone == ON_HORN) and np.all(s.lateral > 0.55)
+    horns = cfg.pantographs[0].model.horns
+    slope = horns.drop / (horns.bow_width / 2 - 0.55)
+    on = s.force > 1.0
+    # normal (0, 1, -h')/|.|: lateral / vertical = -h' = slope, outwards (+z) on the wire
+    assert s.lateral_force[on] / s.force[on] == pytest.approx(slope, rel=1e-6)
+    assert np.mean(s.force[len(s.force) // 2:]) == pytest.approx(120.0, rel=0.15)
+    lat = summarize(r)["pantographs"][0]["lateral"]
+    assert lat["off_strip_pct"] == 100.0 and lat["on_horn_pct"] == 100.0 and "warning" not in lat
+
+
+def test_wire_beyond_the_horns_leaves_the_bow_and_is_reported():
+    cfg = en3d(distance=3.0, lateral=LateralInput(offset=-1.0))
+    r = run_monolithic_3d(cfg)
+    s = r.strips[0]
+    assert np.all(s.zone == OFF_BOW) and np.all(s.force == 0.0)
+    lat = summarize(r)["pantographs"][0]["lateral"]
+    assert lat["off_bow_pct"] == 100.0
+    assert "left the bow" in lat["warning"]
+
+
+def test_3d_outputs(tmp_path):
+    from pantocat.studies.run import run_to_folder
+
+    cfg = en3d(distance=10.0, lateral=LateralInput(amplitude=0.05, frequency=2.0))
+    summary = run_to_folder(replace(cfg, output=replace(cfg.output, solution_file=True)), tmp_path)
+    for f in ("lateral.png", "strip_use.png", "summary.json", "timeseries.csv", "solution.sol"):
+        assert (tmp_path / f).stat().st_size > 0
+    header = (tmp_path / "timeseries.csv").read_text().splitlines()[0].split(",")
+    assert "pantograph_head_lateral_m" in header
+    d = json.loads((tmp_path / "summary.json").read_text())
+    lat = d["pantographs"][0]["lateral"]
+    for k in ("min_m", "max_m", "mean_m", "std_m", "off_strip_pct", "strip_use"):
+        assert k in lat
+    use = lat["strip_use"]["head"]
+    # every recorded step in the section in contact lands in one bin
+    assert sum(use["contact_time_s"]) == pytest.approx(10.0 / cfg.speed, rel=0.05)
+    assert sum(use["force_sliding_distance_Nm"]) == pytest.approx(120.0 * 10.0, rel=0.1)  # F·V·t ≈ F·distance
+    assert lat["max_m"] - lat["min_m"] > 0.05  # the sway moves the contact point
+    assert d["dimensions"] == 3 and summary["pantographs"][0]["lateral"]
