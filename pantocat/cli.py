@@ -172,7 +172,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
     def progress(i: int, n: int, name: str) -> None:
         print(f"[{i + 1}/{n}] {name} ...", file=sys.stderr, flush=True)
 
-    result = benchmark(quick=args.quick, progress=progress, solvers=tuple(args.solver or SOLVERS))
+    result = benchmark(quick=args.quick, progress=progress, solvers=tuple(args.solver or SOLVERS),
+                       only=tuple(args.case) if args.case else None)
     out = Path(args.out)
     write_json(out / "bench.json", result)
     print(f"{'case':<26} {'spans':>5} {'wall s':>8} {'dyn s':>8} {'sim s':>7} {'RTF':>6} {'RTF dyn':>8} "
@@ -186,6 +187,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
               f"{c['peak_memory_MiB']:9.0f}")
     for solver, e in result["cost_exponent_5_to_20_spans"].items():
         print(f"{solver}: cost exponent 5 -> 20 spans (dynamics per simulated second): {e:.2f}")
+    if result["cost_3d_over_planar"]:
+        c = result["cost_3d_over_planar"]
+        print(f"exudyn: 3D / planar EN 50318 run: wall {c['wall_s']:.2f}x, dynamics {c['dynamics_s']:.2f}x")
     print(f"wrote {out / 'bench.json'}")
     return 0
 
@@ -243,6 +247,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--quick", action="store_true", help="short runs: a smoke test, not the figures")
     b.add_argument("--solver", action="append", choices=("exudyn", "fast"),  # benchmark.SOLVERS
                    help="run only this solver's cases (repeatable; default: both)")
+    b.add_argument("--case", action="append",
+                   help="run only this case (repeatable), e.g. --case en50318_300kmh --case en50318_300kmh_3d")
     b.set_defaults(func=cmd_bench)
 
     f = sub.add_parser("frf", help="dynamic impedance of a pantograph at its strips, 0-20 Hz, and a 3-mass fit")

@@ -60,8 +60,11 @@ SOLVERS = {
 }
 
 
-def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = tuple(SOLVERS)) -> dict:
-    """All cases for each solver; ``quick`` shortens the runs (for a smoke test, not for the figures)."""
+def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = tuple(SOLVERS),
+              only: tuple[str, ...] | None = None) -> dict:
+    """All cases for each solver; ``quick`` shortens the runs (for a smoke test, not for the figures).
+    With Exudyn, the EN 50318 case also runs in 3D (``en50318_300kmh_3d``, the same files with
+    ``dimensions: 3``) beside the planar one. ``only``: run just these case names."""
     base = load_simulation(KINDS["study"] / "en50318-300kmh.yaml")
     base = replace(base, output=replace(base.output, solution_file=False))
     cases = {"en50318_300kmh": base}
@@ -77,6 +80,12 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = tup
         cases["two_pantographs"] = replace(cases["two_pantographs"], distance=60.0)
     jobs = [(solver, name, replace(cfg, solver=SOLVERS[solver](cfg.solver)))
             for solver in solvers for name, cfg in cases.items()]
+    if "exudyn" in solvers:  # 3D has no fast solver
+        c3 = load_simulation(KINDS["study"] / "en50318-300kmh-3d.yaml")
+        c3 = replace(c3, output=replace(c3.output, solution_file=False), distance=cases["en50318_300kmh"].distance)
+        jobs.insert(solvers.index("exudyn") * len(cases) + 1, ("exudyn", "en50318_300kmh_3d", c3))
+    if only:
+        jobs = [j for j in jobs if j[1] in only]
     results: dict[str, dict] = {}
     for i, (solver, name, cfg) in enumerate(jobs):
         key = f"{solver}/{name}"
@@ -86,7 +95,11 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = tup
         results[key].update(solver=solver, spans=len(cfg.catenary.span_lengths), pantographs=len(cfg.pantographs))
     ns = np.array([5, 10, 20], dtype=float)
     exponent, scaling = {}, {}
+    planar, three_d = results.get("exudyn/en50318_300kmh", {}), results.get("exudyn/en50318_300kmh_3d", {})
+    cost_3d = {k: three_d[k] / planar[k] for k in ("wall_s", "dynamics_s") if k in planar and k in three_d}
     for solver in solvers:
+        if only and not all(f"spans_{n}" in only for n in (5, 10, 20)):
+            continue
         cost = np.array([results[f"{solver}/spans_{n}"].get("rtf_dynamics", np.nan) for n in (5, 10, 20)])
         exponent[solver] = float(np.polyfit(np.log(ns), np.log(cost), 1)[0]) if np.all(np.isfinite(cost)) else float("nan")
         scaling[solver] = {n: float(c / cost[0]) for n, c in zip((5, 10, 20), cost)}
@@ -96,5 +109,6 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = tup
         "cases": results,
         "cost_exponent_5_to_20_spans": exponent,
         "scaling_relative_to_5_spans": scaling,
+        "cost_3d_over_planar": cost_3d,  # Exudyn ANCF, EN 50318 at 300 km/h, same line and pantograph
         "quick": quick,
     }

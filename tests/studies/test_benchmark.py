@@ -10,7 +10,8 @@ from pantocat.studies.benchmark import benchmark
 def test_quick_benchmark_reports_every_case():
     r = benchmark(quick=True)
     names = {"en50318_300kmh", "spans_5", "spans_10", "spans_20", "two_pantographs"}
-    assert set(r["cases"]) == {f"{s}/{n}" for s in ("exudyn", "fast") for n in names}
+    assert set(r["cases"]) == {f"{s}/{n}" for s in ("exudyn", "fast") for n in names} | {"exudyn/en50318_300kmh_3d"}
+    assert r["cost_3d_over_planar"]["wall_s"] > 0
     for name, c in r["cases"].items():
         assert "error" not in c, (name, c)
         assert c["rtf"] == pytest.approx(c["wall_s"] / c["simulated_s"])
