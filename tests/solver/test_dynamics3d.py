@@ -99,3 +99,55 @@ def test_3d_outputs(tmp_path):
     assert sum(use["force_sliding_distance_Nm"]) == pytest.approx(120.0 * 10.0, rel=0.1)  # F·V·t ≈ F·distance
     assert lat["max_m"] - lat["min_m"] > 0.05  # the sway moves the contact point
     assert d["dimensions"] == 3 and summary["pantographs"][0]["lateral"]
+
+
+@pytest.fixture(scope="module")
+def planar_en():
+    cfg = load_simulation(STUDIES / "en50318-300kmh.yaml")
+    return summarize(run_monolithic(replace(cfg, output=replace(cfg.output, solution_file=False))))
+
+
+def full_3d(zero_stagger: bool = False):
+    cfg = load_simulation(STUDIES / "en50318-300kmh-3d.yaml")
+    cfg = replace(cfg, output=replace(cfg.output, solution_file=False))
+    if zero_stagger:
+        z = (0.0,) * len(cfg.catenary.support_x)
+        cfg = replace(cfg, catenary=replace(cfg.catenary, lateral=LateralLayout(z, z, True)))
+    return cfg, run_monolithic_3d(cfg)
+
+
+@pytest.mark.slow
+def test_en50318_300kmh_3d_with_zero_stagger_matches_the_planar_model(planar_en):
+    _, r = full_3d(zero_stagger=True)
+    s = summarize(r)
+    a, b = s["pantographs"][0]["stats"], planar_en["pantographs"][0]["stats"]
+    print(f"mean {a['mean_N']:.4f} / {b['mean_N']:.4f} N, sigma {a['std_N']:.4f} / {b['std_N']:.4f} N, "
+          f"uplift {s['uplift_max_mm']:.4f} / {planar_en['uplift_max_mm']:.4f} mm")
+    assert a["mean_N"] == pytest.approx(b["mean_N"], rel=0.005)
+    assert a["std_N"] == pytest.approx(b["std_N"], rel=0.01)
+    assert s["uplift_max_mm"] == pytest.approx(planar_en["uplift_max_mm"], abs=1.0)
+
+
+@pytest.mark.slow
+def test_en50318_300kmh_3d_with_stagger_keeps_sigma_and_follows_the_zig_zag(planar_en):
+    from pantocat.studies.validation import check, load_validation
+
+    cfg, r = full_3d()
+    s = summarize(r)
+    a, b = s["pantographs"][0]["stats"], planar_en["pantographs"][0]["stats"]
+    print(f"sigma 3D {a['std_N']:.3f} N, planar {b['std_N']:.3f} N")
+    assert a["std_N"] == pytest.approx(b["std_N"], rel=0.02)
+    # the lateral contact position at every support passed: within 5 mm of the stagger
+    x = r.positions["pantograph"]
+    passed = [(xs, z) for xs, z in zip(cfg.catenary.support_x, cfg.catenary.lateral.contact_wire) if x[0] <= xs <= x[-1]]
+    assert len(passed) >= 5
+    for xs, z in passed:
+        i = int(np.argmin(np.abs(x - xs)))
+        assert r.strips[0].lateral[i] == pytest.approx(z, abs=5e-3), xs
+    lat = s["pantographs"][0]["lateral"]
+    assert lat["off_strip_pct"] == 0.0 and lat["max_m"] == pytest.approx(0.2, abs=5e-3)
+    # the EN 50318 table of the 3D run passes and misses where the planar run does
+    # (docs/validation.md: at 300 km/h only the actual minimum misses)
+    ranges = next(c.ranges for c in load_validation(STUDIES / "validation-en50318.yaml").cases
+                  if c.simulation.speed == cfg.speed)
+    assert [q["pass"] for q in check(s, ranges)] == [q["pass"] for q in check(planar_en, ranges)]
