@@ -53,3 +53,20 @@ class HeadProfile:
     def edges(self) -> dict[str, float]:
         """m from the centre line: strip end and horn tip (for plots)."""
         return {"strip_half_length_m": self.length / 2, "bow_half_width_m": self.half_width}
+
+
+def head_graphics(profile: HeadProfile, x_offset: float = 0.0) -> list:
+    """Exudyn graphics of a strip and its horns in the frame of a lumped head (``ObjectMass1D``
+    whose local x is global y, local y is global -x, local z is global z), for the viewer."""
+    import exudyn.graphics as graphics  # noqa: PLC0415 - only the viewer needs it
+
+    half = profile.length / 2
+    out = [graphics.Brick(centerPoint=[-0.015, -x_offset, 0.0], size=[0.03, 0.06, profile.length],
+                          color=graphics.color.grey)]
+    if profile.bow_width is not None:
+        tip = profile.bow_width / 2
+        for side in (-1.0, 1.0):
+            out.append(graphics.Lines([[-profile.crown, -x_offset, side * half],
+                                       [-profile.crown - profile.horn_drop, -x_offset, side * tip]],
+                                      color=graphics.color.darkgrey))
+    return out

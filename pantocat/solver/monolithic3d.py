@@ -18,7 +18,7 @@ from ..catenary.statics3d import StaticSolution3D, find_static_equilibrium_3d
 from ..config.simulation import SimulationConfig
 from ..contact.contact3d import MovingContact3D
 from ..pantograph import build_pantograph
-from ..pantograph.head3d import HeadProfile
+from ..pantograph.head3d import HeadProfile, head_graphics
 from .monolithic import dynamic_settings, set_initial_state
 from .result import RunResult, StripSeries
 from .start import divergence_error, static_start, write_solution_to
@@ -32,6 +32,19 @@ class StripSeries3D(StripSeries):
     zone: np.ndarray = None           # 0 strip, 1 horn, 2 off the bow (pantograph/head3d.py)
     lateral_force: np.ndarray = None  # N, lateral force on the wire (horns)
     head: HeadProfile = None
+
+
+def _draw_head(mbs: exu.MainSystem, ph, profiles: list[HeadProfile]) -> None:
+    """Show the strips and horns in Exudyn's viewer on the head's mass (a lumped head moves
+    vertically only, so the viewer draws it at its start position, as in the planar model)."""
+    head_node = ph.strips[0].node
+    for i in reversed(range(mbs.systemData.NumberOfObjects())):  # the pantograph was added last
+        o = mbs.GetObject(i)
+        if o.get('objectType') == 'Mass1D' and int(o.get('nodeNumber', -1)) == int(head_node):
+            mbs.SetObjectParameter(i, 'VgraphicsData', [g for s, pr in zip(ph.strips, profiles)
+                                                        for g in head_graphics(pr, s.x_offset)])
+            mbs.SetObjectParameter(i, 'Vshow', True)
+            return
 
 
 def build_monolithic_3d(cfg: SimulationConfig, static: StaticSolution3D | None = None) -> dict:
@@ -61,6 +74,7 @@ def build_monolithic_3d(cfg: SimulationConfig, static: StaticSolution3D | None =
         ph = build_pantograph(mbs, p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=head, keep=keep,
                               rail_level=-cfg.catenary.contact_wire_height)
         pantos.append(ph)
+        _draw_head(mbs, ph, profiles)
         for sh, prof in zip(ph.strips, profiles):
             pos = (lambda x0: lambda t: x0 + cfg.speed * t)(p.start + sh.x_offset)
             mc = MovingContact3D(mbs, cfg.contact, cat.contact_wire, sh, prof, pos, p.lateral, f"{p.name}/{sh.name}")

@@ -19,7 +19,12 @@ def load_for_viewer(cfg: SimulationConfig, solution_file: str | Path):
         raise PantocatError(f"{path}: solution file not found (Exudyn runs write DIR/solution.sol; the fast solver, "
                             "mode: linear, writes none)")
     # the tensioned-beam wires have nothing to draw; the ANCF model has the same nodes and coordinates
-    m = build_monolithic(cfg.with_changes(solver=replace(cfg.solver, wire_model="ancf")))
+    if cfg.dimensions == 3:  # the 3D line: wires, droppers, arms; strips and horns on the head
+        from ..solver.monolithic3d import build_monolithic_3d
+
+        m = build_monolithic_3d(cfg)
+    else:
+        m = build_monolithic(cfg.with_changes(solver=replace(cfg.solver, wire_model="ancf")))
     m["mbs"].Assemble()
     solution = LoadSolutionFile(str(path), verbose=False)
     n_model, n_file = m["mbs"].systemData.ODE2Size(), int(solution["columnsExported"][0])

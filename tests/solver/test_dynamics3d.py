@@ -99,6 +99,18 @@ def test_3d_outputs(tmp_path):
     assert sum(use["force_sliding_distance_Nm"]) == pytest.approx(120.0 * 10.0, rel=0.1)  # F·V·t ≈ F·distance
     assert lat["max_m"] - lat["min_m"] > 0.05  # the sway moves the contact point
     assert d["dimensions"] == 3 and summary["pantographs"][0]["lateral"]
+    # the viewer rebuilds the 3D system: the frames fit it, and the head carries strip and horns
+    from pantocat.studies.view import load_for_viewer
+
+    _, mbs, solution = load_for_viewer(cfg, tmp_path / "solution.sol")
+    assert int(solution["columnsExported"][0]) == mbs.systemData.ODE2Size()
+    shown = [mbs.GetObject(i) for i in range(mbs.systemData.NumberOfObjects())
+             if mbs.GetObject(i)["objectType"] == "Mass1D" and mbs.GetObject(i)["Vshow"]]
+    assert len(shown) == 1  # the head
+    i = next(i for i in range(mbs.systemData.NumberOfObjects()) if mbs.GetObject(i) is not None
+             and mbs.GetObject(i)["objectType"] == "Mass1D" and mbs.GetObject(i)["Vshow"])
+    kinds = {g["type"] for g in mbs.GetObject(i, addGraphicsData=True)["VgraphicsData"]}
+    assert kinds == {"TriangleList", "Lines"}  # the strip and the horns
 
 
 @pytest.fixture(scope="module")
