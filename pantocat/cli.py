@@ -112,6 +112,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         summary = run_to_folder(cfg, out, progress)
     print(_run_table(summary))
     print(f"wrote {out}/summary.json, timeseries.csv, contact_force.png, uplift.png"
+          + (", lateral.png, strip_use.png" if cfg.dimensions == 3 else "")
           + (", solution.sol" if (out / "solution.sol").exists() else ""))
     return 0
 
@@ -127,6 +128,14 @@ def _run_table(s: dict) -> str:
             lines.append(f"  {name:<20} {st['mean_N']:7.1f} {st['std_N']:7.1f} {st['stat_max_N']:7.1f} "
                          f"{st['stat_min_N']:7.1f} {st['max_N']:7.1f} {st['min_N']:7.1f} {st['contact_loss_pct']:7.2f}")
     lines.append(f"  max uplift at supports: {s['uplift_max_mm']:.1f} mm")
+    for p in s["pantographs"]:
+        lat = p.get("lateral")
+        if lat:  # a 3D run
+            lines.append(f"  {p['name']}: lateral contact position {1e3 * lat['min_m']:.0f} to {1e3 * lat['max_m']:.0f} mm "
+                         f"(strip ends +-{1e3 * lat['strip_half_length_m']:.0f} mm), off the working length "
+                         f"{lat['off_strip_pct']:.1f} % of the time")
+            if "warning" in lat:
+                lines.append(f"  WARNING: {lat['warning']}")
     return "\n".join(lines)
 
 

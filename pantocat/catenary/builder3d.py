@@ -128,6 +128,26 @@ def inclined_dropper_lengths(form: FormFinding, dz: np.ndarray) -> np.ndarray:
     return d - form.dropper_forces * d / gap / form.dropper_stiffness
 
 
+def _draw_poles(mbs, model: CatenaryModel, geo: LineGeometry) -> None:
+    """Registration arms and messenger cantilevers for the viewer (drawing only, on the ground): each
+    arm from the wire's support point 1 m out to the side of its stagger, where the pole stands."""
+    import exudyn.graphics as graphics  # noqa: PLC0415 - drawing only
+
+    lines = []
+    zc = lateral_layout(model, geo, "contact_wire")[geo.support_nodes]
+    zm = lateral_layout(model, geo, "messenger_wire")[geo.support_nodes] if model.has_messenger else zc
+    for x, z, z_mw in zip(geo.support_x, zc, zm):
+        side = 1.0 if z >= 0 else -1.0
+        pole = z + side * 1.2
+        lines.append(graphics.Lines([[x, 0.0, z], [x, 0.15, z + side * 1.0], [x, 0.15, pole]],
+                                    color=graphics.color.steelblue))
+        if model.has_messenger:
+            lines.append(graphics.Lines([[x, model.encumbrance, z_mw], [x, model.encumbrance + 0.1, pole],
+                                         [x, -0.3, pole]], color=graphics.color.steelblue))
+    mbs.AddObject(eii.ObjectGround(referencePosition=[0.0, 0.0, 0.0],
+                                   visualization=eii.VObjectGround(show=True, graphicsData=lines)))
+
+
 def build_catenary_3d(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry, form: FormFinding,
                       cw_profile: np.ndarray | None = None, mw_profile: np.ndarray | None = None,
                       n_probes: int = 1) -> CatenaryHandles3D:
@@ -163,6 +183,7 @@ def build_catenary_3d(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeomet
                 visualization={'show': True, 'drawSize': 0.01, 'color': [0.3, 0.3, 0.3, 1.0]}))
             droppers.append(DropperHandles(float(x), int(span), c, cw.nodes[inode], mw.nodes[inode]))
 
+    _draw_poles(mbs, model, geo)
     # lumped masses per node as the planar builder places them (its gravity vector is not used)
     cw_extras, mw_extras = nodal_extras(model, geo, form, cw, mw)
     if mw is not None:

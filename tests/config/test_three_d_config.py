@@ -119,3 +119,12 @@ def test_bad_3d_input_through_the_cli_exits_2_and_writes_nothing(tmp_path):
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert "panto.yaml: strips[0].length" in r.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_the_planar_note_lands_in_resolved_config():
+    from pantocat.studies.run import resolved_configuration
+
+    r = resolved_configuration(load_simulation(STUDIES / "en50318-300kmh.yaml"))
+    assert r["dimensions"] == 2 and "3D-only data ignored" in r["notes"][0]
+    r3 = resolved_configuration(load_simulation(STUDIES / "en50318-300kmh-3d.yaml"))
+    assert r3["dimensions"] == 3 and r3["notes"] == []

@@ -163,3 +163,20 @@ def test_en50318_300kmh_3d_with_stagger_keeps_sigma_and_follows_the_zig_zag(plan
     ranges = next(c.ranges for c in load_validation(STUDIES / "validation-en50318.yaml").cases
                   if c.simulation.speed == cfg.speed)
     assert [q["pass"] for q in check(s, ranges)] == [q["pass"] for q in check(planar_en, ranges)]
+
+
+def test_run_command_in_3d_reports_the_lateral_position(tmp_path):
+    import yaml
+
+    from tests.cli.test_cli_errors import run_cli
+
+    d = yaml.safe_load((STUDIES / "en50318-300kmh-3d.yaml").read_text())
+    for k in ("catenary",):
+        d[k] = str((STUDIES / d[k]).resolve())
+    d["pantographs"][0]["model"] = str((STUDIES / d["pantographs"][0]["model"]).resolve())
+    d.update(distance="5 m", analysis={"section": ["10 m", "15 m"]}, outputs={"solution_file": False})
+    f = tmp_path / "sim.yaml"
+    f.write_text(yaml.safe_dump(d))
+    r = run_cli("run", str(f), "--out", str(tmp_path / "o"), cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "lateral contact position" in r.stdout and "lateral.png, strip_use.png" in r.stdout
