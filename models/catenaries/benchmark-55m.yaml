@@ -9,7 +9,7 @@ spans:
   length: {value: 55 m, provenance: secondary, source: "2015 benchmark set as quoted in public sources"}
 encumbrance: {value: 1.2 m, provenance: secondary, source: "2015 benchmark set (secondary)"}
 contact_wire_height: {value: 5.3 m, provenance: assumed, source: "nominal contact wire height above rail (EN 50119 range 5.0-5.75 m)"}
-stagger: {value: 0.2 m, provenance: assumed, source: "kept for 3D work; no effect in 2D"}
+stagger: {value: 0.2 m, provenance: assumed, source: "3D only (dimensions: 3): alternating +-0.2 m, both wires; not given by the benchmark"}
 presag:
   at_droppers: [0 mm, 24 mm, 41 mm, 52 mm, 55 mm, 52 mm, 41 mm, 24 mm, 0 mm]
   provenance: secondary
