@@ -54,6 +54,9 @@ def lateral_layout(model: CatenaryModel, geo: LineGeometry, which: str) -> np.nd
     stagger = getattr(model.lateral, which) if model.lateral is not None else None
     if stagger is None:
         return np.zeros_like(geo.node_x)
+    if len(stagger) != len(geo.support_x):
+        raise ValueError(f"{which} stagger has {len(stagger)} values for {len(geo.support_x)} supports: "
+                         "change CatenaryModel.lateral with the spans")
     return np.interp(geo.node_x, geo.support_x, np.asarray(stagger, dtype=float))
 
 

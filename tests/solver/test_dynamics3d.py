@@ -42,6 +42,15 @@ def test_zero_stagger_3d_run_is_the_planar_run():
     assert np.all(r3.strips[0].zone == ON_STRIP)
 
 
+def test_friction_acts_along_the_track_as_in_the_planar_model():
+    cfg = en3d(distance=10.0, zero_stagger=True)
+    cfg = replace(cfg, contact=replace(cfg.contact, friction=0.3))
+    r3, r2 = run_monolithic_3d(cfg), run_monolithic(replace(cfg, dimensions=2))
+    assert np.max(np.abs(r3.strips[0].force - r2.strips[0].force)) < 1e-3
+    frictionless = run_monolithic_3d(replace(cfg, contact=replace(cfg.contact, friction=0.0)))
+    assert np.max(np.abs(r3.strips[0].force - frictionless.strips[0].force)) > 1e-3  # it does something
+
+
 def test_contact_position_follows_the_zig_zag_at_a_support():
     cfg = en3d(start=50.0, distance=20.0)  # passes the support at 60 m (stagger -0.2 m)
     r = run_monolithic_3d(cfg)
