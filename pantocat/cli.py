@@ -48,13 +48,15 @@ def cmd_static(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     span = len(model.span_lengths) // 2
     with _progress(len(elasticity_points(model, span)), "elasticity", "point") as bar:
-        report = static_analysis(model, probe_force=args.force, progress=bar.update)
+        report = static_analysis(model, probe_force=args.force, progress=bar.update, dimensions=args.dimensions)
     data = report.to_dict()
     data["wall_time_s"] = time.perf_counter() - t0
     save_figure(static_geometry_figure(report), out / "static_geometry.png")
     save_figure(elasticity_figure(report), out / "elasticity.png")
     write_json(out / "static.json", data)
     print(_static_table(data))
+    if "registration_arm_pull_off_N" in data:
+        print(_lateral_table(data))
     print(f"wrote {out / 'static.json'}, static_geometry.png, elasticity.png ({data['wall_time_s']:.1f} s)")
     return 0
 
@@ -71,6 +73,15 @@ def _static_table(d: dict) -> str:
     e = [p["value"] for p in d["elasticity_mm_per_N"]]
     lines.append(f"  elasticity in span {d['elasticity_span']}: min {min(e):.3f}, max {max(e):.3f} mm/N, "
                  f"non-uniformity {100 * d['elasticity_nonuniformity']:.1f} %")
+    return "\n".join(lines)
+
+
+def _lateral_table(d: dict) -> str:
+    lines = ["  support   stagger [m]   CW z [m]   arm pull-off [N]   T·Δθ [N]"]
+    for i, (s, z, f, c) in enumerate(zip(d["cw_stagger_m"], d["cw_lateral_at_supports_m"],
+                                         d["registration_arm_pull_off_N"], d["registration_arm_pull_off_closed_form_N"])):
+        lines.append(f"  {i + 1:7d}   {s:11.3f}   {z:8.4f}   {f:16.1f}   {c:8.1f}")
+    lines.append(f"  max CW lateral error at supports: {d['max_cw_lateral_error_mm']:.3f} mm")
     return "\n".join(lines)
 
 
@@ -102,6 +113,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         summary = run_to_folder(cfg, out, progress)
     print(_run_table(summary))
     print(f"wrote {out}/summary.json, report.html, timeseries.csv, contact_force.png, uplift.png"
+          + (", lateral.png, strip_use.png" if cfg.dimensions == 3 else "")
           + (", solution.sol" if (out / "solution.sol").exists() else ""))
     return 0
 
@@ -117,6 +129,14 @@ def _run_table(s: dict) -> str:
             lines.append(f"  {name:<20} {st['mean_N']:7.1f} {st['std_N']:7.1f} {st['stat_max_N']:7.1f} "
                          f"{st['stat_min_N']:7.1f} {st['max_N']:7.1f} {st['min_N']:7.1f} {st['contact_loss_pct']:7.2f}")
     lines.append(f"  max uplift at supports: {s['uplift_max_mm']:.1f} mm")
+    for p in s["pantographs"]:
+        lat = p.get("lateral")
+        if lat:  # a 3D run
+            lines.append(f"  {p['name']}: lateral contact position {1e3 * lat['min_m']:.0f} to {1e3 * lat['max_m']:.0f} mm "
+                         f"(strip ends +-{1e3 * lat['strip_half_length_m']:.0f} mm), off the working length "
+                         f"{lat['off_strip_pct']:.1f} % of the time")
+            if "warning" in lat:
+                lines.append(f"  WARNING: {lat['warning']}")
     return "\n".join(lines)
 
 
@@ -172,7 +192,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
     def progress(i: int, n: int, name: str) -> None:
         print(f"[{i + 1}/{n}] {name} ...", file=sys.stderr, flush=True)
 
-    result = benchmark(quick=args.quick, progress=progress, solvers=tuple(args.solver or DEFAULT_SOLVERS))
+    result = benchmark(quick=args.quick, progress=progress, solvers=tuple(args.solver or DEFAULT_SOLVERS),
+                       only=tuple(args.case) if args.case else None)
     out = Path(args.out)
     write_json(out / "bench.json", result)
     print(f"{'case':<26} {'spans':>5} {'wall s':>8} {'dyn s':>8} {'sim s':>7} {'RTF':>6} {'RTF dyn':>8} "
@@ -186,6 +207,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
               f"{c['peak_memory_MiB']:9.0f}")
     for solver, e in result["cost_exponent_5_to_20_spans"].items():
         print(f"{solver}: cost exponent 5 -> 20 spans (dynamics per simulated second): {e:.2f}")
+    if result["cost_3d_over_planar"]:
+        c = result["cost_3d_over_planar"]
+        print(f"exudyn: 3D / planar EN 50318 run: wall {c['wall_s']:.2f}x, dynamics {c['dynamics_s']:.2f}x")
     print(f"wrote {out / 'bench.json'}")
     return 0
 
@@ -284,6 +308,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("catenary", help="catenary YAML file, or the name of a shipped model (en50318-2002)")
     s.add_argument("--out", default="out/static", help="output folder (default: out/static)")
     s.add_argument("--force", type=float, default=100.0, help="probe force for the elasticity, N (default 100)")
+    s.add_argument("--dimensions", type=int, choices=(2, 3), default=2,
+                   help="3: the 3D line with its stagger and the registration arms' pull-off forces (default 2)")
     s.set_defaults(func=cmd_static)
 
     r = sub.add_parser("run", help="dynamic simulation from a simulation file (default: EN 50318, 300 km/h)")
@@ -308,6 +334,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--quick", action="store_true", help="short runs: a smoke test, not the figures")
     b.add_argument("--solver", action="append", choices=tuple(SOLVERS),
                    help="run only this solver's cases (repeatable; default: monolithic and fast)")
+    b.add_argument("--case", action="append",
+                   help="run only this case (repeatable), e.g. --case en50318_300kmh --case en50318_300kmh_3d")
     b.set_defaults(func=cmd_bench)
 
     f = sub.add_parser("frf", help="dynamic impedance of a pantograph at its strips, 0-20 Hz, and a 3-mass fit")

@@ -21,7 +21,7 @@ from .linearised import WireTangent, add_linear_wire
 esym = exu.symbolic
 
 
-def _dropper_law(mbs, symbolic: bool, keep: list):
+def dropper_law(mbs, symbolic: bool, keep: list):
     """Tension-only spring law: compiled (symbolic) by default, Python for debugging."""
     if not symbolic:
         return _tension_only_python
@@ -58,21 +58,21 @@ def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: flo
     return WireHandles(name, nodes, elements, node_x, height, y, cable)
 
 
-def _coordinate_marker(mbs, node: int, coordinate: int) -> int:
+def coordinate_marker(mbs, node: int, coordinate: int) -> int:
     return mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=coordinate))
 
 
-def _tensioning(mbs, wire: WireModel, handles: WireHandles, ground_marker: int, mid_node: int) -> None:
+def add_tensioning(mbs, wire: WireModel, handles: WireHandles, ground_marker: int, mid_node: int) -> None:
     ends = ((handles.nodes[0], -1.0), (handles.nodes[-1], 1.0))
     for (node, sign), kind in zip(ends, wire.tensioning):
-        m = _coordinate_marker(mbs, node, handles.cable.X)
+        m = coordinate_marker(mbs, node, handles.cable.X)
         if kind == "fixed_anchor":
             mbs.AddObject(eii.CoordinateConstraint(markerNumbers=[ground_marker, m]))
         else:  # balance weight: constant force along the track
             mbs.AddLoad(eii.LoadCoordinate(markerNumber=m, load=sign * wire.tension))
     if wire.tensioning == ("balance_weight", "balance_weight"):
         # weights at both ends: a mid-point anchor fixes the line along the track
-        m = _coordinate_marker(mbs, mid_node, handles.cable.X)
+        m = coordinate_marker(mbs, mid_node, handles.cable.X)
         mbs.AddObject(eii.CoordinateConstraint(markerNumbers=[ground_marker, m]))
 
 
@@ -88,8 +88,7 @@ class _NodalExtras:
         self.force = np.zeros(c.per_node * n)
         self.mass = np.zeros(n)
         w = wire_model.mass_per_length * gravity
-        for i in range(n - 1):
-            L = float(np.hypot(wire.node_x[i + 1] - wire.node_x[i], wire.reference_y[i + 1] - wire.reference_y[i]))
+        for i, L in enumerate(wire.chords()):
             # cubic Hermite shape functions: y forces wL/2, y-slope moments -/+ wL^2/12
             self.force[c.index(i, c.Y)] -= w * L / 2
             self.force[c.index(i, c.Y_S)] -= w * L ** 2 / 12
@@ -106,7 +105,7 @@ class _NodalExtras:
         """The lumped masses on every coordinate of the wire (kg): on positions, not on slopes."""
         c = self.cable
         on_position = np.zeros(c.per_node)
-        on_position[[c.X, c.Y]] = 1.0
+        on_position[list(c.positions)] = 1.0
         return np.repeat(self.mass, c.per_node) * np.tile(on_position, len(self.mass))
 
     def build(self, mbs, tangent: WireTangent | None = None) -> None:
@@ -149,12 +148,12 @@ def nodal_extras(model: CatenaryModel, geo: LineGeometry, form: FormFinding, cw:
     return cw_extras, mw_extras
 
 
-def _supports(mbs, support: SupportModel, wire: WireHandles, geo: LineGeometry, preloads: np.ndarray,
+def add_supports(mbs, support: SupportModel, wire: WireHandles, geo: LineGeometry, preloads: np.ndarray,
               ground_marker: int) -> list[SupportHandles]:
     out = []
     for x, inode, f0 in zip(geo.support_x, geo.support_nodes, preloads):
         node = wire.nodes[inode]
-        m = _coordinate_marker(mbs, node, wire.cable.Y)
+        m = coordinate_marker(mbs, node, wire.cable.Y)
         spring = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
             markerNumbers=[ground_marker, m], stiffness=support.stiffness, damping=support.damping,
             visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
@@ -174,13 +173,13 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
     tangents = tangents or {}
     mbs.AddObject(eii.ObjectGround())
     gnode = mbs.AddNode(eii.NodePointGround())
-    gmarker = _coordinate_marker(mbs, gnode, 0)
+    gmarker = coordinate_marker(mbs, gnode, 0)
     mid_node = int(geo.support_nodes[len(geo.support_nodes) // 2])
 
     cw = _build_wire(mbs, "contact_wire", model.contact_wire, geo.node_x, 0.0, cw_profile,
                      "contact_wire" not in tangents)
-    _tensioning(mbs, model.contact_wire, cw, gmarker, cw.nodes[mid_node])
-    steady = _supports(mbs, model.steady_arms, cw, geo, form.steady_arm_preloads, gmarker)
+    add_tensioning(mbs, model.contact_wire, cw, gmarker, cw.nodes[mid_node])
+    steady = add_supports(mbs, model.steady_arms, cw, geo, form.steady_arm_preloads, gmarker)
 
     mw = None
     msup: list[SupportHandles] = []
@@ -189,8 +188,8 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
     if model.has_messenger:
         mw = _build_wire(mbs, "messenger_wire", model.messenger_wire, geo.node_x, model.encumbrance, mw_profile,
                          "messenger_wire" not in tangents)
-        _tensioning(mbs, model.messenger_wire, mw, gmarker, mw.nodes[mid_node])
-        msup = _supports(mbs, model.messenger_supports, mw, geo, form.messenger_support_preloads, gmarker)
+        add_tensioning(mbs, model.messenger_wire, mw, gmarker, mw.nodes[mid_node])
+        msup = add_supports(mbs, model.messenger_supports, mw, geo, form.messenger_support_preloads, gmarker)
         d = model.droppers
         for x, inode, span, length, k in zip(geo.dropper_x, geo.dropper_nodes, geo.dropper_span,
                                              form.dropper_lengths, form.dropper_stiffness):
@@ -198,7 +197,7 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
             m_bot = mbs.AddMarker(eii.MarkerNodePosition(nodeNumber=cw.nodes[inode]))
             c = mbs.AddObject(eii.ObjectConnectorSpringDamper(
                 markerNumbers=[m_top, m_bot], referenceLength=float(length), stiffness=float(k),
-                damping=d.damping, springForceUserFunction=_dropper_law(mbs, symbolic_droppers, keep),
+                damping=d.damping, springForceUserFunction=dropper_law(mbs, symbolic_droppers, keep),
                 visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
             droppers.append(DropperHandles(float(x), int(span), c, cw.nodes[inode], mw.nodes[inode]))
 

@@ -53,6 +53,11 @@ class PlanarCable:
         return self.Y, self.Y_S
 
     @property
+    def positions(self) -> tuple[int, ...]:
+        """A node's position coordinates (where a lumped mass acts)."""
+        return self.X, self.Y
+
+    @property
     def along(self) -> tuple[int, int]:
         """The along-track field's coordinates of a node: value and slope."""
         return self.X, self.X_S
@@ -84,10 +89,12 @@ class PlanarCable:
         return mbs.AddNode(eii.NodePoint2DSlope1(referenceCoordinates=[float(v) for v in reference],
                                                  initialCoordinates=[float(v) for v in initial]))
 
-    def add_element(self, mbs: exu.MainSystem, nodes: list[int], length: float, properties: dict) -> int:
+    def add_element(self, mbs: exu.MainSystem, nodes: list[int], length: float, properties: dict,
+                    visualization: dict | None = None) -> int:
         """One cable element; ``properties`` are the ObjectANCFCable2D parameters other than nodes
         and length (massPerLength, bendingStiffness, axialStiffness, ..., referenceAxialStrain)."""
-        return mbs.AddObject(eii.ObjectANCFCable2D(nodeNumbers=list(nodes), length=float(length), **properties))
+        extra = {"visualization": visualization} if visualization is not None else {}
+        return mbs.AddObject(eii.ObjectANCFCable2D(nodeNumbers=list(nodes), length=float(length), **properties, **extra))
 
     @staticmethod
     def element_properties(obj: dict) -> dict:

@@ -32,6 +32,10 @@ class WireHandles:
         chord = float(np.hypot(dx, self.reference_y[i + 1] - self.reference_y[i]))
         return i, float((x - self.node_x[i]) / dx), chord
 
+    def chords(self) -> np.ndarray:
+        """Reference length of every element (m): the chords of the reference shape."""
+        return np.hypot(np.diff(self.node_x), np.diff(self.reference_y))
+
     def element_at(self, x: float) -> tuple[int, float]:
         """(Exudyn object index, local position in m) of the cable element that holds x."""
         i, xi, chord = self.segment_at(x)

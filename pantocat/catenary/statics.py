@@ -43,7 +43,7 @@ def solve_static(mbs: exu.MainSystem, ss: exu.SimulationSettings, what: str) -> 
                           "Check tensions, encumbrance and dropper positions, or use a shorter element length.")
 
 
-def _hold_point_profile(geo: LineGeometry, w: float, tension: float) -> np.ndarray:
+def hold_point_profile(geo: LineGeometry, w: float, tension: float) -> np.ndarray:
     """CW vertical offset at every node: parabolas between the design heights at hold points."""
     hx = np.concatenate([geo.support_x, geo.dropper_x])
     hy = np.concatenate([np.zeros(len(geo.support_x)), geo.design_height_at_droppers])
@@ -54,7 +54,7 @@ def _hold_point_profile(geo: LineGeometry, w: float, tension: float) -> np.ndarr
     return hy[i] + (hy[i + 1] - hy[i]) * s / l - w * s * (l - s) / (2 * tension)
 
 
-def _messenger_profile(model: CatenaryModel, geo: LineGeometry, form: FormFinding) -> np.ndarray:
+def messenger_profile(model: CatenaryModel, geo: LineGeometry, form: FormFinding) -> np.ndarray:
     mw, d, g = model.messenger_wire, model.droppers, model.gravity
     loads = form.dropper_forces + (d.clamp_mass_messenger_wire + form.dropper_mass / 2) * g
     dy = np.zeros_like(geo.node_x)
@@ -164,8 +164,8 @@ def find_static_equilibrium(model: CatenaryModel, element_length: float | None =
     geo = line_geometry(model, element_length)
     form = initial_form(model, geo)
     cw = model.contact_wire
-    cw_dy = _hold_point_profile(geo, cw.mass_per_length * model.gravity, cw.tension)
-    mw_dy = _messenger_profile(model, geo, form) if model.has_messenger else None
+    cw_dy = hold_point_profile(geo, cw.mass_per_length * model.gravity, cw.tension)
+    mw_dy = messenger_profile(model, geo, form) if model.has_messenger else None
 
     SC = exu.SystemContainer()
     mbs = SC.AddSystem()

@@ -10,9 +10,9 @@ from typing import Callable
 
 from .fields import Provenance, Reader, load_yaml_file
 from .multibody import read_multibody
-from .pantograph_base import PantographModel, StripModel, read_aerodynamic, read_strips
+from .pantograph_base import HornModel, PantographModel, StripModel, read_aerodynamic, read_horns, read_strips
 
-__all__ = ["LumpedMass", "LumpedPantograph", "PantographModel", "StripModel", "PANTOGRAPH_READERS",
+__all__ = ["HornModel", "LumpedMass", "LumpedPantograph", "PantographModel", "StripModel", "PANTOGRAPH_READERS",
            "load_pantograph", "read_pantograph"]
 
 
@@ -39,6 +39,7 @@ class LumpedPantograph:
     aero_v1: float               # N/(m/s) on the head
     strips: tuple[StripModel, ...]
     type: str = "lumped"
+    horns: HornModel | None = None  # 3D only
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     def aerodynamic_force(self, speed: float) -> float:
@@ -71,11 +72,13 @@ def read_lumped(data: dict, file: str) -> LumpedPantograph:
     uplift = r.parameter("static_uplift", "N", positive=True)
     a2, a1 = read_aerodynamic(r)
     strips = read_strips(r, "head")
+    horns = read_horns(r, strips)
     r.finish()
     if masses and masses[-1].stiffness <= 0 and uplift > 0:
         r.error("masses", "the lowest mass needs a spring to the car roof (stiffness > 0)")
     r.raise_if_problems()
-    return LumpedPantograph(name, file, tuple(masses), uplift, a2, a1, strips, provenance=dict(r.provenance))
+    return LumpedPantograph(name, file, tuple(masses), uplift, a2, a1, strips, horns=horns,
+                            provenance=dict(r.provenance))
 
 
 # one reader per model kind (``type:`` in the file); the kind's physics is registered under the

@@ -17,6 +17,7 @@ class SolverSpec:
     name: str
     module: str                                   # implementation: pantocat.solver.<name>
     summary: str
+    module_3d: str | None = None                  # its implementation for ``dimensions: 3`` (None: planar only)
     pantograph_types: tuple[str, ...] | None = None   # None: every pantograph kind
     friction: bool = True                         # can it carry contact friction (along-track motion)?
     wire_models: tuple[str, ...] = WIRE_MODELS    # dynamic wire models it integrates
@@ -40,6 +41,10 @@ class SolverSpec:
                                       f"mode {_others(self, None, wire_model)} for '{wire_model}'"))
         return out
 
+    def implementation(self, dimensions: int) -> str | None:
+        """The module that runs this solver in ``dimensions`` (None: it has no such model)."""
+        return self.module if dimensions == 2 else self.module_3d
+
     def settings_wire_model(self, wire_model: str) -> str:
         """The wire model a run with this solver uses when the settings name ``wire_model``."""
         return wire_model if wire_model in self.wire_models else self.default_wire_model
@@ -55,7 +60,8 @@ def _others(spec: SolverSpec, pantograph_type: str | None, wire_model: str | Non
 SOLVERS: dict[str, SolverSpec] = {
     "monolithic": SolverSpec(
         "monolithic", "pantocat.solver.monolithic",
-        "Exudyn, catenary, pantographs and contacts in one system; ANCF or tensioned-beam wires, any pantograph"),
+        "Exudyn, catenary, pantographs and contacts in one system; ANCF or tensioned-beam wires, any pantograph",
+        module_3d="pantocat.solver.monolithic3d"),
     "cosim": SolverSpec(
         "cosim", "pantocat.solver.cosim",
         "FE-MB co-simulation: catenary and pantographs in two Exudyn systems (docs/cosimulation.md)",

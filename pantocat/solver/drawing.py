@@ -16,7 +16,7 @@ from ..config.simulation import SimulationConfig
 # Exudyn node type -> (kind, coordinates that make the reference position)
 _NODE_KINDS = {
     "Point2DSlope1": ("point2d", 2),
-    "Point3DSlope1": ("point3d", 3),     # the 3D ANCF cable (not built yet)
+    "PointSlope1": ("point3d", 3),       # the 3D ANCF cable
     "RigidBody2D": ("rigid2d", 2),
     "GenericODE2": ("vertical1d", 0),    # a lumped mass on a vertical 1D coordinate
 }

@@ -65,6 +65,15 @@ class Strip:
     forces: list = field(default_factory=list)
     heights: list = field(default_factory=list)
 
+    def record(self, mbs: exu.MainSystem) -> None:
+        f, _, _, ys = self.contact.state(mbs)
+        self.forces.append(f)
+        self.heights.append(ys)
+
+    def series(self) -> StripSeries:
+        return StripSeries(self.pantograph.name, self.strip.name, self.strip.x_offset, np.array(self.forces),
+                           np.array(self.heights))
+
 
 @dataclass
 class MonolithicSystem:
@@ -74,7 +83,7 @@ class MonolithicSystem:
     mbs: exu.MainSystem
     catenary: CatenaryHandles
     pantographs: list[PantographHandles]
-    strips: list[Strip]
+    strips: list[Strip]                # anything with record(mbs) and series() (the 3D strips too)
     sensors: list[int]                 # uplift of the CW at each support
     static_support_dy: np.ndarray      # m, the uplift reference
     keep: list                         # symbolic user functions: must outlive the system
@@ -137,9 +146,7 @@ class _Stepping:
     def record(self, t_now: float) -> None:
         self.times.append(t_now)
         for st in self.m.strips:
-            f, _, _, ys = st.contact.state(self.m.mbs)
-            st.forces.append(f)
-            st.heights.append(ys)
+            st.record(self.m.mbs)
         self.signals.record(self.m.mbs)
 
     def __call__(self, mbs_, t):
@@ -169,7 +176,11 @@ def _support_uplift(m: MonolithicSystem, t: np.ndarray) -> np.ndarray:
 
 def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None) -> RunResult:
     """Run one simulation in one Exudyn system."""
-    m = build_monolithic(cfg, static)
+    return run_system(cfg, scaffold, build_monolithic(cfg, static))
+
+
+def run_system(cfg: SimulationConfig, scaffold: RunScaffold, m: MonolithicSystem, info: dict | None = None) -> RunResult:
+    """Step a built system to the end of the run (the planar and the 3D solver alike)."""
     signals = SignalRecorder(m.pantographs)
     stepping = _Stepping(m, scaffold, signals)
     m.mbs.SetPreStepUserFunction(stepping)
@@ -192,9 +203,8 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     scaffold.keep_solution()
 
     t = np.array(stepping.times)
-    series = [StripSeries(st.pantograph.name, st.strip.name, st.strip.x_offset, np.array(st.forces),
-                          np.array(st.heights)) for st in m.strips]
+    series = [st.series() for st in m.strips]
     return scaffold.result(t, series, _support_uplift(m, t), {"static": m.t_static, "build": m.t_build,
                                                             "dynamics": t_dyn},
                            int(solver.it.currentStepIndex), int(solver.it.newtonStepsCount), signals.arrays(),
-                           drawing=drawing)
+                           info=info, drawing=drawing)

@@ -27,6 +27,9 @@ def check(cfg: SimulationConfig) -> None:
     changed in Python after loading: the reader already reports these for files)."""
     spec = spec_of(cfg)
     problems = spec.problems(cfg.pantographs, cfg.contact, cfg.solver.wire_model)
+    if spec.implementation(cfg.dimensions) is None:
+        problems.append(("mode", f"mode '{spec.name}' has no {cfg.dimensions}D model (dimensions: 3 runs with "
+                                 "the monolithic solver)"))
     if problems:
         raise ConfigError([Problem(cfg.file, f"solver.{key}", message) for key, message in problems])
 
@@ -38,6 +41,6 @@ def simulate(cfg: SimulationConfig, progress: Callable[[float, float], None] | N
     ``static``: a form-found catenary of the same model to start from (left unchanged)."""
     check(cfg)
     spec = spec_of(cfg)
-    module = importlib.import_module(spec.module)
+    module = importlib.import_module(spec.implementation(cfg.dimensions))
     scaffold = RunScaffold(cfg, progress, solution_file if spec.solution_file else None)
     return module.run(cfg, scaffold, static)
