@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Callable
 
 from .fields import Provenance, Reader, load_yaml_file
+from .head_suspension import MechanicalHead, PneumaticHead, read_head_suspension
 
 
 @dataclass(frozen=True)
@@ -42,6 +43,9 @@ class LumpedPantograph:
     aero_v2: float               # N/(m/s)^2 on the head
     aero_v1: float               # N/(m/s) on the head
     strips: tuple[StripModel, ...]
+    # with a head suspension the first mass is the bow, shared equally by the strips, each strip on
+    # its own head suspension to the second mass (the link spring of the first mass is unused)
+    head_suspension: MechanicalHead | PneumaticHead | None = None
     type: str = "lumped"
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
@@ -81,8 +85,16 @@ def read_lumped(data: dict, file: str) -> LumpedPantograph:
     name = r.string("name", default=Path(file).stem)
     r.string("description", default="")
     r.choice("type", ("lumped",))
+    head = r.section("head_suspension", required=False)
+    head_suspension = read_head_suspension(head) if head is not None else None
     masses = []
-    for m in r.sections("masses"):
+    for i, m in enumerate(r.sections("masses")):
+        if i == 0 and head_suspension is not None:
+            # the bow: carried by the head suspensions, so it has no link spring of its own
+            masses.append(LumpedMass(name=m.string("name"), mass=m.parameter("mass", "kg", positive=True),
+                                     stiffness=float("nan"), damping=0.0))
+            m.finish()
+            continue
         stop = m.section("stops", required=False)
         up = down = None
         kstop = 0.0
@@ -101,10 +113,13 @@ def read_lumped(data: dict, file: str) -> LumpedPantograph:
     a2, a1 = read_aerodynamic(r)
     strips = read_strips(r, "head")
     r.finish()
+    if head_suspension is not None and len(masses) < 2:
+        r.error("masses", "a head suspension joins the bow (first mass) to the frame (second mass): give both")
     if masses and masses[-1].stiffness <= 0 and uplift > 0:
         r.error("masses", "the lowest mass needs a spring to the car roof (stiffness > 0)")
     r.raise_if_problems()
-    return LumpedPantograph(name, file, tuple(masses), uplift, a2, a1, strips, provenance=dict(r.provenance))
+    return LumpedPantograph(name, file, tuple(masses), uplift, a2, a1, strips, head_suspension,
+                            provenance=dict(r.provenance))
 
 
 def _read_multibody(data: dict, file: str):

@@ -8,6 +8,7 @@ from exudyn.utilities import CreateSymbolicUserFunction
 
 from ..config.pantograph import LumpedPantograph
 from .base import PantographHandles, StripHandles
+from .head_suspension import add_head_suspension
 
 esym = exu.symbolic
 _HIDDEN = {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
@@ -37,6 +38,8 @@ def static_deflections(model: LumpedPantograph, contact_force: float, speed: flo
         # uplift once the lowest mass is included
         f = -contact_force + model.aerodynamic_force(speed) + (model.static_uplift if i == n - 1 else 0.0)
         ext[i] = f / m.stiffness if m.stiffness > 0 else 0.0
+    if model.head_suspension is not None:
+        ext[0] = 0.0  # the head suspensions are built in their static state (preload / working position)
     return np.cumsum(ext[::-1])[::-1]  # mass i moves by the stretch of every link below it
 
 
@@ -50,7 +53,11 @@ def build_lumped(mbs: exu.MainSystem, model: LumpedPantograph, *, name: str, x0:
     gmarker = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=ground, coordinate=0))
     to_vertical = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]  # the 1D coordinate runs along global y
     nodes, markers = [], []
+    with_heads = model.head_suspension is not None
     for i, m in enumerate(model.masses):
+        if i == 0 and with_heads:
+            nodes.append(-1), markers.append(-1)  # the bow: one node per strip, below
+            continue
         y_ref = head_height - dy[0] - 0.3 * i  # 0.3 m apart: drawing only
         node = mbs.AddNode(eii.NodeGenericODE2(referenceCoordinates=[0.0], initialCoordinates=[float(dy[i])],
                                                initialCoordinates_t=[0.0], numberOfODE2Coordinates=1))
@@ -59,6 +66,8 @@ def build_lumped(mbs: exu.MainSystem, model: LumpedPantograph, *, name: str, x0:
         nodes.append(node)
         markers.append(mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=0)))
     for i, m in enumerate(model.masses):
+        if i == 0 and with_heads:
+            continue
         below = markers[i + 1] if i + 1 < len(markers) else gmarker
         law = 0
         if m.stop_up is not None:
@@ -72,7 +81,44 @@ def build_lumped(mbs: exu.MainSystem, model: LumpedPantograph, *, name: str, x0:
             springForceUserFunction=law, visualization=_HIDDEN))
     mbs.AddLoad(eii.LoadCoordinate(markerNumber=markers[-1], load=model.static_uplift))
     aero = model.aerodynamic_force(speed)
+    if with_heads:
+        return _with_head_suspensions(mbs, model, name, x0, mean, aero, head_height, dy, nodes, markers, keep)
     if aero:
         mbs.AddLoad(eii.LoadCoordinate(markerNumber=markers[0], load=aero))
     strips = [StripHandles(s.name, s.x_offset, nodes[0], 0, markers[0], head_height - dy[0]) for s in model.strips]
     return PantographHandles(name, x0, strips, mean, nodes)
+
+
+def _with_head_suspensions(mbs, model: LumpedPantograph, name, x0, mean, aero, head_height, dy, nodes, markers,
+                           keep) -> PantographHandles:
+    """The bow split equally between the strips, each strip a mass on its own head suspension to
+    the frame (second mass); the aerodynamic force shared by the strips."""
+    n = len(model.strips)
+    to_vertical = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]
+    frame_node, frame_marker = nodes[1], markers[1]
+    strips, signals, heads, all_nodes = [], {}, [], list(nodes[1:])
+    for s in model.strips:
+        node = mbs.AddNode(eii.NodeGenericODE2(referenceCoordinates=[0.0], initialCoordinates=[float(dy[1])],
+                                               initialCoordinates_t=[0.0], numberOfODE2Coordinates=1))
+        mbs.AddObject(eii.ObjectMass1D(nodeNumber=node, mass=model.masses[0].mass / n,
+                                       referencePosition=[x0 + s.x_offset, head_height - dy[1], 0.0],
+                                       referenceRotation=to_vertical, visualization={'show': False, 'graphicsData': []}))
+        marker = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=0))
+
+        def relative(mbs_, a=frame_node, b=node):
+            q = mbs_.GetNodeOutput(b, exu.OutputVariableType.Coordinates) - \
+                mbs_.GetNodeOutput(a, exu.OutputVariableType.Coordinates)
+            v = mbs_.GetNodeOutput(b, exu.OutputVariableType.Coordinates_t) - \
+                mbs_.GetNodeOutput(a, exu.OutputVariableType.Coordinates_t)
+            return float(q), float(v)
+
+        head = add_head_suspension(mbs, model.head_suspension, (frame_marker, marker), relative=relative,
+                                   static_force=mean / n - aero / n, keep=keep)
+        if aero:
+            mbs.AddLoad(eii.LoadCoordinate(markerNumber=marker, load=aero / n))
+        heads.append(head)
+        signals[f"{s.name}_head_stroke_m"] = head.stroke
+        signals[f"{s.name}_head_force_N"] = head.force
+        all_nodes.append(node)
+        strips.append(StripHandles(s.name, s.x_offset, node, 0, marker, head_height - dy[1]))
+    return PantographHandles(name, x0, strips, mean, all_nodes, signals=signals, extra={"head_suspensions": heads})
