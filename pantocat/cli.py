@@ -1,4 +1,5 @@
-"""Command line: ``pantocat static|run|validate|sweep|bench|frf|view``. User errors exit with code 2."""
+"""Command line: ``pantocat static|run|validate|sweep|optimise|head-curve|bench|frf|view``. User errors exit
+with code 2."""
 from __future__ import annotations
 
 import argparse
@@ -131,8 +132,8 @@ def cmd_validate(args: argparse.Namespace) -> int:
     if args.mode:
         study = with_solver_mode(study, args.mode)
     out = Path(args.out)
-    with _cases_progress("validating", [c.simulation.duration for c in study.cases]) as progress:
-        result = run_validation(study, out, progress)
+    with _engine(args) as engine, _cases_progress("validating", [c.simulation.duration for c in study.cases]) as bar:
+        result = run_validation(study, out, None if engine else bar, engine=engine)
     write_json(out / "validation.json", result)
     print(validation_table(result))
     print(f"wrote {out / 'validation.json'} and one result folder per case")
@@ -146,11 +147,63 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     sweep = load_sweep(resolve(args.study, "study"))
     out = Path(args.out or f"out/{Path(sweep.file).stem}")
-    with _cases_progress("sweep", [c.duration for c in sweep.cases]) as progress:
-        result = run_sweep(sweep, out, progress)
+    with _engine(args) as engine, _cases_progress("sweep", [c.duration for c in sweep.cases]) as bar:
+        result = run_sweep(sweep, out, None if engine else bar, engine=engine)
     save_figure(sweep_figure(result), out / "sweep.png")
     print(sweep_table(result))
     print(f"wrote {out / 'sweep.json'}, {out / 'sweep.png'} and one result folder per case")
+    return 0
+
+
+@contextmanager
+def _engine(args: argparse.Namespace):
+    """The Dask engine of a study command: a local cluster, an existing one (--scheduler), or none
+    (--workers 0: in this process, one case after the other)."""
+    from .studies.engine import Engine
+
+    if args.workers == 0 and not args.scheduler:
+        yield None
+        return
+    with Engine(args.scheduler, args.workers) as engine:
+        yield engine
+
+
+def cmd_optimise(args: argparse.Namespace) -> int:
+    from .config.registry import resolve
+    from .post.output import _atomic, save_figure
+    from .studies.optimise import best_pantograph_yaml, figures, load_optimisation, optimise
+
+    opt = load_optimisation(resolve(args.study, "study"))
+    out = Path(args.out or f"out/{Path(opt.file).stem}")
+    with _engine(args) as engine:
+        result = optimise(opt, out, engine, log=lambda m: print(m, file=sys.stderr, flush=True))
+    text = best_pantograph_yaml(opt, result)
+    _atomic(out / "best-pantograph.yaml", lambda p: p.write_text(text, encoding="utf-8"))
+    conv, scatter = figures(result)
+    save_figure(conv, out / "convergence.png")
+    save_figure(scatter, out / "sigma-fmax.png")
+    b = result["best"]
+    print(f"{opt.name}: {len(result['evaluations'])} evaluations, best objective {b['objective']:.3f} "
+          f"(sigma {b['stats']['std_N']:.2f} N, Fmax {b['stats']['max_N']:.1f} N, mean {b['stats']['mean_N']:.1f} N)")
+    for k, v in b["parameters"].items():
+        print(f"  {k} = {v}")
+    print(f"wrote {out / 'optimisation.json'}, best-pantograph.yaml, convergence.png, sigma-fmax.png")
+    return 0
+
+
+def cmd_head_curve(args: argparse.Namespace) -> int:
+    from .config.registry import resolve
+    from .studies.head_curve import head_curve_command
+
+    report = head_curve_command(str(resolve(args.pantograph, "pantograph")), args.out)
+    k = report["stiffness_N_per_m"]
+    print(f"{report['pantograph']} ({report['type']}), strip {report['strip']}: stiffness per zone "
+          + ", ".join(f"{z} {v:.0f} N/m" for z, v in k.items()) + f"; hysteresis {report['hysteresis_J']:.3f} J")
+    if "polytropic_check" in report:
+        pc = report["polytropic_check"]
+        print(f"  sealed chambers vs polytropic closed form: {pc['max_error_cap_pct']:.4f} % (cap), "
+              f"{pc['max_error_rod_pct']:.4f} % (rod)")
+    print(f"wrote {Path(args.out) / 'head_curve.csv'}, head_curve.png, head_curve.json")
     return 0
 
 
@@ -199,6 +252,13 @@ def cmd_view(args: argparse.Namespace) -> int:
     return 0
 
 
+def _engine_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="run the cases on an existing Dask cluster (tcp://host:port); default: a local cluster")
+    p.add_argument("--workers", type=int, default=None,
+                   help="worker processes of the local cluster (default: one per core; 0: no Dask, in this process)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pantocat", description="Pantograph-catenary interaction on Exudyn.")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
@@ -218,12 +278,26 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--out", default="out/validation", help="output folder (default: out/validation)")
     v.add_argument("--mode", choices=("monolithic", "cosim", "linear"),
                    help="run every case with this solver (linear: the fast solver); default: as the study says")
+    _engine_options(v)
     v.set_defaults(func=cmd_validate)
 
-    sw = sub.add_parser("sweep", help="run a simulation at several speeds (resumes an interrupted sweep)")
+    sw = sub.add_parser("sweep", help="parametric study: cases by parameter path, a grid or named cases "
+                                      "(resumes an interrupted study)")
     sw.add_argument("study", help="sweep study YAML file or shipped name")
     sw.add_argument("--out", default=None, help="output folder (default: out/<study name>)")
+    _engine_options(sw)
     sw.set_defaults(func=cmd_sweep)
+
+    o = sub.add_parser("optimise", help="design optimisation (differential evolution) of parameters by path")
+    o.add_argument("study", help="optimisation study YAML file or shipped name")
+    o.add_argument("--out", default=None, help="output folder (default: out/<study name>)")
+    _engine_options(o)
+    o.set_defaults(func=cmd_optimise)
+
+    hc = sub.add_parser("head-curve", help="force-displacement curve of a head suspension (slow loading/unloading)")
+    hc.add_argument("pantograph", help="pantograph YAML file or shipped name")
+    hc.add_argument("--out", default="out/head-curve", help="output folder (default: out/head-curve)")
+    hc.set_defaults(func=cmd_head_curve)
 
     b = sub.add_parser("bench", help="performance benchmark: real-time factor, scaling, memory")
     b.add_argument("--out", default="out/bench", help="output folder (default: out/bench)")

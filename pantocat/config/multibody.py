@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from .fields import Provenance, Reader
+from .head_suspension import MechanicalHead, PneumaticHead, read_head_suspension
 from .pantograph import StripModel, read_aerodynamic
 
 BODY_KINDS = ("rigid",)            # "flexible" (Craig-Bampton) is planned: same record, one more builder
@@ -38,15 +39,7 @@ class JointModel:
     damping: float = 0.0        # N s/m, bushing
 
 
-@dataclass(frozen=True)
-class HeadSuspension:
-    """Spring box under one strip: working zone of stiffness k0 between two stops."""
-
-    stiffness: float        # N/m, working zone
-    damping: float          # N s/m
-    travel_up: float        # m, free stroke up from the static position to the upper stop
-    travel_down: float      # m, free stroke down to the lower stop
-    stop_stiffness: float   # N/m, added beyond either stop
+HeadSuspension = MechanicalHead   # the spring box; a strip may also ride on a PneumaticHead
 
 
 @dataclass(frozen=True)
@@ -56,7 +49,7 @@ class StripBody:
     height: float            # m, contact surface above base_point at the static position
     mass: float              # kg
     inertia: float           # kg m^2
-    suspension: HeadSuspension
+    suspension: MechanicalHead | PneumaticHead
 
 
 @dataclass(frozen=True)
@@ -161,17 +154,10 @@ def _read_points(r: Reader) -> dict[str, tuple[float, float]]:
     return out
 
 
-def _read_suspension(r: Reader | None) -> HeadSuspension:
+def _read_suspension(r: Reader | None) -> MechanicalHead | PneumaticHead:
     if r is None:
         return HeadSuspension(float("nan"), 0.0, 0.0, 0.0, 0.0)
-    s = HeadSuspension(
-        stiffness=r.parameter("stiffness", "N/m", positive=True),
-        damping=r.parameter("damping", "N*s/m", minimum=0.0),
-        travel_up=r.parameter("travel_up", "m", positive=True),
-        travel_down=r.parameter("travel_down", "m", positive=True),
-        stop_stiffness=r.parameter("stop_stiffness", "N/m", positive=True))
-    r.finish()
-    return s
+    return read_head_suspension(r)
 
 
 def read_multibody(data: dict, file: str) -> MultibodyPantograph:

@@ -22,6 +22,7 @@ from ..errors import PantocatError, SolverError
 from .base import PantographHandles, StripHandles
 from .cam import CamProfile, design_cam
 from .control import PressureController
+from .head_suspension import add_head_suspension
 from .linkage import GRAVITY, Linkage
 
 esym = exu.symbolic
@@ -59,6 +60,7 @@ class Built:
     sensor_arm: int = -1
     bushings: list[int] = field(default_factory=list)       # CartesianSpringDamper per bushing joint
     suspensions: list[tuple[int, float]] = field(default_factory=list)  # (SpringDamper, preload N) per strip
+    heads: list = field(default_factory=list)                           # head_suspension.HeadItems per strip
 
 
 def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_height: float,
@@ -88,20 +90,6 @@ def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_hei
 
 
 # -- force laws (symbolic: compiled, evaluated in the Newton loop at no Python cost) -------------
-def _suspension_law(preload: float, s: StripBody):
-    """Spring box: tension-positive force of a connector whose length grows as the strip rises."""
-    k, c, up, down, ks = (s.suspension.stiffness, s.suspension.damping, s.suspension.travel_up,
-                          s.suspension.travel_down, s.suspension.stop_stiffness)
-
-    def law(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):
-        f = esym.Real(-preload) + esym.Real(k) * deltaL + esym.Real(c) * deltaL_t
-        f = f + esym.IfThenElse(deltaL > esym.Real(up), esym.Real(ks) * (deltaL - esym.Real(up)), esym.Real(0))
-        f = f + esym.IfThenElse(deltaL < esym.Real(-down), esym.Real(ks) * (deltaL + esym.Real(down)), esym.Real(0))
-        return f
-
-    return law
-
-
 def _piston_law(cam: CamProfile, phi_ref: float):
     """Cam torque on the lower-arm rotation: -F_piston * r(phi); F_piston is the connector's
     ``stiffness`` parameter, which the controller sets each step."""
@@ -183,8 +171,10 @@ def _body_graphics(model: MultibodyPantograph, body: str, c0: np.ndarray) -> lis
 _BODY_BUILDERS = {"rigid": _rigid_body}
 
 
-def _add_pantograph(mbs: exu.MainSystem, layout: Layout, keep: list, initial: list | None) -> Built:
-    """Add every item; ``initial`` are node coordinates (displacements) in creation order."""
+def _add_pantograph(mbs: exu.MainSystem, layout: Layout, keep: list, initial: list | None,
+                    quasi_static: bool = False) -> Built:
+    """Add every item; ``initial`` are node coordinates (displacements) in creation order;
+    ``quasi_static``: pneumatic head suspensions at their supply pressure (a static solve)."""
     m = layout.model
     link = Linkage(m)
     pts = link.points
@@ -278,14 +268,23 @@ def _add_pantograph(mbs: exu.MainSystem, layout: Layout, keep: list, initial: li
                                                  normalMarker1=[1.0, 0.0, 0.0], visualization=_HIDDEN))
         # preload: the spring box carries its share of the contact force and the strip weight
         preload = layout.contact_force / n_strips + s.mass * GRAVITY
-        law = CreateSymbolicUserFunction(mbs, _suspension_law(preload, s), 'springForceUserFunction',
-                                         itemTypeName='ObjectConnectorSpringDamper')
-        keep.append(law)
-        spring = mbs.AddObject(eii.ObjectConnectorSpringDamper(
-            markerNumbers=[body_marker(m.head_body, pts[s.base_point]),
-                           mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=obj, localPosition=[0.0, 0.0, 0.0]))],
-            referenceLength=float(along), springForceUserFunction=law, visualization=_HIDDEN))
-        out.suspensions.append((spring, preload))
+        con = {}
+
+        def relative(mbs_, con=con, along=float(along)):
+            """Stroke of the strip on its slide (deltaL) and its rate, from the connector's output."""
+            d = np.asarray(mbs_.GetObjectOutput(con["i"], exu.OutputVariableType.Displacement))
+            v = np.asarray(mbs_.GetObjectOutput(con["i"], exu.OutputVariableType.Velocity))
+            dist = float(np.linalg.norm(d))
+            return dist - along, float(d @ v) / dist
+
+        head = add_head_suspension(
+            mbs, s.suspension, (body_marker(m.head_body, pts[s.base_point]),
+                                mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=obj, localPosition=[0.0, 0.0, 0.0]))),
+            relative=relative, static_force=preload, keep=keep, kind="spring", reference_length=float(along),
+            quasi_static=quasi_static)
+        con["i"] = head.connector
+        out.suspensions.append((head.connector, preload))
+        out.heads.append(head)
         out.strip_nodes.append(node)
         out.strip_markers.append(mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=1)))
 
@@ -321,7 +320,7 @@ def solve_static_state(layout: Layout) -> StaticState:
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     keep: list = []
-    built = _add_pantograph(mbs, layout, keep, None)
+    built = _add_pantograph(mbs, layout, keep, None, quasi_static=True)
     holds = [mbs.AddObject(eii.ObjectConnectorCoordinate(markerNumbers=[built.ground_coordinate, mk],
                                                          visualization=_HIDDEN)) for mk in built.strip_markers]
     mbs.Assemble()
@@ -384,6 +383,8 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
         "piston_stroke": lambda mbs_: cam.stroke(arm_rotation(mbs_)),
         "lower_arm_rotation": arm_rotation,
     }
+    for s_model, head in zip(model.strips, built.heads):
+        signals[f"{s_model.name}_head_stroke_m"] = head.stroke
     return PantographHandles(
         name=name, x0=x0, strips=strips, mean_force=float(sum(static.strip_forces)), nodes=list(built.nodes),
         pre_step=[pressure_control], signals=signals,

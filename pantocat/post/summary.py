@@ -27,6 +27,9 @@ def summarize(result: RunResult) -> dict:
             entry["strips"] = [{"name": s.strip, "stats": force_statistics(
                 result.time, s.force, result.positions[p.name] + s.x_offset, section,
                 cfg.analysis.filter_hz).as_dict()} for s in strips]
+        sig = result.signals.get(p.name, {})
+        if sig:  # extremes of the recorded signals (head strokes, pressures): what study constraints check
+            entry["signal_ranges"] = {k: [float(np.min(v)), float(np.max(v))] for k, v in sig.items() if len(v)}
         panto.append(entry)
     uplift = max_uplift_at_supports(result.support_x, result.support_uplift, section)
     simulated = float(result.time[-1] - result.time[0])

@@ -85,22 +85,26 @@ def check(summary: dict, ranges: dict[str, tuple[float, float]], pantograph: int
 
 
 def run_validation(study: ValidationStudy, out: str | Path | None = None,
-                   progress: Callable[[int, float, float], None] | None = None) -> dict:
-    """Run every case (results per case in ``out/<speed>kmh`` if ``out``) and compare.
+                   progress: Callable[[int, float, float], None] | None = None, engine=None) -> dict:
+    """Run every case (results per case in ``out/<speed>kmh`` if ``out``) and compare; with an
+    ``engine`` (:class:`pantocat.studies.engine.Engine`) the cases run on its Dask cluster.
 
     A case whose folder already holds a complete result of the same configuration (summary.json is
     written last, atomically) is not run again: an interrupted study resumes where it stopped."""
-    from .run import run_or_resume, simulate
+    from .engine import map_cases
+    from .run import simulate
     from ..post.summary import summarize
 
+    if out is not None:
+        folders = [Path(out) / f"{case.simulation.speed * 3.6:.0f}kmh" for case in study.cases]
+        summaries = [s for s, _ in map_cases([(c.simulation, f) for c, f in zip(study.cases, folders)], engine, progress)]
+    else:
+        summaries = []
+        for i, case in enumerate(study.cases):
+            cb = (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None
+            summaries.append(summarize(simulate(case.simulation, cb)))
     cases = []
-    for i, case in enumerate(study.cases):
-        cb = (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None
-        if out is not None:
-            folder = Path(out) / f"{case.simulation.speed * 3.6:.0f}kmh"
-            summary = run_or_resume(case.simulation, folder, cb)[0]
-        else:
-            summary = summarize(simulate(case.simulation, cb))
+    for case, summary in zip(study.cases, summaries):
         cases.append({"speed_kmh": summary["speed_kmh"], "simulation": case.simulation.file,
                       "quantities": check(summary, case.ranges), "wall_time_s": summary["wall_time_s"]})
     return {"study": study.name, "source": study.source, "cases": cases,
