@@ -112,19 +112,23 @@ def apply(cfg: SimulationConfig, path: str, raw: Any, file: str, key: str) -> Si
                 model = load_pantograph(resolve(raw, "pantograph", file, file, key))
                 return cfg.with_changes(pantographs=tuple(dataclasses.replace(p, model=model)
                                                           for p in cfg.pantographs))
+            for p in cfg.pantographs:  # the path first, then its value: an unknown path is named as such
+                _replace(p.model, parts[1:], 0.0, ["pantograph"])
             value = parse_value(path, raw, file, key)
             placements = tuple(dataclasses.replace(p, model=_replace(p.model, parts[1:], value, ["pantograph"]))
                                for p in cfg.pantographs)
             for p in placements:
                 _check_model(p.model, file, key)
             return cfg.with_changes(pantographs=placements)
-        value = parse_value(path, raw, file, key)
         if parts[0] == "catenary":
+            _replace(cfg.catenary, parts[1:], 0.0, ["catenary"])
+            value = parse_value(path, raw, file, key)
             return cfg.with_changes(catenary=_replace(cfg.catenary, parts[1:], value, ["catenary"]))
-        if parts[0] not in _fields(cfg):
+        if parts[0] not in _fields(cfg) or parts[0] == "pantographs":
             raise _PathError(f"unknown field '{parts[0]}' at the top level; allowed: pantograph, catenary, "
                              f"{', '.join(f for f in _fields(cfg) if f not in ('pantographs', 'catenary'))}")
-        return _replace(cfg, parts, value, [])
+        _replace(cfg, parts, 0.0, [])
+        return _replace(cfg, parts, parse_value(path, raw, file, key), [])
     except _PathError as exc:
         raise ConfigError([Problem(file, key, f"parameter path '{path}': {exc}")]) from None
 
