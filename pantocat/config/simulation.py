@@ -114,6 +114,9 @@ def linear_mode_problems(pantographs, contact: ContactLaw) -> list[str]:
     coordinates of lumped chains); empty when it can."""
     out = [f"mode 'linear' takes lumped pantographs only; pantograph '{pl.name}' is '{pl.model.type}' "
            "(use mode 'monolithic' or 'cosim')" for pl in pantographs if pl.model is not None and pl.model.type != "lumped"]
+    out += [f"mode 'linear' integrates its own lumped chain without head suspensions; pantograph '{pl.name}' has a "
+            f"{pl.model.head_suspension.type} head suspension (use mode 'monolithic')" for pl in pantographs
+            if pl.model is not None and pl.model.type == "lumped" and getattr(pl.model, "head_suspension", None)]
     if contact.friction:
         out.append("mode 'linear' has no along-track motion, so no contact friction; set contact.friction to 0 "
                    "or use mode 'monolithic'")

@@ -57,7 +57,7 @@ class Engine:
                                      f"({type(exc).__name__}: {' '.join(str(exc).split())[:200]})") from None
         else:
             self.cluster = LocalCluster(n_workers=self.n_workers, threads_per_worker=1, processes=True,
-                                        dashboard_address=None, silence_logs=logging.ERROR)
+                                        dashboard_address=":0", silence_logs=logging.ERROR)
             self.client = Client(self.cluster)
         return self
 

@@ -206,8 +206,8 @@ def frf_time_domain(model, frequencies_hz: np.ndarray | None = None, *,
 def frf(model, frequencies_hz: np.ndarray | None = None, **kwargs) -> FRFResult:
     """FRF of any pantograph model: multibody by time integration, lumped analytically
     (:func:`frf_time_domain` also runs a lumped chain, e.g. to check the two against each other)."""
-    if getattr(model, "type", "") == "multibody":
-        return frf_time_domain(model, frequencies_hz, **kwargs)
+    if getattr(model, "type", "") == "multibody" or getattr(model, "head_suspension", None) is not None:
+        return frf_time_domain(model, frequencies_hz, **kwargs)  # head suspensions: no analytic chain
     return frf_lumped(model, frequencies_hz)
 
 

@@ -180,7 +180,8 @@ def sweep_figure(result: dict):
     v = np.array([c["speed_kmh"] for c in result["cases"]]) if by_speed else np.arange(len(result["cases"]))
     fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, gridspec_kw={"height_ratios": [3, 1.4]})
     for k, name in enumerate(p["name"] for p in result["cases"][0]["pantographs"]):
-        st = {q: np.array([c["pantographs"][k][q] for c in result["cases"]]) for q in ("mean_N", "std_N", "max_N", "min_N")}
+        st = {q: np.array([c["pantographs"][k][q] for c in result["cases"]], dtype=float)  # None (JSON NaN) -> nan
+              for q in ("mean_N", "std_N", "max_N", "min_N")}
         color = f"C{k}"
         ax.plot(v, st["mean_N"], "o-", color=color, label=f"{name}: mean")
         ax.fill_between(v, st["mean_N"] - 3 * st["std_N"], st["mean_N"] + 3 * st["std_N"], color=color, alpha=0.15,
@@ -192,7 +193,7 @@ def sweep_figure(result: dict):
     ax.set_title(result["sweep"])
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    ax2.plot(v, [c["uplift_max_mm"] for c in result["cases"]], "s-", color="tab:green")
+    ax2.plot(v, np.array([c["uplift_max_mm"] for c in result["cases"]], dtype=float), "s-", color="tab:green")
     ax2.set_ylabel("max uplift at supports [mm]")
     if by_speed:
         ax2.set_xlabel("train speed [km/h]")
@@ -209,8 +210,9 @@ def sweep_table(result: dict) -> str:
     for c in result["cases"]:
         run = "resumed" if c["resumed"] else "%.1f s" % c["wall_time_s"]
         for p in c["pantographs"]:
-            st = p["stats"]
+            st = {k: (float("nan") if v is None else v) for k, v in p["stats"].items()}  # JSON has no NaN
+            up = float("nan") if c["uplift_max_mm"] is None else c["uplift_max_mm"]
             lines.append(f"  {c['name'][:28]:<28} {p['name']:<12} {st['mean_N']:7.1f} {st['std_N']:7.1f} "
-                         f"{st['max_N']:7.1f} {st['min_N']:7.1f} {st['contact_loss_pct']:7.2f} {c['uplift_max_mm']:5.1f} mm"
+                         f"{st['max_N']:7.1f} {st['min_N']:7.1f} {st['contact_loss_pct']:7.2f} {up:5.1f} mm"
                          f"  {run}")
     return "\n".join(lines)
