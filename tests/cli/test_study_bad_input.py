@@ -65,3 +65,17 @@ def test_head_curve_of_a_pantograph_without_head_suspension_exits_2(tmp_path):
     r = run(["head-curve", str(MODELS / "pantographs" / "benchmark-3mass.yaml"), "--out", "out"], tmp_path)
     assert r.returncode == 2 and "no head_suspension section" in r.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_fast_solver_refuses_head_suspensions_with_a_config_error(tmp_path):
+    from pantocat.config.simulation import load_simulation
+    from pantocat.errors import ConfigError
+
+    f = tiny_simulation(tmp_path)
+    data = yaml.safe_load(f.read_text())
+    data["solver"] = {"mode": "linear"}
+    f.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError) as exc:
+        load_simulation(f)
+    assert "sim.yaml: solver.mode: mode 'linear' integrates its own lumped chain without head suspensions; " \
+           "pantograph 'p' has a pneumatic head suspension (use mode 'monolithic')" in str(exc.value)
