@@ -167,18 +167,28 @@ def head_curve(model) -> tuple[dict, dict]:
 
 
 def head_curve_figure(curves: list[tuple[str, dict]]):
+    """Whole curve (stops included) and a zoom on the working range, where the slopes differ."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, (ax, zoom) = plt.subplots(1, 2, figsize=(11, 4.5))
+    centre = []
     for label, c in curves:
-        ax.plot(1e3 * c["stroke_m"], c["force_N"], lw=1.0, label=label)
-    ax.set_xlabel("stroke u of the strip relative to its support [mm]")
-    ax.set_ylabel("head suspension force on the strip [N]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+        for a in (ax, zoom):
+            a.plot(1e3 * c["stroke_m"], c["force_N"], lw=1.0, label=label)
+        centre.append(float(np.interp(0.0, np.sort(c["stroke_m"]), c["force_N"][np.argsort(c["stroke_m"])])))
+    f0 = float(np.median(centre))
+    zoom.set_xlim(-36, 36)
+    zoom.set_ylim(f0 - 60, f0 + 60)
+    zoom.set_title("working range (loading and unloading: the loop is the hysteresis)", fontsize=9)
+    ax.set_title("whole stroke, hard stops included", fontsize=9)
+    for a in (ax, zoom):
+        a.set_xlabel("stroke u of the strip relative to its support [mm]")
+        a.grid(alpha=0.3)
+    ax.set_ylabel("head suspension force on the strip (up +) [N]")
+    zoom.legend(fontsize=8)
     fig.tight_layout()
     return fig
 
