@@ -17,7 +17,7 @@ import exudyn.itemInterface as eii
 import numpy as np
 from exudyn.utilities import CreateSymbolicUserFunction
 
-from ..config.multibody import BodyModel, MultibodyPantograph, StripBody
+from ..config.multibody import BodyModel, MultibodyPantograph
 from ..errors import PantocatError, SolverError
 from .base import PantographHandles, StripHandles
 from .cam import CamProfile, design_cam

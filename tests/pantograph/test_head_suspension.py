@@ -10,7 +10,6 @@ from pantocat.config.pantograph import load_pantograph
 from pantocat.config.simulation import load_simulation
 from pantocat.errors import ConfigError
 from pantocat.pantograph.head_suspension import ATMOSPHERE, pneumatic_force, static_stroke, volumes
-from pantocat.post.summary import summarize
 from pantocat.studies.head_curve import analyse, closed_form_check, head_curve, run_rig
 from pantocat.studies.run import simulate
 from tests.conftest import MODELS
