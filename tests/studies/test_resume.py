@@ -37,3 +37,15 @@ def test_interrupted_study_resumes_without_repeating_finished_cases(tmp_path, mo
     calls.clear()
     run_validation(changed, out)
     assert len(calls) == 1 and abs(calls[0] * 3.6 - 40) < 1e-9
+
+
+def test_validation_on_the_dask_engine_gives_the_in_process_results(tmp_path):
+    from pantocat.studies.engine import Engine
+
+    study = tiny_study(tmp_path)
+    serial = run_validation(study, tmp_path / "serial")
+    with Engine(n_workers=2) as engine:
+        on_dask = run_validation(study, tmp_path / "dask", engine=engine)
+    for a, b in zip(serial["cases"], on_dask["cases"]):
+        assert [q["value"] for q in a["quantities"]] == [q["value"] for q in b["quantities"]]
+    assert (tmp_path / "dask" / "60kmh" / "summary.json").exists()
