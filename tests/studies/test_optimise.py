@@ -63,3 +63,15 @@ def test_shipped_optimisations_load_and_evaluate_on_a_short_stretch(tmp_path, na
     short = replace(opt, base=base, budget=2, population=2)
     result = optimise(short, tmp_path / "out")
     assert len(result["evaluations"]) == 2 and result["best"]["stats"]["mean_N"] > 100
+
+
+def test_shipped_optimised_design_loads_and_keeps_its_sigma_record():
+    from tests.conftest import MODELS
+
+    model = load_pantograph(MODELS / "pantographs" / "benchmark-3mass-two-strips-pneumatic-optimised.yaml")
+    record = json.loads((STUDIES.parent / "docs" / "img" / "head-suspension-optimise-quick.json").read_text())
+    best = record["best"]["parameters"]
+    assert model.head_suspension.stiffness == pytest.approx(float(best["pantograph.head_suspension.stiffness"].split()[0]),
+                                                           rel=1e-5)
+    assert model.masses[0].mass == pytest.approx(float(best["pantograph.masses.head.mass"].split()[0]), rel=1e-5)
+    assert model.mean_contact_force(300 / 3.6) == pytest.approx(169.0, rel=1e-3)
