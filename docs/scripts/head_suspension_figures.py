@@ -39,7 +39,7 @@ def curves() -> None:
 def table(path: str, target: float = 169.0) -> None:
     d = json.loads(Path(path).read_text())
     ref = d["cases"][0]["pantographs"][0]["stats"]
-    print("| case | F_mean [N] | vs 169 N | σ [N] | Δσ vs 1 | F_max [N] | ΔF_max vs 1 | contact loss [%] |")
+    print(f"| case | F_mean [N] | vs {target:g} N | σ [N] | Δσ vs 1 | F_max [N] | ΔF_max vs 1 | contact loss [%] |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|")
     for c in d["cases"]:
         s = c["pantographs"][0]["stats"]
