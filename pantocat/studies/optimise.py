@@ -35,7 +35,8 @@ from ..config.fields import Reader, load_yaml_file
 from ..config.registry import resolve
 from ..config.simulation import SimulationConfig, load_simulation
 from ..units import UnitError, parse_quantity
-from .parameters import apply_all, unit_of
+from ..errors import ConfigError
+from .parameters import apply_all, check_path, unit_of
 
 OBJECTIVES = ("std_N", "max_N", "stat_max_N", "en50367")
 EN50367_AC_MAX_N = 350.0   # EN 50367: maximum contact force for AC lines at speeds above 200 km/h
@@ -78,29 +79,15 @@ def load_optimisation(path: str | Path) -> Optimisation:
     name = r.string("name", default=Path(path).stem)
     r.string("description", default="")
     sim_name = r.string("simulation")
-    variables = []
+    raw_variables = []
     for v in r.sections("variables"):
         p = v.string("path")
         b = v.data.get("bounds") if v.has("bounds") else None
         v.finish()
-        unit = unit_of(p) if p else None
-        if not p:
-            continue
-        if unit is None:
-            v.error("path", f"no unit is known for '{p}', so it cannot be a design variable")
-            continue
         if not (isinstance(b, list) and len(b) == 2):
             v.error("bounds", "expected [low, high] with units")
-            continue
-        try:
-            lo, hi = parse_quantity(b[0], unit), parse_quantity(b[1], unit)
-        except UnitError as exc:
-            v.error("bounds", str(exc))
-            continue
-        if not lo < hi:
-            v.error("bounds", f"low must be below high, got {b[0]} to {b[1]}")
-            continue
-        variables.append(Variable(p, lo, hi, unit))
+        elif p:
+            raw_variables.append((v, p, b))
     objective: Any = r.data.get("objective", "std_N") if r.has("objective") else "std_N"
     if isinstance(objective, dict):
         w = objective.get("weighted") if set(objective) == {"weighted"} else None
@@ -133,12 +120,40 @@ def load_optimisation(path: str | Path) -> Optimisation:
     r.finish()
     r.raise_if_problems()
     base = load_simulation(resolve(sim_name, "study", path, file, "simulation"))
+    variables = _read_variables(base, raw_variables, r)
     # every corner of the box must make a valid model (e.g. a working zone inside the stroke)
     for corner in ([v.low for v in variables], [v.high for v in variables]):
         apply_all(base, as_parameters(variables, corner), file, "variables")
     n = len(variables)
     pop = population or min(budget, max(5, 3 * n))
     return Optimisation(name, file, base, tuple(variables), objective, constraints, penalty, budget, seed, pop)
+
+
+def _read_variables(base: SimulationConfig, raw: list, r: Reader) -> list[Variable]:
+    """Design variables checked against the loaded simulation: the path first (unknown paths name
+    the fields allowed there), then its unit, then the bounds."""
+    out = []
+    for v, p, b in raw:
+        try:
+            check_path(base, p, v.file, v.key_path("path"))
+        except ConfigError as exc:
+            r.problems.extend(exc.problems)
+            continue
+        unit = unit_of(p)
+        if unit is None:
+            v.error("path", f"no unit is known for '{p}', so it cannot be a design variable")
+            continue
+        try:
+            lo, hi = parse_quantity(b[0], unit), parse_quantity(b[1], unit)
+        except UnitError as exc:
+            v.error("bounds", str(exc))
+            continue
+        if not lo < hi:
+            v.error("bounds", f"low must be below high, got {b[0]} to {b[1]}")
+            continue
+        out.append(Variable(p, lo, hi, unit))
+    r.raise_if_problems()
+    return out
 
 
 def as_parameters(variables, x) -> dict[str, str]:

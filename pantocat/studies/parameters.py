@@ -98,6 +98,25 @@ def parse_value(path: str, raw: Any, file: str, key: str) -> float:
     return v
 
 
+def check_path(cfg: SimulationConfig, path: str, file: str, key: str) -> None:
+    """ConfigError naming ``file`` and ``key`` if ``path`` does not name a number in ``cfg``
+    (listing the fields allowed where it goes wrong)."""
+    parts = path.split(".")
+    try:
+        if parts[0] == "pantograph":
+            for p in cfg.pantographs:
+                _replace(p.model, parts[1:], 0.0, ["pantograph"])
+        elif parts[0] == "catenary":
+            _replace(cfg.catenary, parts[1:], 0.0, ["catenary"])
+        elif parts[0] not in _fields(cfg) or parts[0] == "pantographs":
+            raise _PathError(f"unknown field '{parts[0]}' at the top level; allowed: pantograph, catenary, "
+                             f"{', '.join(f for f in _fields(cfg) if f not in ('pantographs', 'catenary'))}")
+        else:
+            _replace(cfg, parts, 0.0, [])
+    except _PathError as exc:
+        raise ConfigError([Problem(file, key, f"parameter path '{path}': {exc}")]) from None
+
+
 def apply(cfg: SimulationConfig, path: str, raw: Any, file: str, key: str) -> SimulationConfig:
     """``cfg`` with the value at ``path`` replaced by ``raw`` (a quantity, or a file for ``pantograph``)."""
     from ..config.pantograph import load_pantograph

@@ -27,7 +27,8 @@ def optimisation(tmp_path, **change):
 
 @pytest.mark.parametrize("change, key, message", [
     ({"variables": [{"path": "pantograph.head_suspension.stifness", "bounds": ["1 N/m", "2 N/m"]}]},
-     "variables[0].path", "no unit is known for 'pantograph.head_suspension.stifness'"),
+     "variables[0].path", "parameter path 'pantograph.head_suspension.stifness': unknown field 'stifness' under "
+                          "'pantograph.head_suspension'; allowed fields: piston_area, rod_area"),
     ({"variables": [{"path": "pantograph.head_suspension.stiffness", "bounds": ["3500 N/m", "200 N/m"]}]},
      "variables[0].bounds", "low must be below high"),
     ({"variables": [{"path": "pantograph.head_suspension.stiffness", "bounds": [200, 3500]}]},
