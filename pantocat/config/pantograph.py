@@ -11,6 +11,7 @@ from typing import Callable
 from .fields import Provenance, Reader, load_yaml_file
 from .multibody import read_multibody
 from .pantograph_base import HornModel, PantographModel, StripModel, read_aerodynamic, read_horns, read_strips
+from .head_suspension import MechanicalHead, PneumaticHead, read_head_suspension
 
 __all__ = ["HornModel", "LumpedMass", "LumpedPantograph", "PantographModel", "StripModel", "PANTOGRAPH_READERS",
            "load_pantograph", "read_pantograph"]
@@ -38,6 +39,9 @@ class LumpedPantograph:
     aero_v2: float               # N/(m/s)^2 on the head
     aero_v1: float               # N/(m/s) on the head
     strips: tuple[StripModel, ...]
+    # with a head suspension the first mass is the bow, shared equally by the strips, each strip on
+    # its own head suspension to the second mass (the link spring of the first mass is unused)
+    head_suspension: MechanicalHead | PneumaticHead | None = None
     type: str = "lumped"
     horns: HornModel | None = None  # 3D only
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
@@ -53,8 +57,16 @@ def read_lumped(data: dict, file: str) -> LumpedPantograph:
     name = r.string("name", default=Path(file).stem)
     r.string("description", default="")
     r.choice("type", ("lumped",))
+    head = r.section("head_suspension", required=False)
+    head_suspension = read_head_suspension(head) if head is not None else None
     masses = []
-    for m in r.sections("masses"):
+    for i, m in enumerate(r.sections("masses")):
+        if i == 0 and head_suspension is not None:
+            # the bow: carried by the head suspensions, so it has no link spring of its own
+            masses.append(LumpedMass(name=m.string("name"), mass=m.parameter("mass", "kg", positive=True),
+                                     stiffness=float("nan"), damping=0.0))
+            m.finish()
+            continue
         stop = m.section("stops", required=False)
         up = down = None
         kstop = 0.0
@@ -74,10 +86,12 @@ def read_lumped(data: dict, file: str) -> LumpedPantograph:
     strips = read_strips(r, "head")
     horns = read_horns(r, strips)
     r.finish()
+    if head_suspension is not None and len(masses) < 2:
+        r.error("masses", "a head suspension joins the bow (first mass) to the frame (second mass): give both")
     if masses and masses[-1].stiffness <= 0 and uplift > 0:
         r.error("masses", "the lowest mass needs a spring to the car roof (stiffness > 0)")
     r.raise_if_problems()
-    return LumpedPantograph(name, file, tuple(masses), uplift, a2, a1, strips, horns=horns,
+    return LumpedPantograph(name, file, tuple(masses), uplift, a2, a1, strips, head_suspension, horns=horns,
                             provenance=dict(r.provenance))
 
 

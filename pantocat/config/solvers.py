@@ -20,6 +20,7 @@ class SolverSpec:
     module_3d: str | None = None                  # its implementation for ``dimensions: 3`` (None: planar only)
     pantograph_types: tuple[str, ...] | None = None   # None: every pantograph kind
     friction: bool = True                         # can it carry contact friction (along-track motion)?
+    head_suspensions: bool = True                 # does it build a lumped model's head suspensions?
     wire_models: tuple[str, ...] = WIRE_MODELS    # dynamic wire models it integrates
     default_wire_model: str = "ancf"
     solution_file: bool = True                    # does it write Exudyn's solution file for the viewer?
@@ -33,6 +34,11 @@ class SolverSpec:
             out += [("mode", f"mode '{self.name}' takes {allowed} pantographs only; pantograph '{pl.name}' is "
                              f"'{pl.model.type}' (use mode {_others(self, pl.model.type)})")
                     for pl in pantographs if pl.model is not None and pl.model.type not in self.pantograph_types]
+        if not self.head_suspensions:
+            out += [("mode", f"mode '{self.name}' integrates its own lumped chain without head suspensions; "
+                             f"pantograph '{pl.name}' has a {pl.model.head_suspension.type} head suspension "
+                             f"(use mode {_others(self, pl.model.type)})")
+                    for pl in pantographs if getattr(pl.model, "head_suspension", None) is not None]
         if contact.friction and not self.friction:
             out.append(("mode", f"mode '{self.name}' has no along-track motion, so no contact friction; set "
                                 f"contact.friction to 0 or use mode {_others(self, None)}"))
@@ -69,7 +75,7 @@ SOLVERS: dict[str, SolverSpec] = {
     "fast": SolverSpec(
         "fast", "pantocat.solver.fast",
         "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",
-        pantograph_types=("lumped",), friction=False, wire_models=("tensioned_beam",),
+        pantograph_types=("lumped",), friction=False, head_suspensions=False, wire_models=("tensioned_beam",),
         default_wire_model="tensioned_beam", solution_file=False),
 }
 # names files written before a solver was renamed may still use

@@ -50,3 +50,5 @@ class PantographHandles:
     probes: dict[str, tuple[int, list[float]]] = field(default_factory=dict)
     # put controllers back into their state at build time (an FRF starts every frequency alike)
     reset: list[Callable[[exu.MainSystem], None]] = field(default_factory=list)
+    # the head suspension of each strip where the model has them (pantograph/head_suspension.HeadItems)
+    head_suspensions: list = field(default_factory=list)

@@ -18,7 +18,7 @@ import exudyn.itemInterface as eii
 import numpy as np
 from exudyn.utilities import CreateSymbolicUserFunction
 
-from ..config.multibody import BodyModel, MultibodyPantograph, StripBody
+from ..config.multibody import BodyModel, MultibodyPantograph
 from ..errors import PantocatError, SolverError
 from ..exudyn_settings import quiet_settings
 from . import bodies2d
@@ -26,6 +26,7 @@ from .base import PantographHandles, StripHandles
 from .bodies2d import BodyItems
 from .cam import CamProfile, design_cam, static_contact_force
 from .control import PressureController
+from .head_suspension import add_head_suspension
 from .linkage import GRAVITY, Linkage
 
 esym = exu.symbolic
@@ -74,6 +75,7 @@ class Built:
     sensor_arm: int = -1
     bushings: list[int] = field(default_factory=list)       # CartesianSpringDamper per bushing joint
     suspensions: list[tuple[int, float]] = field(default_factory=list)  # (SpringDamper, preload N) per strip
+    heads: list = field(default_factory=list)                           # head_suspension.HeadItems per strip
 
 
 def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_height: float,
@@ -103,20 +105,6 @@ def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_hei
 
 
 # -- force laws (symbolic: compiled, evaluated in the Newton loop at no Python cost) -------------
-def _suspension_law(preload: float, s: StripBody):
-    """Spring box: tension-positive force of a connector whose length grows as the strip rises."""
-    k, c, up, down, ks = (s.suspension.stiffness, s.suspension.damping, s.suspension.travel_up,
-                          s.suspension.travel_down, s.suspension.stop_stiffness)
-
-    def law(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):
-        f = esym.Real(-preload) + esym.Real(k) * deltaL + esym.Real(c) * deltaL_t
-        f = f + esym.IfThenElse(deltaL > esym.Real(up), esym.Real(ks) * (deltaL - esym.Real(up)), esym.Real(0))
-        f = f + esym.IfThenElse(deltaL < esym.Real(-down), esym.Real(ks) * (deltaL + esym.Real(down)), esym.Real(0))
-        return f
-
-    return law
-
-
 def _piston_law(cam: CamProfile, phi_ref: float):
     """Cam torque on the lower-arm rotation: -F_piston * r(phi); F_piston is the connector's
     ``stiffness`` parameter, which the controller sets each step."""
@@ -179,8 +167,10 @@ class _Assembly:
     aerodynamic load), in the order that numbers them; ``initial`` are node coordinates
     (displacements) in creation order."""
 
-    def __init__(self, mbs: exu.MainSystem, layout: Layout, keep: list, initial: list | None):
+    def __init__(self, mbs: exu.MainSystem, layout: Layout, keep: list, initial: list | None,
+                 quasi_static: bool = False):
         self.mbs, self.layout, self.keep, self.m = mbs, layout, keep, layout.model
+        self.quasi_static = quasi_static  # pneumatic head suspensions at their supply pressure (a static solve)
         self.link = Linkage(self.m)
         self.pts = self.link.points
         self.out = Built()
@@ -266,16 +256,26 @@ class _Assembly:
             out.strip_markers.append(bodies2d.coordinate_marker(mbs, node, bodies2d.Y))
 
     def _suspension(self, s: StripBody, strip_obj: int, along: float) -> None:
-        """The spring box under one strip: it carries its share of the contact force and the strip weight."""
+        """The head suspension under one strip (spring box or pneumatic cylinder,
+        pantograph/head_suspension.py): it carries its share of the contact force and the strip weight."""
         mbs, m = self.mbs, self.m
         preload = self.layout.contact_force / len(m.strip_bodies) + s.mass * GRAVITY
-        law = CreateSymbolicUserFunction(mbs, _suspension_law(preload, s), 'springForceUserFunction',
-                                         itemTypeName='ObjectConnectorSpringDamper')
-        self.keep.append(law)
-        spring = mbs.AddObject(eii.ObjectConnectorSpringDamper(
-            markerNumbers=[self.marker(m.head_body, self.pts[s.base_point]), bodies2d.centre_marker(mbs, strip_obj)],
-            referenceLength=float(along), springForceUserFunction=law, visualization=_HIDDEN))
-        self.out.suspensions.append((spring, preload))
+        con = {}
+
+        def relative(mbs_, con=con, along=float(along)):
+            """Stroke of the strip on its slide (deltaL) and its rate, from the connector's output."""
+            d = np.asarray(mbs_.GetObjectOutput(con["i"], exu.OutputVariableType.Displacement))
+            v = np.asarray(mbs_.GetObjectOutput(con["i"], exu.OutputVariableType.Velocity))
+            dist = float(np.linalg.norm(d))
+            return dist - along, float(d @ v) / dist
+
+        head = add_head_suspension(
+            mbs, s.suspension, (self.marker(m.head_body, self.pts[s.base_point]), bodies2d.centre_marker(mbs, strip_obj)),
+            relative=relative, static_force=preload, keep=self.keep, kind="spring", reference_length=float(along),
+            quasi_static=self.quasi_static)
+        con["i"] = head.connector
+        self.out.suspensions.append((head.connector, preload))
+        self.out.heads.append(head)
 
     def aerodynamic_load(self) -> None:
         """Aerodynamic uplift on the bow, at the centre of the strips."""
@@ -284,9 +284,11 @@ class _Assembly:
                                                                   loadVector=[0.0, self.layout.aero, 0.0]))
 
 
-def _add_pantograph(mbs: exu.MainSystem, layout: Layout, keep: list, initial: list | None) -> Built:
-    """Add every item; ``initial`` are node coordinates (displacements) in creation order."""
-    a = _Assembly(mbs, layout, keep, initial)
+def _add_pantograph(mbs: exu.MainSystem, layout: Layout, keep: list, initial: list | None,
+                    quasi_static: bool = False) -> Built:
+    """Add every item; ``initial`` are node coordinates (displacements) in creation order;
+    ``quasi_static``: pneumatic head suspensions at their supply pressure (a static solve)."""
+    a = _Assembly(mbs, layout, keep, initial, quasi_static)
     a.base()
     a.bodies()
     a.joints()
@@ -317,7 +319,7 @@ def solve_static_state(layout: Layout) -> StaticState:
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     keep: list = []
-    built = _add_pantograph(mbs, layout, keep, None)
+    built = _add_pantograph(mbs, layout, keep, None, quasi_static=True)
     holds = [mbs.AddObject(eii.ObjectConnectorCoordinate(markerNumbers=[built.ground_coordinate, mk],
                                                          visualization=_HIDDEN)) for mk in built.strip_markers]
     mbs.Assemble()
@@ -380,6 +382,8 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
         "piston_stroke": lambda mbs_: cam.stroke(arm_rotation(mbs_)),
         "lower_arm_rotation": arm_rotation,
     }
+    for s_model, head in zip(model.strips, built.heads):
+        signals[f"{s_model.name}_head_stroke_m"] = head.stroke
     start_state = dataclasses.asdict(controller)
 
     def reset_controller(mbs_: exu.MainSystem) -> None:
@@ -392,7 +396,7 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
     probes = {key: (built.bodies[body], [*(p - c0[body]), 0.0]) for key, (body, p) in response_points(model).items()}
     return MultibodyHandles(
         name, x0, strips, float(sum(static.strip_forces)), list(built.nodes), [pressure_control], signals, probes,
-        [reset_controller], controller=controller, set_speed=set_speed, layout=layout, built=built,
+        [reset_controller], list(built.heads), controller=controller, set_speed=set_speed, layout=layout, built=built,
         static_strip_forces=static.strip_forces)
 
 

@@ -148,11 +148,14 @@ def uplift_figure(result, summary: dict):
 
 
 def sweep_figure(result: dict):
-    """Mean, mean +- 3 sigma, actual max and min of each pantograph's force, and uplift, against speed."""
-    v = np.array([c["speed_kmh"] for c in result["cases"]])
+    """Mean, mean +- 3 sigma, actual max and min of each pantograph's force, and uplift, against
+    speed (a speed sweep) or case by case (a parametric study)."""
+    by_speed = result.get("parameter") == "speed"
+    v = np.array([c["speed_kmh"] for c in result["cases"]]) if by_speed else np.arange(len(result["cases"]))
     fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, gridspec_kw={"height_ratios": [3, 1.4]})
     for k, name in enumerate(p["name"] for p in result["cases"][0]["pantographs"]):
-        st = {q: np.array([c["pantographs"][k][q] for c in result["cases"]]) for q in ("mean_N", "std_N", "max_N", "min_N")}
+        st = {q: np.array([c["pantographs"][k][q] for c in result["cases"]], dtype=float)  # None (JSON NaN) -> nan
+              for q in ("mean_N", "std_N", "max_N", "min_N")}
         color = f"C{k}"
         ax.plot(v, st["mean_N"], "o-", color=color, label=f"{name}: mean")
         ax.fill_between(v, st["mean_N"] - 3 * st["std_N"], st["mean_N"] + 3 * st["std_N"], color=color, alpha=0.15,
@@ -163,8 +166,12 @@ def sweep_figure(result: dict):
     ax.set_ylabel("contact force, 20 Hz [N]")
     ax.set_title(f"{result['sweep']} (statistics over each case's analysis section)")
     ax.legend()
-    ax2.plot(v, [c["uplift_max_mm"] for c in result["cases"]], "s-", color="tab:green")
+    ax2.plot(v, np.array([c["uplift_max_mm"] for c in result["cases"]], dtype=float), "s-", color="tab:green")
     ax2.set_ylabel("max uplift at supports [mm]")
-    ax2.set_xlabel("train speed [km/h]")
+    if by_speed:
+        ax2.set_xlabel("train speed [km/h]")
+    else:
+        ax2.set_xticks(v, [c["name"] for c in result["cases"]], rotation=20, ha="right")
+        ax2.set_xlabel("case")
     fig.tight_layout()
     return fig

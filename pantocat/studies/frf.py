@@ -199,8 +199,16 @@ class FRFMethod:
 
 
 # per pantograph kind (the ``type`` of its file)
+def _frf_of_chain(model: LumpedPantograph, frequencies_hz: np.ndarray | None = None, **kwargs) -> FRFResult:
+    """Analytic for a plain chain; by time integration when its strips sit on head suspensions
+    (a pneumatic one has no linear chain to write down)."""
+    if model.head_suspension is not None:
+        return frf_time_domain(model, frequencies_hz, **kwargs)
+    return frf_lumped(model, frequencies_hz)
+
+
 FRF_METHODS: dict[str, FRFMethod] = {
-    "lumped": FRFMethod(lambda model, f=None, **kw: frf_lumped(model, f), identify=False),
+    "lumped": FRFMethod(_frf_of_chain, identify=False),
     "multibody": FRFMethod(frf_time_domain, identify=True),
 }
 
