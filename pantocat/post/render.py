@@ -259,7 +259,7 @@ def render_run(folder: str | Path, out: str | Path, opt: RenderOptions = RenderO
     label = series.summary.get("name", "")
     out.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=".render-", dir=out))  # same file system: files move in by rename
-    frames_meta, images = [], []
+    frames_meta = []
 
     def draw(k: int) -> np.ndarray:
         t = float(geo.time[k])
