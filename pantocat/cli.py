@@ -201,7 +201,7 @@ def _engine(args: argparse.Namespace):
 
 def cmd_optimise(args: argparse.Namespace) -> int:
     from .config.registry import resolve
-    from .post.output import _atomic, save_figure
+    from .post.output import save_figure, write_text
     from .studies.optimise import best_pantograph_yaml, figures, load_optimisation, optimise
 
     opt = load_optimisation(resolve(args.study, "study"))
@@ -209,7 +209,7 @@ def cmd_optimise(args: argparse.Namespace) -> int:
     with _engine(args) as engine:
         result = optimise(opt, out, engine, log=lambda m: print(m, file=sys.stderr, flush=True))
     text = best_pantograph_yaml(opt, result)
-    _atomic(out / "best-pantograph.yaml", lambda p: p.write_text(text, encoding="utf-8"))
+    write_text(out / "best-pantograph.yaml", text)
     conv, scatter = figures(result)
     save_figure(conv, out / "convergence.png")
     save_figure(scatter, out / "sigma-fmax.png")
@@ -321,10 +321,10 @@ def cmd_render(args: argparse.Namespace) -> int:
                         exaggeration=Exaggeration(args.height_scale, args.exaggerate), animation=args.animation,
                         fps=args.fps, keep_frames=args.frames)
     out = Path(args.out) if args.out else run / "render"
-    from .post.render import check_render_inputs, _frames_to_render
+    from .post.render import check_render_inputs, frames_to_render
 
     geo, _, _ = check_render_inputs(run, opt)  # bad input: one message, nothing written
-    with _progress(len(_frames_to_render(geo, opt)), "rendering", "frame") as bar:
+    with _progress(len(frames_to_render(geo, opt)), "rendering", "frame") as bar:
         meta = render_run(run, out, opt, progress=lambda n, total: bar.update(1))
     if out.resolve() == (run / "render").resolve() and (run / "report.html").is_file():
         from .post.report import write_run_report
@@ -359,9 +359,8 @@ def _engine_options(p: argparse.ArgumentParser) -> None:
                    help="worker processes of the local cluster (default: one per core; 0: no Dask, in this process)")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="pantocat", description="Pantograph-catenary interaction on Exudyn.")
-    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+def _simulation_commands(sub) -> None:
+    """static, run, validate: one catenary or one simulation, and the validation."""
     s = sub.add_parser("static", help="form-finding, static equilibrium and elasticity of a catenary")
     s.add_argument("catenary", help="catenary YAML file, or the name of a shipped model (en50318-2002)")
     s.add_argument("--out", default="out/static", help="output folder (default: out/static)")
@@ -383,6 +382,9 @@ def build_parser() -> argparse.ArgumentParser:
     _engine_options(v)
     v.set_defaults(func=cmd_validate)
 
+
+def _study_commands(sub) -> None:
+    """sweep, optimise, head-curve: studies over many runs and head suspensions."""
     sw = sub.add_parser("sweep", help="parametric study: cases by parameter path, a grid or named cases "
                                       "(resumes an interrupted study)")
     sw.add_argument("study", help="sweep study YAML file or shipped name")
@@ -401,6 +403,9 @@ def build_parser() -> argparse.ArgumentParser:
     hc.add_argument("--out", default="out/head-curve", help="output folder (default: out/head-curve)")
     hc.set_defaults(func=cmd_head_curve)
 
+
+def _tool_commands(sub) -> None:
+    """bench, frf, static-force, view: performance, pantograph analyses, the viewer."""
     b = sub.add_parser("bench", help="performance benchmark: real-time factor, scaling, memory")
     b.add_argument("--out", default="out/bench", help="output folder (default: out/bench)")
     b.add_argument("--quick", action="store_true", help="short runs: a smoke test, not the figures")
@@ -428,6 +433,9 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("out", help="the run's output folder")
     w.set_defaults(func=cmd_view)
 
+
+def _picture_commands(sub) -> None:
+    """render, export: pictures and ParaView files of a run, without a display."""
     rd = sub.add_parser("render", help="frames, animation and a still of a run without a display (Exudyn ray tracer)")
     rd.add_argument("run", help="the run's output folder (made by pantocat run with the solution file on)")
     rd.add_argument("--out", help="output folder (default: RUN/render)")
@@ -451,6 +459,13 @@ def build_parser() -> argparse.ArgumentParser:
     ex.add_argument("--format", default="vtk", help="vtk (the only one so far)")
     ex.add_argument("--out", help="output folder (default: RUN/vtk)")
     ex.set_defaults(func=cmd_export)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="pantocat", description="Pantograph-catenary interaction on Exudyn.")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    for add in (_simulation_commands, _study_commands, _tool_commands, _picture_commands):
+        add(sub)
     return p
 
 

@@ -162,6 +162,23 @@ def add_supports(mbs, support: SupportModel, wire: WireHandles, geo: LineGeometr
     return out
 
 
+def add_droppers(mbs, model: CatenaryModel, geo: LineGeometry, form: FormFinding, cw: WireHandles, mw: WireHandles,
+                 keep: list, symbolic: bool = True, visualization: dict | None = None) -> list[DropperHandles]:
+    """Tension-only springs from the messenger to the contact wire at every dropper node."""
+    d = model.droppers
+    out = []
+    for x, inode, span, length, k in zip(geo.dropper_x, geo.dropper_nodes, geo.dropper_span,
+                                         form.dropper_lengths, form.dropper_stiffness):
+        m_top = mbs.AddMarker(eii.MarkerNodePosition(nodeNumber=mw.nodes[inode]))
+        m_bot = mbs.AddMarker(eii.MarkerNodePosition(nodeNumber=cw.nodes[inode]))
+        c = mbs.AddObject(eii.ObjectConnectorSpringDamper(
+            markerNumbers=[m_top, m_bot], referenceLength=float(length), stiffness=float(k),
+            damping=d.damping, springForceUserFunction=dropper_law(mbs, symbolic, keep),
+            visualization=visualization or {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
+        out.append(DropperHandles(float(x), int(span), c, cw.nodes[inode], mw.nodes[inode]))
+    return out
+
+
 def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry, form: FormFinding,
                    cw_profile: np.ndarray | None = None, mw_profile: np.ndarray | None = None,
                    symbolic_droppers: bool = True, n_probes: int = 1,
@@ -190,16 +207,7 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
                          "messenger_wire" not in tangents)
         add_tensioning(mbs, model.messenger_wire, mw, gmarker, mw.nodes[mid_node])
         msup = add_supports(mbs, model.messenger_supports, mw, geo, form.messenger_support_preloads, gmarker)
-        d = model.droppers
-        for x, inode, span, length, k in zip(geo.dropper_x, geo.dropper_nodes, geo.dropper_span,
-                                             form.dropper_lengths, form.dropper_stiffness):
-            m_top = mbs.AddMarker(eii.MarkerNodePosition(nodeNumber=mw.nodes[inode]))
-            m_bot = mbs.AddMarker(eii.MarkerNodePosition(nodeNumber=cw.nodes[inode]))
-            c = mbs.AddObject(eii.ObjectConnectorSpringDamper(
-                markerNumbers=[m_top, m_bot], referenceLength=float(length), stiffness=float(k),
-                damping=d.damping, springForceUserFunction=dropper_law(mbs, symbolic_droppers, keep),
-                visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
-            droppers.append(DropperHandles(float(x), int(span), c, cw.nodes[inode], mw.nodes[inode]))
+        droppers = add_droppers(mbs, model, geo, form, cw, mw, keep, symbolic_droppers)
 
     cw_extras, mw_extras = nodal_extras(model, geo, form, cw, mw)
     if mw_extras is not None:

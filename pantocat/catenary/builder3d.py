@@ -19,8 +19,8 @@ import exudyn.itemInterface as eii
 import numpy as np
 
 from ..config.catenary import CatenaryModel, WireModel
-from .builder import (CatenaryHandles, DropperHandles, SupportHandles, coordinate_marker, dropper_law,
-                      add_supports, add_tensioning, nodal_extras)
+from .builder import add_droppers, add_supports, add_tensioning, coordinate_marker, nodal_extras
+from .handles import CatenaryHandles, SupportHandles
 from .cable3d import SPATIAL, Z, WireHandles3D
 from .form_finding import FormFinding
 from .geometry import LineGeometry
@@ -145,16 +145,8 @@ def build_catenary_3d(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeomet
         ms = model.messenger_supports
         msup = add_supports(mbs, ms, mw, geo, form.messenger_support_preloads, gmarker)
         mholds = _lateral_holds(mbs, mw, geo, ms.lateral_stiffness, ms.damping, gmarker)
-        d = model.droppers
-        for x, inode, span, length, k in zip(geo.dropper_x, geo.dropper_nodes, geo.dropper_span,
-                                             form.dropper_lengths, form.dropper_stiffness):
-            m_top = mbs.AddMarker(eii.MarkerNodePosition(nodeNumber=mw.nodes[inode]))
-            m_bot = mbs.AddMarker(eii.MarkerNodePosition(nodeNumber=cw.nodes[inode]))
-            c = mbs.AddObject(eii.ObjectConnectorSpringDamper(
-                markerNumbers=[m_top, m_bot], referenceLength=float(length), stiffness=float(k),
-                damping=d.damping, springForceUserFunction=dropper_law(mbs, True, keep),
-                visualization={'show': True, 'drawSize': 0.01, 'color': [0.3, 0.3, 0.3, 1.0]}))
-            droppers.append(DropperHandles(float(x), int(span), c, cw.nodes[inode], mw.nodes[inode]))
+        droppers = add_droppers(mbs, model, geo, form, cw, mw, keep,  # drawn: the viewer shows the 3D line
+                                visualization={'show': True, 'drawSize': 0.01, 'color': [0.3, 0.3, 0.3, 1.0]})
 
     _draw_poles(mbs, model, geo)
     # gravity and lumped masses as in the planar builder, on the 3D node layout (the wire's cable)

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from contextlib import contextmanager
 from dataclasses import dataclass
+from typing import Callable
 
 import exudyn as exu
 import numpy as np
@@ -119,7 +120,7 @@ class StaticSolution:
         return float(self.mbs.GetObjectOutputBody(e, exu.OutputVariableType.ForceLocal, localPosition=[s, 0, 0]))
 
     # -- loads ----------------------------------------------------------------------------
-    def _commit_state(self) -> None:
+    def commit_state(self) -> None:
         """Make the current static state the start of the next solve."""
         sd = self.mbs.systemData
         sd.SetODE2Coordinates(sd.GetODE2Coordinates(), configuration=exu.ConfigurationType.Initial)
@@ -172,13 +173,22 @@ def find_static_equilibrium(model: CatenaryModel, element_length: float | None =
     handles = build_catenary(mbs, model, geo, form, cw_dy, mw_dy, n_probes=n_probes)
     mbs.Assemble()
     sol = StaticSolution(model, geo, form, SC, mbs, handles, 0, cw_dy, mw_dy)
+    return form_find(sol, f"catenary '{model.name}'", max_iterations, tolerance)
+
+
+def form_find(sol: StaticSolution, name: str, max_iterations: int = 12, tolerance: float = HEIGHT_TOLERANCE,
+              dropper_gain: Callable[[StaticSolution], np.ndarray] | None = None) -> StaticSolution:
+    """The first static solve of an assembled catenary, then dropper-length corrections until the
+    CW is at its design height at every dropper. ``dropper_gain(sol)``: the height change per unit
+    length change of each dropper (1 for vertical droppers, the default; cos of its inclination)."""
+    model, geo, mbs, form = sol.model, sol.geometry, sol.mbs, sol.form
     try:  # the wires start on their expected shape: one load step usually does
-        solve_static(mbs, static_settings(load_steps=1), f"catenary '{model.name}'")
+        solve_static(mbs, static_settings(load_steps=1), name)
     except SolverError:
         mbs.systemData.SetODE2Coordinates(mbs.systemData.GetODE2Coordinates(exu.ConfigurationType.Initial),
                                           configuration=exu.ConfigurationType.Current)
-        solve_static(mbs, static_settings(load_steps=3), f"catenary '{model.name}'")
-    sol._commit_state()
+        solve_static(mbs, static_settings(load_steps=3), name)
+    sol.commit_state()
 
     for it in range(max_iterations + 1):
         e_drop = sol.cw_height_at_droppers() - geo.design_height_at_droppers
@@ -186,15 +196,16 @@ def find_static_equilibrium(model: CatenaryModel, element_length: float | None =
         if not model.has_messenger or np.max(np.abs(e_drop)) < tolerance:
             break
         if it == max_iterations:
-            raise SolverError(f"form-finding of '{model.name}' did not reach the design height: "
+            raise SolverError(f"form-finding of {name} did not reach the design height: "
                               f"{np.max(np.abs(e_drop)) * 1e3:.2f} mm off after {it} corrections. "
                               "Check that the pre-sag is compatible with the tensions and encumbrance.")
         # CW too high at a dropper → lengthen that dropper by the error. Support preloads are the
         # exact hold forces of the CW, so supports follow once the droppers are right.
-        form = form.with_changes(dropper_lengths=form.dropper_lengths + e_drop)
-        for dh, length in zip(handles.droppers, form.dropper_lengths):
+        step = e_drop if dropper_gain is None else e_drop * dropper_gain(sol)
+        form = form.with_changes(dropper_lengths=form.dropper_lengths + step)
+        for dh, length in zip(sol.handles.droppers, form.dropper_lengths):
             mbs.SetObjectParameter(dh.connector, 'referenceLength', float(length))
-        solve_static(mbs, static_settings(load_steps=1), f"catenary '{model.name}' (form-finding {it + 1})")
-        sol._commit_state()
+        solve_static(mbs, static_settings(load_steps=1), f"{name} (form-finding {it + 1})")
+        sol.commit_state()
     sol.form = form.with_changes(dropper_forces=sol.dropper_forces()) if model.has_messenger else form
     return sol

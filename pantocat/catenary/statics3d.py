@@ -14,13 +14,11 @@ import exudyn as exu
 import numpy as np
 
 from ..config.catenary import CatenaryModel
-from ..errors import SolverError
 from .builder3d import CatenaryHandles3D, build_catenary_3d, inclined_dropper_lengths, lateral_layout
 from .cable3d import COORDINATES, Z
 from .form_finding import initial_form
 from .geometry import line_geometry
-from .statics import HEIGHT_TOLERANCE, StaticSolution, hold_point_profile, messenger_profile, solve_static, \
-    static_settings
+from .statics import HEIGHT_TOLERANCE, StaticSolution, form_find, hold_point_profile, messenger_profile
 
 
 @dataclass
@@ -89,32 +87,9 @@ def find_static_equilibrium_3d(model: CatenaryModel, element_length: float | Non
     handles = build_catenary_3d(mbs, model, geo, form, cw_dy, mw_dy, n_probes=n_probes)
     mbs.Assemble()
     sol = StaticSolution3D(model, geo, form, SC, mbs, handles, 0, cw_dy, mw_dy)
-    name = f"3D catenary '{model.name}'"
-    try:
-        solve_static(mbs, static_settings(load_steps=1), name)
-    except SolverError:
-        mbs.systemData.SetODE2Coordinates(mbs.systemData.GetODE2Coordinates(exu.ConfigurationType.Initial),
-                                          configuration=exu.ConfigurationType.Current)
-        solve_static(mbs, static_settings(load_steps=3), name)
-    sol._commit_state()
-
-    for it in range(max_iterations + 1):
-        e_drop = sol.cw_height_at_droppers() - geo.design_height_at_droppers
-        sol.iterations = it
-        if not model.has_messenger or np.max(np.abs(e_drop)) < tolerance:
-            break
-        if it == max_iterations:
-            raise SolverError(f"form-finding of {name} did not reach the design height: "
-                              f"{np.max(np.abs(e_drop)) * 1e3:.2f} mm off after {it} corrections.")
-        # as in the planar form-finding; an inclined dropper changes the height by cos(angle) of its length
-        cos = np.cos(np.radians(sol.dropper_inclination_deg()))
-        form = form.with_changes(dropper_lengths=form.dropper_lengths + e_drop * cos)
-        for dh, length in zip(handles.droppers, form.dropper_lengths):
-            mbs.SetObjectParameter(dh.connector, 'referenceLength', float(length))
-        solve_static(mbs, static_settings(load_steps=1), f"{name} (form-finding {it + 1})")
-        sol._commit_state()
-    sol.form = form.with_changes(dropper_forces=sol.dropper_forces()) if model.has_messenger else form
-    return sol
+    # as in the planar form-finding; an inclined dropper changes the height by cos(angle) of its length
+    return form_find(sol, f"3D catenary '{model.name}'", max_iterations, tolerance,
+                     dropper_gain=lambda s: np.cos(np.radians(s.dropper_inclination_deg())))
 
 
 __all__ = ["StaticSolution3D", "find_static_equilibrium_3d", "inclined_dropper_lengths", "pull_off_closed_form"]

@@ -18,7 +18,7 @@ import exudyn.itemInterface as eii
 import numpy as np
 from exudyn.utilities import CreateSymbolicUserFunction
 
-from ..config.multibody import BodyModel, MultibodyPantograph
+from ..config.multibody import BodyModel, MultibodyPantograph, StripBody
 from ..errors import PantocatError, SolverError
 from ..exudyn_settings import quiet_settings
 from . import bodies2d

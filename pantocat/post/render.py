@@ -203,7 +203,7 @@ class ExudynRayTracer:
         return np.ascontiguousarray(img[:, :, :3])
 
 
-def _frames_to_render(geo: RunGeometry, opt: RenderOptions) -> np.ndarray:
+def frames_to_render(geo: RunGeometry, opt: RenderOptions) -> np.ndarray:
     t = geo.time
     sel = np.ones(len(t), bool)
     if opt.start_s is not None:
@@ -235,7 +235,7 @@ def check_render_inputs(folder: str | Path, opt: RenderOptions) -> tuple[RunGeom
         raise PantocatError(f"--pantograph {name!r}: not in this run; allowed: {', '.join(names)}")
     if opt.animation not in ("mp4", "gif", "none"):
         raise PantocatError(f"--animation {opt.animation!r}: allowed: mp4, gif, none")
-    if len(_frames_to_render(geo, opt)) == 0:
+    if len(frames_to_render(geo, opt)) == 0:
         raise PantocatError(f"--from/--to: no output time between them; the run has {geo.time[0]:g}-{geo.time[-1]:g} s")
     return geo, RunSeries(Path(folder)), name
 
@@ -277,7 +277,7 @@ def render_run(folder: str | Path, out: str | Path, opt: RenderOptions = RenderO
         return img
 
     try:
-        idx = _frames_to_render(geo, opt)
+        idx = frames_to_render(geo, opt)
         if opt.keep_frames:
             (tmp / "frames").mkdir()
         writer = _animation_writer(tmp, opt)

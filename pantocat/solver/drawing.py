@@ -101,7 +101,7 @@ def describe_linear(cfg: SimulationConfig, static, model) -> tuple[dict, np.ndar
                  (static.handles.messenger_wire, cfg.catenary.messenger_wire)):
         if w is None:
             continue
-        idx = model.new[model._height_dofs(w.name, np.arange(len(w.nodes)))]
+        idx = model.new[model.height_dofs(w.name, np.arange(len(w.nodes)))]
         wires.append({"name": w.name, "kind": "height2d", "columns": list(range(len(sel), len(sel) + len(idx))),
                       "reference": [[float(x), float(y)] for x, y in zip(w.node_x, model.reference[idx])],
                       "static_y": [float(v) for v in heights[w.name]],

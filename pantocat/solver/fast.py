@@ -152,7 +152,7 @@ class LinearModel:
         self.n_catenary = n
         return out
 
-    def _height_dofs(self, wire: str, nodes: np.ndarray | int):
+    def height_dofs(self, wire: str, nodes: np.ndarray | int):
         """Coordinates of the heights at these node indices of a wire."""
         return self.offset[wire] + self.V * nodes + list(self.cable.vertical).index(self.cable.Y)
 
@@ -195,14 +195,14 @@ class LinearModel:
         sup_i, sup_k, sup_c = [], [], []
         for w, support in ((h.contact_wire, cat.steady_arms), (h.messenger_wire, cat.messenger_supports)):
             if w is not None:
-                dofs = self._height_dofs(w.name, geo.support_nodes)
+                dofs = self.height_dofs(w.name, geo.support_nodes)
                 sup_i.append(dofs)
                 sup_k.append(np.full(len(dofs), support.stiffness))
                 sup_c.append(np.full(len(dofs), support.damping))
         sup_i = np.concatenate(sup_i)
         K = K + spring_matrix(self.size, sup_i, -np.ones_like(sup_i), np.concatenate(sup_k))
         D = D + spring_matrix(self.size, sup_i, -np.ones_like(sup_i), np.concatenate(sup_c))
-        self.uplift_dofs = self._height_dofs("contact_wire", geo.support_nodes)
+        self.uplift_dofs = self.height_dofs("contact_wire", geo.support_nodes)
         return K, D
 
     def _droppers(self, K, D):
@@ -211,8 +211,8 @@ class LinearModel:
         self.droppers = None
         if static.handles.messenger_wire is None:
             return K, D
-        top = self._height_dofs("messenger_wire", geo.dropper_nodes)
-        bot = self._height_dofs("contact_wire", geo.dropper_nodes)
+        top = self.height_dofs("messenger_wire", geo.dropper_nodes)
+        bot = self.height_dofs("contact_wire", geo.dropper_nodes)
         k = np.asarray(static.form.dropper_stiffness, dtype=float)
         u0 = np.asarray(static.form.dropper_lengths, dtype=float) - (self.reference[top] - self.reference[bot])
         self.droppers = OneSided(top, bot, k, np.full_like(k, self.cfg.catenary.droppers.damping), u0)

@@ -137,3 +137,23 @@ def test_the_checker_sees_cycles_and_long_functions(tmp_path, monkeypatch):
     with pytest.raises(AssertionError, match="imports pantocat.solver"):
         test_layers_import_downwards_only()
     assert long_functions() == ["pantocat.solver.b.f: 92 lines"]
+
+
+def private_reads() -> list[str]:
+    """``x._name`` on anything but ``self`` / ``cls``, and ``from m import _name``: a module reading
+    another one's private parts."""
+    out = []
+    for name, path in _modules().items():
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__"):
+                base = node.value
+                if not (isinstance(base, ast.Name) and base.id in ("self", "cls")):
+                    out.append(f"{name}:{node.lineno}: .{node.attr}")
+            elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith(("pantocat", "")) and node.level:
+                out += [f"{name}:{node.lineno}: imports {a.name}" for a in node.names
+                        if a.name.startswith("_") and not a.name.startswith("__")]
+    return out
+
+
+def test_no_module_reads_another_ones_private_parts():
+    assert not private_reads(), "\n".join(private_reads())

@@ -10,6 +10,7 @@ import yaml
 from pantocat.config.simulation import SimulationConfig, load_simulation
 from pantocat.pantograph import mean_contact_force
 from pantocat.solver.registry import simulate
+from pantocat.studies.optimise import load_optimisation
 from pantocat.studies.sweep import load_sweep
 from pantocat.studies.validation import load_validation
 from tests.conftest import STUDIES
@@ -19,16 +20,20 @@ STRETCH = 30.0  # m per pantograph: past a dropper or two at 300 km/h
 
 def kind(path) -> str:
     data = yaml.safe_load(path.read_text())
-    if "sweep" in data:
-        return "sweep"
-    if "cases" in data:
+    if "variables" in data:
+        return "optimisation"
+    if "cases" in data and all(isinstance(c, dict) and "ranges" in c for c in data["cases"]):
         return "validation"
+    if "simulation" in data:
+        return "sweep"  # one parameter, a grid or named cases
     return "simulation"
 
 
 def simulations(path) -> list[SimulationConfig]:
-    """The simulations a study file stands for: itself, or its cases."""
+    """The simulations a study file stands for: itself, its cases, or its base design."""
     k = kind(path)
+    if k == "optimisation":
+        return [load_optimisation(path).base]
     if k == "sweep":
         return list(load_sweep(path).cases)
     if k == "validation":
