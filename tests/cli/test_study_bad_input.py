@@ -78,5 +78,5 @@ def test_fast_solver_refuses_head_suspensions_with_a_config_error(tmp_path):
     f.write_text(yaml.safe_dump(data))
     with pytest.raises(ConfigError) as exc:
         load_simulation(f)
-    assert "sim.yaml: solver.mode: mode 'linear' integrates its own lumped chain without head suspensions; " \
-           "pantograph 'p' has a pneumatic head suspension (use mode 'monolithic')" in str(exc.value)
+    assert "sim.yaml: solver.mode: mode 'fast' integrates its own lumped chain without head suspensions; " \
+           "pantograph 'p' has a pneumatic head suspension (use mode 'monolithic' or 'cosim')" in str(exc.value)
