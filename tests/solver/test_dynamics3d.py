@@ -136,7 +136,7 @@ def full_3d(zero_stagger: bool = False):
     return cfg, simulate(cfg)
 
 
-@pytest.mark.slow
+@pytest.mark.extended  # two full EN runs (3D and planar): the long-study tier
 def test_en50318_300kmh_3d_with_zero_stagger_matches_the_planar_model(planar_en):
     _, r = full_3d(zero_stagger=True)
     s = summarize(r)
@@ -148,7 +148,7 @@ def test_en50318_300kmh_3d_with_zero_stagger_matches_the_planar_model(planar_en)
     assert s["uplift_max_mm"] == pytest.approx(planar_en["uplift_max_mm"], abs=1.0)
 
 
-@pytest.mark.slow
+@pytest.mark.extended
 def test_en50318_300kmh_3d_with_stagger_keeps_sigma_and_follows_the_zig_zag(planar_en):
     from pantocat.studies.validation import check, load_validation
 
