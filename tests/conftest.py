@@ -1,4 +1,5 @@
 import os
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -8,6 +9,8 @@ MODELS = ROOT / "models"
 STUDIES = ROOT / "studies"
 
 os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
+# cached static states of this test session stay out of the user's ~/.cache/pantocat
+os.environ.setdefault("PANTOCAT_CACHE", tempfile.mkdtemp(prefix="pantocat-test-cache-"))
 
 
 @pytest.fixture(autouse=True)

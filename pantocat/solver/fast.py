@@ -27,7 +27,8 @@ from scipy.sparse.linalg import splu
 from ..catenary.builder import nodal_extras
 from ..catenary.cable2d import hermite
 from ..catenary.linearised import axial_forces, element_properties, tensioned_beam_elements
-from ..catenary.statics import StaticSolution, find_static_equilibrium
+from ..catenary.static_cache import cached_static_equilibrium
+from ..catenary.statics import StaticSolution
 from ..config.pantograph import LumpedPantograph
 from ..config.simulation import SimulationConfig
 from ..contact.moving_contact import contact_force, static_penetration
@@ -540,7 +541,7 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     """Run one simulation with the fast solver (no Exudyn solution file: nothing to replay)."""
     t0 = _time.perf_counter()
     if static is None:
-        static = find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
+        static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
     t1 = _time.perf_counter()
     t_static = t1 - t0
     model = LinearModel(cfg, static)

@@ -8,7 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..catenary.linearised import WireTangent, wire_tangent
-from ..catenary.statics import StaticSolution, find_static_equilibrium
+from ..catenary.static_cache import cached_static_equilibrium
+from ..catenary.statics import StaticSolution
 from ..config.simulation import SimulationConfig
 from ..contact.moving_contact import static_penetration
 from ..pantograph import mean_contact_force
@@ -28,7 +29,7 @@ def static_start(cfg: SimulationConfig, static: StaticSolution | None = None) ->
     t0 = _time.perf_counter()
     n_strips = sum(len(p.model.strips) for p in cfg.pantographs)
     if static is None:
-        static = find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=max(n_strips, 1))
+        static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=max(n_strips, 1))
     wall = _time.perf_counter() - t0
     unloaded_cw = static.wire_dy("contact_wire")
 

@@ -1,0 +1,158 @@
+"""The static state of a catenary, cached on disk by a hash of what the static solve depends on.
+
+The form-finding (``statics.find_static_equilibrium``: several Exudyn static solves of the ANCF
+line) is the same for every run of a study on one line. Its outcome is small: the form (dropper
+lengths and forces, support preloads) and the ODE2 coordinates of the solved system. A cache hit
+rebuilds the same Exudyn system from the same geometry and the cached form (the same items, so the
+same coordinate order), then writes the cached coordinates back as its initial and current state:
+the returned :class:`StaticSolution` is live, as an uncached one (later static work, e.g. the
+pantographs' point loads, runs on it), and reproduces it bit for bit.
+
+Key: SHA-256 of the catenary model record (provenance left out: it changes no number), the element
+length, the form-finding tolerance and iteration limit, the versions of this layout, pantocat and
+Exudyn. Files: ``<key>.npz`` (arrays) and ``<key>.json`` (key material and the array digest), each
+written atomically; a file that does not load or whose digest does not match is solved again and
+rewritten, never trusted. Folder: ``$PANTOCAT_CACHE`` (default ``~/.cache/pantocat``);
+``PANTOCAT_CACHE=off`` turns the cache off.
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import os
+import tempfile
+from pathlib import Path
+
+import exudyn as exu
+import numpy as np
+
+from ..config.catenary import CatenaryModel
+from .builder import build_catenary
+from .form_finding import initial_form
+from .geometry import line_geometry
+from .statics import (HEIGHT_TOLERANCE, StaticSolution, _hold_point_profile, _messenger_profile,
+                      find_static_equilibrium)
+
+LAYOUT_VERSION = 1  # bump when what is stored or how the system is rebuilt changes
+_FORM_ARRAYS = ("dropper_lengths", "dropper_stiffness", "dropper_mass", "dropper_forces", "steady_arm_preloads",
+                "messenger_support_preloads", "messenger_height_at_droppers")
+
+
+def cache_folder() -> Path | None:
+    """Where cached states live, None when the cache is off."""
+    value = os.environ.get("PANTOCAT_CACHE", "")
+    if value.lower() in ("off", "0", "none", "false"):
+        return None
+    return Path(value).expanduser() if value else Path.home() / ".cache" / "pantocat"
+
+
+def _record(obj):
+    """A model record as JSON data (floats by repr: a changed last digit is a changed model)."""
+    if dataclasses.is_dataclass(obj):
+        return {f.name: _record(getattr(obj, f.name)) for f in dataclasses.fields(obj) if f.name != "provenance"}
+    if isinstance(obj, (list, tuple, np.ndarray)):
+        return [_record(v) for v in obj]
+    if isinstance(obj, (float, np.floating)):
+        return repr(float(obj))
+    return obj
+
+
+def static_key(model: CatenaryModel, element_length: float | None, max_iterations: int = 12,
+               tolerance: float = HEIGHT_TOLERANCE) -> tuple[str, dict]:
+    """(hex digest, the key material) of a static solve."""
+    from .. import __version__
+
+    material = {"model": _record(model), "element_length": _record(element_length),
+                "max_iterations": max_iterations, "tolerance": repr(float(tolerance)),
+                "layout": LAYOUT_VERSION, "pantocat": __version__, "exudyn": exu.__version__}
+    text = json.dumps(material, sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest(), material
+
+
+def _digest(arrays: dict[str, np.ndarray]) -> str:
+    h = hashlib.sha256()
+    for name in sorted(arrays):
+        a = np.ascontiguousarray(arrays[name])
+        h.update(name.encode() + str(a.dtype).encode() + str(a.shape).encode() + a.tobytes())
+    return h.hexdigest()
+
+
+def _atomic_write(path: Path, write) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _store(folder: Path, key: str, material: dict, sol: StaticSolution) -> None:
+    arrays = {name: np.asarray(getattr(sol.form, name), dtype=float) for name in _FORM_ARRAYS}
+    arrays["ode2"] = np.asarray(sol.mbs.systemData.GetODE2Coordinates(), dtype=float)
+    arrays["iterations"] = np.array([sol.iterations])
+    meta = {"key": key, "material": material, "digest": _digest(arrays)}
+
+    def npz(tmp):
+        with open(tmp, "wb") as fh:
+            np.savez(fh, **arrays)
+
+    _atomic_write(folder / f"{key}.npz", npz)  # the npz first: a json names a complete npz only
+    _atomic_write(folder / f"{key}.json", lambda tmp: Path(tmp).write_text(json.dumps(meta), encoding="utf-8"))
+
+
+def _load(folder: Path, key: str) -> dict[str, np.ndarray] | None:
+    """The cached arrays, or None if absent, unreadable or not matching their digest."""
+    try:
+        meta = json.loads((folder / f"{key}.json").read_text(encoding="utf-8"))
+        with np.load(folder / f"{key}.npz", allow_pickle=False) as z:
+            arrays = {name: z[name] for name in z.files}
+    except Exception:  # missing, truncated, not JSON, not npz: solve again
+        return None
+    if meta.get("key") != key or meta.get("digest") != _digest(arrays):
+        return None
+    return arrays
+
+
+def _rebuild(model: CatenaryModel, element_length: float | None, n_probes: int,
+             arrays: dict[str, np.ndarray]) -> StaticSolution | None:
+    """The live static solution from cached arrays, as find_static_equilibrium builds it."""
+    geo = line_geometry(model, element_length)
+    start = initial_form(model, geo)  # the wires' reference profiles come from the first estimate
+    cw = model.contact_wire
+    cw_dy = _hold_point_profile(geo, cw.mass_per_length * model.gravity, cw.tension)
+    mw_dy = _messenger_profile(model, geo, start) if model.has_messenger else None
+    form = start.with_changes(**{name: arrays[name] for name in _FORM_ARRAYS})
+    SC = exu.SystemContainer()
+    mbs = SC.AddSystem()
+    handles = build_catenary(mbs, model, geo, form, cw_dy, mw_dy, n_probes=n_probes)
+    mbs.Assemble()
+    q = arrays["ode2"]
+    if len(q) != mbs.systemData.ODE2Size():
+        return None
+    for configuration in (exu.ConfigurationType.Initial, exu.ConfigurationType.Current):
+        mbs.systemData.SetODE2Coordinates(q, configuration=configuration)
+    return StaticSolution(model, geo, form, SC, mbs, handles, int(arrays["iterations"][0]), cw_dy, mw_dy)
+
+
+def cached_static_equilibrium(model: CatenaryModel, element_length: float | None = None,
+                              n_probes: int = 4) -> StaticSolution:
+    """``find_static_equilibrium(model, element_length, n_probes=n_probes)``, solved once per
+    model and mesh and then read from the cache folder."""
+    folder = cache_folder()
+    if folder is None:
+        return find_static_equilibrium(model, element_length, n_probes=n_probes)
+    key, material = static_key(model, element_length)
+    arrays = _load(folder, key)
+    sol = _rebuild(model, element_length, n_probes, arrays) if arrays is not None else None
+    if sol is not None:
+        return sol
+    sol = find_static_equilibrium(model, element_length, n_probes=n_probes)
+    try:
+        _store(folder, key, material, sol)
+    except OSError:  # a read-only or full disk costs the next run a solve, not this one its result
+        pass
+    return sol
