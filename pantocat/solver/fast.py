@@ -537,8 +537,116 @@ class _Integrator:
         self.v = self.v_star + self.gv * x
 
 
-def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None) -> RunResult:
-    """Run one simulation with the fast solver (no Exudyn solution file: nothing to replay)."""
+def _step_numpy(integrator: _Integrator, model: LinearModel, contacts: list[Contact], steps: int,
+                scaffold: RunScaffold):
+    """The reference stepping in numpy (what the compiled kernel is tested against): per step the
+    contact forces, strip heights and support heights."""
+    forces, heights, uplift = (np.empty((steps, n)) for n in (len(contacts), len(contacts), len(model.uplift_dofs)))
+    h = integrator.h
+    for step in range(1, steps + 1):
+        t = step * h
+        integrator.step(t)
+        forces[step - 1] = [ct.force for ct in contacts]
+        heights[step - 1] = [ct.ref_s + integrator.q[ct.dof] for ct in contacts]
+        uplift[step - 1] = integrator.q[model.uplift_dofs]
+        scaffold.report(step, t)
+    return forces, heights, uplift
+
+
+def _step_compiled(integrator: _Integrator, model: LinearModel, contacts: list[Contact], steps: int,
+                   scaffold: RunScaffold):
+    """The same steps in the compiled kernel (``fast_kernel``), a progress period per call."""
+    from . import fast_kernel as fk
+
+    k = _KernelData(integrator, model, contacts)
+    forces, heights, uplift = (np.empty((steps, n)) for n in (len(contacts), len(contacts), len(model.uplift_dofs)))
+    chunk = max(scaffold.every, 50)
+    done = 0
+    while done < steps:
+        n = min(chunk, steps - done)
+        rec = (forces[done:done + n], heights[done:done + n], uplift[done:done + n])
+        status, ok, solves = fk.run_steps(done + 1, n, k.p, k.vec, k.band, k.f0, k.ct, k.cw, k.cs, k.dr, k.ds, k.st,
+                                          k.up_dofs, k.work, rec)
+        integrator.iterations += solves
+        if status != fk.OK:
+            t = (done + ok + 1) * integrator.h
+            why = "Newton did not converge in 12 iterations" if status == fk.NEWTON_FAILED else \
+                "the solution is no longer finite"
+            raise divergence_error(integrator.cfg, t, why)
+        done += n
+        scaffold.report(done - done % scaffold.every, done * integrator.h)
+    integrator.q = k.vec[0]
+    return forces, heights, uplift
+
+
+class _KernelData:
+    """The integrator's matrices and state as the arrays ``fast_kernel`` works on (layouts there)."""
+
+    def __init__(self, integ: _Integrator, model: LinearModel, contacts: list[Contact]):
+        N, ab = model.size, integ.lu.factor
+        kd = ab.shape[0] - 1
+        R = np.zeros((N, kd + 1))
+        for m in range(kd + 1):
+            R[:N - m, m] = ab[kd - m, m:]
+        law = integ.cfg.contact
+        self.p = np.array([integ.h, integ.am, integ.af, integ.gamma, integ.ca, integ.bq, integ.gv, integ.c1,
+                           integ.c2, integ.tol, law.stiffness, law.exponent, law.damping])
+        self.band = (R, 1.0 / R[:, 0], _upper_band(model.K), _upper_band(model.D))
+        self.f0 = np.ascontiguousarray(model.f, dtype=float)
+        self.vec = (integ.q.copy(), integ.v.copy(), integ.a.copy(), integ.acc.copy(),
+                    np.zeros(N), np.zeros(N), np.zeros(N))
+        self.work = tuple(np.zeros(N) for _ in range(5))
+        self._contacts(integ, model, contacts)
+        self._nonlinear_elements(model)
+        self.up_dofs = np.asarray(model.uplift_dofs, dtype=np.int64)
+
+    def _contacts(self, integ: _Integrator, model: LinearModel, contacts: list[Contact]) -> None:
+        n_c, N = len(contacts), model.size
+        cw = model.cw
+        n_el = len(cw.node_x) - 1
+        elem = np.array([model.cw_dofs(e) for e in range(n_el)], dtype=np.int64)
+        chord = np.array([cw.segment_at(0.5 * (cw.node_x[e] + cw.node_x[e + 1]))[2] for e in range(n_el)])
+        self.cw = (np.asarray(cw.node_x, dtype=float), chord, elem, np.ascontiguousarray(model.reference[elem]))
+        strip = np.array([ct.dof for ct in contacts], dtype=np.int64)
+        self.ct = (strip, np.array([ct.x0 for ct in contacts]), float(integ.cfg.speed),
+                   np.array([ct.ref_s for ct in contacts]))
+        widx = np.zeros((n_c, 5), dtype=np.int64)
+        widx[:, 0] = strip
+        cols = np.zeros((n_c, 5, N))
+        for c, j in enumerate(strip):
+            cols[c, 0] = integ.column(int(j))
+        self.cs = (widx, cols, np.full(n_c, -1, dtype=np.int64), np.zeros((n_c, 5)), np.zeros(n_c),
+                   np.zeros((n_c, N)), np.zeros(n_c), np.zeros(n_c))
+
+    def _nonlinear_elements(self, model: LinearModel) -> None:
+        d = model.droppers
+        ints = lambda a: np.asarray(a, dtype=np.int64)  # noqa: E731
+        if d is None:
+            self.dr = (ints([]), ints([]), np.zeros(0), np.zeros(0), np.zeros(0))
+        else:
+            self.dr = (ints(d.i), ints(d.j), *(np.asarray(a, dtype=float) for a in (d.k, d.c, d.u0)))
+        n_d = len(self.dr[0])
+        self.ds = (np.zeros(n_d, dtype=np.bool_), np.zeros(n_d, dtype=np.bool_), np.zeros((n_d, model.size)))
+        if model.stops is None:
+            self.st = (ints([]), ints([]), np.zeros(0), np.zeros(0), np.zeros(0))
+        else:
+            i, j, k, limit, side = model.stops
+            self.st = (ints(i), ints(j), *(np.asarray(a, dtype=float) for a in (k, limit, side)))
+
+
+def _upper_band(A: sparse.spmatrix) -> np.ndarray:
+    """B[m, i] = A[i, i + m] of a symmetric matrix."""
+    P = sparse.coo_matrix(A)
+    up = P.col >= P.row
+    B = np.zeros((int(np.max(P.col[up] - P.row[up])) + 1, A.shape[0]))
+    np.add.at(B, (P.col[up] - P.row[up], P.row[up]), P.data[up])
+    return B
+
+
+def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None,
+        kernel: str = "compiled") -> RunResult:
+    """Run one simulation with the fast solver (no Exudyn solution file: nothing to replay).
+    ``kernel``: ``compiled`` (numba, fast_kernel) or ``numpy`` (the reference)."""
     t0 = _time.perf_counter()
     if static is None:
         static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
@@ -549,34 +657,24 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     for p, idx, strip_ref in model.pantographs:
         for s in p.model.strips:
             contacts.append(Contact(model, cfg.contact, idx[0], strip_ref, p.start + s.x_offset, cfg.speed))
-            series.append((p.name, s, [], []))
+            series.append((p.name, s))
     integrator = _Integrator(cfg, model, contacts)
+    integrator.start()
+    f0 = [ct.force for ct in contacts]
+    h0 = [ct.ref_s + integrator.q[ct.dof] for ct in contacts]
+    up0 = integrator.q[model.uplift_dofs]
     t_build = _time.perf_counter() - t1
 
-    def record(q: np.ndarray) -> None:
-        """Contact force and strip height of each strip; the last force evaluation was at ``q``."""
-        for ct, (_, _, forces, heights) in zip(contacts, series):
-            forces.append(ct.force)
-            heights.append(ct.ref_s + q[ct.dof])
-
-    integrator.start()
-    times, uplift = [0.0], [integrator.q[model.uplift_dofs]]
-    record(integrator.q)
-    h = cfg.solver.time_step
-    steps = int(round(cfg.duration / h))
+    steps = int(round(cfg.duration / cfg.solver.time_step))
     t0 = _time.perf_counter()
-    for step in range(1, steps + 1):
-        t = step * h
-        integrator.step(t)
-        times.append(t)
-        uplift.append(integrator.q[model.uplift_dofs])
-        record(integrator.q)
-        scaffold.report(step, t)
+    stepper = _step_compiled if kernel == "compiled" else _step_numpy
+    forces, heights, uplift = stepper(integrator, model, contacts, steps, scaffold)
     t_dyn = _time.perf_counter() - t0
 
-    tt = np.array(times)
-    up = np.array(uplift) + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
-    strips = [StripSeries(name, s.name, s.x_offset, np.array(fs), np.array(hs)) for name, s, fs, hs in series]
+    tt = np.arange(steps + 1) * cfg.solver.time_step
+    forces, heights, uplift = (np.vstack([first, rest]) for first, rest in ((f0, forces), (h0, heights), (up0, uplift)))
+    up = uplift + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
+    strips = [StripSeries(name, s.name, s.x_offset, forces[:, k], heights[:, k]) for k, (name, s) in enumerate(series)]
     return scaffold.result(tt, strips, up, {"static": t_static, "build": t_build, "dynamics": t_dyn}, steps,
                            integrator.iterations, {},
-                           {"coordinates": model.size, "bandwidth": integrator.lu.bandwidth})
+                           {"coordinates": model.size, "bandwidth": integrator.lu.bandwidth, "kernel": kernel})

@@ -1,0 +1,368 @@
+"""The fast solver's time step in compiled code (numba): predictor, non-linear forces, low-rank
+(Woodbury) Newton correction and the banded back-substitution, for many steps per call.
+
+The same algorithm as ``fast._Integrator`` (the numpy reference it is tested against, step for
+step), with these data layouts:
+
+- the Newton matrix S = U^T U by its banded Cholesky factor (LAPACK ``dpbtrf``, upper), kept by rows:
+  ``R[j, m] = U[j, j + m]``, ``invd[j] = 1 / U[j, j]``; a solve is a forward pass that updates the
+  ``kd`` entries below each new unknown and a backward pass of ``kd``-long dot products;
+- K and D in symmetric upper band storage ``B[m, i] = K[i, i + m]`` (one product per step);
+- per contact its five coordinates (strip, then the CW element's y0, y0', y1, y1'), their columns
+  of S^-1 (kept while the strip stays in the element, the shared node's columns carried over to
+  the next element), per dropper S^-1 (e_top - e_bottom), solved when it first goes slack.
+
+The contact law here is ``contact.moving_contact.contact_force`` (tests/solver/test_fast_kernel.py
+checks them against each other).
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+# parameter vector layout (floats)
+P_H, P_AM, P_AF, P_GAMMA, P_CA, P_BQ, P_GV, P_C1, P_C2, P_TOL, P_K, P_E, P_C = range(13)
+OK, NEWTON_FAILED, NOT_FINITE = 0, 1, 2
+MAX_NEWTON = 12
+
+
+@njit(cache=True)
+def band_solve(R, invd, b):
+    """Overwrite b with S^-1 b, S = U^T U (R: the factor by rows, invd: 1 / its diagonal)."""
+    N, kd = R.shape[0], R.shape[1] - 1
+    M = max(N - kd, 0)  # rows with a full band below them: a fixed-length inner loop
+    for j in range(N):          # U^T y = b
+        yj = b[j] * invd[j]
+        b[j] = yj
+        top = kd if j < M else N - 1 - j
+        for m in range(1, top + 1):
+            b[j + m] -= R[j, m] * yj
+    for i in range(N - 1, -1, -1):  # U x = y
+        s = b[i]
+        top = kd if i < M else N - 1 - i
+        for m in range(1, top + 1):
+            s -= R[i, m] * b[i + m]
+        b[i] = s * invd[i]
+
+
+@njit(cache=True)
+def band_matvec(B, x, y):
+    """y += A x for a symmetric A in upper band storage B[m, i] = A[i, i + m]."""
+    N = B.shape[1]
+    for i in range(N):
+        y[i] += B[0, i] * x[i]
+    for m in range(1, B.shape[0]):
+        for i in range(N - m):
+            y[i] += B[m, i] * x[i + m]
+        for i in range(N - m):
+            y[i + m] += B[m, i] * x[i]
+
+
+@njit(cache=True)
+def contact_law(p, gap, rate):
+    """(force, d force / d gap) of the penalty law F = k g^e + c dg/dt, F >= 0."""
+    if gap <= 0.0:
+        return 0.0, 0.0
+    k, e = p[P_K], p[P_E]
+    f = k * (gap if e == 1.0 else gap ** e) + p[P_C] * rate
+    if f <= 0.0:
+        return 0.0, 0.0
+    return f, k * (1.0 if e == 1.0 else e * gap ** (e - 1.0))
+
+
+@njit(cache=True)
+def small_solve(A, b):
+    """Solve A g = b (a few unknowns) by Gaussian elimination with partial pivoting; overwrites both."""
+    m = b.shape[0]
+    for c in range(m):
+        p = c
+        for r in range(c + 1, m):
+            if abs(A[r, c]) > abs(A[p, c]):
+                p = r
+        if p != c:
+            for k in range(m):
+                A[c, k], A[p, k] = A[p, k], A[c, k]
+            b[c], b[p] = b[p], b[c]
+        for r in range(c + 1, m):
+            f = A[r, c] / A[c, c]
+            for k in range(c, m):
+                A[r, k] -= f * A[c, k]
+            b[r] -= f * b[c]
+    for c in range(m - 1, -1, -1):
+        s = b[c]
+        for k in range(c + 1, m):
+            s -= A[c, k] * b[k]
+        b[c] = s / A[c, c]
+    return b
+
+
+@njit(cache=True)
+def _new_element(c, e, cw, cs, R, invd):
+    """Contact c enters CW element e: its coordinates, and their S^-1 columns (reused where the
+    previous element shares a node)."""
+    elem_dofs = cw[2]
+    widx, cols, seg = cs[0], cs[1], cs[2]
+    N = cols.shape[2]
+    old = widx[c].copy()
+    kept = cols[c].copy()
+    for p in range(1, 5):
+        j = elem_dofs[e, p - 1]
+        found = -1
+        if seg[c] >= 0:
+            for o in range(1, 5):
+                if old[o] == j:
+                    found = o
+        if found >= 0:
+            cols[c, p, :] = kept[found]
+        else:
+            col = np.zeros(N)
+            col[j] = 1.0
+            band_solve(R, invd, col)
+            cols[c, p, :] = col
+        widx[c, p] = j
+    seg[c] = e
+
+
+@njit(cache=True)
+def place(t, ct, cw, cs, R, invd):
+    """Put every strip at x0 + v t: its element, its weights w = (1, -N0, -N1, -N2, -N3), the
+    reference part of the gap, and S^-1 w."""
+    strip, x0, speed, ref_s = ct
+    node_x, chord, elem_dofs, ref = cw
+    widx, cols, seg, w, ref_w, u = cs[0], cs[1], cs[2], cs[3], cs[4], cs[5]
+    n_el = chord.shape[0]
+    for c in range(strip.shape[0]):
+        x = x0[c] + speed * t
+        e = seg[c]
+        if not (0 <= e < n_el and node_x[e] <= x < node_x[e + 1]):
+            e = np.searchsorted(node_x, x, side="right") - 1
+            e = min(max(e, 0), n_el - 1)
+            _new_element(c, e, cw, cs, R, invd)
+        xi = (x - node_x[e]) / (node_x[e + 1] - node_x[e])
+        ln = chord[e]
+        x2, x3 = xi * xi, xi * xi * xi
+        s0, s1, s2, s3 = 1 - 3 * x2 + 2 * x3, ln * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, ln * (-x2 + x3)
+        w[c, 0], w[c, 1], w[c, 2], w[c, 3], w[c, 4] = 1.0, -s0, -s1, -s2, -s3
+        ref_w[c] = s0 * ref[e, 0] + s1 * ref[e, 1] + s2 * ref[e, 2] + s3 * ref[e, 3]
+        for i in range(u.shape[1]):
+            u[c, i] = (cols[c, 0, i] + w[c, 1] * cols[c, 1, i] + w[c, 2] * cols[c, 2, i]
+                       + w[c, 3] * cols[c, 3, i] + w[c, 4] * cols[c, 4, i])
+
+
+@njit(cache=True)
+def nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, out):
+    """Add the slack droppers' corrections, the bump stops and the contact forces at
+    q = q* + bq x, v = v* + gv x to ``out``; marks the slack droppers, keeps contact F and kappa."""
+    bq, gv = p[P_BQ], p[P_GV]
+    di, dj, dk, dc, u0 = dr
+    slack = ds[0]
+    for d in range(di.shape[0]):
+        i, j = di[d], dj[d]
+        u = (qs[i] + bq * x[i]) - (qs[j] + bq * x[j]) - u0[d]
+        slack[d] = u <= 0.0
+        if u <= 0.0:
+            fs = dk[d] * u
+            if dc[d] != 0.0:
+                fs += dc[d] * ((vs[i] + gv * x[i]) - (vs[j] + gv * x[j]))
+            out[i] += fs
+            out[j] -= fs
+    si, sj, sk, limit, side = st
+    for s in range(si.shape[0]):
+        i, j = si[s], sj[s]
+        u = qs[i] + bq * x[i] - ((qs[j] + bq * x[j]) if j >= 0 else 0.0)
+        if (u - limit[s]) * side[s] > 0:
+            fs = sk[s] * (u - limit[s])
+            out[i] -= fs
+            if j >= 0:
+                out[j] += fs
+    widx, w, ref_w, force, kappa = cs[0], cs[3], cs[4], cs[6], cs[7]
+    ref_s = ct[3]
+    for c in range(widx.shape[0]):
+        wx = wq = wv = 0.0
+        for k in range(5):
+            j = widx[c, k]
+            wx += w[c, k] * x[j]
+            wq += w[c, k] * qs[j]
+            wv += w[c, k] * vs[j]
+        gap = ref_s[c] - ref_w[c] + wq + bq * wx
+        f, dfdg = contact_law(p, gap, wv + gv * wx)
+        force[c] = f
+        kappa[c] = dfdg * bq + p[P_C] * gv if f > 0.0 else 0.0
+        for k in range(5):
+            out[widx[c, k]] -= f * w[c, k]
+
+
+@njit(cache=True)
+def _dropper_column(d, dr, ds, R, invd):
+    """S^-1 (e_top - e_bottom) of dropper d, solved the first time it is needed."""
+    have, ud = ds[1], ds[2]
+    if not have[d]:
+        col = np.zeros(ud.shape[1])
+        col[dr[0][d]] = 1.0
+        col[dr[1][d]] = -1.0
+        band_solve(R, invd, col)
+        ud[d, :] = col
+        have[d] = True
+    return ud[d]
+
+
+@njit(cache=True)
+def _terms(p, cs, dr, ds, R, invd):
+    """The force terms whose tangent is not in S, contacts first, then slack droppers: per term its
+    coordinates, weights, kappa, and where its S^-1 w is (0: row of the contacts' u, 1: of the
+    droppers' columns; the row)."""
+    widx, w, kappa = cs[0], cs[3], cs[7]
+    n_c = widx.shape[0]
+    slack = ds[0]
+    n_s = 0
+    for d in range(slack.shape[0]):
+        if slack[d]:
+            n_s += 1
+    m = n_c + n_s
+    idx = np.full((m, 5), -1, np.int64)
+    val = np.zeros((m, 5))
+    kd = np.zeros(m)
+    src = np.zeros((m, 2), np.int64)
+    for c in range(n_c):
+        idx[c], val[c], kd[c], src[c, 1] = widx[c], w[c], kappa[c], c
+    t = n_c
+    for d in range(slack.shape[0]):
+        if slack[d]:
+            idx[t, 0], idx[t, 1], val[t, 0], val[t, 1] = dr[0][d], dr[1][d], 1.0, -1.0
+            kd[t] = -(dr[2][d] * p[P_BQ] + dr[3][d] * p[P_GV])
+            _dropper_column(d, dr, ds, R, invd)
+            src[t, 0], src[t, 1] = 1, d
+            t += 1
+    return idx, val, kd, src
+
+
+@njit(cache=True)
+def _column(src, b, cs, ds):
+    return cs[5][src[b, 1]] if src[b, 0] == 0 else ds[2][src[b, 1]]
+
+
+@njit(cache=True)
+def low_rank_correction(x, xt, idx, val, kd, src, cs, ds):
+    """Newton's update with J = S + W diag(kappa) W^T from the update xt with S alone: overwrites
+    xt with it and returns g (W g enters the residual)."""
+    m = kd.shape[0]
+    g = np.zeros(m)
+    if not np.any(kd != 0.0):
+        return g
+    A = np.eye(m)
+    wd = np.zeros(m)
+    for b in range(m):
+        u = _column(src, b, cs, ds)
+        for a in range(m):
+            for k in range(5):
+                j = idx[a, k]
+                if j >= 0:
+                    A[a, b] += kd[a] * val[a, k] * u[j]
+    for a in range(m):
+        for k in range(5):
+            j = idx[a, k]
+            if j >= 0:
+                wd[a] += val[a, k] * (x[j] - xt[j])
+        wd[a] *= kd[a]
+    if m == 1:
+        g[0] = wd[0] / A[0, 0]
+    else:
+        g = small_solve(A, wd)
+    for b in range(m):
+        if g[b] != 0.0:
+            u = _column(src, b, cs, ds)
+            gb = g[b]
+            for i in range(xt.shape[0]):
+                xt[i] += gb * u[i]
+    return g
+
+
+@njit(cache=True)
+def predict(p, vec, band, f0, c):
+    """q*, v*, a* from t_n; c = K q* + D v* - f."""
+    q, v, a, acc, qs, vs, a_star = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]
+    h, am, af, gamma = p[P_H], p[P_AM], p[P_AF], p[P_GAMMA]
+    c1, c2 = p[P_C1], p[P_C2]
+    s_acc, s_a = af / (1 - am), am / (1 - am)
+    for i in range(q.shape[0]):
+        ast = acc[i] * s_acc
+        if am != 0.0:
+            ast -= s_a * a[i]
+        a_star[i] = ast
+        qs[i] = a[i] * c1 + q[i] + h * v[i] + c2 * ast
+        vs[i] = a[i] * (h * (1 - gamma)) + v[i] + (h * gamma) * ast
+        c[i] = -f0[i]
+    band_matvec(band[2], qs, c)
+    band_matvec(band[3], vs, c)
+
+
+@njit(cache=True)
+def newton(p, vec, band, c, ct, cs, dr, ds, st, work):
+    """The accelerations at t_n+1 into vec[3] (acc); returns the number of back-substitutions, or
+    -1 if Newton did not converge."""
+    qs, vs = vec[4], vec[5]
+    R, invd = band[0], band[1]
+    f, f_new, xt, x = work[0], work[1], work[2], work[3]
+    N = x.shape[0]
+    x[:] = vec[3]
+    f[:] = 0.0
+    nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, f)
+    for it in range(MAX_NEWTON):
+        for i in range(N):
+            xt[i] = f[i] - c[i]
+        band_solve(R, invd, xt)
+        idx, val, kd, src = _terms(p, cs, dr, ds, R, invd)
+        g = low_rank_correction(x, xt, idx, val, kd, src, cs, ds)
+        x[:] = xt
+        f_new[:] = 0.0
+        nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, f_new)
+        # the residual S x + c - f(x) without a product with S: S x = f - c + W g
+        for i in range(N):
+            f[i] -= f_new[i]
+        for a in range(kd.shape[0]):
+            for k in range(5):
+                if idx[a, k] >= 0:
+                    f[idx[a, k]] += g[a] * val[a, k]
+        largest = 0.0
+        for i in range(N):
+            largest = max(largest, abs(f[i]))
+        f[:] = f_new
+        if largest <= p[P_TOL]:
+            vec[3][:] = x
+            return it + 1
+    return -1
+
+
+@njit(cache=True)
+def run_steps(first, count, p, vec, band, f0, ct, cw, cs, dr, ds, st, up_dofs, work, rec):
+    """Steps first .. first + count - 1 (step k ends at t = k h); records contact force, strip
+    height and support heights per step into rec[0..2] (row = step - first). Returns (status,
+    steps done, back-substitutions)."""
+    q, v, a, acc, qs, vs, a_star = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]
+    c = work[4]
+    R, invd = band[0], band[1]
+    solves = 0
+    strip, ref_s = ct[0], ct[3]
+    for k in range(count):
+        t = (first + k) * p[P_H]
+        place(t, ct, cw, cs, R, invd)
+        predict(p, vec, band, f0, c)
+        n = newton(p, vec, band, c, ct, cs, dr, ds, st, work)
+        if n < 0:
+            return NEWTON_FAILED, k, solves
+        solves += n
+        s = 0.0
+        for i in range(q.shape[0]):
+            x = acc[i]
+            s += x
+            a[i] = a_star[i] + p[P_CA] * x
+            q[i] = qs[i] + p[P_BQ] * x
+            v[i] = vs[i] + p[P_GV] * x
+        if not np.isfinite(s):
+            return NOT_FINITE, k, solves
+        for j in range(strip.shape[0]):
+            rec[0][k, j] = cs[6][j]
+            rec[1][k, j] = ref_s[j] + q[strip[j]]
+        for j in range(up_dofs.shape[0]):
+            rec[2][k, j] = q[up_dofs[j]]
+    return OK, count, solves

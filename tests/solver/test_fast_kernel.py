@@ -1,0 +1,98 @@
+"""The fast solver's compiled step (solver/fast_kernel.py) against its numpy reference, step by step,
+and its pieces against the library routines they replace."""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from scipy.linalg.lapack import dpbtrf, dpbtrs
+
+from pantocat.catenary.static_cache import cached_static_equilibrium
+from pantocat.config.simulation import ContactLaw, PantographPlacement, load_simulation
+from pantocat.contact.moving_contact import contact_force
+from pantocat.solver import fast, fast_kernel
+from pantocat.solver.scaffold import RunScaffold
+from tests.conftest import STUDIES
+
+
+def _short_line(cfg, spans=3):
+    cat = cfg.catenary
+    cat = replace(cat, span_lengths=cat.span_lengths[:spans], dropper_positions=cat.dropper_positions[:spans],
+                  presag_at_droppers=cat.presag_at_droppers[:spans])
+    return replace(cfg, catenary=cat, analysis=replace(cfg.analysis, section=None))
+
+
+def _both(cfg):
+    static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
+    return [fast.run(cfg, RunScaffold(cfg), static, kernel=k) for k in ("compiled", "numpy")]
+
+
+def _agree(compiled, reference):
+    assert compiled.steps == reference.steps and compiled.newton_iterations == reference.newton_iterations
+    for a, b in zip(compiled.strips, reference.strips):
+        scale = np.max(np.abs(b.force))
+        assert scale > 50.0  # the strips press on the wire
+        assert np.max(np.abs(a.force - b.force)) < 1e-9 * scale
+        assert np.max(np.abs(a.height - b.height)) < 1e-12
+    assert np.max(np.abs(compiled.support_uplift - reference.support_uplift)) < 1e-12
+
+
+def test_the_compiled_step_reproduces_the_numpy_step_within_round_off():
+    """EN 50318 at 300 km/h over 60 m on 3 spans: droppers go slack, the strip crosses a support."""
+    cfg = _short_line(load_simulation(STUDIES / "en50318-300kmh-fast.yaml"))
+    compiled, reference = _both(replace(cfg, distance=60.0))
+    _agree(compiled, reference)
+
+
+def test_two_pantographs_with_bump_stops_agree_too():
+    """Several contacts (a dense small Woodbury system) and the chain's bump stops, which engage."""
+    cfg = _short_line(load_simulation(STUDIES / "en50318-300kmh-fast.yaml"), spans=4)
+    model = cfg.pantographs[0].model
+    head = replace(model.masses[0], stop_up=0.004, stop_down=0.004, stop_stiffness=5e4)
+    model = replace(model, masses=(head,) + tuple(model.masses[1:]))
+    cfg = replace(cfg, distance=50.0, pantographs=(PantographPlacement("leading", model, 70.0),
+                                                   PantographPlacement("trailing", model, 10.0)))
+    compiled, reference = _both(cfg)
+    _agree(compiled, reference)
+    head_travel = compiled.strips[0].height - compiled.strips[0].height[0]
+    assert np.ptp(head_travel) > 0.008  # beyond the free stroke: the stops act
+
+
+@pytest.mark.parametrize("law", [ContactLaw(), ContactLaw(stiffness=2e5, exponent=1.5, damping=30.0)])
+def test_the_compiled_contact_law_is_the_contact_modules_law(law):
+    p = np.zeros(13)
+    p[fast_kernel.P_K], p[fast_kernel.P_E], p[fast_kernel.P_C] = law.stiffness, law.exponent, law.damping
+    rng = np.random.default_rng(1)
+    for gap, rate in zip(rng.uniform(-2e-3, 4e-3, 200), rng.uniform(-2.0, 2.0, 200)):
+        f, dfdg = fast_kernel.contact_law(p, gap, rate)
+        assert f == pytest.approx(contact_force(law, gap, rate), rel=1e-14, abs=1e-14)
+        if f > 0:
+            h = 1e-7
+            fd = (contact_force(law, gap + h, rate) - contact_force(law, gap - h, rate)) / (2 * h)
+            assert dfdg == pytest.approx(fd, rel=1e-5)
+
+
+def test_the_banded_solve_matches_lapack():
+    rng = np.random.default_rng(2)
+    n, kd = 300, 6
+    A = np.zeros((n, n))
+    for m in range(kd + 1):
+        d = rng.uniform(-1, 1, n - m)
+        A += np.diag(d, m) + (np.diag(d, -m) if m else 0)
+    A += np.eye(n) * (2 * kd + 2)  # diagonally dominant: positive definite
+    ab = np.zeros((kd + 1, n))
+    for m in range(kd + 1):
+        ab[kd - m, m:] = np.diag(A, m)
+    factor, info = dpbtrf(ab, lower=0)
+    assert info == 0
+    R = np.zeros((n, kd + 1))
+    for m in range(kd + 1):
+        R[:n - m, m] = factor[kd - m, m:]
+    b = rng.normal(size=n)
+    x = b.copy()
+    fast_kernel.band_solve(R, 1.0 / R[:, 0], x)
+    assert np.allclose(x, dpbtrs(factor, b, lower=0)[0], rtol=1e-12, atol=1e-14)
+    assert np.allclose(A @ x, b, atol=1e-12)
+    y = np.zeros(n)
+    B = np.array([np.concatenate([np.diag(A, m), np.zeros(m)]) for m in range(kd + 1)])
+    fast_kernel.band_matvec(B, x, y)
+    assert np.allclose(y, b, atol=1e-12)
