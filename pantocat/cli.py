@@ -81,12 +81,16 @@ def _default_study() -> Path:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
     from .config.registry import resolve
     from .config.simulation import load_simulation
     from .studies.run import run_to_folder
 
     path = resolve(args.simulation, "study") if args.simulation else _default_study()
     cfg = load_simulation(path)
+    if args.statistics_only:
+        cfg = replace(cfg, output=replace(cfg.output, files="statistics"))
     out = Path(args.out or f"out/{path.stem}")
     print(f"{cfg.name}: {cfg.catenary.name}, {len(cfg.pantographs)} pantograph(s), {cfg.speed * 3.6:.0f} km/h, "
           f"{cfg.travel():.0f} m ({cfg.duration:.2f} s simulated), solver {cfg.solver.mode}", file=sys.stderr)
@@ -101,8 +105,11 @@ def cmd_run(args: argparse.Namespace) -> int:
 
         summary = run_to_folder(cfg, out, progress)
     print(_run_table(summary))
-    print(f"wrote {out}/summary.json, timeseries.csv, contact_force.png, uplift.png"
-          + (", solution.sol" if (out / "solution.sol").exists() else ""))
+    if cfg.output.files == "statistics":
+        print(f"wrote {out}/summary.json")
+    else:
+        print(f"wrote {out}/summary.json, timeseries.csv, contact_force.png, uplift.png"
+              + (", solution.sol" if (out / "solution.sol").exists() else ""))
     return 0
 
 
@@ -174,6 +181,12 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(f"{name:<26} {c['spans']:5d} {c['wall_s']:8.2f} {c['dynamics_s']:8.2f} {c['simulated_s']:7.2f} "
               f"{c['rtf']:6.2f} {c['rtf_dynamics']:8.2f} {c['steps']:6d} {c['newton_per_step']:11.2f} "
               f"{c['peak_memory_MiB']:9.0f}")
+    for name, c in result.get("processes", {}).items():
+        if "error" in c:
+            print(f"process {name} failed: {c['error']}")
+        else:
+            print(f"process {name}: {c['process_wall_s']:.2f} s for {c['simulated_s']:.2f} s simulated, "
+                  f"RTF {c['process_rtf']:.2f} (timed from outside)")
     for solver, e in result["cost_exponent_5_to_20_spans"].items():
         print(f"{solver}: cost exponent 5 -> 20 spans (dynamics per simulated second): {e:.2f}")
     print(f"wrote {out / 'bench.json'}")
@@ -230,6 +243,8 @@ def build_parser() -> argparse.ArgumentParser:
     r = sub.add_parser("run", help="dynamic simulation from a simulation file (default: EN 50318, 300 km/h)")
     r.add_argument("simulation", nargs="?", help="simulation YAML file or shipped study name")
     r.add_argument("--out", help="output folder (default: out/<study name>)")
+    r.add_argument("--statistics-only", action="store_true",
+                   help="write summary.json (and the resolved configuration) only: no time series, plots or solution file")
     r.set_defaults(func=cmd_run)
 
     v = sub.add_parser("validate", help="run a validation study and compare with its acceptance ranges")

@@ -58,10 +58,14 @@ class AnalysisSettings:
     filter_hz: float = 20.0
 
 
+OUTPUT_FILES = ("all", "statistics")
+
+
 @dataclass(frozen=True)
 class OutputSettings:
     solution_file: bool = True
     write_period: float = 0.01   # s, for the viewer's solution file
+    files: str = "all"           # all: time series and plots too; statistics: summary.json only (studies)
 
 
 @dataclass(frozen=True)
@@ -205,7 +209,8 @@ def _read_outputs(r: Reader) -> OutputSettings:
     if o is None:
         return OutputSettings()
     output = OutputSettings(solution_file=o.flag("solution_file", default=True),
-                            write_period=o.quantity("write_period", "s", default=0.01, positive=True))
+                            write_period=o.quantity("write_period", "s", default=0.01, positive=True),
+                            files=o.choice("files", OUTPUT_FILES, default="all"))
     o.finish()
     return output
 

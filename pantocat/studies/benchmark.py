@@ -2,11 +2,17 @@
 two pantographs. Each case runs in its own process so its peak memory is its own."""
 from __future__ import annotations
 
+import json
 import multiprocessing as mp
+import os
 import platform
 import resource
+import subprocess
+import sys
+import tempfile
 import time
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 
@@ -55,6 +61,25 @@ def with_spans(cfg: SimulationConfig, spans: int) -> SimulationConfig:
 
 # the reference (Exudyn's monolithic solver, ANCF wires) and the fast solver
 DEFAULT_SOLVERS = ("monolithic", "fast")
+# the shipped study each solver's whole `pantocat run` process is timed on (EN 50318, 300 km/h)
+PROCESS_STUDIES = {"monolithic": "en50318-300kmh", "fast": "en50318-300kmh-fast"}
+
+
+def time_process(study: str, statistics_only: bool = False) -> dict:
+    """Wall time of the whole ``pantocat run STUDY`` process, timed from outside: interpreter start,
+    imports, statics, dynamics, statistics, files (``statistics_only``: summary.json only)."""
+    cfg = load_simulation(KINDS["study"] / f"{study}.yaml")
+    with tempfile.TemporaryDirectory(prefix="pantocat-bench-") as tmp:
+        cmd = [sys.executable, "-m", "pantocat", "run", study, "--out", tmp] + (["--statistics-only"] if statistics_only else [])
+        env = dict(os.environ, EXUDYN_SUPPRESS_UI_WINDOW_OPEN="1", MPLBACKEND="Agg")
+        t0 = time.perf_counter()
+        p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+        wall = time.perf_counter() - t0
+        if p.returncode != 0:
+            return {"study": study, "error": (p.stderr or p.stdout).strip().splitlines()[-1:]}
+        mean = json.loads((Path(tmp) / "summary.json").read_text())["pantographs"][0]["stats"]["mean_N"]
+    return {"study": study, "statistics_only": statistics_only, "process_wall_s": wall,
+            "simulated_s": cfg.duration, "process_rtf": wall / cfg.duration, "mean_force_N": mean}
 
 
 def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEFAULT_SOLVERS) -> dict:
@@ -81,6 +106,14 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
             progress(i, len(jobs), key)
         results[key] = run_case(cfg)
         results[key].update(solver=solver, spans=len(cfg.catenary.span_lengths), pantographs=len(cfg.pantographs))
+    processes = {}
+    for solver in solvers:
+        if solver in PROCESS_STUDIES and not quick:
+            for stats_only in (False, True):
+                key = f"{solver}/{PROCESS_STUDIES[solver]}" + (" --statistics-only" if stats_only else "")
+                if progress:
+                    progress(len(jobs), len(jobs), f"process {key}")
+                processes[key] = time_process(PROCESS_STUDIES[solver], stats_only)
     ns = np.array([5, 10, 20], dtype=float)
     exponent, scaling = {}, {}
     for solver in solvers:
@@ -91,6 +124,7 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
         "machine": {"cpu": platform.processor() or platform.machine(), "cores": mp.cpu_count(),
                     "python": platform.python_version()},
         "cases": results,
+        "processes": processes,
         "cost_exponent_5_to_20_spans": exponent,
         "scaling_relative_to_5_spans": scaling,
         "quick": quick,

@@ -52,9 +52,12 @@ def cached_summary(cfg: SimulationConfig, out: str | Path) -> dict | None:
 
 def run_to_folder(cfg: SimulationConfig, out: str | Path,
                   progress: Callable[[float, float], None] | None = None) -> dict:
-    """Simulate and write every result file into ``out``; returns the summary."""
+    """Simulate and write the result files into ``out`` (``outputs: files: statistics``: the
+    summary and the resolved configuration only, no time series, plots or solution file);
+    returns the summary."""
     out = Path(out)
-    solution = out / "solution.sol" if cfg.output.solution_file else None
+    statistics_only = cfg.output.files == "statistics"
+    solution = out / "solution.sol" if cfg.output.solution_file and not statistics_only else None
     if solution is not None:
         out.mkdir(parents=True, exist_ok=True)
     result = simulate(cfg, progress, solution)
@@ -62,7 +65,10 @@ def run_to_folder(cfg: SimulationConfig, out: str | Path,
         solution.unlink(missing_ok=True)  # the fast solver writes none: no stale file from an older run
     summary = summarize(result)
     write_json(out / "resolved_config.json", resolved_configuration(cfg))
-    write_run_outputs(result, out, summary)
+    if statistics_only:
+        write_json(out / "summary.json", summary)  # written last: its presence means complete
+    else:
+        write_run_outputs(result, out, summary)
     return summary
 
 

@@ -20,3 +20,33 @@ def test_quick_benchmark_reports_every_case():
     # the fast solver runs the same physics: the same mean force within 1 %
     for n in names:
         assert r["cases"][f"fast/{n}"]["mean_force_N"] == pytest.approx(r["cases"][f"monolithic/{n}"]["mean_force_N"], rel=0.01)
+
+
+def test_the_whole_run_process_is_timed_from_outside():
+    """`pantocat run --statistics-only` as a subprocess: the wall time covers interpreter start and
+    imports (more than the run's own dynamics), and only the summary files are written."""
+    from pantocat.studies.benchmark import time_process
+
+    r = time_process("en50318-300kmh-fast", statistics_only=True)
+    assert "error" not in r, r
+    assert r["simulated_s"] == pytest.approx(4.32, rel=0.01)
+    assert r["process_rtf"] == pytest.approx(r["process_wall_s"] / r["simulated_s"])
+    assert r["process_wall_s"] > 0.5  # an interpreter, Exudyn and numba cannot start faster
+    assert r["mean_force_N"] == pytest.approx(119.3, rel=0.01)
+
+
+def test_a_statistics_only_run_writes_the_summary_and_resumes(tmp_path):
+    from dataclasses import replace
+
+    from pantocat.config.simulation import load_simulation
+    from pantocat.studies.run import run_or_resume
+    from tests.conftest import STUDIES
+
+    cfg = load_simulation(STUDIES / "en50318-300kmh-fast.yaml")
+    cfg = replace(cfg, distance=40.0, analysis=replace(cfg.analysis, section=(15.0, 50.0)),
+                  output=replace(cfg.output, files="statistics"))
+    summary, resumed = run_or_resume(cfg, tmp_path / "case")
+    assert not resumed and summary["pantographs"][0]["stats"]["mean_N"] > 50
+    assert sorted(p.name for p in (tmp_path / "case").iterdir()) == ["resolved_config.json", "summary.json"]
+    again, resumed = run_or_resume(cfg, tmp_path / "case")
+    assert resumed and again["pantographs"] == summary["pantographs"]
