@@ -65,6 +65,10 @@ SOLVERS: dict[str, SolverSpec] = {
         "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",
         pantograph_types=("lumped",), friction=False, wire_models=("tensioned_beam",),
         default_wire_model="tensioned_beam", solution_file=False),
+    "fast_cosim": SolverSpec(
+        "fast_cosim", "pantocat.solver.fast_cosim",
+        "any pantograph (Exudyn, its own system) co-simulated with the fast solver's linearised catenary",
+        friction=False, wire_models=("tensioned_beam",), default_wire_model="tensioned_beam", solution_file=False),
 }
 # names files written before a solver was renamed may still use
 ALIASES = {"linear": "fast"}

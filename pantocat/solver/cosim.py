@@ -121,31 +121,22 @@ def extrapolate_motion(history: list[tuple[float, float, float]], t: float) -> t
     return y, v
 
 
-class CoupledStrip:
-    """One contact strip: its contact load on the FE side, its interface element and contact
-    force on the MB side."""
+class PantographStrip:
+    """One contact strip on the MB side: its interface element, the contact force on the strip
+    against it, the strip's recent states (to predict its motion over the coming FE step)."""
 
-    def __init__(self, fe: exu.MainSystem, mb: exu.MainSystem, law: ContactLaw, wire: WireHandles,
-                 pantograph: PantographHandles, strip: StripHandles, x0: float, speed: float,
-                 interpolation: str, coupling: str = "strip"):
-        self.law, self.wire, self.pantograph, self.strip = law, wire, pantograph, strip
+    def __init__(self, mb: exu.MainSystem, law: ContactLaw, pantograph: PantographHandles, strip: StripHandles,
+                 x0: float, speed: float, interpolation: str):
+        self.law, self.pantograph, self.strip = law, pantograph, strip
         self.x0, self.speed = x0, speed
-        self.coupling = coupling
         self.interface = InterfaceElement(interpolation)
         self.force = 0.0            # N, contact force at the last coupling time
         self.previous = None        # N, the one before (for the force predictor)
         self.forces: list[float] = []
         self.heights: list[float] = []
-        self.applied = 0.0          # N, the wire's load at the end of the last FE step
         # strip (t, y, v) at the last two coupling times, for the "strip" coupling's prediction of
         # the strip over the coming FE step (its error enters the wire's load times k_c)
         self.strip_history: list[tuple[float, float, float]] = []
-        self.element, self.local = wire.element_at(x0)
-        self.fe_marker = fe.AddMarker(eii.MarkerBodyPosition(bodyNumber=self.element,
-                                                             localPosition=[self.local, 0.0, 0.0]))
-        implicit = {'loadVectorUserFunction': self._on_wire} if coupling == "strip" else {}
-        self.fe_load = fe.AddLoad(eii.LoadForceVector(markerNumber=self.fe_marker, loadVector=[0.0, 0.0, 0.0],
-                                                      visualization={'show': False}, **implicit))
         self._sn, self._sref = strip.node, strip.reference_y
         self._sc = -1 if mb.GetNode(strip.node).get('numberOfODE2Coordinates', 0) == 1 else strip.coordinate
         mb.AddLoad(eii.LoadCoordinate(markerNumber=strip.marker, load=0.0, loadUserFunction=self._on_strip,
@@ -153,6 +144,47 @@ class CoupledStrip:
 
     def x(self, t: float) -> float:
         return self.x0 + self.speed * t
+
+    def strip_state(self, mb: exu.MainSystem) -> tuple[float, float]:
+        q, v = mb.GetNodeOutput(self._sn, _Q), mb.GetNodeOutput(self._sn, _QT)
+        if self._sc >= 0:  # a node with one coordinate returns a float
+            q, v = q[self._sc], v[self._sc]
+        return self._sref + q, v
+
+    def contact(self, mb: exu.MainSystem, t: float) -> tuple[float, float]:
+        """(normal force N, strip height m) against the interface element at time t."""
+        ys, vs = self.strip_state(mb)
+        yw, vw = self.interface.height(t)
+        return contact_force(self.law, ys - yw, vs - vw), ys
+
+    def _on_strip(self, mb, t, load):
+        return -self.contact(mb, t)[0]
+
+    def record(self, mb: exu.MainSystem, t: float) -> None:
+        """The coupling time t: the contact force and strip state there."""
+        f, ys = self.contact(mb, t)
+        self.previous, self.force = self.force, f
+        self.strip_history = self.strip_history[-1:] + [(t, *self.strip_state(mb))]
+        self.forces.append(f)
+        self.heights.append(ys)
+
+
+class CoupledStrip(PantographStrip):
+    """One contact strip: its contact load on the FE side, its interface element and contact
+    force on the MB side."""
+
+    def __init__(self, fe: exu.MainSystem, mb: exu.MainSystem, law: ContactLaw, wire: WireHandles,
+                 pantograph: PantographHandles, strip: StripHandles, x0: float, speed: float,
+                 interpolation: str, coupling: str = "strip"):
+        super().__init__(mb, law, pantograph, strip, x0, speed, interpolation)
+        self.wire, self.coupling = wire, coupling
+        self.applied = 0.0          # N, the wire's load at the end of the last FE step
+        self.element, self.local = wire.element_at(x0)
+        self.fe_marker = fe.AddMarker(eii.MarkerBodyPosition(bodyNumber=self.element,
+                                                             localPosition=[self.local, 0.0, 0.0]))
+        implicit = {'loadVectorUserFunction': self._on_wire} if coupling == "strip" else {}
+        self.fe_load = fe.AddLoad(eii.LoadForceVector(markerNumber=self.fe_marker, loadVector=[0.0, 0.0, 0.0],
+                                                      visualization={'show': False}, **implicit))
 
     # -- FE side ------------------------------------------------------------------------------
     def load_wire(self, fe: exu.MainSystem, t_end: float) -> None:
@@ -197,22 +229,6 @@ class CoupledStrip:
         v = fe.GetObjectOutputBody(e, _VEL, localPosition=lp)[1]
         r1 = fe.GetObjectOutputBody(e, _SLOPE, localPosition=lp)
         return y, v + self.speed * r1[1] / r1[0], v
-
-    # -- MB side ------------------------------------------------------------------------------
-    def strip_state(self, mb: exu.MainSystem) -> tuple[float, float]:
-        q, v = mb.GetNodeOutput(self._sn, _Q), mb.GetNodeOutput(self._sn, _QT)
-        if self._sc >= 0:  # a node with one coordinate returns a float
-            q, v = q[self._sc], v[self._sc]
-        return self._sref + q, v
-
-    def contact(self, mb: exu.MainSystem, t: float) -> tuple[float, float]:
-        """(normal force N, strip height m) against the interface element at time t."""
-        ys, vs = self.strip_state(mb)
-        yw, vw = self.interface.height(t)
-        return contact_force(self.law, ys - yw, vs - vw), ys
-
-    def _on_strip(self, mb, t, load):
-        return -self.contact(mb, t)[0]
 
 
 def mb_settings(solver: SolverSettings, end_time: float) -> exu.SimulationSettings:
@@ -338,11 +354,7 @@ class _Coupler:
         mb, fe = self.c.mb, self.c.fe
         self.times.append(t)
         for st in self.c.strips:
-            f, ys = st.contact(mb, t)
-            st.previous, st.force = st.force, f
-            st.strip_history = st.strip_history[-1:] + [(t, *st.strip_state(mb))]
-            st.forces.append(f)
-            st.heights.append(ys)
+            st.record(mb, t)
         self.signals.record(mb)
         self.uplift.append(np.array([fe.GetNodeOutput(n, exu.OutputVariableType.Displacement)[1]
                                      for n in self.support_nodes]))

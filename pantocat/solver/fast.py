@@ -32,7 +32,8 @@ from ..catenary.statics import StaticSolution
 from ..config.pantograph import LumpedPantograph
 from ..config.simulation import SimulationConfig
 from ..contact.moving_contact import contact_force, static_penetration
-from ..pantograph.lumped import chain_links, mean_contact_force, static_deflections
+from ..pantograph import mean_contact_force
+from ..pantograph.lumped import chain_links, static_deflections
 from .result import RunResult, StripSeries
 from .scaffold import RunScaffold, divergence_error
 
@@ -85,10 +86,13 @@ class LinearModel:
     linear catenary (one sparse solve), so the start state is an exact equilibrium of the model.
 
     Layout: of each cable node the fast solver keeps the vertical field (``cable.vertical``: height
-    and slope), so a wire of n nodes has ``V * n`` coordinates, V = 2."""
+    and slope), so a wire of n nodes has ``V * n`` coordinates, V = 2.
 
-    def __init__(self, cfg: SimulationConfig, static: StaticSolution):
-        self.cfg, self.static = cfg, static
+    ``chains=False``: the catenary alone, the pantographs elsewhere (``solver/fast_cosim.py``);
+    ``pantographs`` then gives each one's strip height at the start, and no coordinates."""
+
+    def __init__(self, cfg: SimulationConfig, static: StaticSolution, chains: bool = True):
+        self.cfg, self.static, self.chains = cfg, static, chains
         h = static.handles
         self.cable = h.contact_wire.cable
         self.V = len(self.cable.vertical)
@@ -164,7 +168,7 @@ class LinearModel:
         self.pantographs = []
         m_p, rows, cols, kv, dv, fp, qp = [], [], [], [], [], [], []
         stops: list[tuple] = []
-        for pl in cfg.pantographs:
+        for pl in cfg.pantographs if self.chains else ():
             model: LumpedPantograph = pl.model
             dy = static_deflections(model, mean_contact_force(model, cfg.speed), cfg.speed)
             first = n + len(m_p)
@@ -182,6 +186,8 @@ class LinearModel:
             fp += list(load)
             qp += list(dy)
             self.pantographs.append((pl, idx, dy[0]))
+        if not self.chains:
+            self.pantographs = [(pl, [], 0.0) for pl in cfg.pantographs]
         self.size = n + len(m_p)
         return m_p, (rows, cols, kv, dv), stops, fp, qp
 
@@ -608,13 +614,17 @@ class _KernelData:
         chord = np.array([cw.segment_at(0.5 * (cw.node_x[e] + cw.node_x[e + 1]))[2] for e in range(n_el)])
         self.cw = (np.asarray(cw.node_x, dtype=float), chord, elem, np.ascontiguousarray(model.reference[elem]))
         strip = np.array([ct.dof for ct in contacts], dtype=np.int64)
+        external = np.array([ct.dof < 0 for ct in contacts], dtype=bool)
+        strip[external] = 0  # any coordinate: its weight is 0
         self.ct = (strip, np.array([ct.x0 for ct in contacts]), float(integ.cfg.speed),
-                   np.array([ct.ref_s for ct in contacts]))
+                   np.array([0.0 if ct.dof < 0 else ct.ref_s for ct in contacts]), np.where(external, 0.0, 1.0),
+                   np.zeros((n_c, 2)))  # w0, and the external strips' (height, velocity)
         widx = np.zeros((n_c, 5), dtype=np.int64)
         widx[:, 0] = strip
         cols = np.zeros((n_c, 5, N))
         for c, j in enumerate(strip):
-            cols[c, 0] = integ.column(int(j))
+            if not external[c]:
+                cols[c, 0] = integ.column(int(j))
         self.cs = (widx, cols, np.full(n_c, -1, dtype=np.int64), np.zeros((n_c, 5)), np.zeros(n_c),
                    np.zeros((n_c, N)), np.zeros(n_c), np.zeros(n_c))
 

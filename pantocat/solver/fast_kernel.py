@@ -12,6 +12,10 @@ step), with these data layouts:
   of S^-1 (kept while the strip stays in the element, the shared node's columns carried over to
   the next element), per dropper S^-1 (e_top - e_bottom), solved when it first goes slack.
 
+A strip is either a coordinate of the model (weight w0 = 1: the lumped chain's head) or moves as
+given from outside (w0 = 0, its height and velocity in ``ext``, updated before each step: the
+co-simulation with an Exudyn pantograph, ``solver/fast_cosim.py``).
+
 The contact law here is ``contact.moving_contact.contact_force`` (tests/solver/test_fast_kernel.py
 checks them against each other).
 """
@@ -127,7 +131,7 @@ def _new_element(c, e, cw, cs, R, invd):
 def place(t, ct, cw, cs, R, invd):
     """Put every strip at x0 + v t: its element, its weights w = (1, -N0, -N1, -N2, -N3), the
     reference part of the gap, and S^-1 w."""
-    strip, x0, speed, ref_s = ct
+    strip, x0, speed, ref_s, w0 = ct[0], ct[1], ct[2], ct[3], ct[4]
     node_x, chord, elem_dofs, ref = cw
     widx, cols, seg, w, ref_w, u = cs[0], cs[1], cs[2], cs[3], cs[4], cs[5]
     n_el = chord.shape[0]
@@ -142,7 +146,7 @@ def place(t, ct, cw, cs, R, invd):
         ln = chord[e]
         x2, x3 = xi * xi, xi * xi * xi
         s0, s1, s2, s3 = 1 - 3 * x2 + 2 * x3, ln * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, ln * (-x2 + x3)
-        w[c, 0], w[c, 1], w[c, 2], w[c, 3], w[c, 4] = 1.0, -s0, -s1, -s2, -s3
+        w[c, 0], w[c, 1], w[c, 2], w[c, 3], w[c, 4] = w0[c], -s0, -s1, -s2, -s3
         ref_w[c] = s0 * ref[e, 0] + s1 * ref[e, 1] + s2 * ref[e, 2] + s3 * ref[e, 3]
         for i in range(u.shape[1]):
             u[c, i] = (cols[c, 0, i] + w[c, 1] * cols[c, 1, i] + w[c, 2] * cols[c, 2, i]
@@ -176,9 +180,9 @@ def nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, out):
             if j >= 0:
                 out[j] += fs
     widx, w, ref_w, force, kappa = cs[0], cs[3], cs[4], cs[6], cs[7]
-    ref_s = ct[3]
+    ref_s, ext = ct[3], ct[5]
     for c in range(widx.shape[0]):
-        wx = wq = wv = 0.0
+        wx, wq, wv = 0.0, ext[c, 0], ext[c, 1]
         for k in range(5):
             j = widx[c, k]
             wx += w[c, k] * x[j]
