@@ -1,0 +1,68 @@
+"""Any pantograph on the fast catenary (mode: fast_cosim): against the fast solver's own lumped
+chain on the same linear catenary, and against the monolithic ANCF run with the multibody
+pantograph."""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from pantocat.config.simulation import ContactLaw, load_simulation, with_mode
+from pantocat.config.solvers import SOLVERS
+from pantocat.post.compare import force_difference_rms, statistics_table
+from pantocat.solver.registry import simulate
+from tests.conftest import STUDIES
+
+
+def _short(cfg, distance, spans=3):
+    cat = cfg.catenary
+    cat = replace(cat, span_lengths=cat.span_lengths[:spans], dropper_positions=cat.dropper_positions[:spans],
+                  presag_at_droppers=cat.presag_at_droppers[:spans])
+    return replace(cfg, catenary=cat, distance=distance, output=replace(cfg.output, solution_file=False),
+                   analysis=replace(cfg.analysis, section=(25.0, 10.0 + distance)))
+
+
+def _rel(a, b):
+    return {row["quantity"]: row["rel_diff"] for row in statistics_table(a, b)}
+
+
+def test_a_lumped_pantograph_in_exudyn_on_the_fast_catenary_matches_the_fast_solvers_own_chain():
+    """Same catenary matrices, same chain (once as pantocat's coordinates, once as an Exudyn system
+    integrated by DOPRI5 and coupled each step): they differ by the coupling error only."""
+    cfg = _short(load_simulation(STUDIES / "en50318-300kmh-fast.yaml"), 70.0)
+    own = simulate(cfg)
+    cosim = simulate(replace(cfg, solver=with_mode(cfg.solver, "fast_cosim")))
+    mean = float(np.mean(own.total_force("pantograph")))
+    rms = force_difference_rms(cosim, own)
+    rel = _rel(cosim, own)
+    print(f"\nfast_cosim vs fast: RMS {rms:.3f} N on {mean:.1f} N; {rel}")
+    assert rms < 3e-3 * mean
+    assert abs(rel["mean_N"]) < 1e-3 and abs(rel["std_N"]) < 5e-3
+    assert cosim.info["force_mismatch_rms_N"] < 0.05  # action and reaction agree at the coupling times
+    up = np.abs(cosim.support_uplift - own.support_uplift).max()
+    assert up < 2e-4
+
+
+def test_the_multibody_pantograph_on_the_fast_catenary_matches_the_monolithic_ancf_run():
+    """The shipped multibody study, short line: mean 1 %, sigma 3 %, max and min 5 % (the issue's
+    acceptance for the whole run; measured on 50 m: see docs/performance.md)."""
+    cfg = _short(load_simulation(STUDIES / "en50318-300kmh-multibody.yaml"), 50.0)
+    fast = load_simulation(STUDIES / "en50318-300kmh-multibody-fast.yaml")
+    assert fast.solver.mode == "fast_cosim"
+    ancf = simulate(cfg)
+    on_fast = simulate(replace(cfg, solver=with_mode(cfg.solver, "fast_cosim")))
+    rel = _rel(on_fast, ancf)
+    print(f"\nmultibody on the fast catenary vs monolithic ANCF: {rel}; dynamics "
+          f"{on_fast.wall_time['dynamics']:.2f} s vs {ancf.wall_time['dynamics']:.2f} s")
+    assert abs(rel["mean_N"]) < 0.01 and abs(rel["std_N"]) < 0.03
+    assert abs(rel["max_N"]) < 0.05 and abs(rel["min_N"]) < 0.05
+    assert set(on_fast.signals) == set(ancf.signals)  # the pantograph's own signals are recorded too
+
+
+def test_the_solver_takes_every_pantograph_kind_but_no_friction():
+    cfg = load_simulation(STUDIES / "en50318-300kmh-multibody-fast.yaml")
+    spec = SOLVERS["fast_cosim"]
+    assert spec.problems(cfg.pantographs, cfg.contact, "tensioned_beam") == []
+    problems = spec.problems(cfg.pantographs, ContactLaw(friction=0.2), "tensioned_beam")
+    assert [key for key, _ in problems] == ["mode"]
+    with pytest.raises(Exception, match="friction"):
+        simulate(replace(cfg, contact=ContactLaw(friction=0.2)))
