@@ -103,7 +103,7 @@ def cmd_run(args: argparse.Namespace) -> int:
             bar.n = min(round(t, 3), bar.total)
             bar.set_postfix_str(f"x = {x:.0f} m", refresh=True)
 
-        summary = run_to_folder(cfg, out, progress)
+        summary = run_to_folder(cfg, out, progress, force=args.force)
     print(_run_table(summary))
     if cfg.output.files == "statistics":
         print(f"wrote {out}/summary.json")
@@ -245,6 +245,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", help="output folder (default: out/<study name>)")
     r.add_argument("--statistics-only", action="store_true",
                    help="write summary.json (and the resolved configuration) only: no time series, plots or solution file")
+    r.add_argument("--force", action="store_true",
+                   help="run even if the cost estimate says the model would not fit in memory or would run for days")
     r.set_defaults(func=cmd_run)
 
     v = sub.add_parser("validate", help="run a validation study and compare with its acceptance ranges")

@@ -14,6 +14,7 @@ from ..catenary.statics import StaticSolution
 from ..config.simulation import SimulationConfig
 from ..config.solvers import SOLVERS, SolverSpec
 from ..errors import ConfigError, Problem
+from .cost import check_cost
 from .result import RunResult
 from .scaffold import RunScaffold
 
@@ -32,11 +33,15 @@ def check(cfg: SimulationConfig) -> None:
 
 
 def simulate(cfg: SimulationConfig, progress: Callable[[float, float], None] | None = None,
-             solution_file: str | Path | None = None, static: StaticSolution | None = None) -> RunResult:
+             solution_file: str | Path | None = None, static: StaticSolution | None = None,
+             force: bool = False) -> RunResult:
     """Run ``cfg`` with its solver. ``progress(t, x_leading)`` is called every few steps;
     ``solution_file``: where the viewer's file goes (solvers that write none ignore it);
-    ``static``: a form-found catenary of the same model to start from (left unchanged)."""
+    ``static``: a form-found catenary of the same model to start from (left unchanged);
+    ``force``: run even if the cost estimate says it would not fit in memory or take days."""
     check(cfg)
+    if not force:
+        check_cost(cfg)
     spec = spec_of(cfg)
     module = importlib.import_module(spec.module)
     scaffold = RunScaffold(cfg, progress, solution_file if spec.solution_file else None)

@@ -10,6 +10,7 @@ from ..config.simulation import SimulationConfig
 from ..post.output import plain, write_json
 from ..post.summary import summarize, write_run_outputs
 from ..solver import registry
+from ..solver.cost import check_cost
 from ..solver.result import RunResult
 
 
@@ -33,9 +34,9 @@ def resolved_configuration(cfg: SimulationConfig) -> dict:
 
 
 def simulate(cfg: SimulationConfig, progress: Callable[[float, float], None] | None = None,
-             solution_file: str | Path | None = None) -> RunResult:
+             solution_file: str | Path | None = None, force: bool = False) -> RunResult:
     """Run a simulation with the solver its configuration names (:mod:`pantocat.solver.registry`)."""
-    return registry.simulate(cfg, progress, solution_file)
+    return registry.simulate(cfg, progress, solution_file, force=force)
 
 
 def cached_summary(cfg: SimulationConfig, out: str | Path) -> dict | None:
@@ -51,16 +52,18 @@ def cached_summary(cfg: SimulationConfig, out: str | Path) -> dict | None:
 
 
 def run_to_folder(cfg: SimulationConfig, out: str | Path,
-                  progress: Callable[[float, float], None] | None = None) -> dict:
+                  progress: Callable[[float, float], None] | None = None, force: bool = False) -> dict:
     """Simulate and write the result files into ``out`` (``outputs: files: statistics``: the
     summary and the resolved configuration only, no time series, plots or solution file);
     returns the summary."""
     out = Path(out)
     statistics_only = cfg.output.files == "statistics"
     solution = out / "solution.sol" if cfg.output.solution_file and not statistics_only else None
+    if not force:
+        check_cost(cfg)  # refused before anything is written
     if solution is not None:
         out.mkdir(parents=True, exist_ok=True)
-    result = simulate(cfg, progress, solution)
+    result = simulate(cfg, progress, solution, force=force)
     if solution is not None and result.solution_file is None:
         solution.unlink(missing_ok=True)  # the fast solver writes none: no stale file from an older run
     summary = summarize(result)

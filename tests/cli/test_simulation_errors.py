@@ -31,15 +31,16 @@ def sim(tmp_path, **changes) -> str:
     ({"solver.time_step": "0 ms"}, "solver.time_step: must be > 0 s"),
     ({"solver.integrator": "euler"}, "solver.integrator: got 'euler'; allowed values: generalized_alpha, newmark"),
     ({"speeed": "300 km/h"}, "unknown key 'speeed'"),
-    ({"solver.mode": "explicit"}, "solver.mode: got 'explicit'; allowed values: monolithic, cosim, fast"),
+    ({"solver.mode": "explicit"}, "solver.mode: got 'explicit'; allowed values: monolithic, cosim, fast, fast_cosim"),
     ({"solver.mode": "fast", "pantographs.0.model": str(MODELS / "pantographs" / "generic-highspeed-multibody.yaml")},
      "solver.mode: mode 'fast' takes lumped pantographs only; pantograph 'pantograph' is 'multibody' "
-     "(use mode 'monolithic' or 'cosim')"),
+     "(use mode 'monolithic' or 'cosim' or 'fast_cosim')"),
     ({"solver.mode": "fast", "contact.friction": 0.2}, "solver.mode: mode 'fast' has no along-track motion"),
     ({"solver.mode": "fast", "solver.wire_model": "ancf"}, "solver.wire_model: mode 'fast' integrates the tensioned_beam"),
     ({"solver.mode": "linear", "contact.friction": 0.2}, "solver.mode: mode 'fast' has no along-track motion"),
     ({"solver.mode": "cosim", "solver.wire_model": "tensioned_beam"},
-     "solver.wire_model: mode 'cosim' integrates the ancf wires; use mode 'monolithic' or 'fast' for 'tensioned_beam'"),
+     "solver.wire_model: mode 'cosim' integrates the ancf wires; use mode 'monolithic' or 'fast' or 'fast_cosim' for "
+     "'tensioned_beam'"),
     ({"solver.wire_model": "string"}, "solver.wire_model: got 'string'; allowed values: ancf, tensioned_beam"),
 ])
 def test_bad_simulation_input(tmp_path, changes, expected):
@@ -64,3 +65,14 @@ def test_diverging_solver_says_when_where_and_what_to_try(tmp_path):
     assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
     assert "diverged at t =" in r.stderr and "x =" in r.stderr and "Try a smaller solver.time_step" in r.stderr
     assert not (tmp_path / "o" / "summary.json").exists()
+
+
+@pytest.mark.parametrize("changes, key", [
+    ({"solver.element_length": "1 mm"}, "solver.element_length"),   # ~4.8 million ANCF coordinates
+    ({"solver.time_step": "0.5 us"}, "solver.time_step"),            # 8.6 million steps of 10 000 coordinates
+])
+def test_a_run_too_big_for_this_machine_is_refused_with_the_estimate_and_the_key(tmp_path, changes, key):
+    r = run_cli("run", sim(tmp_path, **changes), "--out", str(tmp_path / "o"), cwd=tmp_path)
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert f"sim.yaml: {key}:" in r.stderr and "coordinates" in r.stderr and "--force" in r.stderr
+    assert not (tmp_path / "o").exists()

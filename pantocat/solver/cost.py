@@ -1,0 +1,111 @@
+"""What a run will cost, estimated before anything is built: coordinates, peak memory, run time;
+and the refusal of a run that would not fit in this machine's memory or would run for days.
+
+The estimate is a model of the solvers' measured costs (docs/performance.md), not a promise:
+coordinates from the line length and element length (ANCF: 4 per node and wire; the fast
+catenary: 2), memory as a base plus bytes per coordinate plus the recorded series (plus, for the
+fast solvers, one S^-1 column per dropper that goes slack, counted as if all did), run time as a
+cost per coordinate and step. The constants were measured on a shared 2-core machine and err on
+the high side.
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+
+from ..config.simulation import SimulationConfig
+from ..errors import ConfigError, Problem
+
+MAX_RUN_TIME_S = 24 * 3600.0  # a run estimated beyond a day is refused (--force runs it)
+MEMORY_SHARE = 0.8            # of the memory available now
+
+# per solver: (coordinates per node and wire, base MiB, bytes per coordinate, s per coordinate and step)
+_COSTS = {
+    "monolithic": (4, 160.0, 5.0e3, 2.0e-6),
+    "cosim": (4, 170.0, 5.5e3, 2.5e-6),
+    "fast": (2, 150.0, 5.0e3, 1.5e-7),
+    "fast_cosim": (2, 160.0, 5.0e3, 3.0e-7),
+}
+_PER_STEP_PANTOGRAPH_S = {"fast_cosim": 6e-4, "cosim": 6e-4}  # the Exudyn pantograph side, per pantograph
+
+
+@dataclass(frozen=True)
+class CostEstimate:
+    coordinates: int
+    memory_MiB: float
+    run_time_s: float
+    steps: int
+
+    def text(self) -> str:
+        return (f"{self.coordinates:,} coordinates, ~{_size(self.memory_MiB)} of memory, ~{_duration(self.run_time_s)} "
+                f"of run time ({self.steps:,} steps)")
+
+
+def estimate_cost(cfg: SimulationConfig) -> CostEstimate:
+    """Coordinates, peak memory and run time of ``cfg`` (without building anything)."""
+    cat = cfg.catenary
+    h = cfg.solver.element_length or cat.element_length
+    per_node, base, per_coordinate, per_step = _COSTS.get(cfg.solver.mode, _COSTS["monolithic"])
+    nodes = math.ceil(cat.length / h) + 1
+    if 0.0 < cat.support_grading < h:  # elements graded from support_grading up to h on both sides of a support
+        nodes += 2 * math.ceil(math.log2(h / cat.support_grading)) * (len(cat.span_lengths) + 1)
+    wires = 2 if cat.has_messenger else 1
+    coordinates = per_node * wires * nodes + 6 * len(cfg.pantographs)
+    steps = max(1, round(cfg.duration / cfg.solver.time_step))
+    strips = sum(len(p.model.strips) for p in cfg.pantographs)
+    recorded = steps * (2 * strips + len(cat.span_lengths) + 2) * 8.0
+    memory = base * 2**20 + coordinates * per_coordinate + recorded
+    if cfg.solver.mode in ("fast", "fast_cosim") and cat.has_messenger:
+        droppers = sum(len(d) for d in cat.dropper_positions)
+        memory += droppers * coordinates * 8.0 + strips * 6 * coordinates * 8.0
+    run_time = steps * (coordinates * per_step + len(cfg.pantographs) * _PER_STEP_PANTOGRAPH_S.get(cfg.solver.mode, 0.0))
+    return CostEstimate(int(coordinates), memory / 2**20, run_time, int(steps))
+
+
+def available_memory_MiB() -> float:
+    """Memory available to a new process now (MemAvailable), else the machine's total."""
+    try:
+        with open("/proc/meminfo") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return float(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2**20
+
+
+def check_cost(cfg: SimulationConfig) -> CostEstimate:
+    """Refuse (ConfigError: exit 2, nothing written) a run that would not fit in memory or would run
+    for more than a day, naming the estimate and the keys that change it."""
+    est = estimate_cost(cfg)
+    limit = MEMORY_SHARE * available_memory_MiB()
+    problems = []
+    h = cfg.solver.element_length or cfg.catenary.element_length
+    if est.memory_MiB > limit:
+        problems.append(Problem(cfg.file, "solver.element_length",
+                                f"the run would need {est.text()}; this machine has ~{_size(limit)} to spare. "
+                                f"Use a longer solver.element_length (now {h:g} m), fewer spans in the catenary "
+                                f"file, or mode 'fast'; pantocat run --force runs it anyway"))
+    elif est.run_time_s > MAX_RUN_TIME_S:
+        key = "solver.time_step" if cfg.solver.time_step < 1e-3 else "distance"
+        problems.append(Problem(cfg.file, key,
+                                f"the run would take {est.text()}: more than a day. Use a longer solver.time_step "
+                                f"(now {cfg.solver.time_step * 1e3:g} ms), a shorter distance (now {cfg.travel():g} m), "
+                                f"mode 'fast', or a longer solver.element_length (now {h:g} m); "
+                                "pantocat run --force runs it anyway"))
+    if problems:
+        raise ConfigError(problems)
+    return est
+
+
+def _size(mib: float) -> str:
+    return f"{mib / 1024:.1f} GiB" if mib >= 1024 else f"{mib:.0f} MiB"
+
+
+def _duration(s: float) -> str:
+    if s >= 2 * 86400:
+        return f"{s / 86400:.0f} days"
+    if s >= 3600:
+        return f"{s / 3600:.1f} h"
+    return f"{s / 60:.1f} min" if s >= 60 else f"{s:.1f} s"
