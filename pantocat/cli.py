@@ -148,14 +148,24 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
     from .config.registry import resolve
     from .post.output import save_figure
     from .studies.sweep import load_sweep, run_sweep, sweep_figure, sweep_table
 
     sweep = load_sweep(resolve(args.study, "study"))
+    if args.statistics_only:
+        sweep = replace(sweep, cases=tuple(replace(c, output=replace(c.output, files="statistics")) for c in sweep.cases))
     out = Path(args.out or f"out/{Path(sweep.file).stem}")
+    t0 = time.perf_counter()
     with _cases_progress("sweep", [c.duration for c in sweep.cases]) as progress:
-        result = run_sweep(sweep, out, progress)
+        result = run_sweep(sweep, out, progress, workers=args.workers)
+    wall = time.perf_counter() - t0
+    ran = sum(1 for c in result["cases"] if not c["resumed"])
+    if ran:
+        print(f"{ran} case(s) run in {wall:.1f} s on {args.workers} worker(s): {3600 * ran / wall:.0f} cases per hour",
+              file=sys.stderr)
     save_figure(sweep_figure(result), out / "sweep.png")
     print(sweep_table(result))
     print(f"wrote {out / 'sweep.json'}, {out / 'sweep.png'} and one result folder per case")
@@ -259,6 +269,8 @@ def build_parser() -> argparse.ArgumentParser:
     sw = sub.add_parser("sweep", help="run a simulation at several speeds (resumes an interrupted sweep)")
     sw.add_argument("study", help="sweep study YAML file or shipped name")
     sw.add_argument("--out", default=None, help="output folder (default: out/<study name>)")
+    sw.add_argument("--workers", type=int, default=1, help="worker processes, each kept warm from case to case")
+    sw.add_argument("--statistics-only", action="store_true", help="per case summary.json only (no time series, plots)")
     sw.set_defaults(func=cmd_sweep)
 
     b = sub.add_parser("bench", help="performance benchmark: real-time factor, scaling, memory")

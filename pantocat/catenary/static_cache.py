@@ -6,7 +6,8 @@ lengths and forces, support preloads) and the ODE2 coordinates of the solved sys
 rebuilds the same Exudyn system from the same geometry and the cached form (the same items, so the
 same coordinate order), then writes the cached coordinates back as its initial and current state:
 the returned :class:`StaticSolution` is live, as an uncached one (later static work, e.g. the
-pantographs' point loads, runs on it), and reproduces it bit for bit.
+pantographs' point loads, runs on it), and reproduces it bit for bit. The last two solutions of a
+process are kept in memory too, so a warm worker of a sweep does not even rebuild them.
 
 Key: SHA-256 of the catenary model record (provenance left out: it changes no number), the element
 length, the form-finding tolerance and iteration limit, the versions of this layout, pantocat and
@@ -34,6 +35,8 @@ from .geometry import line_geometry
 from .statics import (HEIGHT_TOLERANCE, StaticSolution, _hold_point_profile, _messenger_profile,
                       find_static_equilibrium)
 
+_LIVE: dict[tuple[str, int], StaticSolution] = {}  # this process's last solutions: a warm worker reuses them
+_LIVE_SIZE = 2
 LAYOUT_VERSION = 1  # bump when what is stored or how the system is rebuilt changes
 _FORM_ARRAYS = ("dropper_lengths", "dropper_stiffness", "dropper_mass", "dropper_forces", "steady_arm_preloads",
                 "messenger_support_preloads", "messenger_height_at_droppers")
@@ -146,13 +149,18 @@ def cached_static_equilibrium(model: CatenaryModel, element_length: float | None
     if folder is None:
         return find_static_equilibrium(model, element_length, n_probes=n_probes)
     key, material = static_key(model, element_length)
+    live = _LIVE.get((key, n_probes))
+    if live is not None:  # solvers leave a static solution as they found it (registry.simulate)
+        return live
     arrays = _load(folder, key)
     sol = _rebuild(model, element_length, n_probes, arrays) if arrays is not None else None
-    if sol is not None:
-        return sol
-    sol = find_static_equilibrium(model, element_length, n_probes=n_probes)
-    try:
-        _store(folder, key, material, sol)
-    except OSError:  # a read-only or full disk costs the next run a solve, not this one its result
-        pass
+    if sol is None:
+        sol = find_static_equilibrium(model, element_length, n_probes=n_probes)
+        try:
+            _store(folder, key, material, sol)
+        except OSError:  # a read-only or full disk costs the next run a solve, not this one its result
+            pass
+    if len(_LIVE) >= _LIVE_SIZE:
+        _LIVE.pop(next(iter(_LIVE)))
+    _LIVE[(key, n_probes)] = sol
     return sol

@@ -62,17 +62,47 @@ def case_folder(out: str | Path, sweep: Sweep, i: int) -> Path:
     return Path(out) / f"{i:02d}-{sweep.parameter}-{sweep.values[i] * 3.6:.0f}kmh"
 
 
-def run_sweep(sweep: Sweep, out: str | Path, progress: Callable[[int, float, float], None] | None = None) -> dict:
-    """Run every case into ``out/NN-...``; a case whose folder holds a complete result of the same
-    configuration is read back, not run again. Returns the per-case statistics."""
-    from ..post.output import write_json
+def _case(cfg: SimulationConfig, folder: Path) -> tuple[dict, bool]:
+    """One case in a worker process (imports, compiled kernels and the static state stay warm
+    there from one case to the next)."""
     from .run import run_or_resume
 
+    return run_or_resume(cfg, folder)
+
+
+def _summaries(sweep: Sweep, out: str | Path, progress, workers: int) -> list[tuple[dict, bool]]:
+    """(summary, resumed) of every case: in this process, or on ``workers`` warm worker processes."""
+    from .run import run_or_resume
+
+    if workers <= 1:
+        return [run_or_resume(cfg, case_folder(out, sweep, i),
+                              (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None)
+                for i, cfg in enumerate(sweep.cases)]
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    done: dict[int, tuple[dict, bool]] = {}
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
+        futures = {pool.submit(_case, cfg, case_folder(out, sweep, i)): i for i, cfg in enumerate(sweep.cases)}
+        for fut in as_completed(futures):
+            i = futures[fut]
+            done[i] = fut.result()
+            if progress:
+                cfg = sweep.cases[i]
+                progress(i, cfg.duration, max(p.start for p in cfg.pantographs) + cfg.travel())
+    return [done[i] for i in range(len(sweep.cases))]
+
+
+def run_sweep(sweep: Sweep, out: str | Path, progress: Callable[[int, float, float], None] | None = None,
+              workers: int = 1) -> dict:
+    """Run every case into ``out/NN-...``; a case whose folder holds a complete result of the same
+    configuration is read back, not run again. ``workers`` > 1: cases go to that many worker
+    processes, each kept warm from case to case. Returns the per-case statistics."""
+    from ..post.output import write_json
+
     rows = []
-    for i, cfg in enumerate(sweep.cases):
-        cb = (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None
+    for i, (summary, resumed) in enumerate(_summaries(sweep, out, progress, workers)):
         folder = case_folder(out, sweep, i)
-        summary, resumed = run_or_resume(cfg, folder, cb)
         rows.append({"speed_kmh": summary["speed_kmh"], "folder": folder.name, "resumed": resumed,
                      "uplift_max_mm": summary["uplift_max_mm"], "wall_time_s": summary["wall_time_s"],
                      "pantographs": [{"name": p["name"], **p["stats"]} for p in summary["pantographs"]]})

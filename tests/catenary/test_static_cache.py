@@ -22,6 +22,14 @@ def short():
     return replace(cfg, catenary=cat, distance=30.0, analysis=replace(cfg.analysis, section=(15.0, 40.0)))
 
 
+@pytest.fixture(autouse=True)
+def _no_live_solutions():
+    """Each test sees the files: no solution kept in memory from an earlier test."""
+    static_cache._LIVE.clear()
+    yield
+    static_cache._LIVE.clear()
+
+
 def _run(cfg):
     r = simulate(cfg)
     return r, summarize(r)["pantographs"][0]["stats"]
@@ -37,10 +45,13 @@ def test_a_cached_state_gives_bitwise_the_uncached_results(short, tmp_path, monk
     monkeypatch.setenv("PANTOCAT_CACHE", str(tmp_path / "cache"))
     r1, s1 = _run(short)          # a miss: solves and stores
     assert len(_files(tmp_path / "cache")) == 2
+    static_cache._LIVE.clear()
     r2, s2 = _run(short)          # a hit: rebuilt from the file
-    print(f"\nstatic wall time: solved {r1.wall_time['static']:.3f} s, from the cache {r2.wall_time['static']:.3f} s")
-    assert s0 == s1 == s2
-    for r in (r1, r2):
+    r3, s3 = _run(short)          # the same process again: the live solution
+    print(f"\nstatic wall time: solved {r1.wall_time['static']:.3f} s, from the file {r2.wall_time['static']:.3f} s, "
+          f"kept live {r3.wall_time['static']:.4f} s")
+    assert s0 == s1 == s2 == s3
+    for r in (r1, r2, r3):
         assert np.array_equal(r0.strips[0].force, r.strips[0].force)
         assert np.array_equal(r0.support_uplift, r.support_uplift)
 
@@ -50,6 +61,7 @@ def test_a_cached_state_is_a_live_system_for_further_static_work(short, tmp_path
     a cached state as with a solved one."""
     monkeypatch.setenv("PANTOCAT_CACHE", str(tmp_path))
     solved = static_cache.cached_static_equilibrium(short.catenary, short.solver.element_length, n_probes=1)
+    static_cache._LIVE.clear()
     cached = static_cache.cached_static_equilibrium(short.catenary, short.solver.element_length, n_probes=1)
     assert cached.system is not solved.system
     up = [s.uplift_under_force(25.0, 100.0) for s in (solved, cached)]
@@ -85,6 +97,7 @@ def test_a_corrupt_cache_file_is_rebuilt_not_trusted(short, tmp_path, monkeypatc
         arrays["ode2"] = arrays["ode2"] + 0.01
         np.savez(npz, **arrays)
     assert static_cache._load(tmp_path, key) is None
+    static_cache._LIVE.clear()
     again = static_cache.cached_static_equilibrium(cat, h, n_probes=1)
     assert np.array_equal(again.wire_dy(), good.wire_dy())
     assert static_cache._load(tmp_path, key) is not None  # rewritten

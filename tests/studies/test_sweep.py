@@ -56,3 +56,22 @@ def test_bad_sweep_names_file_and_key(tmp_path, sweep, expected):
     with pytest.raises(ConfigError) as exc:
         load_sweep(f)
     assert "bad-sweep.yaml" in str(exc.value) and expected in str(exc.value)
+
+
+def test_a_sweep_on_two_warm_workers_gives_the_cases_of_one_process(tmp_path):
+    """The same cases, statistics only, in this process and on two worker processes: equal results."""
+    from dataclasses import replace
+
+    from pantocat.studies.sweep import Sweep, run_sweep
+    from pantocat.config.simulation import load_simulation
+    from tests.conftest import STUDIES
+
+    base = load_simulation(STUDIES / "en50318-300kmh-fast.yaml")
+    base = replace(base, distance=30.0, analysis=replace(base.analysis, section=(15.0, 40.0)),
+                   output=replace(base.output, files="statistics"))
+    speeds = (200 / 3.6, 250 / 3.6, 280 / 3.6)
+    sweep = Sweep("three speeds", "inline", "speed", speeds, tuple(base.with_changes(speed=v) for v in speeds))
+    one = run_sweep(sweep, tmp_path / "one")
+    two = run_sweep(sweep, tmp_path / "two", workers=2)
+    assert [c["pantographs"] for c in one["cases"]] == [c["pantographs"] for c in two["cases"]]
+    assert len({c["pantographs"][0]["std_N"] for c in two["cases"]}) == 3  # three different cases
