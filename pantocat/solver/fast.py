@@ -11,7 +11,10 @@ low-rank update of S (Woodbury), so a step costs about one sparse back-substitut
 non-linear forces of those few coordinates. The time integrator is Arnold and Bruls'
 generalized-alpha with Exudyn's parameters (or Newmark), forces at t_{n+1}.
 
-tests/solver/test_linear.py compares it with the Exudyn run of the same model.
+The step runs compiled (``fast_kernel``, numba: many steps per call, no Python per step); the
+numpy ``_Integrator.step`` below is the readable reference it is tested against
+(tests/solver/test_fast_kernel.py: same Newton iterations, forces within 1e-9 relative).
+tests/solver/test_fast.py compares the solver with the Exudyn run of the same model.
 """
 from __future__ import annotations
 

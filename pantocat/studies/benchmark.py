@@ -62,7 +62,8 @@ def with_spans(cfg: SimulationConfig, spans: int) -> SimulationConfig:
 # the reference (Exudyn's monolithic solver, ANCF wires) and the fast solver
 DEFAULT_SOLVERS = ("monolithic", "fast")
 # the shipped study each solver's whole `pantocat run` process is timed on (EN 50318, 300 km/h)
-PROCESS_STUDIES = {"monolithic": "en50318-300kmh", "fast": "en50318-300kmh-fast"}
+PROCESS_STUDIES = {"monolithic": "en50318-300kmh", "fast": "en50318-300kmh-fast",
+                   "fast_cosim": "en50318-300kmh-multibody-fast"}  # fast_cosim: the multibody pantograph
 
 
 def time_process(study: str, statistics_only: bool = False) -> dict:
