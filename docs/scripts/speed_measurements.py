@@ -58,10 +58,10 @@ def scaling(quick: bool) -> None:
         show(f"spans_{n}", r)
         cost.append(r["rtf_dynamics"])
     show("cost_exponent", float(np.polyfit(np.log(spans), np.log(cost), 1)[0]))
-    m = base.pantographs[0].model
-    four = tuple(PantographPlacement(f"p{i}", m, 10.0 + 200.0 * i) for i in range(4))
-    show(f"spans_{spans[-1]}_four_pantographs", run_case(replace(with_spans(base, spans[-1]), distance=travel,
-                                                                  pantographs=four)))
+    m, line = base.pantographs[0].model, with_spans(base, spans[-1])
+    gap = min(200.0, (line.catenary.length - travel - 20.0) / 3)  # 200 m apart where the line allows
+    four = tuple(PantographPlacement(f"p{i}", m, 10.0 + gap * i) for i in range(4))
+    show(f"spans_{spans[-1]}_four_pantographs", run_case(replace(line, distance=travel, pantographs=four)))
 
 
 if __name__ == "__main__":
