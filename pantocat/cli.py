@@ -93,12 +93,16 @@ def _default_study() -> Path:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
     from .config.registry import resolve
     from .config.simulation import load_simulation
     from .studies.run import run_to_folder
 
     path = resolve(args.simulation, "study") if args.simulation else _default_study()
     cfg = load_simulation(path)
+    if args.statistics_only:
+        cfg = replace(cfg, output=replace(cfg.output, files="statistics"))
     out = Path(args.out or f"out/{path.stem}")
     print(f"{cfg.name}: {cfg.catenary.name}, {len(cfg.pantographs)} pantograph(s), {cfg.speed * 3.6:.0f} km/h, "
           f"{cfg.travel():.0f} m ({cfg.duration:.2f} s simulated), solver {cfg.solver.mode}", file=sys.stderr)
@@ -111,11 +115,14 @@ def cmd_run(args: argparse.Namespace) -> int:
             bar.n = min(round(t, 3), bar.total)
             bar.set_postfix_str(f"x = {x:.0f} m", refresh=True)
 
-        summary = run_to_folder(cfg, out, progress)
+        summary = run_to_folder(cfg, out, progress, force=args.force)
     print(_run_table(summary))
-    print(f"wrote {out}/summary.json, report.html, timeseries.csv, contact_force.png, uplift.png"
-          + (", lateral.png, strip_use.png" if cfg.dimensions == 3 else "")
-          + (", solution.sol" if (out / "solution.sol").exists() else ""))
+    if cfg.output.files == "statistics":
+        print(f"wrote {out}/summary.json")
+    else:
+        print(f"wrote {out}/summary.json, report.html, timeseries.csv, contact_force.png, uplift.png"
+              + (", lateral.png, strip_use.png" if cfg.dimensions == 3 else "")
+              + (", solution.sol" if (out / "solution.sol").exists() else ""))
     return 0
 
 
@@ -163,14 +170,23 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
     from .config.registry import resolve
     from .post.output import save_figure
     from .studies.sweep import load_sweep, run_sweep, sweep_figure, sweep_table
 
     sweep = load_sweep(resolve(args.study, "study"))
+    if args.statistics_only:
+        sweep = replace(sweep, cases=tuple(replace(c, output=replace(c.output, files="statistics")) for c in sweep.cases))
     out = Path(args.out or f"out/{Path(sweep.file).stem}")
+    t0 = time.perf_counter()
     with _engine(args) as engine, _cases_progress("sweep", [c.duration for c in sweep.cases]) as bar:
         result = run_sweep(sweep, out, None if engine else bar, engine=engine)
+    wall = time.perf_counter() - t0
+    ran = sum(1 for c in result["cases"] if not c["resumed"])
+    if ran:
+        print(f"{ran} case(s) run in {wall:.1f} s: {3600 * ran / wall:.0f} cases per hour", file=sys.stderr)
     save_figure(sweep_figure(result), out / "sweep.png")
     _study_report(out, "sweep", ["sweep", args.study])
     print(sweep_table(result))
@@ -258,6 +274,12 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(f"{name:<26} {c['spans']:5d} {c['wall_s']:8.2f} {c['dynamics_s']:8.2f} {c['simulated_s']:7.2f} "
               f"{c['rtf']:6.2f} {c['rtf_dynamics']:8.2f} {c['steps']:6d} {c['newton_per_step']:11.2f} "
               f"{c['peak_memory_MiB']:9.0f}")
+    for name, c in result.get("processes", {}).items():
+        if "error" in c:
+            print(f"process {name} failed: {c['error']}")
+        else:
+            print(f"process {name}: {c['process_wall_s']:.2f} s for {c['simulated_s']:.2f} s simulated, "
+                  f"RTF {c['process_rtf']:.2f} (timed from outside)")
     for solver, e in result["cost_exponent_5_to_20_spans"].items():
         print(f"{solver}: cost exponent 5 -> 20 spans (dynamics per simulated second): {e:.2f}")
     if result["cost_3d_over_planar"]:
@@ -372,6 +394,10 @@ def _simulation_commands(sub) -> None:
     r = sub.add_parser("run", help="dynamic simulation from a simulation file (default: EN 50318, 300 km/h)")
     r.add_argument("simulation", nargs="?", help="simulation YAML file or shipped study name")
     r.add_argument("--out", help="output folder (default: out/<study name>)")
+    r.add_argument("--statistics-only", action="store_true",
+                   help="write summary.json (and the resolved configuration) only: no time series, plots or solution file")
+    r.add_argument("--force", action="store_true",
+                   help="run even if the cost estimate says the model would not fit in memory or would run for days")
     r.set_defaults(func=cmd_run)
 
     v = sub.add_parser("validate", help="run a validation study and compare with its acceptance ranges")
@@ -390,6 +416,7 @@ def _study_commands(sub) -> None:
     sw.add_argument("study", help="sweep study YAML file or shipped name")
     sw.add_argument("--out", default=None, help="output folder (default: out/<study name>)")
     _engine_options(sw)
+    sw.add_argument("--statistics-only", action="store_true", help="per case summary.json only (no time series, plots)")
     sw.set_defaults(func=cmd_sweep)
 
     o = sub.add_parser("optimise", help="design optimisation (differential evolution) of parameters by path")

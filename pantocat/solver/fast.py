@@ -11,7 +11,10 @@ low-rank update of S (Woodbury), so a step costs about one sparse back-substitut
 non-linear forces of those few coordinates. The time integrator is Arnold and Bruls'
 generalized-alpha with Exudyn's parameters (or Newmark), forces at t_{n+1}.
 
-tests/solver/test_linear.py compares it with the Exudyn run of the same model.
+The step runs compiled (``fast_kernel``, numba: many steps per call, no Python per step); the
+numpy ``_Integrator.step`` below is the readable reference it is tested against
+(tests/solver/test_fast_kernel.py: same Newton iterations, forces within 1e-9 relative).
+tests/solver/test_fast.py compares the solver with the Exudyn run of the same model.
 """
 from __future__ import annotations
 
@@ -27,11 +30,13 @@ from scipy.sparse.linalg import splu
 from ..catenary.builder import nodal_extras
 from ..catenary.cable2d import hermite
 from ..catenary.linearised import axial_forces, element_properties, tensioned_beam_elements
-from ..catenary.statics import StaticSolution, find_static_equilibrium
+from ..catenary.static_cache import cached_static_equilibrium
+from ..catenary.statics import StaticSolution
 from ..config.pantograph import LumpedPantograph
 from ..config.simulation import SimulationConfig
 from ..contact.moving_contact import contact_force, static_penetration
-from ..pantograph.lumped import chain_links, mean_contact_force, static_deflections
+from ..pantograph import mean_contact_force
+from ..pantograph.lumped import chain_links, static_deflections
 from .result import RunResult, StripSeries
 from .drawing import describe_linear
 from .scaffold import RunScaffold, divergence_error
@@ -85,10 +90,13 @@ class LinearModel:
     linear catenary (one sparse solve), so the start state is an exact equilibrium of the model.
 
     Layout: of each cable node the fast solver keeps the vertical field (``cable.vertical``: height
-    and slope), so a wire of n nodes has ``V * n`` coordinates, V = 2."""
+    and slope), so a wire of n nodes has ``V * n`` coordinates, V = 2.
 
-    def __init__(self, cfg: SimulationConfig, static: StaticSolution):
-        self.cfg, self.static = cfg, static
+    ``chains=False``: the catenary alone, the pantographs elsewhere (``solver/fast_cosim.py``);
+    ``pantographs`` then gives each one's strip height at the start, and no coordinates."""
+
+    def __init__(self, cfg: SimulationConfig, static: StaticSolution, chains: bool = True):
+        self.cfg, self.static, self.chains = cfg, static, chains
         h = static.handles
         self.cable = h.contact_wire.cable
         self.V = len(self.cable.vertical)
@@ -164,7 +172,7 @@ class LinearModel:
         self.pantographs = []
         m_p, rows, cols, kv, dv, fp, qp = [], [], [], [], [], [], []
         stops: list[tuple] = []
-        for pl in cfg.pantographs:
+        for pl in cfg.pantographs if self.chains else ():
             model: LumpedPantograph = pl.model
             dy = static_deflections(model, mean_contact_force(model, cfg.speed), cfg.speed)
             first = n + len(m_p)
@@ -182,6 +190,8 @@ class LinearModel:
             fp += list(load)
             qp += list(dy)
             self.pantographs.append((pl, idx, dy[0]))
+        if not self.chains:
+            self.pantographs = [(pl, [], 0.0) for pl in cfg.pantographs]
         self.size = n + len(m_p)
         return m_p, (rows, cols, kv, dv), stops, fp, qp
 
@@ -537,12 +547,146 @@ class _Integrator:
         self.v = self.v_star + self.gv * x
 
 
-def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None) -> RunResult:
+def _step_numpy(integrator: _Integrator, model: LinearModel, contacts: list[Contact], steps: int,
+                scaffold: RunScaffold, frames: "_Frames | None" = None):
+    """The reference stepping in numpy (what the compiled kernel is tested against): per step the
+    contact forces, strip heights and support heights."""
+    forces, heights, uplift = (np.empty((steps, n)) for n in (len(contacts), len(contacts), len(model.uplift_dofs)))
+    h = integrator.h
+    for step in range(1, steps + 1):
+        t = step * h
+        integrator.step(t)
+        forces[step - 1] = [ct.force for ct in contacts]
+        heights[step - 1] = [ct.ref_s + integrator.q[ct.dof] for ct in contacts]
+        uplift[step - 1] = integrator.q[model.uplift_dofs]
+        if frames is not None and step % frames.every == 0:
+            frames.add(t, integrator.q)
+        scaffold.report(step, t)
+    return forces, heights, uplift
+
+
+class _Frames:
+    """The drawn coordinates every output write period, for pictures (the fast solver writes no
+    Exudyn solution file)."""
+
+    def __init__(self, cfg: SimulationConfig, drawn: np.ndarray, q0: np.ndarray):
+        self.every = max(1, int(round(cfg.output.write_period / cfg.solver.time_step)))
+        self.drawn = drawn
+        self.t, self.q = [0.0], [q0[drawn]]
+
+    def add(self, t: float, q: np.ndarray) -> None:
+        self.t.append(t)
+        self.q.append(q[self.drawn])
+
+    def record(self) -> dict:
+        return {"time": np.array(self.t), "coordinates": np.array(self.q)}
+
+
+def _step_compiled(integrator: _Integrator, model: LinearModel, contacts: list[Contact], steps: int,
+                   scaffold: RunScaffold, frames: _Frames | None = None):
+    """The same steps in the compiled kernel (``fast_kernel``), a progress period (or an output
+    write period, when frames are drawn) per call."""
+    from . import fast_kernel as fk
+
+    k = _KernelData(integrator, model, contacts)
+    forces, heights, uplift = (np.empty((steps, n)) for n in (len(contacts), len(contacts), len(model.uplift_dofs)))
+    chunk = frames.every if frames is not None else max(scaffold.every, 50)
+    done = 0
+    while done < steps:
+        n = min(chunk, steps - done)
+        rec = (forces[done:done + n], heights[done:done + n], uplift[done:done + n])
+        status, ok, solves = fk.run_steps(done + 1, n, k.p, k.vec, k.band, k.f0, k.ct, k.cw, k.cs, k.dr, k.ds, k.st,
+                                          k.up_dofs, k.work, rec)
+        integrator.iterations += solves
+        if status != fk.OK:
+            t = (done + ok + 1) * integrator.h
+            why = "Newton did not converge in 12 iterations" if status == fk.NEWTON_FAILED else \
+                "the solution is no longer finite"
+            raise divergence_error(integrator.cfg, t, why)
+        done += n
+        if frames is not None and done % frames.every == 0:
+            frames.add(done * integrator.h, k.vec[0])
+        scaffold.report(done - done % scaffold.every, done * integrator.h)
+    integrator.q = k.vec[0]
+    return forces, heights, uplift
+
+
+class _KernelData:
+    """The integrator's matrices and state as the arrays ``fast_kernel`` works on (layouts there)."""
+
+    def __init__(self, integ: _Integrator, model: LinearModel, contacts: list[Contact]):
+        N, ab = model.size, integ.lu.factor
+        kd = ab.shape[0] - 1
+        R = np.zeros((N, kd + 1))
+        for m in range(kd + 1):
+            R[:N - m, m] = ab[kd - m, m:]
+        law = integ.cfg.contact
+        self.p = np.array([integ.h, integ.am, integ.af, integ.gamma, integ.ca, integ.bq, integ.gv, integ.c1,
+                           integ.c2, integ.tol, law.stiffness, law.exponent, law.damping])
+        self.band = (R, 1.0 / R[:, 0], _upper_band(model.K), _upper_band(model.D))
+        self.f0 = np.ascontiguousarray(model.f, dtype=float)
+        self.vec = (integ.q.copy(), integ.v.copy(), integ.a.copy(), integ.acc.copy(),
+                    np.zeros(N), np.zeros(N), np.zeros(N))
+        self.work = tuple(np.zeros(N) for _ in range(5))
+        self._contacts(integ, model, contacts)
+        self._nonlinear_elements(model)
+        self.up_dofs = np.asarray(model.uplift_dofs, dtype=np.int64)
+
+    def _contacts(self, integ: _Integrator, model: LinearModel, contacts: list[Contact]) -> None:
+        n_c, N = len(contacts), model.size
+        cw = model.cw
+        n_el = len(cw.node_x) - 1
+        elem = np.array([model.cw_dofs(e) for e in range(n_el)], dtype=np.int64)
+        chord = np.array([cw.segment_at(0.5 * (cw.node_x[e] + cw.node_x[e + 1]))[2] for e in range(n_el)])
+        self.cw = (np.asarray(cw.node_x, dtype=float), chord, elem, np.ascontiguousarray(model.reference[elem]))
+        strip = np.array([ct.dof for ct in contacts], dtype=np.int64)
+        external = np.array([ct.dof < 0 for ct in contacts], dtype=bool)
+        strip[external] = 0  # any coordinate: its weight is 0
+        self.ct = (strip, np.array([ct.x0 for ct in contacts]), float(integ.cfg.speed),
+                   np.array([0.0 if ct.dof < 0 else ct.ref_s for ct in contacts]), np.where(external, 0.0, 1.0),
+                   np.zeros((n_c, 2)))  # w0, and the external strips' (height, velocity)
+        widx = np.zeros((n_c, 5), dtype=np.int64)
+        widx[:, 0] = strip
+        cols = np.zeros((n_c, 5, N))
+        for c, j in enumerate(strip):
+            if not external[c]:
+                cols[c, 0] = integ.column(int(j))
+        self.cs = (widx, cols, np.full(n_c, -1, dtype=np.int64), np.zeros((n_c, 5)), np.zeros(n_c),
+                   np.zeros((n_c, N)), np.zeros(n_c), np.zeros(n_c))
+
+    def _nonlinear_elements(self, model: LinearModel) -> None:
+        d = model.droppers
+        ints = lambda a: np.asarray(a, dtype=np.int64)  # noqa: E731
+        if d is None:
+            self.dr = (ints([]), ints([]), np.zeros(0), np.zeros(0), np.zeros(0))
+        else:
+            self.dr = (ints(d.i), ints(d.j), *(np.asarray(a, dtype=float) for a in (d.k, d.c, d.u0)))
+        n_d = len(self.dr[0])
+        self.ds = (np.zeros(n_d, dtype=np.bool_), np.zeros(n_d, dtype=np.bool_), np.zeros((n_d, model.size)))
+        if model.stops is None:
+            self.st = (ints([]), ints([]), np.zeros(0), np.zeros(0), np.zeros(0))
+        else:
+            i, j, k, limit, side = model.stops
+            self.st = (ints(i), ints(j), *(np.asarray(a, dtype=float) for a in (k, limit, side)))
+
+
+def _upper_band(A: sparse.spmatrix) -> np.ndarray:
+    """B[m, i] = A[i, i + m] of a symmetric matrix."""
+    P = sparse.coo_matrix(A)
+    up = P.col >= P.row
+    B = np.zeros((int(np.max(P.col[up] - P.row[up])) + 1, A.shape[0]))
+    np.add.at(B, (P.col[up] - P.row[up], P.row[up]), P.data[up])
+    return B
+
+
+def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None,
+        kernel: str = "compiled") -> RunResult:
     """Run one simulation with the fast solver (no Exudyn solution file: with ``output:
-    solution_file`` on, the node heights are recorded every write period for pictures instead)."""
+    solution_file`` on, the node heights are recorded every write period for pictures instead).
+    ``kernel``: ``compiled`` (numba, fast_kernel) or ``numpy`` (the reference)."""
     t0 = _time.perf_counter()
     if static is None:
-        static = find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
+        static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
     t1 = _time.perf_counter()
     t_static = t1 - t0
     model = LinearModel(cfg, static)
@@ -550,42 +694,30 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     for p, idx, strip_ref in model.pantographs:
         for s in p.model.strips:
             contacts.append(Contact(model, cfg.contact, idx[0], strip_ref, p.start + s.x_offset, cfg.speed))
-            series.append((p.name, s, [], []))
+            series.append((p.name, s))
     integrator = _Integrator(cfg, model, contacts)
+    integrator.start()
+    f0 = [ct.force for ct in contacts]
+    h0 = [ct.ref_s + integrator.q[ct.dof] for ct in contacts]
+    up0 = integrator.q[model.uplift_dofs]
     t_build = _time.perf_counter() - t1
 
-    def record(q: np.ndarray) -> None:
-        """Contact force and strip height of each strip; the last force evaluation was at ``q``."""
-        for ct, (_, _, forces, heights) in zip(contacts, series):
-            forces.append(ct.force)
-            heights.append(ct.ref_s + q[ct.dof])
-
-    integrator.start()
-    times, uplift = [0.0], [integrator.q[model.uplift_dofs]]
-    record(integrator.q)
-    h = cfg.solver.time_step
-    steps = int(round(cfg.duration / h))
-    drawing, drawn = describe_linear(cfg, static, model) if cfg.output.solution_file else (None, None)
-    frame_every = max(1, int(round(cfg.output.write_period / h)))
-    frames_t, frames_q = [0.0], [integrator.q[drawn]] if drawing else []
+    steps = int(round(cfg.duration / cfg.solver.time_step))
+    pictures = cfg.output.solution_file and cfg.output.files != "statistics"
+    drawing, drawn = describe_linear(cfg, static, model) if pictures else (None, None)
+    frames = _Frames(cfg, drawn, integrator.q) if drawing else None
+    stepper = _step_compiled if kernel == "compiled" else _step_numpy
     t0 = _time.perf_counter()
-    for step in range(1, steps + 1):
-        t = step * h
-        integrator.step(t)
-        times.append(t)
-        uplift.append(integrator.q[model.uplift_dofs])
-        record(integrator.q)
-        if drawing and step % frame_every == 0:
-            frames_t.append(t)
-            frames_q.append(integrator.q[drawn])
-        scaffold.report(step, t)
+    forces, heights, uplift = stepper(integrator, model, contacts, steps, scaffold, frames)
     t_dyn = _time.perf_counter() - t0
     if drawing:
-        drawing["frames"] = {"time": np.array(frames_t), "coordinates": np.array(frames_q)}
+        drawing["frames"] = frames.record()
 
-    tt = np.array(times)
-    up = np.array(uplift) + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
-    strips = [StripSeries(name, s.name, s.x_offset, np.array(fs), np.array(hs)) for name, s, fs, hs in series]
+    tt = np.arange(steps + 1) * cfg.solver.time_step
+    forces, heights, uplift = (np.vstack([first, rest]) for first, rest in ((f0, forces), (h0, heights), (up0, uplift)))
+    up = uplift + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
+    strips = [StripSeries(name, s.name, s.x_offset, forces[:, k], heights[:, k]) for k, (name, s) in enumerate(series)]
     return scaffold.result(tt, strips, up, {"static": t_static, "build": t_build, "dynamics": t_dyn}, steps,
                            integrator.iterations, {},
-                           {"coordinates": model.size, "bandwidth": integrator.lu.bandwidth}, drawing=drawing)
+                           {"coordinates": model.size, "bandwidth": integrator.lu.bandwidth, "kernel": kernel},
+                           drawing=drawing)

@@ -11,6 +11,7 @@ from ..post.geometry import FRAMES, GEOMETRY, write_drawing
 from ..post.output import plain, write_json
 from ..post.summary import summarize, write_run_outputs
 from ..solver import registry
+from ..solver.cost import check_cost
 from ..solver.result import RunResult
 
 
@@ -34,9 +35,9 @@ def resolved_configuration(cfg: SimulationConfig) -> dict:
 
 
 def simulate(cfg: SimulationConfig, progress: Callable[[float, float], None] | None = None,
-             solution_file: str | Path | None = None) -> RunResult:
+             solution_file: str | Path | None = None, force: bool = False) -> RunResult:
     """Run a simulation with the solver its configuration names (:mod:`pantocat.solver.registry`)."""
-    return registry.simulate(cfg, progress, solution_file)
+    return registry.simulate(cfg, progress, solution_file, force=force)
 
 
 def cached_summary(cfg: SimulationConfig, out: str | Path) -> dict | None:
@@ -52,13 +53,18 @@ def cached_summary(cfg: SimulationConfig, out: str | Path) -> dict | None:
 
 
 def run_to_folder(cfg: SimulationConfig, out: str | Path,
-                  progress: Callable[[float, float], None] | None = None) -> dict:
-    """Simulate and write every result file into ``out``; returns the summary."""
+                  progress: Callable[[float, float], None] | None = None, force: bool = False) -> dict:
+    """Simulate and write the result files into ``out`` (``outputs: files: statistics``: the
+    summary and the resolved configuration only, no time series, plots or solution file);
+    returns the summary."""
     out = Path(out)
-    solution = out / "solution.sol" if cfg.output.solution_file else None
+    statistics_only = cfg.output.files == "statistics"
+    solution = out / "solution.sol" if cfg.output.solution_file and not statistics_only else None
+    if not force:
+        check_cost(cfg)  # refused before anything is written
     if solution is not None:
         out.mkdir(parents=True, exist_ok=True)
-    result = simulate(cfg, progress, solution)
+    result = simulate(cfg, progress, solution, force=force)
     if solution is not None and result.solution_file is None:
         solution.unlink(missing_ok=True)  # the fast solver writes none: no stale file from an older run
     return write_result_folder(result, out)
@@ -69,6 +75,9 @@ def write_result_folder(result: RunResult, out: str | Path) -> dict:
     out = Path(out)
     summary = summarize(result)
     write_json(out / "resolved_config.json", resolved_configuration(result.config))
+    if result.config.output.files == "statistics":
+        write_json(out / "summary.json", summary)  # written last: its presence means complete
+        return summary
     if result.drawing is not None:
         write_drawing(result.drawing, out)  # what `pantocat render` and `export` read
     else:
