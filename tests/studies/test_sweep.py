@@ -59,19 +59,24 @@ def test_bad_sweep_names_file_and_key(tmp_path, sweep, expected):
 
 
 def test_a_sweep_on_two_warm_workers_gives_the_cases_of_one_process(tmp_path):
-    """The same cases, statistics only, in this process and on two worker processes: equal results."""
+    """The same cases, statistics only, in this process and on two Dask worker processes (kept
+    warm from case to case): equal results."""
     from dataclasses import replace
 
-    from pantocat.studies.sweep import Sweep, run_sweep
     from pantocat.config.simulation import load_simulation
+    from pantocat.studies.engine import Engine
+    from pantocat.studies.sweep import Case, Sweep, run_sweep
     from tests.conftest import STUDIES
 
     base = load_simulation(STUDIES / "en50318-300kmh-fast.yaml")
     base = replace(base, distance=30.0, analysis=replace(base.analysis, section=(15.0, 40.0)),
                    output=replace(base.output, files="statistics"))
     speeds = (200 / 3.6, 250 / 3.6, 280 / 3.6)
-    sweep = Sweep("three speeds", "inline", "speed", speeds, tuple(base.with_changes(speed=v) for v in speeds))
+    cases = tuple(Case(f"{v * 3.6:.0f} km/h", {"speed": f"{v * 3.6:.0f} km/h"}, base.with_changes(speed=v))
+                  for v in speeds)
+    sweep = Sweep("three speeds", "inline", cases, "speed", speeds)
     one = run_sweep(sweep, tmp_path / "one")
-    two = run_sweep(sweep, tmp_path / "two", workers=2)
+    with Engine(None, 2) as engine:
+        two = run_sweep(sweep, tmp_path / "two", engine=engine)
     assert [c["pantographs"] for c in one["cases"]] == [c["pantographs"] for c in two["cases"]]
     assert len({c["pantographs"][0]["std_N"] for c in two["cases"]}) == 3  # three different cases
