@@ -32,7 +32,7 @@ from ..config.catenary import CatenaryModel
 from .builder import build_catenary
 from .form_finding import initial_form
 from .geometry import line_geometry
-from .statics import (HEIGHT_TOLERANCE, StaticSolution, _hold_point_profile, _messenger_profile,
+from .statics import (HEIGHT_TOLERANCE, StaticSolution, hold_point_profile, messenger_profile,
                       find_static_equilibrium)
 
 _LIVE: dict[tuple[str, int], StaticSolution] = {}  # this process's last solutions: a warm worker reuses them
@@ -126,8 +126,8 @@ def _rebuild(model: CatenaryModel, element_length: float | None, n_probes: int,
     geo = line_geometry(model, element_length)
     start = initial_form(model, geo)  # the wires' reference profiles come from the first estimate
     cw = model.contact_wire
-    cw_dy = _hold_point_profile(geo, cw.mass_per_length * model.gravity, cw.tension)
-    mw_dy = _messenger_profile(model, geo, start) if model.has_messenger else None
+    cw_dy = hold_point_profile(geo, cw.mass_per_length * model.gravity, cw.tension)
+    mw_dy = messenger_profile(model, geo, start) if model.has_messenger else None
     form = start.with_changes(**{name: arrays[name] for name in _FORM_ARRAYS})
     SC = exu.SystemContainer()
     mbs = SC.AddSystem()

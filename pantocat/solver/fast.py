@@ -12,7 +12,7 @@ non-linear forces of those few coordinates. The time integrator is Arnold and Br
 generalized-alpha with Exudyn's parameters (or Newmark), forces at t_{n+1}.
 
 The step runs compiled (``fast_kernel``, numba: many steps per call, no Python per step); the
-numpy ``_Integrator.step`` below is the readable reference it is tested against
+numpy ``Integrator.step`` below is the readable reference it is tested against
 (tests/solver/test_fast_kernel.py: same Newton iterations, forces within 1e-9 relative).
 tests/solver/test_fast.py compares the solver with the Exudyn run of the same model.
 """
@@ -397,7 +397,7 @@ def _parameters(cfg: SimulationConfig) -> tuple[float, float, float, float]:
     return am, af, 0.25 * (gamma + 0.5) ** 2, gamma
 
 
-class _Integrator:
+class Integrator:
     """Arnold-Bruls generalized-alpha on the model, one step at a time: predict from t_n, then Newton
     on the accelerations x at t_n+1 with S factorised once and the tangent of the contacts and slack
     droppers as a low-rank (Woodbury) correction from cached columns of S^-1."""
@@ -547,7 +547,7 @@ class _Integrator:
         self.v = self.v_star + self.gv * x
 
 
-def _step_numpy(integrator: _Integrator, model: LinearModel, contacts: list[Contact], steps: int,
+def _step_numpy(integrator: Integrator, model: LinearModel, contacts: list[Contact], steps: int,
                 scaffold: RunScaffold, frames: "_Frames | None" = None):
     """The reference stepping in numpy (what the compiled kernel is tested against): per step the
     contact forces, strip heights and support heights."""
@@ -582,13 +582,13 @@ class _Frames:
         return {"time": np.array(self.t), "coordinates": np.array(self.q)}
 
 
-def _step_compiled(integrator: _Integrator, model: LinearModel, contacts: list[Contact], steps: int,
+def _step_compiled(integrator: Integrator, model: LinearModel, contacts: list[Contact], steps: int,
                    scaffold: RunScaffold, frames: _Frames | None = None):
     """The same steps in the compiled kernel (``fast_kernel``), a progress period (or an output
     write period, when frames are drawn) per call."""
     from . import fast_kernel as fk
 
-    k = _KernelData(integrator, model, contacts)
+    k = KernelData(integrator, model, contacts)
     forces, heights, uplift = (np.empty((steps, n)) for n in (len(contacts), len(contacts), len(model.uplift_dofs)))
     chunk = frames.every if frames is not None else max(scaffold.every, 50)
     done = 0
@@ -611,10 +611,10 @@ def _step_compiled(integrator: _Integrator, model: LinearModel, contacts: list[C
     return forces, heights, uplift
 
 
-class _KernelData:
+class KernelData:
     """The integrator's matrices and state as the arrays ``fast_kernel`` works on (layouts there)."""
 
-    def __init__(self, integ: _Integrator, model: LinearModel, contacts: list[Contact]):
+    def __init__(self, integ: Integrator, model: LinearModel, contacts: list[Contact]):
         N, ab = model.size, integ.lu.factor
         kd = ab.shape[0] - 1
         R = np.zeros((N, kd + 1))
@@ -632,7 +632,7 @@ class _KernelData:
         self._nonlinear_elements(model)
         self.up_dofs = np.asarray(model.uplift_dofs, dtype=np.int64)
 
-    def _contacts(self, integ: _Integrator, model: LinearModel, contacts: list[Contact]) -> None:
+    def _contacts(self, integ: Integrator, model: LinearModel, contacts: list[Contact]) -> None:
         n_c, N = len(contacts), model.size
         cw = model.cw
         n_el = len(cw.node_x) - 1
@@ -695,7 +695,7 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
         for s in p.model.strips:
             contacts.append(Contact(model, cfg.contact, idx[0], strip_ref, p.start + s.x_offset, cfg.speed))
             series.append((p.name, s))
-    integrator = _Integrator(cfg, model, contacts)
+    integrator = Integrator(cfg, model, contacts)
     integrator.start()
     f0 = [ct.force for ct in contacts]
     h0 = [ct.ref_s + integrator.q[ct.dof] for ct in contacts]

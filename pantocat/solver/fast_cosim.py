@@ -32,7 +32,7 @@ from ..config.simulation import SimulationConfig
 from ..pantograph import build_pantograph
 from . import fast_kernel as fk
 from .cosim import PantographStrip, extrapolate_motion, mb_max_step, pantograph_solver
-from .fast import Contact, LinearModel, _Integrator, _KernelData
+from .fast import Contact, LinearModel, Integrator, KernelData
 from .result import RunResult, StripSeries
 from .scaffold import RunScaffold, SignalRecorder
 
@@ -45,9 +45,9 @@ class _Sides:
         self.model = model = LinearModel(cfg, static, chains=False)
         contacts = [Contact(model, cfg.contact, -1, 0.0, p.start + s.x_offset, cfg.speed)
                     for p, _, _ in model.pantographs for s in p.model.strips]
-        self.integrator = _Integrator(cfg, model, contacts)
+        self.integrator = Integrator(cfg, model, contacts)
         self.integrator.start()
-        self.k = _KernelData(self.integrator, model, contacts)
+        self.k = KernelData(self.integrator, model, contacts)
         self.SC = exu.SystemContainer()
         self.mb = self.SC.AddSystem()
         self.keep: list = []

@@ -1,7 +1,7 @@
 """The fast solver's time step in compiled code (numba): predictor, non-linear forces, low-rank
 (Woodbury) Newton correction and the banded back-substitution, for many steps per call.
 
-The same algorithm as ``fast._Integrator`` (the numpy reference it is tested against, step for
+The same algorithm as ``fast.Integrator`` (the numpy reference it is tested against, step for
 step), with these data layouts:
 
 - the Newton matrix S = U^T U by its banded Cholesky factor (LAPACK ``dpbtrf``, upper), kept by rows:
