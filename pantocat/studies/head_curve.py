@@ -153,8 +153,12 @@ def head_of(model) -> tuple[MechanicalHead | PneumaticHead, float, str]:
 
 
 def head_curve(model) -> tuple[dict, dict]:
-    """(curve arrays, report) for a pantograph model's head suspension."""
+    """(curve arrays, report) for a pantograph model's head suspension. A pneumatic curve is
+    centred on its working zone: loaded by p_s A_rod, whatever the pantograph's static load
+    (which depends on the speed through the aerodynamic force)."""
     head, f0, strip = head_of(model)
+    if head.type == "pneumatic":
+        f0 = head.supply_force
     amplitude = (head.stroke if head.type == "pneumatic" else max(head.travel_up, head.travel_down)) + 0.005
     curve = run_rig(head, f0, amplitude)
     report = {"pantograph": model.name, "file": model.file, "strip": strip, "type": head.type,
