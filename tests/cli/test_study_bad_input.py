@@ -79,4 +79,4 @@ def test_fast_solver_refuses_head_suspensions_with_a_config_error(tmp_path):
     with pytest.raises(ConfigError) as exc:
         load_simulation(f)
     assert "sim.yaml: solver.mode: mode 'fast' integrates its own lumped chain without head suspensions; " \
-           "pantograph 'p' has a pneumatic head suspension (use mode 'monolithic' or 'cosim')" in str(exc.value)
+           "pantograph 'p' has a pneumatic head suspension (use mode 'monolithic' or 'cosim' or 'fast_cosim')" in str(exc.value)
