@@ -12,10 +12,16 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import ConfigError, Problem
 from .fields import Provenance, Reader
+from .flexible import FlexibleBody, read_flexible
 from .pantograph_base import StripModel, read_aerodynamic
 
-BODY_KINDS = ("rigid",)            # "flexible" (Craig-Bampton) is planned: same record, one more builder
+# "flexible": a Craig-Bampton body (config/flexible.py); it needs the 3D pantograph to be built
+BODY_KINDS = ("rigid", "flexible")
+NEEDS_3D = ("flexible bodies need dimensions: 3 (Exudyn's reduced-order body sits on a 3D rigid-body node; the "
+            "3D pantograph is not in this version); the planar (2D) model cannot carry {bodies}: use a variant "
+            "of the file with rigid bodies")
 JOINT_TYPES = ("revolute", "bushing")
 
 
@@ -26,6 +32,7 @@ class BodyModel:
     mass: float                          # kg
     inertia: float                       # kg m^2 about the centre of mass
     centre_of_mass: tuple[float, float]  # m, drawing pose
+    flexible: FlexibleBody | None = None  # kind "flexible": geometry, material, mesh, modes, interfaces
 
 
 @dataclass(frozen=True)
@@ -184,13 +191,30 @@ def _read_base(r: Reader) -> tuple[str, float, BaseExcitation]:
     return base_name, roof, exc
 
 
-def _read_bodies(r: Reader, base_name: str) -> list[BodyModel]:
+def _read_flexible_body(b: Reader, name: str, points: dict[str, tuple[float, float]]) -> BodyModel:
+    """A ``kind: flexible`` body: its mass, centre of mass and inertia follow from the geometry."""
+    for key in ("mass", "inertia", "centre_of_mass"):
+        if b.has(key):
+            b.error(key, f"a flexible body's {key.replace('_', ' ')} follows from its 'flexible' geometry and "
+                         "material; remove this key")
+    sec = b.section("flexible")
+    if sec is None:
+        return BodyModel(name, "flexible", float("nan"), float("nan"), (float("nan"), float("nan")))
+    flex = read_flexible(sec, points)
+    return BodyModel(name, "flexible", flex.mass, flex.inertia, flex.centre_of_mass, flex)
+
+
+def _read_bodies(r: Reader, base_name: str, points: dict[str, tuple[float, float]]) -> list[BodyModel]:
     bodies = []
     for b in r.sections("bodies"):
+        name, kind = b.string("name"), b.choice("kind", BODY_KINDS, default="rigid")
+        if kind == "flexible":
+            bodies.append(_read_flexible_body(b, name, points))
+            b.finish()
+            continue
         com = b.quantity_list("centre_of_mass", "m", length=2)
         bodies.append(BodyModel(
-            name=b.string("name"), kind=b.choice("kind", BODY_KINDS, default="rigid"),
-            mass=b.parameter("mass", "kg", positive=True),
+            name=name, kind=kind, mass=b.parameter("mass", "kg", positive=True),
             inertia=b.parameter("inertia", "kg*m**2", positive=True),
             centre_of_mass=tuple(com) if len(com) == 2 else (float("nan"), float("nan"))))
         b.finish()
@@ -348,6 +372,38 @@ def _read_control(r: Reader) -> ControlModel | None:
     return ControlModel(tuple(speeds), tuple(pressures), kp, ki, kd, tau, vol, sup, poly)
 
 
+def _check_flexible_attachments(r: Reader, bodies: list[BodyModel], joints: list[JointModel], head_body: str,
+                                strip_bodies: list[StripBody], actuation: Actuation | None) -> None:
+    """Every joint (and strip seat) on a flexible body attaches at one of its interface points;
+    the actuated body stays rigid (the piston acts on its rotation coordinate)."""
+    for i, b in enumerate(bodies):
+        if b.flexible is None:
+            continue
+        if actuation is not None and actuation.body == b.name:
+            r.error(f"bodies[{i}].kind", f"'{b.name}' is the actuated body (its rotation carries the piston "
+                                         "torque): it must stay rigid")
+        attached = [(f"joints[{k}].point", j.point) for k, j in enumerate(joints) if b.name in j.bodies]
+        if b.name == head_body:
+            attached += [(f"head.strips[{k}].base_point", s.base_point) for k, s in enumerate(strip_bodies)]
+        for key, point in attached:
+            if point not in b.flexible.interfaces:
+                r.error(key, f"attaches flexible body '{b.name}' at point '{point}', which is not one of its "
+                             f"interfaces ({', '.join(b.flexible.interfaces) or 'none'}); list it under "
+                             f"bodies[{i}].flexible.interfaces")
+
+
+def flexible_bodies(model: MultibodyPantograph) -> list[str]:
+    return [b.name for b in model.bodies if b.flexible is not None]
+
+
+def refuse_flexible_in_2d(model: MultibodyPantograph) -> None:
+    """The planar builder cannot carry a flexible body: a :class:`ConfigError` naming the file and key."""
+    names = flexible_bodies(model)
+    if names:
+        i = next(k for k, b in enumerate(model.bodies) if b.flexible is not None)
+        raise ConfigError([Problem(model.file, f"bodies[{i}].kind", NEEDS_3D.format(bodies=", ".join(names)))])
+
+
 def read_multibody(data: dict, file: str) -> MultibodyPantograph:
     """Validate a ``type: multibody`` mapping; every problem is reported with its key path."""
     r = Reader(file, data)
@@ -361,7 +417,7 @@ def read_multibody(data: dict, file: str) -> MultibodyPantograph:
             rd.error(key, f"point '{value}' is not defined under 'points'")
 
     base_name, roof, exc = _read_base(r)
-    bodies = _read_bodies(r, base_name)
+    bodies = _read_bodies(r, base_name, points)
     body_names = [b.name for b in bodies]
     joints = _read_joints(r, set(body_names) | {base_name}, need_point, len(bodies))
     head_body, strip_bodies, horns = _read_head(r, file, body_names, need_point)
@@ -371,6 +427,7 @@ def read_multibody(data: dict, file: str) -> MultibodyPantograph:
     wh = r.quantity("nominal_working_height", "m", positive=True)
     a2, a1 = read_aerodynamic(r)
     r.finish()
+    _check_flexible_attachments(r, bodies, joints, head_body, strip_bodies, actuation)
     if actuation is not None and not np.isnan(actuation.working_range[0]) and \
             not actuation.working_range[0] <= wh <= actuation.working_range[1]:
         r.error("nominal_working_height", "must lie inside actuation.working_range")

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from .catenary import CatenaryModel, load_catenary
 from .fields import Provenance, Reader, load_yaml_file
+from .multibody import NEEDS_3D, flexible_bodies
 from .pantograph import PantographModel, load_pantograph
 from .registry import resolve
 from .solvers import ALIASES, SOLVERS, WIRE_MODELS
@@ -124,6 +125,9 @@ def _read_pantographs(r: Reader, file: str, catenary: CatenaryModel | None) -> l
                 model = load_pantograph(resolve(model_name, "pantograph", file, file, p.key_path("model")))
             except ConfigError as exc:
                 r.problems.extend(exc.problems)
+        flexible = flexible_bodies(model) if getattr(model, "type", "") == "multibody" else []
+        if flexible:   # the simulation runs the planar model
+            p.error("model", f"{model.file}: " + NEEDS_3D.format(bodies=", ".join(flexible)))
         if catenary is not None and start == start and not 0.0 <= start < catenary.length:
             p.error("start", f"{start:g} m is outside the line (0 to {catenary.length:g} m)")
         placements.append(PantographPlacement(pname, model, start))

@@ -18,7 +18,7 @@ import exudyn.itemInterface as eii
 import numpy as np
 from exudyn.utilities import CreateSymbolicUserFunction
 
-from ..config.multibody import BodyModel, MultibodyPantograph, StripBody
+from ..config.multibody import BodyModel, MultibodyPantograph, StripBody, refuse_flexible_in_2d
 from ..errors import PantocatError, SolverError
 from ..exudyn_settings import quiet_settings
 from . import bodies2d
@@ -79,7 +79,9 @@ class Built:
 def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_height: float,
                 rail_level: float = 0.0) -> Layout:
     """Solve the working configuration for strips at ``head_height`` (m, system frame); the rail
-    is at ``rail_level`` in that frame, the roof datum ``model.roof_height`` above the rail."""
+    is at ``rail_level`` in that frame, the roof datum ``model.roof_height`` above the rail.
+    A model with flexible bodies is refused (they need the 3D pantograph)."""
+    refuse_flexible_in_2d(model)
     link = Linkage(model)
     roof = rail_level + model.roof_height
     h = head_height - roof
