@@ -14,7 +14,9 @@ then the fixed-interface eigenmodes. Reduced K_r = Psi^T K Psi and M_r = Psi^T M
 interface i held, its six columns are dropped: all held gives the fixed-interface modes, none held
 the free-free modes (six rigid-body modes near 0 Hz first). The basis for Exudyn's floating-frame
 body (``ObjectFFRFreducedOrder``) is Psi without the first interface's six columns (what
-``excludeRigidBodyMotion=True`` gives).
+``excludeRigidBodyMotion=True`` gives); the mass integrals that body needs (``mPsiTildePsi``, ...)
+are computed at build time by Exudyn's ``ObjectFFRFreducedOrderInterface`` from the full mass
+matrix and kept in :attr:`ReducedModel.ffrf` (the full matrices are not stored).
 """
 from __future__ import annotations
 
@@ -28,8 +30,11 @@ from ..config.flexible import FlexibleBody
 from . import reduced_cache
 
 RIGID = 6            # columns per interface in the basis
+# what ObjectFFRFreducedOrder needs beyond the basis and the nodes (ObjectFFRFreducedOrderInterface names)
+FFRF_ARRAYS = ("massMatrixReduced", "stiffnessMatrixReduced", "inertiaLocal", "Mtt", "chiU", "mPsiTildePsi",
+               "mPsiTildePsiTilde", "mPhitTPsi", "mPhitTPsiTilde", "mXRefTildePsi", "mXRefTildePsiTilde", "trigList")
 _ARRAYS = ("nodes", "basis", "stiffness", "mass", "held_eigenvalues", "interface_nodes", "interface_offsets",
-           "counts", "build_time_s")
+           "counts", "build_time_s") + tuple(f"ffrf_{k}" for k in FFRF_ARRAYS)
 
 
 @dataclass
@@ -45,6 +50,7 @@ class ReducedModel:
     interface_nodes: list[np.ndarray]
     tets: int
     build_time_s: float             # time the build took when it was made
+    ffrf: dict                      # FFRF_ARRAYS: Exudyn's floating-frame terms of the basis without interface 0
     from_cache: bool = False
     load_time_s: float = 0.0
 
@@ -171,16 +177,27 @@ def build_reduced(flex: FlexibleBody, key: str = "") -> ReducedModel:
     psi = fem.modeBasis["matrix"]
     k_full, m_full = fem.GetStiffnessMatrix(sparse=True), fem.GetMassMatrix(sparse=True)
     k_r, m_r = psi.T @ (k_full @ psi), psi.T @ (m_full @ psi)
+    held = np.sort(np.asarray(fem.eigenValues, float))
+    fem.modeBasis = {"matrix": psi[:, RIGID:], "type": "HCBmodes"}   # the floating frame follows interface 0
+    ffrf = _ffrf_terms(fem)
     return ReducedModel(key=key, nodes=fem.GetNodePositionsAsArray(), basis=psi, stiffness=0.5 * (k_r + k_r.T),
-                        mass=0.5 * (m_r + m_r.T), held_eigenvalues=np.sort(np.asarray(fem.eigenValues, float)),
-                        interface_nodes=sets, tets=int(mesh.ne), build_time_s=time.perf_counter() - t0)
+                        mass=0.5 * (m_r + m_r.T), held_eigenvalues=held, interface_nodes=sets, tets=int(mesh.ne),
+                        build_time_s=time.perf_counter() - t0, ffrf=ffrf)
+
+
+def _ffrf_terms(fem) -> dict:
+    from exudyn.FEM import ObjectFFRFreducedOrderInterface
+
+    data = ObjectFFRFreducedOrderInterface(fem).GetDictionary()
+    return {k: np.asarray(data[k], int if k == "trigList" else float) for k in FFRF_ARRAYS}
 
 
 def _to_arrays(m: ReducedModel) -> dict[str, np.ndarray]:
     offsets = np.cumsum([0] + [len(s) for s in m.interface_nodes])
     return {"nodes": m.nodes, "basis": m.basis, "stiffness": m.stiffness, "mass": m.mass,
             "held_eigenvalues": m.held_eigenvalues, "interface_nodes": np.concatenate(m.interface_nodes),
-            "interface_offsets": offsets, "counts": np.array([m.tets]), "build_time_s": np.array(m.build_time_s)}
+            "interface_offsets": offsets, "counts": np.array([m.tets]), "build_time_s": np.array(m.build_time_s),
+            **{f"ffrf_{k}": v for k, v in m.ffrf.items()}}
 
 
 def _from_arrays(key: str, a: dict[str, np.ndarray], load_time: float) -> ReducedModel:
@@ -188,7 +205,8 @@ def _from_arrays(key: str, a: dict[str, np.ndarray], load_time: float) -> Reduce
     sets = [a["interface_nodes"][off[i]:off[i + 1]] for i in range(len(off) - 1)]
     return ReducedModel(key=key, nodes=a["nodes"], basis=a["basis"], stiffness=a["stiffness"], mass=a["mass"],
                         held_eigenvalues=a["held_eigenvalues"], interface_nodes=sets, tets=int(a["counts"][0]),
-                        build_time_s=float(a["build_time_s"]), from_cache=True, load_time_s=load_time)
+                        build_time_s=float(a["build_time_s"]), ffrf={k: a[f"ffrf_{k}"] for k in FFRF_ARRAYS},
+                        from_cache=True, load_time_s=load_time)
 
 
 def _consistent(m: ReducedModel, flex: FlexibleBody) -> bool:

@@ -2,7 +2,8 @@
 
 The key is the sha256 of a canonical JSON (sorted keys, ``repr`` floats) of the body's FE inputs
 (geometry, material, mesh size, modes, interface positions — ``FlexibleBody.fe_inputs()``) plus the
-versions of pantocat, Exudyn and NGSolve and the file format. A file is one ``.npz`` of plain arrays
+versions of pantocat, Exudyn and NGSolve, the file format and a hash of the builder's source
+(``reduced_body.py``: a changed pipeline rebuilds). A file is one ``.npz`` of plain arrays
 (no pickle), written to a temporary name and renamed, so a reader never sees half a file. A file
 that cannot be read, lacks an array or carries another key is rebuilt, never trusted.
 
@@ -19,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-FORMAT = 1
+FORMAT = 2   # 2: with the floating-frame terms
 
 
 def cache_dir() -> Path:
@@ -33,7 +34,9 @@ def versions() -> dict[str, str]:
 
     from .. import __version__
 
-    return {"pantocat": __version__, "exudyn": exudyn.__version__, "ngsolve": ngsolve.__version__}
+    builder = hashlib.sha256((Path(__file__).parent / "reduced_body.py").read_bytes()).hexdigest()
+    return {"pantocat": __version__, "exudyn": exudyn.__version__, "ngsolve": ngsolve.__version__,
+            "builder": builder}
 
 
 def cache_key(inputs: dict) -> str:
