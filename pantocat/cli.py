@@ -1,4 +1,4 @@
-"""Command line: ``pantocat static|run|validate|sweep|bench|frf|static-force|view``. User errors exit with code 2."""
+"""Command line: ``pantocat static|run|validate|sweep|bench|frf|static-force|modes|view``. User errors exit with code 2."""
 from __future__ import annotations
 
 import argparse
@@ -209,6 +209,22 @@ def cmd_static_force(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_modes(args: argparse.Namespace) -> int:
+    from .config.registry import resolve
+    from .studies.modes import modes_command
+
+    path = resolve(args.pantograph, "pantograph")
+    summary = modes_command(str(path), args.out)
+    for b in summary["bodies"]:
+        cached = "from the cache" if b["from_cache"] else f"built in {b['build_time_s']:.0f} s"
+        print(f"{b['name']}: {b['tetrahedra']} tetrahedra, {b['mass_kg']:.3f} kg ({cached}); bending free-free "
+              f"{', '.join(f'{f:.1f}' for f in b['free_free_bending_Hz'])} Hz, interfaces held "
+              f"{', '.join(f'{f:.1f}' for f in b['interfaces_held_bending_Hz'])} Hz")
+    print(f"pantograph modes: {summary['pantograph_modes']['reason']}")
+    print(f"wrote {', '.join(Path(f).name for f in summary['files'])} to {args.out}")
+    return 0
+
+
 def cmd_view(args: argparse.Namespace) -> int:
     from .config.registry import resolve
     from .config.simulation import load_simulation
@@ -263,6 +279,11 @@ def build_parser() -> argparse.ArgumentParser:
     sf.add_argument("--speed", help="train speed for the pressure set-point and aerodynamic force, e.g. '300 km/h' "
                                     "(default: at rest)")
     sf.set_defaults(func=cmd_static_force)
+
+    md = sub.add_parser("modes", help="reduced models of a pantograph's flexible bodies: their frequencies, mode shapes")
+    md.add_argument("pantograph", help="multibody pantograph YAML file with flexible bodies, or shipped name")
+    md.add_argument("--out", default="out/modes", help="output folder (default: out/modes)")
+    md.set_defaults(func=cmd_modes)
 
     w = sub.add_parser("view", help="play a run's solution.sol in Exudyn's viewer (needs a display)")
     w.add_argument("simulation", help="the simulation file the run was made with")

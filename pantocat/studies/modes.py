@@ -1,0 +1,97 @@
+"""``pantocat modes PANTOGRAPH.yaml --out DIR``: the reduced models of a pantograph's flexible bodies.
+
+Per flexible body: its reduced (Craig-Bampton) model's frequencies free-free (the six rigid-body
+modes left out) and with all its interfaces held, the bending frequencies among them, its mass, its
+mesh and how long the model took (built, or read from the cache). The pantograph's own modes at its
+working height need the 3D multibody assembly, which is not in this version: ``modes.json`` says so.
+Files: ``modes.json`` (written atomically) and ``mode_shapes.png`` (the first free-free mode shapes
+of each body: the centre line's lateral displacement, sampled from the mesh nodes).
+"""
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from ..config.flexible import FlexibleBody
+from ..config.multibody import MultibodyPantograph
+from ..config.pantograph import load_pantograph
+from ..errors import ConfigError, Problem
+from ..pantograph.reduced_body import RIGID, ReducedModel, reduced_model
+from ..post.output import save_figure, write_json
+
+SHOWN_MODES = 10       # frequencies listed per body and case
+PLOTTED_MODES = 4      # mode shapes drawn per body
+NOT_AVAILABLE = ("the pantograph's modes at its working height need the 3D multibody assembly (dimensions: 3), "
+                 "which is not in this version")
+
+
+def _check_model(model, path: str) -> MultibodyPantograph:
+    if not isinstance(model, MultibodyPantograph):
+        raise ConfigError([Problem(path, "type", f"modes need a multibody model with flexible bodies, got {model.type!r}")])
+    if not any(b.flexible is not None for b in model.bodies):
+        raise ConfigError([Problem(path, "bodies", "no body is 'kind: flexible': there is no reduced model to compute")])
+    return model
+
+
+def body_summary(name: str, flex: FlexibleBody, m: ReducedModel, wall_s: float) -> dict:
+    free = m.frequencies()[RIGID:RIGID + SHOWN_MODES]
+    held_all = tuple(range(m.n_interfaces))
+    return {
+        "name": name, "shape": flex.shape, "length_m": flex.length, "outer_diameter_mm": 1e3 * flex.outer_diameter,
+        "inner_diameter_mm": 1e3 * flex.inner_diameter, "mesh_size_mm": 1e3 * flex.mesh_size,
+        "interfaces": list(flex.interfaces), "interface_positions_m": list(flex.interface_positions),
+        "eigenmodes": flex.modes, "reduced_coordinates": int(m.basis.shape[1]),
+        "tetrahedra": m.tets, "nodes": int(len(m.nodes)),
+        "mass_kg": m.total_mass, "mass_geometry_kg": flex.mass,
+        "free_free_Hz": free.tolist(), "interfaces_held_Hz": m.frequencies(held_all)[:SHOWN_MODES].tolist(),
+        "free_free_bending_Hz": m.bending_frequencies((), count=3),
+        "interfaces_held_bending_Hz": m.bending_frequencies(held_all, count=3),
+        "from_cache": m.from_cache, "build_time_s": m.build_time_s, "wall_time_s": wall_s, "cache_key": m.key,
+    }
+
+
+def mode_shapes_figure(models: list[tuple[str, ReducedModel]]):
+    """The first free-free mode shapes of each body: centre-line lateral displacement against x."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(models), 1, figsize=(7.5, 2.6 * len(models)), squeeze=False)
+    for ax, (name, m) in zip(axes[:, 0], models):
+        freqs, vecs = m.eigen()
+        for k in range(RIGID, min(RIGID + PLOTTED_MODES, len(freqs))):
+            x, line = m.centre_line(vecs[:, k])
+            lateral = line[:, 1] if np.abs(line[:, 1]).max() >= np.abs(line[:, 2]).max() else line[:, 2]
+            scale = np.abs(line).max() or 1.0
+            ax.plot(x, lateral / scale, label=f"{freqs[k]:.1f} Hz")
+        ax.set_title(f"{name}: first free-free modes (centre line, lateral, normalised)", fontsize=9)
+        ax.set_xlabel("x along the body [m]")
+        ax.legend(fontsize=7, loc="upper right")
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+def modes_command(pantograph_path: str, out_dir: str,
+                  progress: Callable[[str], None] | None = None) -> dict:
+    """Reduced models of every flexible body (built once, then cached), ``modes.json`` and the figure."""
+    model = _check_model(load_pantograph(pantograph_path), str(pantograph_path))
+    say = progress or (lambda text: print(text, file=sys.stderr, flush=True))
+    bodies, built = [], []
+    for b in model.bodies:
+        if b.flexible is None:
+            continue
+        say(f"{b.name}: reduced model (a first build meshes and reduces: tens of seconds) ...")
+        t0 = time.perf_counter()
+        m = reduced_model(b.flexible)
+        bodies.append(body_summary(b.name, b.flexible, m, time.perf_counter() - t0))
+        built.append((b.name, m))
+    out = Path(out_dir)
+    summary = {"pantograph": model.name, "file": str(pantograph_path), "bodies": bodies,
+               "pantograph_modes": {"available": False, "reason": NOT_AVAILABLE},
+               "files": [str(out / "modes.json"), str(out / "mode_shapes.png")]}
+    save_figure(mode_shapes_figure(built), out / "mode_shapes.png")
+    write_json(out / "modes.json", summary)
+    return summary
