@@ -24,7 +24,7 @@ from ..pantograph.reduced_body import RIGID, ReducedModel, reduced_model
 from ..post.output import save_figure, write_json
 
 SHOWN_MODES = 10       # frequencies listed per body and case
-PLOTTED_MODES = 4      # mode shapes drawn per body
+PLOTTED_MODES = 3      # distinct mode shapes drawn per body (a round tube's two planes drawn once)
 NOT_AVAILABLE = ("the pantograph's modes at its working height need the 3D multibody assembly (dimensions: 3), "
                  "which is not in this version")
 
@@ -61,11 +61,17 @@ def mode_shapes_figure(models: list[tuple[str, ReducedModel]]):
     fig, axes = plt.subplots(len(models), 1, figsize=(7.5, 2.6 * len(models)), squeeze=False)
     for ax, (name, m) in zip(axes[:, 0], models):
         freqs, vecs = m.eigen()
-        for k in range(RIGID, min(RIGID + PLOTTED_MODES, len(freqs))):
+        drawn: list[float] = []
+        for k in range(RIGID, len(freqs)):
+            if len(drawn) == PLOTTED_MODES:
+                break
+            if drawn and freqs[k] < drawn[-1] * 1.01:
+                continue
             x, line = m.centre_line(vecs[:, k])
-            lateral = line[:, 1] if np.abs(line[:, 1]).max() >= np.abs(line[:, 2]).max() else line[:, 2]
+            plane = 1 if np.abs(line[:, 1]).max() >= np.abs(line[:, 2]).max() else 2
             scale = np.abs(line).max() or 1.0
-            ax.plot(x, lateral / scale, label=f"{freqs[k]:.1f} Hz")
+            ax.plot(x, line[:, plane] / scale, label=f"{freqs[k]:.1f} Hz ({'yz'[plane - 1]})")
+            drawn.append(float(freqs[k]))
         ax.set_title(f"{name}: first free-free modes (centre line, lateral, normalised)", fontsize=9)
         ax.set_xlabel("x along the body [m]")
         ax.legend(fontsize=7, loc="upper right")
@@ -83,7 +89,7 @@ def modes_command(pantograph_path: str, out_dir: str,
     for b in model.bodies:
         if b.flexible is None:
             continue
-        say(f"{b.name}: reduced model (a first build meshes and reduces: tens of seconds) ...")
+        say(f"{b.name}: reduced model (from the cache, or a first build: a minute or more) ...")
         t0 = time.perf_counter()
         m = reduced_model(b.flexible)
         bodies.append(body_summary(b.name, b.flexible, m, time.perf_counter() - t0))
