@@ -6,6 +6,10 @@ import subprocess
 import sys
 
 import pytest
+
+# finite-element builds (NGSolve meshes, Craig-Bampton reductions: about a minute each here): the
+# extended tier, run by CI beside the README's test command
+pytestmark = pytest.mark.extended
 import yaml
 
 from tests.conftest import MODELS, ROOT

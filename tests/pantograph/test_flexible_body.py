@@ -7,6 +7,10 @@ import exudyn as exu
 import numpy as np
 import pytest
 
+# finite-element builds (NGSolve meshes, Craig-Bampton reductions: about a minute each here): the
+# extended tier, run by CI beside the README's test command
+pytestmark = pytest.mark.extended
+
 from pantocat.config.flexible import FlexibleBody, Material
 from pantocat.exudyn_settings import quiet_settings
 from pantocat.pantograph import reduced_body

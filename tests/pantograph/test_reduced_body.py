@@ -10,6 +10,10 @@ import time
 import numpy as np
 import pytest
 
+# finite-element builds (NGSolve meshes, Craig-Bampton reductions: about a minute each here): the
+# extended tier, run by CI beside the README's test command
+pytestmark = pytest.mark.extended
+
 from pantocat.config.flexible import FlexibleBody, Material
 from pantocat.pantograph import reduced_body, reduced_cache
 from tests.pantograph import timoshenko

@@ -12,7 +12,7 @@ from pantocat.post.render import MARKER_RGB, Camera, Exaggeration, RenderOptions
 from .pictures import short_run
 
 STUDIES = {"lumped, Exudyn": "en50318-300kmh", "lumped, fast solver": "en50318-300kmh-fast",
-           "multibody, Exudyn": "en50318-300kmh-multibody"}
+           "multibody, Exudyn": "en50318-300kmh-multibody", "lumped, Exudyn, 3D": "en50318-300kmh-3d"}
 
 
 @pytest.fixture(scope="module", params=list(STUDIES))
