@@ -15,7 +15,7 @@ import numpy as np
 
 from ..config.catenary import CatenaryModel
 from .builder3d import CatenaryHandles3D, build_catenary_3d, inclined_dropper_lengths, lateral_layout
-from .cable3d import COORDINATES, Z
+from .cable3d import Z
 from .form_finding import initial_form
 from .geometry import line_geometry
 from .statics import HEIGHT_TOLERANCE, StaticSolution, form_find, hold_point_profile, messenger_profile
@@ -23,20 +23,10 @@ from .statics import HEIGHT_TOLERANCE, StaticSolution, form_find, hold_point_pro
 
 @dataclass
 class StaticSolution3D(StaticSolution):
-    """A 3D catenary in static equilibrium (the planar record; node states have six coordinates)."""
+    """A 3D catenary in static equilibrium (the planar record: its wires' cable element, the 3D one,
+    gives six coordinates per node state)."""
 
     handles: CatenaryHandles3D
-
-    def node_state(self) -> dict[int, np.ndarray]:
-        q = self.mbs.systemData.GetODE2Coordinates()
-        out = {}
-        for wire in (self.handles.contact_wire, self.handles.messenger_wire):
-            if wire is None:
-                continue
-            for n in wire.nodes:
-                i = self.mbs.GetNodeODE2Index(n)
-                out[n] = np.array(q[i:i + COORDINATES])
-        return out
 
     def wire_z(self, which: str = "contact_wire") -> np.ndarray:
         """Lateral position (m) of every node of a wire."""
