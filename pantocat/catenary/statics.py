@@ -158,15 +158,22 @@ class StaticSolution:
                                                   configuration=exu.ConfigurationType.Current)[self.handles.contact_wire.cable.Y])
 
 
-def find_static_equilibrium(model: CatenaryModel, element_length: float | None = None,
-                            max_iterations: int = 12, tolerance: float = HEIGHT_TOLERANCE,
-                            n_probes: int = 4) -> StaticSolution:
-    """Form-finding: dropper lengths and support preloads that put the CW at its design heights."""
+def design_start(model: CatenaryModel, element_length: float | None = None):
+    """(mesh, first form, CW and MW profiles) the form-finding starts from: the string statics of
+    the design, shared by the planar and the 3D line."""
     geo = line_geometry(model, element_length)
     form = initial_form(model, geo)
     cw = model.contact_wire
     cw_dy = hold_point_profile(geo, cw.mass_per_length * model.gravity, cw.tension)
     mw_dy = messenger_profile(model, geo, form) if model.has_messenger else None
+    return geo, form, cw_dy, mw_dy
+
+
+def find_static_equilibrium(model: CatenaryModel, element_length: float | None = None,
+                            max_iterations: int = 12, tolerance: float = HEIGHT_TOLERANCE,
+                            n_probes: int = 4) -> StaticSolution:
+    """Form-finding: dropper lengths and support preloads that put the CW at its design heights."""
+    geo, form, cw_dy, mw_dy = design_start(model, element_length)
 
     SC = exu.SystemContainer()
     mbs = SC.AddSystem()

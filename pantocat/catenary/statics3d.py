@@ -16,9 +16,7 @@ import numpy as np
 from ..config.catenary import CatenaryModel
 from .builder3d import CatenaryHandles3D, build_catenary_3d, inclined_dropper_lengths, lateral_layout
 from .cable3d import Z
-from .form_finding import initial_form
-from .geometry import line_geometry
-from .statics import HEIGHT_TOLERANCE, StaticSolution, form_find, hold_point_profile, messenger_profile
+from .statics import HEIGHT_TOLERANCE, StaticSolution, design_start, form_find
 
 
 @dataclass
@@ -62,11 +60,7 @@ def find_static_equilibrium_3d(model: CatenaryModel, element_length: float | Non
                                n_probes: int = 4) -> StaticSolution3D:
     """Form-finding of the 3D line: dropper lengths and support preloads that put the CW at its
     design heights, with the wires on their stagger."""
-    geo = line_geometry(model, element_length)
-    form = initial_form(model, geo)
-    cw = model.contact_wire
-    cw_dy = hold_point_profile(geo, cw.mass_per_length * model.gravity, cw.tension)
-    mw_dy = messenger_profile(model, geo, form) if model.has_messenger else None
+    geo, form, cw_dy, mw_dy = design_start(model, element_length)
 
     SC = exu.SystemContainer()
     mbs = SC.AddSystem()
