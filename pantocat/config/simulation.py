@@ -25,6 +25,7 @@ class PantographPlacement:
     model: PantographModel  # any registered kind (lumped, multibody)
     start: float           # m along the line at t = 0
     lateral: LateralInput = LateralInput()  # 3D only: offset and sway of the centre line
+    mean_force: float | None = None  # N: hold the run's mean contact force here (studies/trim.py)
 
 
 @dataclass(frozen=True)
@@ -127,6 +128,7 @@ def _read_pantographs(r: Reader, file: str, catenary: CatenaryModel | None) -> l
         model_name = p.string("model")
         start = p.quantity("start", "m", minimum=0.0)
         lateral = read_lateral_input(p)
+        mean_force = p.quantity("mean_force", "N", positive=True, default=None)
         p.finish()
         model = None
         if model_name:
@@ -139,7 +141,7 @@ def _read_pantographs(r: Reader, file: str, catenary: CatenaryModel | None) -> l
             p.error("model", f"{model.file}: " + NEEDS_3D.format(bodies=", ".join(flexible)))
         if catenary is not None and start == start and not 0.0 <= start < catenary.length:
             p.error("start", f"{start:g} m is outside the line (0 to {catenary.length:g} m)")
-        placements.append(PantographPlacement(pname, model, start, lateral))
+        placements.append(PantographPlacement(pname, model, start, lateral, mean_force))
     names = [pl.name for pl in placements]
     if len(set(names)) != len(names):
         r.error("pantographs", f"pantograph names must be unique, got {names}")

@@ -31,6 +31,8 @@ def summarize(result: RunResult) -> dict:
                 cfg.analysis.filter_hz).as_dict()} for s in strips]
         if cfg.dimensions == 3:
             entry["lateral"] = lateral_block(result, p.name)
+        if p.name in result.info.get("mean_force_hold", {}):
+            entry["mean_force_hold"] = result.info["mean_force_hold"][p.name]
         sig = result.signals.get(p.name, {})
         if sig:  # extremes of the recorded signals (head strokes, pressures): what study constraints check
             entry["signal_ranges"] = {k: [float(np.min(v)), float(np.max(v))] for k, v in sig.items() if len(v)}

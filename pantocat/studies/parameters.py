@@ -35,7 +35,7 @@ FIELD_UNITS = {
     "polytropic_index": "1", "supply_pressure": "Pa", "orifice": "m**3/(s*Pa)", "valve_closing_pressure": "Pa",
     "valve_leakage": "1", "working_zone": "m", "stroke": "m", "friction_force": "N", "friction_velocity": "m/s",
     "filter_hz": "Hz", "x_offset": "m", "height": "m", "tension": "N", "mass_per_length": "kg/m",
-    "mb_tolerance": "1", "mb_max_step": "s",
+    "mb_tolerance": "1", "mb_max_step": "s", "damper_raising": "N*m*s/rad", "damper_lowering": "N*m*s/rad",
 }
 CONTEXT_UNITS = {("contact", "friction"): "1"}
 SIGNED = {"x_offset"}   # may be negative

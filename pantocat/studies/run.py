@@ -13,6 +13,7 @@ from ..post.summary import summarize, write_run_outputs
 from ..solver import registry
 from ..solver.cost import check_cost
 from ..solver.result import RunResult
+from .trim import hold_mean_force
 
 
 def resolved_configuration(cfg: SimulationConfig) -> dict:
@@ -36,8 +37,9 @@ def resolved_configuration(cfg: SimulationConfig) -> dict:
 
 def simulate(cfg: SimulationConfig, progress: Callable[[float, float], None] | None = None,
              solution_file: str | Path | None = None, force: bool = False) -> RunResult:
-    """Run a simulation with the solver its configuration names (:mod:`pantocat.solver.registry`)."""
-    return registry.simulate(cfg, progress, solution_file, force=force)
+    """Run a simulation with the solver its configuration names (:mod:`pantocat.solver.registry`);
+    a pantograph with a ``mean_force`` is held there (:mod:`pantocat.studies.trim`, a few runs)."""
+    return hold_mean_force(cfg, lambda c: registry.simulate(c, progress, solution_file, force=force))
 
 
 def cached_summary(cfg: SimulationConfig, out: str | Path) -> dict | None:
@@ -67,14 +69,16 @@ def run_to_folder(cfg: SimulationConfig, out: str | Path,
     result = simulate(cfg, progress, solution, force=force)
     if solution is not None and result.solution_file is None:
         solution.unlink(missing_ok=True)  # the fast solver writes none: no stale file from an older run
-    return write_result_folder(result, out)
+    return write_result_folder(result, out, cfg)
 
 
-def write_result_folder(result: RunResult, out: str | Path) -> dict:
-    """Every result file of a finished simulation into ``out`` (summary.json last); returns the summary."""
+def write_result_folder(result: RunResult, out: str | Path, cfg: SimulationConfig | None = None) -> dict:
+    """Every result file of a finished simulation into ``out`` (summary.json last); returns the summary.
+    ``cfg``: the configuration as asked (a held mean force's run has another static uplift), which a
+    resumed study compares."""
     out = Path(out)
     summary = summarize(result)
-    write_json(out / "resolved_config.json", resolved_configuration(result.config))
+    write_json(out / "resolved_config.json", resolved_configuration(cfg or result.config))
     if result.config.output.files == "statistics":
         write_json(out / "summary.json", summary)  # written last: its presence means complete
         return summary

@@ -161,7 +161,7 @@ def run_sweep(sweep: Sweep, out: str | Path, progress: Callable[[int, float, flo
                      "wall_time_s": summary["wall_time_s"],
                      # stats also flat beside 'stats', as the first sweep.json had them
                      "pantographs": [{"name": p["name"], "stats": p["stats"], **p["stats"],
-                                      **({"signal_ranges": p["signal_ranges"]} if "signal_ranges" in p else {})}
+                                      **{k: p[k] for k in ("signal_ranges", "mean_force_hold") if k in p}}
                                      for p in summary["pantographs"]]})
     result = {"sweep": sweep.name, "parameter": sweep.parameter, "simulation": sweep.cases[0].file, "cases": rows}
     write_json(Path(out) / "sweep.json", result)

@@ -51,3 +51,11 @@ def test_speed_measurements_script_prints_its_results(tmp_path):
     assert {"step_ms_compiled_0", "step_ms_numpy_0", "multibody_fast_vs_ancf", "cost_exponent"} <= set(results)
     assert abs(results["multibody_fast_vs_ancf"]["mean_N"]["rel_diff"]) < 0.02
     assert results["spans_10_four_pantographs"]["peak_memory_MiB"] < 2048
+
+
+@pytest.mark.extended
+def test_optimise_throughput_script_runs_one_and_two_workers_with_the_same_designs(tmp_path):
+    out = run_script("optimise_throughput.py", "--out", str(tmp_path / "img"), cwd=tmp_path)
+    record = json.loads((tmp_path / "img" / "optimise-throughput.json").read_text())
+    assert [r["workers"] for r in record["runs"]] == [1, 2] and record["same_evaluations"], out
+    assert all(r["evaluations"] == 4 and r["wall_s"] > 0 for r in record["runs"])
