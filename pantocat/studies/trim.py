@@ -93,7 +93,7 @@ def hold_mean_force(cfg: SimulationConfig, run: Callable[[SimulationConfig], Run
                                  lambda n, s: _force_balance_slope(cfg, n, s))
     result = last[0]
     result.info["mean_force_hold"] = {
-        n: {"target_N": targets[n], "static_uplift_N": history[n][-1][0], "mean_N": history[n][-1][1],
+        n: {"target_N": targets[n], "static_uplift_N": float(history[n][-1][0]), "mean_N": history[n][-1][1],
             "within_tolerance": abs(history[n][-1][1] - targets[n]) <= TOLERANCE * targets[n],
-            "runs": [{"static_uplift_N": s, "mean_N": f} for s, f in history[n]]} for n in targets}
+            "runs": [{"static_uplift_N": float(s), "mean_N": f} for s, f in history[n]]} for n in targets}
     return result

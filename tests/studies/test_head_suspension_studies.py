@@ -32,7 +32,11 @@ def test_multibody_pantograph_on_mechanical_and_pneumatic_heads_short_stretch(tm
     assert Path(study.cases[0].file).stem == "head-suspension-multibody-300kmh"
     types = [c.config.pantographs[0].model.strip_bodies[0].suspension.type for c in study.cases_]
     assert types == ["mechanical", "pneumatic"]
-    quick = replace(study, cases_=tuple(replace(c, config=short(c.config, 15.0, (12.0, 24.0))) for c in study.cases_))
+    assert all(c.config.pantographs[0].mean_force == 157.0 for c in study.cases_)
+    # short and without the mean-force hold (its runs are tested in test_mean_force_hold.py)
+    unheld = [replace(c.config, pantographs=(replace(c.config.pantographs[0], mean_force=None),)) for c in study.cases_]
+    quick = replace(study, cases_=tuple(replace(c, config=short(u, 15.0, (12.0, 24.0)))
+                                        for c, u in zip(study.cases_, unheld)))
     result = run_sweep(quick, tmp_path / "out")
     mech, pneu = (c["pantographs"][0] for c in result["cases"])
     print("\nmechanical", mech["stats"], "\npneumatic", pneu["stats"], pneu["signal_ranges"]["front_head_stroke_m"])
