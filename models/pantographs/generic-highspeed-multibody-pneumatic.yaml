@@ -70,6 +70,7 @@ head:
       height: {value: 0.07 m, provenance: assumed, source: "spring-box height at mid stroke"}
       mass: {value: 1.8 kg, provenance: assumed, source: "typical carbon strip with aluminium carrier"}
       inertia: {value: 0.001 kg*m**2, provenance: assumed, source: "strip section ~0.07 m in the x-y plane"}
+      length: {value: 1.2 m, provenance: assumed, source: "working length up to the horns (their polylines start at z = +-0.6 m); high-speed strips 1.0-1.2 m"}   # 3D only
       suspension:
         type: pneumatic
         piston_area: {value: 10 cm**2, provenance: assumed, source: "effective area of the order quoted for head air springs (10 cm2, reference notes)"}
@@ -93,6 +94,7 @@ head:
       height: {value: 0.07 m, provenance: assumed, source: "spring-box height at mid stroke"}
       mass: {value: 1.8 kg, provenance: assumed, source: "typical carbon strip with aluminium carrier"}
       inertia: {value: 0.001 kg*m**2, provenance: assumed, source: "strip section ~0.07 m in the x-y plane"}
+      length: {value: 1.2 m, provenance: assumed, source: "working length up to the horns (their polylines start at z = +-0.6 m); high-speed strips 1.0-1.2 m"}   # 3D only
       suspension:
         type: pneumatic
         piston_area: {value: 10 cm**2, provenance: assumed, source: "effective area of the order quoted for head air springs (10 cm2, reference notes)"}

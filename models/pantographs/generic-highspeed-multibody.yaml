@@ -68,6 +68,7 @@ head:
       height: {value: 0.07 m, provenance: assumed, source: "spring-box height at mid stroke"}
       mass: {value: 1.8 kg, provenance: assumed, source: "typical carbon strip with aluminium carrier"}
       inertia: {value: 0.001 kg*m**2, provenance: assumed, source: "strip section ~0.07 m in the x-y plane"}
+      length: {value: 1.2 m, provenance: assumed, source: "working length up to the horns (their polylines start at z = +-0.6 m); high-speed strips 1.0-1.2 m"}   # 3D only
       suspension:
         stiffness: {value: 3500 N/m, provenance: assumed, source: "typical HS spring box, working zone"}
         damping: {value: 25 N*s/m, provenance: assumed, source: "spring-box friction as viscous, order of magnitude"}
@@ -79,13 +80,14 @@ head:
       height: {value: 0.07 m, provenance: assumed, source: "spring-box height at mid stroke"}
       mass: {value: 1.8 kg, provenance: assumed, source: "typical carbon strip with aluminium carrier"}
       inertia: {value: 0.001 kg*m**2, provenance: assumed, source: "strip section ~0.07 m in the x-y plane"}
+      length: {value: 1.2 m, provenance: assumed, source: "working length up to the horns (their polylines start at z = +-0.6 m); high-speed strips 1.0-1.2 m"}   # 3D only
       suspension:
         stiffness: {value: 3500 N/m, provenance: assumed, source: "typical HS spring box, working zone"}
         damping: {value: 25 N*s/m, provenance: assumed, source: "spring-box friction as viscous, order of magnitude"}
         travel_up: {value: 0.03 m, provenance: assumed, source: "typical +/-30 mm strip stroke"}
         travel_down: {value: 0.03 m, provenance: assumed, source: "typical +/-30 mm strip stroke"}
         stop_stiffness: {value: 1.0e5 N/m, provenance: assumed, source: "rubber stop, order of magnitude"}
-  horns:    # geometry only (drawing, later the 3D horn-guidance study): polylines [x, y, z lateral] on the bow
+  horns:    # polylines [x, y, z lateral] on the bow: drawn in 2D and 3D; in 3D also contact geometry (bow 2.0 m across the tips, 0.30 m fall, taken straight)
     - [[-0.3523 m, 1.60 m, 0.60 m], [-0.3523 m, 1.57 m, 0.80 m], [-0.3523 m, 1.45 m, 0.95 m], [-0.3523 m, 1.30 m, 1.00 m]]
     - [[-0.3523 m, 1.60 m, -0.60 m], [-0.3523 m, 1.57 m, -0.80 m], [-0.3523 m, 1.45 m, -0.95 m], [-0.3523 m, 1.30 m, -1.00 m]]
 actuation:

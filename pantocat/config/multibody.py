@@ -16,7 +16,7 @@ from ..errors import ConfigError, Problem
 from .fields import Provenance, Reader
 from .head_suspension import MechanicalHead, PneumaticHead, read_head_suspension
 from .flexible import FlexibleBody, read_flexible
-from .pantograph_base import StripModel, read_aerodynamic
+from .pantograph_base import HornModel, StripModel, read_aerodynamic
 
 # "flexible": a Craig-Bampton body (config/flexible.py); it needs the 3D pantograph to be built
 BODY_KINDS = ("rigid", "flexible")
@@ -57,6 +57,8 @@ class StripBody:
     mass: float              # kg
     inertia: float           # kg m^2
     suspension: MechanicalHead | PneumaticHead
+    length: float | None = None   # m, working length across the track (3D only; None: not given)
+    crown: float = 0.0            # m, 3D profile: the strip ends lie this much below its centre
 
 
 @dataclass(frozen=True)
@@ -135,7 +137,17 @@ class MultibodyPantograph:
         pts = self.point_map
         xs = [pts[s.base_point][0] for s in self.strip_bodies]
         centre = float(np.mean(xs))
-        return tuple(StripModel(s.name, float(x - centre)) for s, x in zip(self.strip_bodies, xs))
+        return tuple(StripModel(s.name, float(x - centre), s.length, s.crown) for s, x in zip(self.strip_bodies, xs))
+
+    @property
+    def horn_profile(self) -> HornModel | None:
+        """The horns as contact geometry (3D): the bow across the horn tips (2 max |z|) and the fall
+        from each horn's inner end (at the strip end) to its tip, the drawn polyline taken straight."""
+        if not self.horns:
+            return None
+        ends = [(min(h, key=lambda p: abs(p[2])), max(h, key=lambda p: abs(p[2]))) for h in self.horns]
+        width = 2.0 * max(abs(tip[2]) for _, tip in ends)
+        return HornModel(width, float(np.mean([inner[1] - tip[1] for inner, tip in ends])))
 
     def aerodynamic_force(self, speed: float) -> float:
         """Aerodynamic uplift (N) on the bow at a train speed in m/s."""
@@ -283,7 +295,9 @@ def _read_head(r: Reader, file: str, body_names: list[str], need_point) -> tuple
             height=s.parameter("height", "m", positive=True),
             mass=s.parameter("mass", "kg", positive=True),
             inertia=s.parameter("inertia", "kg*m**2", positive=True),
-            suspension=_read_suspension(s.section("suspension")))
+            suspension=_read_suspension(s.section("suspension")),
+            length=s.parameter("length", "m", default=None, positive=True),
+            crown=s.parameter("crown", "m", default=0.0, minimum=0.0))
         need_point(s, "base_point", sb.base_point)
         s.finish()
         strip_bodies.append(sb)

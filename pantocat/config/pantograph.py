@@ -46,6 +46,11 @@ class LumpedPantograph:
     horns: HornModel | None = None  # 3D only
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
+    @property
+    def horn_profile(self) -> HornModel | None:
+        """The horns as contact geometry (3D), as for every kind (``PantographModel``)."""
+        return self.horns
+
     def aerodynamic_force(self, speed: float) -> float:
         """Aerodynamic uplift (N) at a train speed in m/s."""
         return self.aero_v2 * speed ** 2 + self.aero_v1 * speed

@@ -25,6 +25,10 @@ class PantographModel(Protocol):
 
     def aerodynamic_force(self, speed: float) -> float: ...
 
+    @property
+    def horn_profile(self) -> "HornModel | None":
+        """The horns as contact geometry of a 3D head (None: the bow ends with the strips)."""
+
 
 @dataclass(frozen=True)
 class StripModel:

@@ -114,13 +114,10 @@ def check_dimensions(r: Reader, dimensions: int, catenary, placements, solver) -
         m = pl.model
         if m is None:
             continue
-        if m.type != "lumped":
-            r.error(f"pantographs[{i}].model", f"dimensions: 3 supports lumped pantographs; multibody in 3D is not "
-                                               f"built yet (pantograph '{pl.name}' is '{m.type}'; use dimensions: 2)")
-            continue
+        where = "head.strips" if m.type == "multibody" else "strips"   # the strips' key in the model file
         for j, s in enumerate(m.strips):
             if s.length is None:
-                r.problems.append(Problem(m.file, f"strips[{j}].length",
+                r.problems.append(Problem(m.file, f"{where}[{j}].length",
                                           f"dimensions: 3 needs the working length of strip '{s.name}', e.g. "
                                           "length: {value: '1.1 m', provenance: assumed, source: '...'} (a high-speed "
                                           "bow: 1.0-1.2 m)"))

@@ -21,7 +21,7 @@ from .multibody import MultibodyHandles
 class PantographKind:
     """What the solvers need of a model kind."""
 
-    # (mbs, model, *, name, x0, speed, head_height, keep, rail_level) -> PantographHandles
+    # (mbs, model, *, name, x0, speed, head_height, keep, rail_level, dimensions) -> PantographHandles
     build: Callable[..., PantographHandles]
     # (model, speed m/s) -> N: the mean contact force the pantograph holds at that speed (force balance)
     mean_contact_force: Callable[[PantographModel, float], float]
@@ -50,12 +50,14 @@ def mean_contact_force(model: PantographModel, speed: float) -> float:
 
 
 def build_pantograph(mbs: exu.MainSystem, model: PantographModel, *, name: str, x0: float, speed: float,
-                     head_height: float, keep: list, rail_level: float = 0.0) -> PantographHandles:
+                     head_height: float, keep: list, rail_level: float = 0.0, dimensions: int = 2) -> PantographHandles:
     """Add a pantograph of any registered kind to ``mbs``, strips at ``head_height`` in static
     equilibrium under its mean contact force. ``rail_level``: y of the rail (m; the contact wire's
-    support level is y = 0), which fixes the working height of a multibody linkage."""
+    support level is y = 0), which fixes the working height of a multibody linkage.
+    ``dimensions``: the simulation's (a multibody linkage is built of planar or 3D bodies; a
+    lumped chain moves vertically in both)."""
     return kind_of(model).build(mbs, model, name=name, x0=x0, speed=speed, head_height=head_height, keep=keep,
-                                rail_level=rail_level)
+                                rail_level=rail_level, dimensions=dimensions)
 
 
 __all__ = ["KINDS", "MultibodyHandles", "PantographHandles", "PantographKind", "StripHandles", "build_pantograph",

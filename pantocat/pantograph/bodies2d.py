@@ -20,6 +20,7 @@ from .linkage import GRAVITY
 
 X, Y, ROTATION = 0, 1, 2
 COORDINATES = 3  # per planar rigid-body node
+RIGID_JOINT_MARKERS = False   # pins and bushings join position markers
 _HIDDEN = {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
 _AT_REST = [0.0, 0.0, 0.0]
 
@@ -43,7 +44,8 @@ def rigid_markers(mbs: exu.MainSystem, obj: int, c0: np.ndarray) -> Callable[[np
     return marker
 
 
-def _add_weight(mbs: exu.MainSystem, obj: int) -> None:
+def add_weight(mbs: exu.MainSystem, obj: int) -> None:
+    """The body's weight (along -y), for any body kind."""
     mbs.AddLoad(eii.LoadMassProportional(markerNumber=mbs.AddMarker(eii.MarkerBodyMass(bodyNumber=obj)),
                                          loadVector=[0.0, -GRAVITY, 0.0]))
 
@@ -56,7 +58,7 @@ def rigid_body(mbs: exu.MainSystem, mass: float, inertia: float, reference: np.n
                                            initialVelocities=list(_AT_REST)))
     obj = mbs.AddObject(eii.ObjectRigidBody2D(nodeNumber=node, mass=mass, inertia=inertia,
                                               visualization=eii.VObjectRigidBody2D(graphicsData=graphics)))
-    _add_weight(mbs, obj)
+    add_weight(mbs, obj)
     return BodyItems(node, obj, [node], rigid_markers(mbs, obj, np.asarray(centre_of_mass, float)))
 
 
@@ -75,11 +77,12 @@ def held_frame(mbs: exu.MainSystem, reference: np.ndarray, initial: np.ndarray, 
     return BodyItems(node, obj, [node], rigid_markers(mbs, obj, np.zeros(2)))
 
 
-def revolute(mbs: exu.MainSystem, markers: list[int]) -> int:
+def revolute(mbs: exu.MainSystem, markers: list[int], tree: bool = True) -> int:
+    """A pin (``tree``: whether it is a spanning-tree edge, which only a 3D linkage needs)."""
     return mbs.AddObject(eii.ObjectJointRevolute2D(markerNumbers=markers, visualization=_HIDDEN))
 
 
-def bushing(mbs: exu.MainSystem, markers: list[int], stiffness: float, damping: float) -> int:
+def bushing(mbs: exu.MainSystem, markers: list[int], stiffness: float, damping: float, tree: bool = True) -> int:
     """A stiff radial spring-damper where real pantographs have rubber eyes."""
     return mbs.AddObject(eii.ObjectConnectorCartesianSpringDamper(
         markerNumbers=markers, stiffness=[stiffness, stiffness, 0.0], damping=[damping, damping, 0.0],
@@ -91,15 +94,16 @@ def coordinate_marker(mbs: exu.MainSystem, node: int, coordinate: int) -> int:
 
 
 def sliding_strip(mbs: exu.MainSystem, position: np.ndarray, rotation: float, initial: np.ndarray, mass: float,
-                  inertia: float, bow_marker: Callable[[], int]) -> tuple[int, int]:
+                  inertia: float, bow_marker: Callable[[], int], length: float | None = None) -> tuple[int, int]:
     """A contact strip: a rigid body sliding along the bow's vertical axis (prismatic joint on the
-    rigid marker ``bow_marker()`` of the bow); returns (node, body)."""
+    rigid marker ``bow_marker()`` of the bow); returns (node, body). ``length`` (across the track)
+    is drawn by the 3D strip only."""
     node = mbs.AddNode(eii.NodeRigidBody2D(referenceCoordinates=[float(position[0]), float(position[1]), rotation],
                                            initialCoordinates=list(initial), initialVelocities=list(_AT_REST)))
     drawing = [exu.graphics.Brick(centerPoint=[0.0, -0.01, 0.0], size=[0.06, 0.02, 0.05], color=exu.graphics.color.grey)]
     obj = mbs.AddObject(eii.ObjectRigidBody2D(nodeNumber=node, mass=mass, inertia=inertia,
                                               visualization=eii.VObjectRigidBody2D(graphicsData=drawing)))
-    _add_weight(mbs, obj)
+    add_weight(mbs, obj)
     on_bow = bow_marker()
     on_strip = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=obj, localPosition=[0.0, 0.0, 0.0]))
     mbs.AddObject(eii.ObjectJointPrismatic2D(markerNumbers=[on_bow, on_strip], axisMarker0=[0.0, 1.0, 0.0],

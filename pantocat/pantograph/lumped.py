@@ -89,10 +89,10 @@ def static_deflections(model: LumpedPantograph, contact_force: float, speed: flo
 
 
 def build_lumped(mbs: exu.MainSystem, model: LumpedPantograph, *, name: str, x0: float, speed: float,
-                 head_height: float, keep: list, rail_level: float = 0.0) -> PantographHandles:
+                 head_height: float, keep: list, rail_level: float = 0.0, dimensions: int = 2) -> PantographHandles:
     """Add the chain to ``mbs`` in static equilibrium under the mean contact force, the head at
-    ``head_height`` (m). Masses move on vertical 1D coordinates; a chain has no working height, so
-    ``rail_level`` does not matter."""
+    ``head_height`` (m). Masses move on vertical 1D coordinates, in 2D and 3D alike (``dimensions``
+    does not matter); a chain has no working height, so ``rail_level`` does not matter."""
     mean = mean_contact_force(model, speed)
     dy = static_deflections(model, mean, speed)
     ground = mbs.AddNode(eii.NodePointGround(visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))

@@ -21,7 +21,7 @@ from exudyn.utilities import CreateSymbolicUserFunction
 from ..config.multibody import BodyModel, MultibodyPantograph, StripBody, refuse_flexible_in_2d
 from ..errors import PantocatError, SolverError
 from ..exudyn_settings import quiet_settings
-from . import bodies2d
+from . import bodies2d, bodies3d
 from .base import PantographHandles, StripHandles
 from .bodies2d import BodyItems
 from .cam import CamProfile, design_cam, static_contact_force
@@ -58,6 +58,12 @@ class Layout:
     contact_force: float        # N total, virtual-work estimate at this height and pressure (+ aero)
     aero: float                 # N on the bow
     cam: CamProfile
+    dimensions: int = 2         # 2: planar bodies (bodies2d); 3: 3D bodies (bodies3d)
+
+    @property
+    def bodies(self):
+        """The module that creates this linkage's nodes, bodies and joints."""
+        return bodies3d if self.dimensions == 3 else bodies2d
 
 
 @dataclass
@@ -79,10 +85,11 @@ class Built:
 
 
 def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_height: float,
-                rail_level: float = 0.0) -> Layout:
+                rail_level: float = 0.0, dimensions: int = 2) -> Layout:
     """Solve the working configuration for strips at ``head_height`` (m, system frame); the rail
     is at ``rail_level`` in that frame, the roof datum ``model.roof_height`` above the rail.
-    A model with flexible bodies is refused (they need the 3D pantograph)."""
+    ``dimensions``: planar (2) or 3D (3) bodies. A model with flexible bodies is refused (no
+    flexible body builder in the linkage yet)."""
     refuse_flexible_in_2d(model)
     link = Linkage(model)
     roof = rail_level + model.roof_height
@@ -103,7 +110,7 @@ def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_hei
     cam = design_cam(model)
     aero = model.aerodynamic_force(speed)
     force = link.contact_force_for_torque(phi, pressure * model.actuation.piston_area * cam.lever(phi)) + aero
-    return Layout(model, q, phi, shift, head_height, pressure, force, aero, cam)
+    return Layout(model, q, phi, shift, head_height, pressure, force, aero, cam, dimensions)
 
 
 # -- force laws (symbolic: compiled, evaluated in the Newton loop at no Python cost) -------------
@@ -139,9 +146,10 @@ def _base_motion(amplitude: float, frequency: float):
 
 # -- bodies ---------------------------------------------------------------------------------
 def _rigid_body(mbs: exu.MainSystem, body: BodyModel, ref: np.ndarray, init: Callable[[int], np.ndarray],
-                graphics: list) -> BodyItems:
-    return bodies2d.rigid_body(mbs, body.mass, body.inertia, ref, init(bodies2d.COORDINATES),
-                               np.array(body.centre_of_mass), graphics)
+                graphics: list, kind=bodies2d) -> BodyItems:
+    """A rigid body of the linkage, planar or 3D (``kind``: the bodies module of the layout)."""
+    return kind.rigid_body(mbs, body.mass, body.inertia, ref, init(kind.COORDINATES), np.array(body.centre_of_mass),
+                           graphics)
 
 
 def _body_graphics(model: MultibodyPantograph, body: str, c0: np.ndarray) -> list:
@@ -164,6 +172,24 @@ def _body_graphics(model: MultibodyPantograph, body: str, c0: np.ndarray) -> lis
 _BODY_BUILDERS = {"rigid": _rigid_body}
 
 
+def tree_joints(model: MultibodyPantograph) -> set[str]:
+    """Names of the joints of a spanning tree from the base, pins first (a body reached only by
+    bushings hangs on one of them): in 3D these hold each body in the plane once, the others
+    close loops in the plane only (pantograph/bodies3d.py)."""
+    reached, tree = {model.base_name}, set()
+    for kinds in (("revolute",), ("revolute", "bushing")):
+        grown = True
+        while grown:
+            grown = False
+            for j in model.joints:
+                a, b = j.bodies
+                if j.type in kinds and (a in reached) != (b in reached):
+                    reached |= {a, b}
+                    tree.add(j.name)
+                    grown = True
+    return tree
+
+
 class _Assembly:
     """Adds the pantograph's items to ``mbs`` step by step (base, bodies, joints, actuation, strips,
     aerodynamic load), in the order that numbers them; ``initial`` are node coordinates
@@ -172,6 +198,7 @@ class _Assembly:
     def __init__(self, mbs: exu.MainSystem, layout: Layout, keep: list, initial: list | None,
                  quasi_static: bool = False):
         self.mbs, self.layout, self.keep, self.m = mbs, layout, keep, layout.model
+        self.b = layout.bodies    # bodies2d or bodies3d
         self.quasi_static = quasi_static  # pneumatic head suspensions at their supply pressure (a static solve)
         self.link = Linkage(self.m)
         self.pts = self.link.points
@@ -197,32 +224,34 @@ class _Assembly:
         gnode = mbs.AddNode(eii.NodePointGround(visualization=_HIDDEN))
         out.ground_coordinate = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=gnode, coordinate=0))
         base_ref = np.array([self.layout.shift[0], self.layout.shift[1], 0.0])
-        initial = self.init(bodies2d.COORDINATES)
+        initial = self.init(self.b.COORDINATES)
         motion = 0
         if m.excitation.active:
             motion = CreateSymbolicUserFunction(mbs, _base_motion(m.excitation.amplitude, m.excitation.frequency),
                                                 'offsetUserFunction', itemTypeName='ObjectConnectorCoordinate')
             self.keep.append(motion)
-        self._register(m.base_name, bodies2d.held_frame(mbs, base_ref, initial, out.ground_coordinate, motion))
+        self._register(m.base_name, self.b.held_frame(mbs, base_ref, initial, out.ground_coordinate, motion))
 
     def bodies(self) -> None:
         for i, b in enumerate(self.m.bodies):
             graphics = _body_graphics(self.m, b.name, np.array(b.centre_of_mass))
-            self._register(b.name, _BODY_BUILDERS[b.kind](self.mbs, b, self.layout.pose_q[i], self.init, graphics))
+            self._register(b.name, _BODY_BUILDERS[b.kind](self.mbs, b, self.layout.pose_q[i], self.init, graphics,
+                                                          self.b))
 
     def joints(self) -> None:
+        tree = tree_joints(self.m)
         for j in self.m.joints:
-            mk = [self.marker(b, self.pts[j.point]) for b in j.bodies]
+            mk = [self.marker(b, self.pts[j.point], self.b.RIGID_JOINT_MARKERS) for b in j.bodies]
             if j.type == "revolute":
-                bodies2d.revolute(self.mbs, mk)
+                self.b.revolute(self.mbs, mk, j.name in tree)
             else:
-                self.out.bushings.append(bodies2d.bushing(self.mbs, mk, j.stiffness, j.damping))
+                self.out.bushings.append(self.b.bushing(self.mbs, mk, j.stiffness, j.damping, j.name in tree))
 
     def actuation(self) -> None:
         """Piston torque through the cam and the base damper on the lower arm's rotation; its sensor."""
         mbs, m, out, layout = self.mbs, self.m, self.out, self.layout
         arm = out.body_nodes[m.actuation.body]
-        arm_rot = bodies2d.coordinate_marker(mbs, arm, bodies2d.ROTATION)
+        arm_rot = self.b.coordinate_marker(mbs, arm, self.b.ROTATION)
         piston_fn = CreateSymbolicUserFunction(mbs, _piston_law(layout.cam, layout.phi), 'springForceUserFunction',
                                                itemTypeName='ObjectConnectorCoordinateSpringDamper')
         damper_fn = CreateSymbolicUserFunction(mbs, _damper_law(m.actuation.damper_raising,
@@ -249,13 +278,14 @@ class _Assembly:
             base_pt = self.link.body_point(layout.pose_q - np.r_[layout.shift, 0.0], m.head_body,
                                            self.pts[s.base_point]) + layout.shift
             along = (layout.head_height - base_pt[1]) / axis[1]
-            node, obj = bodies2d.sliding_strip(mbs, base_pt + along * axis, bow_rot, self.init(bodies2d.COORDINATES),
-                                               s.mass, s.inertia,
-                                               lambda s=s: self.marker(m.head_body, self.pts[s.base_point], rigid=True))
+            node, obj = self.b.sliding_strip(mbs, base_pt + along * axis, bow_rot, self.init(self.b.COORDINATES),
+                                             s.mass, s.inertia,
+                                             lambda s=s: self.marker(m.head_body, self.pts[s.base_point], rigid=True),
+                                             length=s.length)
             out.nodes.append(node)
             self._suspension(s, obj, along)
             out.strip_nodes.append(node)
-            out.strip_markers.append(bodies2d.coordinate_marker(mbs, node, bodies2d.Y))
+            out.strip_markers.append(self.b.coordinate_marker(mbs, node, self.b.Y))
 
     def _suspension(self, s: StripBody, strip_obj: int, along: float) -> None:
         """The head suspension under one strip (spring box or pneumatic cylinder,
@@ -272,7 +302,7 @@ class _Assembly:
             return dist - along, float(d @ v) / dist
 
         head = add_head_suspension(
-            mbs, s.suspension, (self.marker(m.head_body, self.pts[s.base_point]), bodies2d.centre_marker(mbs, strip_obj)),
+            mbs, s.suspension, (self.marker(m.head_body, self.pts[s.base_point]), self.b.centre_marker(mbs, strip_obj)),
             relative=relative, static_force=preload, keep=self.keep, kind="spring", reference_length=float(along),
             quasi_static=self.quasi_static)
         con["i"] = head.connector
@@ -340,17 +370,19 @@ def solve_static_state(layout: Layout) -> StaticState:
 
 # -- the builder ----------------------------------------------------------------------------
 def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: str, x0: float, speed: float,
-                    head_height: float, keep: list, rail_level: float = 0.0) -> MultibodyHandles:
+                    head_height: float, keep: list, rail_level: float = 0.0, dimensions: int = 2) -> MultibodyHandles:
     """Add the multibody pantograph to ``mbs`` in static equilibrium with its strips at
     ``head_height`` (m) and the pressure at the set-point for ``speed`` (m/s). The linkage's working
     height is ``head_height - rail_level - model.roof_height``: pass ``rail_level`` (y of the rail
     in the system frame) when the frame's origin is not the rail, e.g. -5.3 m for a contact wire
-    at y = 0 that hangs 5.3 m above the rail.
+    at y = 0 that hangs 5.3 m above the rail. ``dimensions``: planar bodies (2, bodies2d) or 3D
+    bodies (3, bodies3d: the same linkage, strips of real length, the viewer shows it in 3D).
 
     Each strip is a rigid body whose node coordinate 1 is its vertical displacement; the contact
     force goes on ``StripHandles.marker`` (a LoadCoordinate). ``handles.pre_step`` holds the
     pressure controller: call it once per step (or :func:`install_pre_step` for a plain run)."""
-    layout = plan_layout(model, x0=x0, speed=speed, head_height=head_height, rail_level=rail_level)
+    layout = plan_layout(model, x0=x0, speed=speed, head_height=head_height, rail_level=rail_level,
+                         dimensions=dimensions)
     static = solve_static_state(layout)
     built = _add_pantograph(mbs, layout, keep, static.coordinates)
 
@@ -363,9 +395,10 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
                                     stroke=layout.cam.stroke(layout.phi))
     cam, phi_ref = layout.cam, layout.phi
     sensor, piston, aero_load = built.sensor_arm, built.piston, built.aero_load
+    rotation = layout.bodies.ROTATION
 
     def arm_rotation(mbs_: exu.MainSystem) -> float:
-        return phi_ref + float(mbs_.GetSensorValues(sensor)[2])
+        return phi_ref + float(mbs_.GetSensorValues(sensor)[rotation])
 
     def pressure_control(mbs_: exu.MainSystem, t: float) -> None:
         force = controller.step(t, cam.stroke(arm_rotation(mbs_)))

@@ -73,15 +73,16 @@ def _add_pantographs(mbs: exu.MainSystem, cfg: SimulationConfig, static: StaticS
     pantos, strips = [], []
     z_cw = static.wire_z("contact_wire")
     for p, head in zip(cfg.pantographs, start.head_heights):
-        profiles = [HeadProfile.of(s, p.model.horns) for s in p.model.strips]
+        profiles = [HeadProfile.of(s, p.model.horn_profile) for s in p.model.strips]
         # a crowned strip touches below its centre: raise the head by the profile where the wire runs
         u0 = [float(np.interp(p.start + s.x_offset, static.geometry.node_x, z_cw)) - p.lateral.at(0.0)
               for s in p.model.strips]
         head -= float(np.mean([pr.surface(u)[0] for pr, u in zip(profiles, u0)]))
         ph = build_pantograph(mbs, p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=head, keep=keep,
-                              rail_level=-cfg.catenary.contact_wire_height)
+                              rail_level=-cfg.catenary.contact_wire_height, dimensions=3)
         pantos.append(ph)
-        _draw_head(mbs, ph, profiles)
+        if p.model.type == "lumped":  # a multibody head draws its own 3D strips and horns
+            _draw_head(mbs, ph, profiles)
         for sh, prof in zip(ph.strips, profiles):
             pos = (lambda x0: lambda t: x0 + cfg.speed * t)(p.start + sh.x_offset)
             mc = MovingContact3D(mbs, cfg.contact, cat.contact_wire, sh, prof, pos, p.lateral, f"{p.name}/{sh.name}")

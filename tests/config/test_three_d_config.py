@@ -94,16 +94,19 @@ def test_bad_dimensions_and_3d_refusals(tmp_path):
     assert "dimensions: 3 runs with solver mode 'monolithic' only; mode 'fast'" in msg
 
 
-def test_multibody_in_3d_is_refused_clearly(tmp_path):
-    d = yaml.safe_load((STUDIES / "en50318-300kmh-multibody.yaml").read_text())
-    d["dimensions"] = 3
+def test_multibody_strip_without_length_in_3d_is_refused(tmp_path):
+    d = yaml.safe_load((STUDIES / "en50318-300kmh-multibody-3d.yaml").read_text())
     d["catenary"] = str(MODELS / "catenaries" / "en50318-2002.yaml")
-    d["pantographs"][0]["model"] = str(MODELS / "pantographs" / "generic-highspeed-multibody.yaml")
+    p = yaml.safe_load((MODELS / "pantographs" / "generic-highspeed-multibody.yaml").read_text())
+    p["head"]["strips"][1].pop("length")
+    (tmp_path / "mb-panto.yaml").write_text(yaml.safe_dump(p))
+    d["pantographs"][0]["model"] = str(tmp_path / "mb-panto.yaml")
     f = tmp_path / "mb.yaml"
     f.write_text(yaml.safe_dump(d))
     with pytest.raises(ConfigError) as exc:
         load_simulation(f)
-    assert "pantographs[0].model: dimensions: 3 supports lumped pantographs; multibody in 3D is not built yet" in str(exc.value)
+    assert "mb-panto.yaml: head.strips[1].length: dimensions: 3 needs the working length of strip 'rear'" in str(exc.value)
+    assert load_simulation(STUDIES / "en50318-300kmh-multibody-3d.yaml").dimensions == 3
 
 
 def test_lateral_input_of_a_pantograph(tmp_path):

@@ -1,0 +1,17 @@
+# The generic high-speed multibody pantograph on the EN 50318 reference line at 300 km/h in 3D: the
+# same files as en50318-300kmh-multibody.yaml, with the catenary's stagger (+-0.2 m zig-zag), the
+# strips' working length and the horns of the pantograph file, the linkage of 3D rigid bodies
+# (pantograph/bodies3d.py). Compared with the planar run in docs/multibody-pantograph.md.
+name: EN 50318 line, multibody pantograph, 300 km/h, 3D
+dimensions: 3
+catenary: ../models/catenaries/en50318-2002.yaml
+pantographs:
+  - {name: multibody, model: ../models/pantographs/generic-highspeed-multibody.yaml, start: 10 m}
+speed: 300 km/h
+contact:
+  stiffness: {value: 50 kN/m, provenance: assumed, source: "penalty stiffness commonly used (EN 50318 secondary)"}
+solver:
+  time_step: 1 ms
+  spectral_radius: 0.5
+analysis:
+  filter: 20 Hz

@@ -1,0 +1,102 @@
+"""The multibody pantograph in 3D (pantograph/bodies3d.py): the same linkage of 3D rigid bodies
+against the planar one it generalises (statics, a run with zero stagger), its strips following the
+zig-zag, and the viewer's 3D drawing."""
+from dataclasses import replace
+
+import exudyn as exu
+import numpy as np
+import pytest
+
+from pantocat.config.catenary import LateralLayout
+from pantocat.config.pantograph import load_pantograph
+from pantocat.config.simulation import load_simulation
+from pantocat.pantograph import build_pantograph
+from pantocat.pantograph.head3d import ON_STRIP
+from pantocat.pantograph.multibody import tree_joints
+from pantocat.solver.registry import simulate
+from tests.conftest import MODELS, STUDIES
+
+MB = MODELS / "pantographs" / "generic-highspeed-multibody.yaml"
+PNEUMATIC = MODELS / "pantographs" / "generic-highspeed-multibody-pneumatic.yaml"
+
+
+def mb3d(start=10.0, distance=10.0, zero_stagger=False, **solver):
+    cfg = load_simulation(STUDIES / "en50318-300kmh-multibody-3d.yaml")
+    cfg = replace(cfg, pantographs=(replace(cfg.pantographs[0], start=start),), distance=distance,
+                  output=replace(cfg.output, solution_file=False), analysis=replace(cfg.analysis, section=(start, start + distance)),
+                  solver=replace(cfg.solver, **solver))
+    if zero_stagger:
+        z = (0.0,) * len(cfg.catenary.support_x)
+        cfg = replace(cfg, catenary=replace(cfg.catenary, lateral=LateralLayout(z, z, True)))
+    return cfg
+
+
+def built(path, dimensions):
+    mbs = exu.SystemContainer().AddSystem()
+    return mbs, build_pantograph(mbs, load_pantograph(path), name="p", x0=0.0, speed=300 / 3.6, head_height=5.3,
+                                 keep=[], dimensions=dimensions)
+
+
+def test_spanning_tree_holds_every_body_once():
+    model = load_pantograph(MB)
+    tree = tree_joints(model)
+    # one tree edge per moving body; the pins closing loops act in the plane only
+    assert len(tree) == len(model.bodies)
+    assert tree == {"lower_arm_pivot", "tie_rod_base", "knee", "bow_pivot", "upper_rod_lower"}
+
+
+@pytest.mark.parametrize("path", [MB, PNEUMATIC], ids=["spring box", "pneumatic"])
+def test_static_state_of_the_3d_linkage_is_the_planar_one(path):
+    """Same linkage, same static equilibrium: strip forces and every in-plane coordinate."""
+    mbs2, h2 = built(path, 2)
+    mbs3, h3 = built(path, 3)
+    assert h3.static_strip_forces == pytest.approx(h2.static_strip_forces, rel=1e-9)
+    q2 = [np.asarray(mbs2.GetNodeParameter(n, "initialCoordinates")) for n in h2.built.nodes]
+    q3 = [np.asarray(mbs3.GetNodeParameter(n, "initialCoordinates")) for n in h3.built.nodes]
+    assert len(q2) == len(q3)
+    for a, b in zip(q2, q3):
+        assert b[[0, 1, 5]] == pytest.approx(a, abs=1e-9)   # x, y, rotation about z
+        assert b[[2, 3, 4]] == pytest.approx(0.0, abs=1e-12)  # held in the plane
+    assert [s.reference_y for s in h3.strips] == pytest.approx([s.reference_y for s in h2.strips])
+
+
+def test_zero_stagger_run_is_the_planar_multibody_run():
+    """A rigid 3D linkage confined to its plane: the planar run to the Newton tolerance (1e-7 here;
+    at the default 1e-5 the two differ by ~1e-5 N over 10 m, ~0.03 N over 20 m)."""
+    cfg = mb3d(zero_stagger=True, newton_tolerance=1e-7)
+    r3, r2 = simulate(cfg), simulate(replace(cfg, dimensions=2))
+    assert r3.time == pytest.approx(r2.time)
+    for s3, s2 in zip(r3.strips, r2.strips):
+        assert np.max(np.abs(s3.force - s2.force)) < 1e-6     # N, of ~70 N
+        assert np.max(np.abs(s3.height - s2.height)) < 1e-9   # m
+        assert np.max(np.abs(s3.lateral)) < 1e-12 and np.all(s3.zone == ON_STRIP)
+    assert np.max(np.abs(r3.support_uplift - r2.support_uplift)) < 1e-9
+
+
+def test_both_strips_follow_the_zig_zag_at_a_support():
+    cfg = mb3d(start=50.0, distance=15.0)  # the front strip passes the support at 60 m (stagger -0.2 m)
+    r = simulate(cfg)
+    x = r.positions["multibody"]
+    for s in r.strips:
+        i = int(np.argmin(np.abs(x + s.x_offset - 60.0)))
+        assert s.lateral[i] == pytest.approx(-0.2, abs=5e-3), s.strip
+        assert np.all(s.zone == ON_STRIP)
+    # in plan view the wire runs straight between supports: each strip sees it where it crosses
+    zig = cfg.catenary.lateral.contact_wire
+    for s in r.strips:
+        expected = np.interp(x + s.x_offset, cfg.catenary.support_x, zig)
+        assert np.max(np.abs(s.lateral - expected)) < 5e-3, s.strip
+
+
+def test_viewer_draws_strips_of_their_length_and_the_horns():
+    mbs, h = built(MB, 3)
+    strip = mbs.GetObject(h.built.bodies.get("bow"), addGraphicsData=True)
+    assert {g["type"] for g in strip["VgraphicsData"]} == {"Lines"}   # bow frame and both horns
+    node_types = {mbs.GetNode(n)["nodeType"] for n in h.built.nodes}
+    assert node_types == {"RigidBodyRxyz"}
+    objs = [mbs.GetObject(i, addGraphicsData=True) for i in range(mbs.systemData.NumberOfObjects())]
+    bricks = [o for o in objs if o["objectType"] == "RigidBody" and o["VgraphicsData"]
+              and o["VgraphicsData"][0]["type"] == "TriangleList"]
+    assert len(bricks) == 2   # the two strips, drawn across the track
+    z = np.asarray(bricks[0]["VgraphicsData"][0]["points"]).reshape(-1, 3)[:, 2]
+    assert np.ptp(z) == pytest.approx(1.2)
