@@ -26,10 +26,12 @@ bodies:
     mass: {value: 14 kg, provenance: assumed, source: "typical single-arm HS pantograph lower arm, steel tube 1.8 m"}
     inertia: {value: 3.8 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
     centre_of_mass: [0.8157 m, 0.3804 m]
+    width: 0.6 m   # across the track, 3D drawing only (a frame of two tubes)
   - name: upper_arm
     mass: {value: 8 kg, provenance: assumed, source: "typical HS pantograph aluminium upper arm, 2.1 m"}
     inertia: {value: 2.9 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
     centre_of_mass: [0.6396 m, 1.1054 m]
+    width: 0.4 m   # 3D drawing only
   - name: lower_rod
     mass: {value: 2.5 kg, provenance: assumed, source: "typical tie rod, 2 m steel tube"}
     inertia: {value: 0.8 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}

@@ -34,6 +34,7 @@ class BodyModel:
     inertia: float                       # kg m^2 about the centre of mass
     centre_of_mass: tuple[float, float]  # m, drawing pose
     flexible: FlexibleBody | None = None  # kind "flexible": geometry, material, mesh, modes, interfaces
+    width: float = 0.0                   # m, across the track: the 3D drawing only (a frame of two sides)
 
 
 @dataclass(frozen=True)
@@ -214,7 +215,8 @@ def _read_bodies(r: Reader, base_name: str, points: dict[str, tuple[float, float
         bodies.append(BodyModel(
             name=name, kind=kind, mass=b.parameter("mass", "kg", positive=True),
             inertia=b.parameter("inertia", "kg*m**2", positive=True),
-            centre_of_mass=tuple(com) if len(com) == 2 else (float("nan"), float("nan"))))
+            centre_of_mass=tuple(com) if len(com) == 2 else (float("nan"), float("nan")),
+            width=b.quantity("width", "m", default=0.0, minimum=0.0)))
         b.finish()
     body_names = [b.name for b in bodies]
     if len(set(body_names)) != len(body_names):

@@ -152,15 +152,19 @@ def _rigid_body(mbs: exu.MainSystem, body: BodyModel, ref: np.ndarray, init: Cal
                            graphics)
 
 
-def _body_graphics(model: MultibodyPantograph, body: str, c0: np.ndarray) -> list:
+def _body_graphics(model: MultibodyPantograph, body: str, c0: np.ndarray, width: float = 0.0) -> list:
     """Viewer drawing of a body in its own frame: a line through its joints (the bow also through
-    its strip seats, plus the horns)."""
+    its strip seats, plus the horns); with a ``width`` (m, 3D) two such lines at z = +-width/2
+    joined at every joint, a frame across the track."""
     pts = model.point_map
     seq = [pts[j.point] for j in model.joints if body in j.bodies]
     if body == model.head_body:
         seq += [pts[s.base_point] for s in model.strip_bodies]
         seq.sort(key=lambda p: p[0])
-    lines = [[(p[0], p[1], 0.0) for p in seq]] if len(seq) > 1 else []
+    sides = (-width / 2, width / 2) if width > 0 else (0.0,)
+    lines = [[(p[0], p[1], z) for p in seq] for z in sides] if len(seq) > 1 else []
+    if width > 0:
+        lines += [[(p[0], p[1], -width / 2), (p[0], p[1], width / 2)] for p in seq]
     if body == model.head_body:
         lines += [list(horn) for horn in model.horns]   # horns are lateral (z): drawn in 3D
     colour = exu.graphics.color.steelblue if body != model.head_body else exu.graphics.color.orange
@@ -234,7 +238,8 @@ class _Assembly:
 
     def bodies(self) -> None:
         for i, b in enumerate(self.m.bodies):
-            graphics = _body_graphics(self.m, b.name, np.array(b.centre_of_mass))
+            width = b.width if self.layout.dimensions == 3 else 0.0   # the planar drawing stays a line
+            graphics = _body_graphics(self.m, b.name, np.array(b.centre_of_mass), width)
             self._register(b.name, _BODY_BUILDERS[b.kind](self.mbs, b, self.layout.pose_q[i], self.init, graphics,
                                                           self.b))
 

@@ -44,6 +44,7 @@ def _vertical1d(ref: np.ndarray, q: np.ndarray, col: np.ndarray) -> np.ndarray:
 NODE_READERS: dict[str, Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]] = {
     "point2d": _point2d, "point3d": _point3d, "height2d": _height2d, "vertical1d": _vertical1d,
     "rigid2d": _point2d,  # (x, y, angle): the position is the first two, like a cable node
+    "rigid3d": _point3d,  # (x, y, z, three angles): the position is the first three
 }
 
 

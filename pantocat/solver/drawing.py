@@ -18,6 +18,7 @@ _NODE_KINDS = {
     "Point2DSlope1": ("point2d", 2),
     "PointSlope1": ("point3d", 3),       # the 3D ANCF cable
     "RigidBody2D": ("rigid2d", 2),
+    "RigidBodyRxyz": ("rigid3d", 3),     # the multibody pantograph in 3D (pantograph/bodies3d.py)
     "GenericODE2": ("vertical1d", 0),    # a lumped mass on a vertical 1D coordinate
 }
 

@@ -1,5 +1,6 @@
 """Monolithic solver in 3D (``dimensions: 3``): the 3D catenary (:mod:`pantocat.catenary.builder3d`),
-lumped pantographs with heads of real width (:mod:`pantocat.pantograph.head3d`) and the 3D moving
+pantographs with heads of real width (:mod:`pantocat.pantograph.head3d`; lumped chains, or the
+multibody linkage of 3D bodies, :mod:`pantocat.pantograph.bodies3d`) and the 3D moving
 contact (:mod:`pantocat.contact.contact3d`) in one Exudyn system; the time integration, its
 settings and the static start are the planar solver's (:mod:`pantocat.solver.monolithic`)."""
 from __future__ import annotations

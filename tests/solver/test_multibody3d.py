@@ -90,7 +90,7 @@ def test_both_strips_follow_the_zig_zag_at_a_support():
 
 def test_viewer_draws_strips_of_their_length_and_the_horns():
     mbs, h = built(MB, 3)
-    strip = mbs.GetObject(h.built.bodies.get("bow"), addGraphicsData=True)
+    strip = mbs.GetObject(h.built.bodies["bow"], addGraphicsData=True)
     assert {g["type"] for g in strip["VgraphicsData"]} == {"Lines"}   # bow frame and both horns
     node_types = {mbs.GetNode(n)["nodeType"] for n in h.built.nodes}
     assert node_types == {"RigidBodyRxyz"}
@@ -100,3 +100,36 @@ def test_viewer_draws_strips_of_their_length_and_the_horns():
     assert len(bricks) == 2   # the two strips, drawn across the track
     z = np.asarray(bricks[0]["VgraphicsData"][0]["points"]).reshape(-1, 3)[:, 2]
     assert np.ptp(z) == pytest.approx(1.2)
+    # the frame across the track: the lower arm drawn as two tubes 0.6 m apart (file: width)
+    arm = mbs.GetObject(h.built.bodies["lower_arm"], addGraphicsData=True)["VgraphicsData"]
+    z_arm = np.concatenate([np.asarray(g["points"]).reshape(-1, 3)[:, 2] for g in arm])
+    assert np.ptp(z_arm) == pytest.approx(0.6)
+
+
+def test_lateral_offset_moves_the_contact_point_on_both_strips():
+    from pantocat.config.three_d import LateralInput
+
+    cfg = mb3d(distance=3.0, zero_stagger=True)
+    r0 = simulate(cfg)
+    r1 = simulate(replace(cfg, pantographs=(replace(cfg.pantographs[0], lateral=LateralInput(offset=0.1)),)))
+    for a, b in zip(r0.strips, r1.strips):
+        assert b.lateral - a.lateral == pytest.approx(-0.1, abs=1e-9)   # the wire runs 0.1 m left of centre
+        assert b.force == pytest.approx(a.force, abs=1e-9)              # flat strip: the same vertical contact
+
+
+def test_run_folder_and_viewer_of_a_3d_multibody_run(tmp_path):
+    import json
+
+    from pantocat.studies.run import run_to_folder
+    from pantocat.studies.view import load_for_viewer
+
+    cfg = mb3d(distance=3.0)
+    run_to_folder(replace(cfg, output=replace(cfg.output, solution_file=True)), tmp_path)
+    header = (tmp_path / "timeseries.csv").read_text().splitlines()[0].split(",")
+    assert {"multibody_front_lateral_m", "multibody_rear_lateral_m"} <= set(header)
+    # pictures find the linkage's 3D nodes (geometry.json) and the viewer rebuilds the same system
+    geometry = json.loads((tmp_path / "geometry.json").read_text())
+    kinds = {n["kind"] for n in geometry["pantographs"][0]["nodes"]}
+    assert kinds == {"rigid3d"} and geometry["dimension"] == 3
+    _, mbs, solution = load_for_viewer(cfg, tmp_path / "solution.sol")
+    assert int(solution["columnsExported"][0]) == mbs.systemData.ODE2Size()
