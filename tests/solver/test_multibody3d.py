@@ -133,3 +133,56 @@ def test_run_folder_and_viewer_of_a_3d_multibody_run(tmp_path):
     assert kinds == {"rigid3d"} and geometry["dimension"] == 3
     _, mbs, solution = load_for_viewer(cfg, tmp_path / "solution.sol")
     assert int(solution["columnsExported"][0]) == mbs.systemData.ODE2Size()
+
+
+# -- the full EN 50318 line at 300 km/h (extended tier: three full runs) ----------------------
+def full(dimensions: int, zero_stagger: bool = False):
+    from pantocat.post.summary import summarize
+
+    name = "en50318-300kmh-multibody-3d.yaml" if dimensions == 3 else "en50318-300kmh-multibody.yaml"
+    cfg = load_simulation(STUDIES / name)
+    cfg = replace(cfg, output=replace(cfg.output, solution_file=False))
+    if zero_stagger:
+        z = (0.0,) * len(cfg.catenary.support_x)
+        cfg = replace(cfg, catenary=replace(cfg.catenary, lateral=LateralLayout(z, z, True)))
+    r = simulate(cfg)
+    return cfg, r, summarize(r)
+
+
+@pytest.fixture(scope="module")
+def planar_mb():
+    return full(2)[2]
+
+
+def _stats(s):
+    return s["pantographs"][0]["stats"]
+
+
+@pytest.mark.extended
+def test_en50318_300kmh_multibody_3d_with_zero_stagger_is_the_planar_run(planar_mb):
+    _, _, s = full(3, zero_stagger=True)
+    a, b = _stats(s), _stats(planar_mb)
+    print(f"mean {a['mean_N']:.5f} / {b['mean_N']:.5f} N, sigma {a['std_N']:.5f} / {b['std_N']:.5f} N, "
+          f"uplift {s['uplift_max_mm']:.5f} / {planar_mb['uplift_max_mm']:.5f} mm")
+    # the figures for the 3D model at zero stagger
+    assert a["mean_N"] == pytest.approx(b["mean_N"], rel=0.005)
+    assert a["std_N"] == pytest.approx(b["std_N"], rel=0.01)
+    assert s["uplift_max_mm"] == pytest.approx(planar_mb["uplift_max_mm"], abs=1.0)
+
+
+@pytest.mark.extended
+def test_en50318_300kmh_multibody_3d_with_stagger_follows_the_zig_zag(planar_mb):
+    cfg, r, s = full(3)
+    a, b = _stats(s), _stats(planar_mb)
+    print(f"sigma 3D {a['std_N']:.3f} N, planar {b['std_N']:.3f} N")
+    assert a["std_N"] == pytest.approx(b["std_N"], rel=0.02)
+    x = r.positions["multibody"]
+    for st in r.strips:   # each strip at every support it passed: within 5 mm of the stagger
+        passed = [(xs, z) for xs, z in zip(cfg.catenary.support_x, cfg.catenary.lateral.contact_wire)
+                  if x[0] + st.x_offset <= xs <= x[-1] + st.x_offset]
+        assert len(passed) >= 5
+        for xs, z in passed:
+            i = int(np.argmin(np.abs(x + st.x_offset - xs)))
+            assert st.lateral[i] == pytest.approx(z, abs=5e-3), (st.strip, xs)
+    lat = s["pantographs"][0]["lateral"]
+    assert lat["off_strip_pct"] == 0.0
