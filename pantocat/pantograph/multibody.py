@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from types import ModuleType
 from typing import Callable
 
 import exudyn as exu
@@ -61,7 +62,7 @@ class Layout:
     dimensions: int = 2         # 2: planar bodies (bodies2d); 3: 3D bodies (bodies3d)
 
     @property
-    def bodies(self):
+    def bodies(self) -> ModuleType:
         """The module that creates this linkage's nodes, bodies and joints."""
         return bodies3d if self.dimensions == 3 else bodies2d
 
@@ -146,7 +147,7 @@ def _base_motion(amplitude: float, frequency: float):
 
 # -- bodies ---------------------------------------------------------------------------------
 def _rigid_body(mbs: exu.MainSystem, body: BodyModel, ref: np.ndarray, init: Callable[[int], np.ndarray],
-                graphics: list, kind=bodies2d) -> BodyItems:
+                graphics: list, kind: ModuleType = bodies2d) -> BodyItems:
     """A rigid body of the linkage, planar or 3D (``kind``: the bodies module of the layout)."""
     return kind.rigid_body(mbs, body.mass, body.inertia, ref, init(kind.COORDINATES), np.array(body.centre_of_mass),
                            graphics)

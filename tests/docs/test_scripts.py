@@ -51,3 +51,8 @@ def test_speed_measurements_script_prints_its_results(tmp_path):
     assert {"step_ms_compiled_0", "step_ms_numpy_0", "multibody_fast_vs_ancf", "cost_exponent"} <= set(results)
     assert abs(results["multibody_fast_vs_ancf"]["mean_N"]["rel_diff"]) < 0.02
     assert results["spans_10_four_pantographs"]["peak_memory_MiB"] < 2048
+
+
+def test_multibody_3d_figure_script_draws_the_3d_pantograph(tmp_path):
+    out = run_script("multibody_3d_figure.py", str(tmp_path / "mb3d.png"), cwd=tmp_path)
+    assert "wrote" in out and (tmp_path / "mb3d.png").stat().st_size > 5_000

@@ -186,3 +186,15 @@ def test_en50318_300kmh_multibody_3d_with_stagger_follows_the_zig_zag(planar_mb)
             assert st.lateral[i] == pytest.approx(z, abs=5e-3), (st.strip, xs)
     lat = s["pantographs"][0]["lateral"]
     assert lat["off_strip_pct"] == 0.0
+
+
+def test_pneumatic_head_suspensions_on_the_3d_strips_run_as_in_2d():
+    cfg = mb3d(distance=5.0, zero_stagger=True, newton_tolerance=1e-7)
+    pneumatic = load_pantograph(PNEUMATIC)
+    cfg = replace(cfg, pantographs=(replace(cfg.pantographs[0], model=pneumatic),))
+    r3, r2 = simulate(cfg), simulate(replace(cfg, dimensions=2))
+    for s3, s2 in zip(r3.strips, r2.strips):
+        assert np.max(np.abs(s3.force - s2.force)) < 1e-5   # N
+    for name in ("front_head_stroke_m", "rear_head_stroke_m"):
+        a, b = r3.signals["multibody"][name], r2.signals["multibody"][name]
+        assert np.ptp(b) > 1e-4 and np.max(np.abs(a - b)) < 1e-8   # the cylinders move, alike
