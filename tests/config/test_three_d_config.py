@@ -109,6 +109,19 @@ def test_multibody_strip_without_length_in_3d_is_refused(tmp_path):
     assert load_simulation(STUDIES / "en50318-300kmh-multibody-3d.yaml").dimensions == 3
 
 
+@pytest.mark.parametrize("mode", ["cosim", "fast_cosim"])
+def test_multibody_in_3d_with_a_vertical_only_solver_is_refused(tmp_path, mode):
+    d = yaml.safe_load((STUDIES / "en50318-300kmh-multibody-3d.yaml").read_text())
+    d["catenary"] = str(MODELS / "catenaries" / "en50318-2002.yaml")
+    d["pantographs"][0]["model"] = str(MODELS / "pantographs" / "generic-highspeed-multibody.yaml")
+    d["solver"]["mode"] = mode
+    f = tmp_path / "mb.yaml"
+    f.write_text(yaml.safe_dump(d))
+    with pytest.raises(ConfigError) as exc:
+        load_simulation(f)
+    assert f"dimensions: 3 runs with solver mode 'monolithic' only; mode '{mode}' keeps the planar model" in str(exc.value)
+
+
 def test_lateral_input_of_a_pantograph(tmp_path):
     cfg = load_simulation(files(tmp_path, sim=lambda d: d["pantographs"][0].update(
         lateral={"offset": "0.1 m", "sway": {"amplitude": "0.05 m", "frequency": "0.5 Hz"}})))
