@@ -59,3 +59,8 @@ def test_optimise_throughput_script_runs_one_and_two_workers_with_the_same_desig
     record = json.loads((tmp_path / "img" / "optimise-throughput.json").read_text())
     assert [r["workers"] for r in record["runs"]] == [1, 2] and record["same_evaluations"], out
     assert all(r["evaluations"] == 4 and r["wall_s"] > 0 for r in record["runs"])
+
+
+def test_multibody_3d_figure_script_draws_the_3d_pantograph(tmp_path):
+    out = run_script("multibody_3d_figure.py", str(tmp_path / "mb3d.png"), cwd=tmp_path)
+    assert "wrote" in out and (tmp_path / "mb3d.png").stat().st_size > 5_000
