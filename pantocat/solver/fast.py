@@ -615,18 +615,18 @@ class KernelData:
     """The integrator's matrices and state as the arrays ``fast_kernel`` works on (layouts there)."""
 
     def __init__(self, integ: Integrator, model: LinearModel, contacts: list[Contact]):
-        N, ab = model.size, integ.lu.factor
-        kd = ab.shape[0] - 1
-        R = np.zeros((N, kd + 1))
-        for m in range(kd + 1):
-            R[:N - m, m] = ab[kd - m, m:]
+        from .fast_kernel import band_rows, factor_rows
+
+        N = model.size
         law = integ.cfg.contact
         self.p = np.array([integ.h, integ.am, integ.af, integ.gamma, integ.ca, integ.bq, integ.gv, integ.c1,
                            integ.c2, integ.tol, law.stiffness, law.exponent, law.damping])
-        self.band = (R, 1.0 / R[:, 0], _upper_band(model.K), _upper_band(model.D))
+        kd = _bandwidth(model.K + model.D)
+        self.band = (*factor_rows(integ.lu.factor), band_rows(model.K, kd), band_rows(model.D, kd))
         self.f0 = np.ascontiguousarray(model.f, dtype=float)
+        qp, vp = np.zeros(N + 2 * kd), np.zeros(N + 2 * kd)  # q*, v* padded for the band products
         self.vec = (integ.q.copy(), integ.v.copy(), integ.a.copy(), integ.acc.copy(),
-                    np.zeros(N), np.zeros(N), np.zeros(N))
+                    qp[kd:kd + N], vp[kd:kd + N], np.zeros(N), qp, vp)
         self.work = tuple(np.zeros(N) for _ in range(5))
         self._contacts(integ, model, contacts)
         self._nonlinear_elements(model)
@@ -670,13 +670,9 @@ class KernelData:
             self.st = (ints(i), ints(j), *(np.asarray(a, dtype=float) for a in (k, limit, side)))
 
 
-def _upper_band(A: sparse.spmatrix) -> np.ndarray:
-    """B[m, i] = A[i, i + m] of a symmetric matrix."""
+def _bandwidth(A: sparse.spmatrix) -> int:
     P = sparse.coo_matrix(A)
-    up = P.col >= P.row
-    B = np.zeros((int(np.max(P.col[up] - P.row[up])) + 1, A.shape[0]))
-    np.add.at(B, (P.col[up] - P.row[up], P.row[up]), P.data[up])
-    return B
+    return int(np.max(np.abs(P.col - P.row))) if P.nnz else 0
 
 
 def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None,

@@ -4,10 +4,15 @@
 The same algorithm as ``fast.Integrator`` (the numpy reference it is tested against, step for
 step), with these data layouts:
 
-- the Newton matrix S = U^T U by its banded Cholesky factor (LAPACK ``dpbtrf``, upper), kept by rows:
-  ``R[j, m] = U[j, j + m]``, ``invd[j] = 1 / U[j, j]``; a solve is a forward pass that updates the
-  ``kd`` entries below each new unknown and a backward pass of ``kd``-long dot products;
-- K and D in symmetric upper band storage ``B[m, i] = K[i, i + m]`` (one product per step);
+- the Newton matrix S = U^T U by its banded Cholesky factor (LAPACK ``dpbtrf``, upper) written as
+  U = diag(d) (I + V), V strictly upper: ``Rp[kd + j, m] = V[j, j + m]`` (kd zero rows on top, so the
+  forward pass reads V's columns without a negative index), ``inv2[j] = 1 / d_j^2``. A solve is two
+  recurrences of one fused multiply-add each per unknown (``factor_rows``); with kd = 8 (the two-wire
+  lines; smaller bands are padded to it) the last kd values are kept in registers, since the
+  recurrences are latency-bound, not flop-bound;
+- K and D as full bands by rows, ``BK[i, kd + m] = K[i, i + m]``, multiplied with q*, v* held in
+  arrays padded by kd zeros at each end (``qp``, ``vp``; q*, v* are views into them): one
+  contiguous dot product per row, no index check (``band_rows``);
 - per contact its five coordinates (strip, then the CW element's y0, y0', y1, y1'), their columns
   of S^-1 (kept while the strip stays in the element, the shared node's columns carried over to
   the next element), per dropper S^-1 (e_top - e_bottom), solved when it first goes slack.
@@ -30,36 +35,89 @@ OK, NEWTON_FAILED, NOT_FINITE = 0, 1, 2
 MAX_NEWTON = 12
 
 
+KD_FIXED = 8  # the band the register-window solve is written for (two wires: 8)
+
+
+def factor_rows(ab: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(Rp, inv2) of a LAPACK upper banded Cholesky factor ``ab`` (``dpbtrf``, lower=0); bands
+    narrower than ``KD_FIXED`` are padded to it with zeros (same arithmetic on zeros: same result)."""
+    kd, N = ab.shape[0] - 1, ab.shape[1]
+    w = max(kd, KD_FIXED)
+    d = ab[kd].copy()
+    Rp = np.zeros((N + w, w + 1))
+    Rp[w:, 0] = 1.0
+    for m in range(1, kd + 1):
+        Rp[w:w + N - m, m] = ab[kd - m, m:] / d[:N - m]
+    return Rp, 1.0 / (d * d)
+
+
+def band_rows(A, kd: int) -> np.ndarray:
+    """B[i, kd + m] = A[i, i + m], |m| <= kd, of a sparse matrix (rows padded with zeros)."""
+    P = A.tocoo()
+    B = np.zeros((A.shape[0], 2 * kd + 1))
+    np.add.at(B, (P.row, kd + P.col - P.row), P.data)
+    return B
+
+
 @njit(cache=True)
-def band_solve(R, invd, b):
-    """Overwrite b with S^-1 b, S = U^T U (R: the factor by rows, invd: 1 / its diagonal)."""
-    N, kd = R.shape[0], R.shape[1] - 1
-    M = max(N - kd, 0)  # rows with a full band below them: a fixed-length inner loop
-    for j in range(N):          # U^T y = b
-        yj = b[j] * invd[j]
-        b[j] = yj
-        top = kd if j < M else N - 1 - j
-        for m in range(1, top + 1):
-            b[j + m] -= R[j, m] * yj
-    for i in range(N - 1, -1, -1):  # U x = y
+def _solve8(Rp, inv2, b):
+    """band_solve for kd = 8: the last 8 values of each recurrence in registers."""
+    N = inv2.shape[0]
+    z1 = z2 = z3 = z4 = z5 = z6 = z7 = z8 = 0.0
+    for j in range(N):  # (I + V^T) z = b; y = z / d^2
+        r = j + 8
+        s = b[j] - (Rp[r - 8, 8] * z8 + Rp[r - 7, 7] * z7 + Rp[r - 6, 6] * z6 + Rp[r - 5, 5] * z5
+                    + Rp[r - 4, 4] * z4 + Rp[r - 3, 3] * z3 + Rp[r - 2, 2] * z2)
+        s -= Rp[r - 1, 1] * z1  # the newest value last: one multiply-add on the recurrence
+        z8, z7, z6, z5, z4, z3, z2, z1 = z7, z6, z5, z4, z3, z2, z1, s
+        b[j] = s * inv2[j]
+    z1 = z2 = z3 = z4 = z5 = z6 = z7 = z8 = 0.0
+    for i in range(N - 1, -1, -1):  # (I + V) x = y
+        r = i + 8
+        s = b[i] - (Rp[r, 8] * z8 + Rp[r, 7] * z7 + Rp[r, 6] * z6 + Rp[r, 5] * z5 + Rp[r, 4] * z4
+                    + Rp[r, 3] * z3 + Rp[r, 2] * z2)
+        s -= Rp[r, 1] * z1
+        z8, z7, z6, z5, z4, z3, z2, z1 = z7, z6, z5, z4, z3, z2, z1, s
+        b[i] = s
+
+
+@njit(cache=True)
+def _solve_any(Rp, inv2, b):
+    """band_solve for any kd (the newest value last in each sum, as in _solve8)."""
+    N, kd = inv2.shape[0], Rp.shape[1] - 1
+    for j in range(N):
+        s = b[j]
+        for m in range(min(kd, j), 0, -1):
+            s -= Rp[kd + j - m, m] * b[j - m]
+        b[j] = s
+    for j in range(N):
+        b[j] *= inv2[j]
+    for i in range(N - 1, -1, -1):
         s = b[i]
-        top = kd if i < M else N - 1 - i
-        for m in range(1, top + 1):
-            s -= R[i, m] * b[i + m]
-        b[i] = s * invd[i]
+        for m in range(min(kd, N - 1 - i), 0, -1):
+            s -= Rp[kd + i, m] * b[i + m]
+        b[i] = s
 
 
 @njit(cache=True)
-def band_matvec(B, x, y):
-    """y += A x for a symmetric A in upper band storage B[m, i] = A[i, i + m]."""
-    N = B.shape[1]
+def band_solve(Rp, inv2, b):
+    """Overwrite b with S^-1 b (the factor as ``factor_rows`` writes it)."""
+    if Rp.shape[1] == KD_FIXED + 1:
+        _solve8(Rp, inv2, b)
+    else:
+        _solve_any(Rp, inv2, b)
+
+
+@njit(cache=True, fastmath=True)
+def band_products(BK, BD, qp, vp, y):
+    """y += K q + D v, K and D as ``band_rows`` writes them, q and v padded by kd zeros each side
+    (fastmath: the row's dot product is summed in any order)."""
+    N, w = BK.shape
     for i in range(N):
-        y[i] += B[0, i] * x[i]
-    for m in range(1, B.shape[0]):
-        for i in range(N - m):
-            y[i] += B[m, i] * x[i + m]
-        for i in range(N - m):
-            y[i + m] += B[m, i] * x[i]
+        s = 0.0
+        for t in range(w):
+            s += BK[i, t] * qp[i + t] + BD[i, t] * vp[i + t]
+        y[i] += s
 
 
 @njit(cache=True)
@@ -101,7 +159,7 @@ def small_solve(A, b):
 
 
 @njit(cache=True)
-def _new_element(c, e, cw, cs, R, invd):
+def _new_element(c, e, cw, cs, Rp, inv2):
     """Contact c enters CW element e: its coordinates, and their S^-1 columns (reused where the
     previous element shares a node)."""
     elem_dofs = cw[2]
@@ -121,14 +179,14 @@ def _new_element(c, e, cw, cs, R, invd):
         else:
             col = np.zeros(N)
             col[j] = 1.0
-            band_solve(R, invd, col)
+            band_solve(Rp, inv2, col)
             cols[c, p, :] = col
         widx[c, p] = j
     seg[c] = e
 
 
 @njit(cache=True)
-def place(t, ct, cw, cs, R, invd):
+def place(t, ct, cw, cs, Rp, inv2):
     """Put every strip at x0 + v t: its element, its weights w = (1, -N0, -N1, -N2, -N3), the
     reference part of the gap, and S^-1 w."""
     strip, x0, speed, ref_s, w0 = ct[0], ct[1], ct[2], ct[3], ct[4]
@@ -141,7 +199,7 @@ def place(t, ct, cw, cs, R, invd):
         if not (0 <= e < n_el and node_x[e] <= x < node_x[e + 1]):
             e = np.searchsorted(node_x, x, side="right") - 1
             e = min(max(e, 0), n_el - 1)
-            _new_element(c, e, cw, cs, R, invd)
+            _new_element(c, e, cw, cs, Rp, inv2)
         xi = (x - node_x[e]) / (node_x[e + 1] - node_x[e])
         ln = chord[e]
         x2, x3 = xi * xi, xi * xi * xi
@@ -197,21 +255,21 @@ def nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, out):
 
 
 @njit(cache=True)
-def _dropper_column(d, dr, ds, R, invd):
+def _dropper_column(d, dr, ds, Rp, inv2):
     """S^-1 (e_top - e_bottom) of dropper d, solved the first time it is needed."""
     have, ud = ds[1], ds[2]
     if not have[d]:
         col = np.zeros(ud.shape[1])
         col[dr[0][d]] = 1.0
         col[dr[1][d]] = -1.0
-        band_solve(R, invd, col)
+        band_solve(Rp, inv2, col)
         ud[d, :] = col
         have[d] = True
     return ud[d]
 
 
 @njit(cache=True)
-def _terms(p, cs, dr, ds, R, invd):
+def _terms(p, cs, dr, ds, Rp, inv2):
     """The force terms whose tangent is not in S, contacts first, then slack droppers: per term its
     coordinates, weights, kappa, and where its S^-1 w is (0: row of the contacts' u, 1: of the
     droppers' columns; the row)."""
@@ -234,7 +292,7 @@ def _terms(p, cs, dr, ds, R, invd):
         if slack[d]:
             idx[t, 0], idx[t, 1], val[t, 0], val[t, 1] = dr[0][d], dr[1][d], 1.0, -1.0
             kd[t] = -(dr[2][d] * p[P_BQ] + dr[3][d] * p[P_GV])
-            _dropper_column(d, dr, ds, R, invd)
+            _dropper_column(d, dr, ds, Rp, inv2)
             src[t, 0], src[t, 1] = 1, d
             t += 1
     return idx, val, kd, src
@@ -283,56 +341,74 @@ def low_rank_correction(x, xt, idx, val, kd, src, cs, ds):
 
 @njit(cache=True)
 def predict(p, vec, band, f0, c):
-    """q*, v*, a* from t_n; c = K q* + D v* - f."""
+    """q*, v*, a* from t_n; c = K q* + D v* - f (q*, v*: views into the padded vec[7], vec[8])."""
     q, v, a, acc, qs, vs, a_star = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]
     h, am, af, gamma = p[P_H], p[P_AM], p[P_AF], p[P_GAMMA]
     c1, c2 = p[P_C1], p[P_C2]
     s_acc, s_a = af / (1 - am), am / (1 - am)
-    for i in range(q.shape[0]):
-        ast = acc[i] * s_acc
-        if am != 0.0:
-            ast -= s_a * a[i]
+    hg, h1g = h * gamma, h * (1 - gamma)
+    for i in range(q.shape[0]):  # one branch-free pass (Newmark: s_a = 0)
+        ast = acc[i] * s_acc - s_a * a[i]
         a_star[i] = ast
         qs[i] = a[i] * c1 + q[i] + h * v[i] + c2 * ast
-        vs[i] = a[i] * (h * (1 - gamma)) + v[i] + (h * gamma) * ast
+        vs[i] = a[i] * h1g + v[i] + hg * ast
         c[i] = -f0[i]
-    band_matvec(band[2], qs, c)
-    band_matvec(band[3], vs, c)
+    band_products(band[2], band[3], vec[7], vec[8], c)
+
+
+@njit(cache=True)
+def _nonlinear_residual(f, f_new, idx, g, val, ct, cs, dr, st):
+    """max |f - f_new + W g| (the Newton residual, nonzero only on the non-linear elements'
+    coordinates); leaves f zero there (f is zero everywhere else)."""
+    for a in range(g.shape[0]):
+        for k in range(5):
+            if idx[a, k] >= 0:
+                f[idx[a, k]] += g[a] * val[a, k]
+    largest = 0.0
+    for group in (dr[0], dr[1], st[0], st[1]):
+        for j in group:
+            if j >= 0:
+                largest = max(largest, abs(f[j] - f_new[j]))
+    widx = cs[0]
+    for c in range(widx.shape[0]):
+        for k in range(5):
+            j = widx[c, k]
+            largest = max(largest, abs(f[j] - f_new[j]))
+    for group in (dr[0], dr[1], st[0], st[1]):
+        for j in group:
+            if j >= 0:
+                f[j] = 0.0
+    for c in range(widx.shape[0]):
+        for k in range(5):
+            f[widx[c, k]] = 0.0
+    return largest
 
 
 @njit(cache=True)
 def newton(p, vec, band, c, ct, cs, dr, ds, st, work):
     """The accelerations at t_n+1 into vec[3] (acc); returns the number of back-substitutions, or
-    -1 if Newton did not converge."""
+    -1 if Newton did not converge. The non-linear force vectors (work[0], work[1]) are zero outside
+    the non-linear elements' coordinates on entry and are left so."""
     qs, vs = vec[4], vec[5]
-    R, invd = band[0], band[1]
+    Rp, inv2 = band[0], band[1]
     f, f_new, xt, x = work[0], work[1], work[2], work[3]
     N = x.shape[0]
     x[:] = vec[3]
-    f[:] = 0.0
     nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, f)
     for it in range(MAX_NEWTON):
         for i in range(N):
             xt[i] = f[i] - c[i]
-        band_solve(R, invd, xt)
-        idx, val, kd, src = _terms(p, cs, dr, ds, R, invd)
+        band_solve(Rp, inv2, xt)
+        idx, val, kd, src = _terms(p, cs, dr, ds, Rp, inv2)
         g = low_rank_correction(x, xt, idx, val, kd, src, cs, ds)
-        x[:] = xt
-        f_new[:] = 0.0
+        x, xt = xt, x  # the new iterate; the old one's buffer is free
         nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, f_new)
         # the residual S x + c - f(x) without a product with S: S x = f - c + W g
-        for i in range(N):
-            f[i] -= f_new[i]
-        for a in range(kd.shape[0]):
-            for k in range(5):
-                if idx[a, k] >= 0:
-                    f[idx[a, k]] += g[a] * val[a, k]
-        largest = 0.0
-        for i in range(N):
-            largest = max(largest, abs(f[i]))
-        f[:] = f_new
+        largest = _nonlinear_residual(f, f_new, idx, g, val, ct, cs, dr, st)
+        f, f_new = f_new, f
         if largest <= p[P_TOL]:
             vec[3][:] = x
+            _nonlinear_residual(f, f, idx, g[:0], val, ct, cs, dr, st)  # zero f for the next step
             return it + 1
     return -1
 
@@ -344,12 +420,12 @@ def run_steps(first, count, p, vec, band, f0, ct, cw, cs, dr, ds, st, up_dofs, w
     steps done, back-substitutions)."""
     q, v, a, acc, qs, vs, a_star = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]
     c = work[4]
-    R, invd = band[0], band[1]
+    Rp, inv2 = band[0], band[1]
     solves = 0
     strip, ref_s = ct[0], ct[3]
     for k in range(count):
         t = (first + k) * p[P_H]
-        place(t, ct, cw, cs, R, invd)
+        place(t, ct, cw, cs, Rp, inv2)
         predict(p, vec, band, f0, c)
         n = newton(p, vec, band, c, ct, cs, dr, ds, st, work)
         if n < 0:

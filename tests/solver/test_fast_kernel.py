@@ -4,6 +4,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from scipy import sparse
 from scipy.linalg.lapack import dpbtrf, dpbtrs
 
 from pantocat.catenary.static_cache import cached_static_equilibrium
@@ -71,9 +72,10 @@ def test_the_compiled_contact_law_is_the_contact_modules_law(law):
             assert dfdg == pytest.approx(fd, rel=1e-5)
 
 
-def test_the_banded_solve_matches_lapack():
+@pytest.mark.parametrize("kd", [3, 8, 11])  # padded to the register-window solve, that one, the general one
+def test_the_banded_solve_and_products_match_lapack_and_scipy(kd):
     rng = np.random.default_rng(2)
-    n, kd = 300, 6
+    n = 300
     A = np.zeros((n, n))
     for m in range(kd + 1):
         d = rng.uniform(-1, 1, n - m)
@@ -84,15 +86,16 @@ def test_the_banded_solve_matches_lapack():
         ab[kd - m, m:] = np.diag(A, m)
     factor, info = dpbtrf(ab, lower=0)
     assert info == 0
-    R = np.zeros((n, kd + 1))
-    for m in range(kd + 1):
-        R[:n - m, m] = factor[kd - m, m:]
     b = rng.normal(size=n)
     x = b.copy()
-    fast_kernel.band_solve(R, 1.0 / R[:, 0], x)
+    fast_kernel.band_solve(*fast_kernel.factor_rows(factor), x)
     assert np.allclose(x, dpbtrs(factor, b, lower=0)[0], rtol=1e-12, atol=1e-14)
     assert np.allclose(A @ x, b, atol=1e-12)
-    y = np.zeros(n)
-    B = np.array([np.concatenate([np.diag(A, m), np.zeros(m)]) for m in range(kd + 1)])
-    fast_kernel.band_matvec(B, x, y)
-    assert np.allclose(y, b, atol=1e-12)
+    D = sparse.random(n, n, density=0.02, random_state=3) + sparse.eye(n)
+    D = sparse.csr_matrix(D.toarray() * (np.abs(np.subtract.outer(np.arange(n), np.arange(n))) <= kd))
+    v = rng.normal(size=n)
+    pad = np.zeros(kd)
+    y = np.ones(n)
+    fast_kernel.band_products(fast_kernel.band_rows(sparse.csr_matrix(A), kd), fast_kernel.band_rows(D, kd),
+                              np.concatenate([pad, x, pad]), np.concatenate([pad, v, pad]), y)
+    assert np.allclose(y, 1.0 + b + D @ v, atol=1e-12)
