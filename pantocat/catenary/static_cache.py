@@ -28,6 +28,7 @@ from pathlib import Path
 import exudyn as exu
 import numpy as np
 
+from ..cache import cache_folder
 from ..config.catenary import CatenaryModel
 from .builder import build_catenary
 from .form_finding import initial_form
@@ -40,14 +41,6 @@ _LIVE_SIZE = 2
 LAYOUT_VERSION = 1  # bump when what is stored or how the system is rebuilt changes
 _FORM_ARRAYS = ("dropper_lengths", "dropper_stiffness", "dropper_mass", "dropper_forces", "steady_arm_preloads",
                 "messenger_support_preloads", "messenger_height_at_droppers")
-
-
-def cache_folder() -> Path | None:
-    """Where cached states live, None when the cache is off."""
-    value = os.environ.get("PANTOCAT_CACHE", "")
-    if value.lower() in ("off", "0", "none", "false"):
-        return None
-    return Path(value).expanduser() if value else Path.home() / ".cache" / "pantocat"
 
 
 def _record(obj):
@@ -81,7 +74,7 @@ def _digest(arrays: dict[str, np.ndarray]) -> str:
     return h.hexdigest()
 
 
-def _atomic_write(path: Path, write) -> None:
+def atomic_write(path: Path, write) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
     os.close(fd)
@@ -103,8 +96,8 @@ def _store(folder: Path, key: str, material: dict, sol: StaticSolution) -> None:
         with open(tmp, "wb") as fh:
             np.savez(fh, **arrays)
 
-    _atomic_write(folder / f"{key}.npz", npz)  # the npz first: a json names a complete npz only
-    _atomic_write(folder / f"{key}.json", lambda tmp: Path(tmp).write_text(json.dumps(meta), encoding="utf-8"))
+    atomic_write(folder / f"{key}.npz", npz)  # the npz first: a json names a complete npz only
+    atomic_write(folder / f"{key}.json", lambda tmp: Path(tmp).write_text(json.dumps(meta), encoding="utf-8"))
 
 
 def _load(folder: Path, key: str) -> dict[str, np.ndarray] | None:

@@ -10,7 +10,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ..config.multibody import MultibodyPantograph
 
@@ -113,6 +112,8 @@ class Linkage:
 
         Scans outwards from the drawing pose, each pose seeded by its neighbour so the solution
         stays on the assembled branch of the linkage."""
+        from scipy.optimize import brentq  # here, not at import: scipy.optimize costs 0.3-1.5 s to import
+
         def err(phi, guess):
             return float(np.mean(self.strip_heights(self.pose(phi, guess)))) - height
 

@@ -18,8 +18,10 @@ tests/solver/test_fast.py compares the solver with the Exudyn run of the same mo
 """
 from __future__ import annotations
 
+import pickle
 import time as _time
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from scipy import sparse
@@ -30,7 +32,10 @@ from scipy.sparse.linalg import splu
 from ..catenary.builder import nodal_extras
 from ..catenary.cable2d import hermite
 from ..catenary.linearised import axial_forces, element_properties, tensioned_beam_elements
-from ..catenary.static_cache import cached_static_equilibrium
+from ..cache import cache_folder
+from ..catenary.geometry import LineGeometry
+from ..catenary.handles import WireHandles
+from ..catenary.static_cache import atomic_write, cached_static_equilibrium, static_key
 from ..catenary.statics import StaticSolution
 from ..config.pantograph import LumpedPantograph
 from ..config.simulation import SimulationConfig
@@ -81,6 +86,91 @@ class _Blocks:
     reference: list    # reference coordinates of each wire
 
 
+@dataclass
+class FastCatenary:
+    """What the fast solver takes from the ANCF statics: the wires' tensioned-beam matrices about
+    the static state, the wire handles, the line geometry and the droppers' data. It holds no Exudyn
+    object, so it is kept in the cache folder beside the static state (``cached_fast_catenary``): a
+    run that finds it neither rebuilds the Exudyn statics nor assembles the wire matrices."""
+
+    contact_wire: WireHandles
+    messenger_wire: WireHandles | None
+    geometry: LineGeometry
+    dropper_stiffness: np.ndarray
+    dropper_lengths: np.ndarray
+    blocks: _Blocks
+    offset: dict            # wire name -> its first coordinate
+    n_catenary: int
+
+
+def fast_catenary(cfg: SimulationConfig, static: StaticSolution) -> FastCatenary:
+    """Tensioned-beam M, D, K of every wire about the static state, with the lumped masses."""
+    h = static.handles
+    cable = h.contact_wire.cable
+    V = len(cable.vertical)
+    wires = [w for w in (h.contact_wire, h.messenger_wire) if w is not None]
+    cw_extras, mw_extras = nodal_extras(cfg.catenary, static.geometry, static.form, h.contact_wire,
+                                        h.messenger_wire)
+    extras = {"contact_wire": cw_extras, "messenger_wire": mw_extras}
+    state = static.node_state()
+    vertical, position = list(cable.vertical), [cable.X, cable.Y]
+    offset, out, n = {}, _Blocks([], [], [], [], []), 0
+    for w in wires:
+        nodes = len(w.nodes)
+        r0 = np.array([static.mbs.GetNodeParameter(nd, 'referenceCoordinates') for nd in w.nodes])
+        q_node = np.array([state[nd] for nd in w.nodes])
+        xy = r0[:, position] + q_node[:, position]
+        p = element_properties(static.mbs, w.elements)
+        k_e, m_e, d_e = tensioned_beam_elements(xy, p, axial_forces(static.mbs, w.elements, p["length"]))
+        dofs = V * np.arange(nodes - 1)[:, None] + np.arange(2 * V)[None, :]
+        rows, cols = np.repeat(dofs, 2 * V, axis=1).ravel(), np.tile(dofs, (1, 2 * V)).ravel()
+        shape = (V * nodes, V * nodes)
+        out.K.append(sparse.csr_matrix((k_e.ravel(), (rows, cols)), shape=shape))
+        out.D.append(sparse.csr_matrix((d_e.ravel(), (rows, cols)), shape=shape))
+        on_height = np.zeros(V)
+        on_height[vertical.index(cable.Y)] = 1.0
+        lumped = np.repeat(extras[w.name].mass, V) * np.tile(on_height, nodes)  # on heights, not slopes
+        out.M.append(sparse.csr_matrix((m_e.ravel(), (rows, cols)), shape=shape) + sparse.diags(lumped))
+        offset[w.name] = n
+        out.q_s.append(q_node[:, vertical].ravel())
+        out.reference.append(r0[:, vertical].ravel())
+        n += V * nodes
+    return FastCatenary(h.contact_wire, h.messenger_wire, static.geometry,
+                        np.asarray(static.form.dropper_stiffness, dtype=float),
+                        np.asarray(static.form.dropper_lengths, dtype=float), out, offset, n)
+
+
+FAST_LAYOUT = 1  # bump when FastCatenary or fast_catenary changes
+_LIVE_FAST: dict[str, FastCatenary] = {}  # this process's last ones: a warm sweep worker reuses them
+
+
+def cached_fast_catenary(cfg: SimulationConfig) -> FastCatenary:
+    """``fast_catenary`` of the static state ``cached_static_equilibrium`` gives, kept beside it in
+    the cache folder (same key, so a changed model or mesh rebuilds it; a file that does not load
+    is rebuilt and rewritten)."""
+    folder = cache_folder()
+    if folder is None:
+        return fast_catenary(cfg, cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1))
+    key = static_key(cfg.catenary, cfg.solver.element_length)[0]
+    if key in _LIVE_FAST:
+        return _LIVE_FAST[key]
+    path = folder / f"{key}.fast-v{FAST_LAYOUT}.pkl"
+    try:
+        cat = pickle.loads(path.read_bytes())
+        if not isinstance(cat, FastCatenary):
+            raise TypeError(type(cat).__name__)
+    except Exception:  # missing, truncated, from another layout: build it again
+        cat = fast_catenary(cfg, cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1))
+        try:
+            atomic_write(path, lambda tmp: Path(tmp).write_bytes(pickle.dumps(cat, protocol=pickle.HIGHEST_PROTOCOL)))
+        except OSError:
+            pass
+    if len(_LIVE_FAST) >= 2:
+        _LIVE_FAST.pop(next(iter(_LIVE_FAST)))
+    _LIVE_FAST[key] = cat
+    return cat
+
+
 class LinearModel:
     """Matrices and non-linear elements of one simulation, vertical coordinates only.
 
@@ -95,14 +185,15 @@ class LinearModel:
     ``chains=False``: the catenary alone, the pantographs elsewhere (``solver/fast_cosim.py``);
     ``pantographs`` then gives each one's strip height at the start, and no coordinates."""
 
-    def __init__(self, cfg: SimulationConfig, static: StaticSolution, chains: bool = True):
-        self.cfg, self.static, self.chains = cfg, static, chains
-        h = static.handles
-        self.cable = h.contact_wire.cable
+    def __init__(self, cfg: SimulationConfig, static: StaticSolution | FastCatenary, chains: bool = True):
+        cat = static if isinstance(static, FastCatenary) else fast_catenary(cfg, static)
+        self.cfg, self.catenary, self.chains = cfg, cat, chains
+        self.cable = cat.contact_wire.cable
         self.V = len(self.cable.vertical)
-        self.cw = h.contact_wire
-        self.node_x = [float(v) for v in h.contact_wire.node_x]  # floats: read every step
-        blocks = self._wire_blocks()
+        self.cw = cat.contact_wire
+        self.node_x = [float(v) for v in cat.contact_wire.node_x]  # floats: read every step
+        blocks = cat.blocks
+        self.offset, self.n_catenary = cat.offset, cat.n_catenary
         q_s = np.concatenate(blocks.q_s)
         self.reference = np.concatenate(blocks.reference)
         m_p, links, stops, fp, qp = self._pantograph_chains()
@@ -126,40 +217,6 @@ class LinearModel:
         self._renumber(M, K, D)
 
     # -- assembly, in named steps ------------------------------------------------------------
-    def _wire_blocks(self) -> _Blocks:
-        """Tensioned-beam M, D, K of every wire about the static state, with the lumped masses."""
-        static, cable, V = self.static, self.cable, self.V
-        h = static.handles
-        wires = [w for w in (h.contact_wire, h.messenger_wire) if w is not None]
-        cw_extras, mw_extras = nodal_extras(self.cfg.catenary, static.geometry, static.form, h.contact_wire,
-                                            h.messenger_wire)
-        extras = {"contact_wire": cw_extras, "messenger_wire": mw_extras}
-        state = static.node_state()
-        vertical, position = list(cable.vertical), [cable.X, cable.Y]
-        self.offset, out, n = {}, _Blocks([], [], [], [], []), 0
-        for w in wires:
-            nodes = len(w.nodes)
-            r0 = np.array([static.mbs.GetNodeParameter(nd, 'referenceCoordinates') for nd in w.nodes])
-            q_node = np.array([state[nd] for nd in w.nodes])
-            xy = r0[:, position] + q_node[:, position]
-            p = element_properties(static.mbs, w.elements)
-            k_e, m_e, d_e = tensioned_beam_elements(xy, p, axial_forces(static.mbs, w.elements, p["length"]))
-            dofs = V * np.arange(nodes - 1)[:, None] + np.arange(2 * V)[None, :]
-            rows, cols = np.repeat(dofs, 2 * V, axis=1).ravel(), np.tile(dofs, (1, 2 * V)).ravel()
-            shape = (V * nodes, V * nodes)
-            out.K.append(sparse.csr_matrix((k_e.ravel(), (rows, cols)), shape=shape))
-            out.D.append(sparse.csr_matrix((d_e.ravel(), (rows, cols)), shape=shape))
-            on_height = np.zeros(V)
-            on_height[vertical.index(cable.Y)] = 1.0
-            lumped = np.repeat(extras[w.name].mass, V) * np.tile(on_height, nodes)  # on heights, not slopes
-            out.M.append(sparse.csr_matrix((m_e.ravel(), (rows, cols)), shape=shape) + sparse.diags(lumped))
-            self.offset[w.name] = n
-            out.q_s.append(q_node[:, vertical].ravel())
-            out.reference.append(r0[:, vertical].ravel())
-            n += V * nodes
-        self.n_catenary = n
-        return out
-
     def height_dofs(self, wire: str, nodes: np.ndarray | int):
         """Coordinates of the heights at these node indices of a wire."""
         return self.offset[wire] + self.V * nodes + list(self.cable.vertical).index(self.cable.Y)
@@ -201,9 +258,9 @@ class LinearModel:
 
     def _supports(self, K, D):
         """Supports: vertical springs to ground (their preload is part of the static balance)."""
-        cat, geo, h = self.cfg.catenary, self.static.geometry, self.static.handles
+        cat, geo, fc = self.cfg.catenary, self.catenary.geometry, self.catenary
         sup_i, sup_k, sup_c = [], [], []
-        for w, support in ((h.contact_wire, cat.steady_arms), (h.messenger_wire, cat.messenger_supports)):
+        for w, support in ((fc.contact_wire, cat.steady_arms), (fc.messenger_wire, cat.messenger_supports)):
             if w is not None:
                 dofs = self.height_dofs(w.name, geo.support_nodes)
                 sup_i.append(dofs)
@@ -217,14 +274,14 @@ class LinearModel:
 
     def _droppers(self, K, D):
         """Droppers: taut springs in K and D, u = length - free length; slack is a correction."""
-        static, geo = self.static, self.static.geometry
+        fc, geo = self.catenary, self.catenary.geometry
         self.droppers = None
-        if static.handles.messenger_wire is None:
+        if fc.messenger_wire is None:
             return K, D
         top = self.height_dofs("messenger_wire", geo.dropper_nodes)
         bot = self.height_dofs("contact_wire", geo.dropper_nodes)
-        k = np.asarray(static.form.dropper_stiffness, dtype=float)
-        u0 = np.asarray(static.form.dropper_lengths, dtype=float) - (self.reference[top] - self.reference[bot])
+        k = fc.dropper_stiffness
+        u0 = fc.dropper_lengths - (self.reference[top] - self.reference[bot])
         self.droppers = OneSided(top, bot, k, np.full_like(k, self.cfg.catenary.droppers.damping), u0)
         return K + spring_matrix(self.size, top, bot, k), D + spring_matrix(self.size, top, bot, self.droppers.c)
 
@@ -681,11 +738,9 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     solution_file`` on, the node heights are recorded every write period for pictures instead).
     ``kernel``: ``compiled`` (numba, fast_kernel) or ``numpy`` (the reference)."""
     t0 = _time.perf_counter()
-    if static is None:
-        static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
+    model = LinearModel(cfg, cached_fast_catenary(cfg) if static is None else static)
     t1 = _time.perf_counter()
     t_static = t1 - t0
-    model = LinearModel(cfg, static)
     contacts, series = [], []
     for p, idx, strip_ref in model.pantographs:
         for s in p.model.strips:
@@ -700,6 +755,8 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
 
     steps = int(round(cfg.duration / cfg.solver.time_step))
     pictures = cfg.output.solution_file and cfg.output.files != "statistics"
+    if pictures and static is None:  # the drawing needs the live static state
+        static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
     drawing, drawn = describe_linear(cfg, static, model) if pictures else (None, None)
     frames = _Frames(cfg, drawn, integrator.q) if drawing else None
     stepper = _step_compiled if kernel == "compiled" else _step_numpy

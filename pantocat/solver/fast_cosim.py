@@ -26,13 +26,12 @@ import exudyn as exu
 import numpy as np
 
 from ..catenary.cable2d import hermite
-from ..catenary.static_cache import cached_static_equilibrium
 from ..catenary.statics import StaticSolution
 from ..config.simulation import SimulationConfig
 from ..pantograph import build_pantograph
 from . import fast_kernel as fk
 from .cosim import PantographStrip, extrapolate_motion, mb_max_step, pantograph_solver
-from .fast import Contact, LinearModel, Integrator, KernelData
+from .fast import Contact, FastCatenary, Integrator, KernelData, LinearModel, cached_fast_catenary
 from .result import RunResult, StripSeries
 from .scaffold import RunScaffold, SignalRecorder
 
@@ -40,7 +39,7 @@ from .scaffold import RunScaffold, SignalRecorder
 class _Sides:
     """The FE side (linear catenary, kernel arrays) and the MB side (Exudyn pantographs)."""
 
-    def __init__(self, cfg: SimulationConfig, static: StaticSolution):
+    def __init__(self, cfg: SimulationConfig, static: StaticSolution | FastCatenary):
         self.cfg = cfg
         self.model = model = LinearModel(cfg, static, chains=False)
         contacts = [Contact(model, cfg.contact, -1, 0.0, p.start + s.x_offset, cfg.speed)
@@ -139,10 +138,9 @@ class _Coupler:
 def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None) -> RunResult:
     """Run one simulation: the fast catenary co-simulated with the Exudyn pantographs."""
     t0 = _time.perf_counter()
-    if static is None:
-        static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
+    catenary = cached_fast_catenary(cfg) if static is None else static
     t1 = _time.perf_counter()
-    sides = _Sides(cfg, static)
+    sides = _Sides(cfg, catenary)
     coupler = _Coupler(sides, scaffold)
     t2 = _time.perf_counter()
     h = cfg.solver.time_step

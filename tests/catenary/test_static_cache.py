@@ -1,5 +1,6 @@
-"""The static state cache: a cached state reproduces the uncached run bit for bit; a changed model
-solves again; a corrupt file is solved again and rewritten, never trusted."""
+"""The static state cache (and the fast solver's catenary matrices kept beside it): a cached state
+reproduces the uncached run bit for bit; a changed model solves again; a corrupt file is solved
+again and rewritten, never trusted."""
 from dataclasses import replace
 
 import numpy as np
@@ -8,6 +9,7 @@ import pytest
 from pantocat.catenary import static_cache
 from pantocat.config.simulation import load_simulation
 from pantocat.post.summary import summarize
+from pantocat.solver import fast
 from pantocat.solver.registry import simulate
 from tests.conftest import STUDIES
 
@@ -25,9 +27,14 @@ def short():
 @pytest.fixture(autouse=True)
 def _no_live_solutions():
     """Each test sees the files: no solution kept in memory from an earlier test."""
-    static_cache._LIVE.clear()
+    _forget()
     yield
+    _forget()
+
+
+def _forget():
     static_cache._LIVE.clear()
+    fast._LIVE_FAST.clear()
 
 
 def _run(cfg):
@@ -43,10 +50,10 @@ def test_a_cached_state_gives_bitwise_the_uncached_results(short, tmp_path, monk
     monkeypatch.setenv("PANTOCAT_CACHE", "off")
     r0, s0 = _run(short)
     monkeypatch.setenv("PANTOCAT_CACHE", str(tmp_path / "cache"))
-    r1, s1 = _run(short)          # a miss: solves and stores
-    assert len(_files(tmp_path / "cache")) == 2
-    static_cache._LIVE.clear()
-    r2, s2 = _run(short)          # a hit: rebuilt from the file
+    r1, s1 = _run(short)          # a miss: solves and stores (the static state, the fast catenary)
+    assert len(_files(tmp_path / "cache")) == 3
+    _forget()
+    r2, s2 = _run(short)          # a hit: the fast catenary from its file
     r3, s3 = _run(short)          # the same process again: the live solution
     print(f"\nstatic wall time: solved {r1.wall_time['static']:.3f} s, from the file {r2.wall_time['static']:.3f} s, "
           f"kept live {r3.wall_time['static']:.4f} s")
@@ -101,3 +108,15 @@ def test_a_corrupt_cache_file_is_rebuilt_not_trusted(short, tmp_path, monkeypatc
     again = static_cache.cached_static_equilibrium(cat, h, n_probes=1)
     assert np.array_equal(again.wire_dy(), good.wire_dy())
     assert static_cache._load(tmp_path, key) is not None  # rewritten
+
+
+def test_a_corrupt_fast_catenary_file_is_rebuilt(short, tmp_path, monkeypatch):
+    monkeypatch.setenv("PANTOCAT_CACHE", str(tmp_path))
+    r0, s0 = _run(short)
+    (pkl,) = tmp_path.glob("*.fast-v*.pkl")
+    good = pkl.read_bytes()
+    pkl.write_bytes(good[:len(good) // 2])
+    _forget()
+    r1, s1 = _run(short)
+    assert s1 == s0 and np.array_equal(r0.strips[0].force, r1.strips[0].force)
+    assert pkl.read_bytes() == good  # rewritten

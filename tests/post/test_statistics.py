@@ -41,3 +41,17 @@ def test_max_uplift_only_at_supports_of_the_section():
     sx = np.array([0.0, 60.0, 120.0, 180.0])
     up = np.array([[0.09, 0.01, 0.02, 0.08], [0.0, 0.05, 0.03, 0.0]])
     assert max_uplift_at_supports(sx, up, (60.0, 120.0)) == pytest.approx(0.05)
+
+
+@pytest.mark.parametrize("order", [1, 3, 4, 6])
+@pytest.mark.parametrize("wn", [0.04, 0.3])
+def test_the_filter_is_scipys_butterworth_sosfiltfilt(order, wn):
+    """The low-pass is written out (scipy.signal's import costs seconds): same sections' response
+    and the same filtered signal as scipy.signal to round-off."""
+    signal = pytest.importorskip("scipy.signal")
+    from pantocat.post.statistics import butterworth_lowpass, sosfiltfilt
+    ours, theirs = butterworth_lowpass(order, wn), signal.butter(order, wn, output="sos")
+    w = np.linspace(0.0, np.pi, 64)
+    assert np.allclose(np.abs(signal.sosfreqz(ours, w)[1]), np.abs(signal.sosfreqz(theirs, w)[1]), atol=1e-12)
+    x = 100.0 + np.random.default_rng(order).normal(size=500).cumsum()
+    assert np.max(np.abs(sosfiltfilt(ours, x) - signal.sosfiltfilt(theirs, x))) < 1e-9 * np.max(np.abs(x))
