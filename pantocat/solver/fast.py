@@ -705,11 +705,15 @@ class KernelData:
         widx = np.zeros((n_c, 5), dtype=np.int64)
         widx[:, 0] = strip
         cols = np.zeros((n_c, 5, N))
+        win = np.zeros((n_c, 5, 2), dtype=np.int64)  # per row of cols: where it is not zero
         for c, j in enumerate(strip):
             if not external[c]:
                 cols[c, 0] = integ.column(int(j))
+                nz = np.flatnonzero(cols[c, 0])
+                win[c, 0] = (nz[0], nz[-1] + 1) if nz.size else (0, 0)
+        slot = np.tile(np.arange(5, dtype=np.int64), (n_c, 1))  # row of cols holding each coordinate's column
         self.cs = (widx, cols, np.full(n_c, -1, dtype=np.int64), np.zeros((n_c, 5)), np.zeros(n_c),
-                   np.zeros((n_c, N)), np.zeros(n_c), np.zeros(n_c))
+                   win, np.zeros(n_c), np.zeros(n_c), slot)
 
     def _nonlinear_elements(self, model: LinearModel) -> None:
         d = model.droppers
@@ -719,7 +723,8 @@ class KernelData:
         else:
             self.dr = (ints(d.i), ints(d.j), *(np.asarray(a, dtype=float) for a in (d.k, d.c, d.u0)))
         n_d = len(self.dr[0])
-        self.ds = (np.zeros(n_d, dtype=np.bool_), np.zeros(n_d, dtype=np.bool_), np.zeros((n_d, model.size)))
+        self.ds = (np.zeros(n_d, dtype=np.bool_), np.zeros(n_d, dtype=np.bool_), np.zeros((n_d, model.size)),
+                   np.zeros((n_d, 2), dtype=np.int64))  # slack, column known, S^-1 (e_top - e_bottom), its window
         if model.stops is None:
             self.st = (ints([]), ints([]), np.zeros(0), np.zeros(0), np.zeros(0))
         else:

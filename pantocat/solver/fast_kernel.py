@@ -15,7 +15,9 @@ step), with these data layouts:
   contiguous dot product per row, no index check (``band_rows``);
 - per contact its five coordinates (strip, then the CW element's y0, y0', y1, y1'), their columns
   of S^-1 (kept while the strip stays in the element, the shared node's columns carried over to
-  the next element), per dropper S^-1 (e_top - e_bottom), solved when it first goes slack.
+  the next element by relabelling rows, ``slot``), per dropper S^-1 (e_top - e_bottom), solved when
+  it first goes slack; each column only where it is not negligible (``column_solve``: a window of
+  a few hundred coordinates, ``win``), which is also all that S^-1 w is summed and added over.
 
 A strip is either a coordinate of the model (weight w0 = 1: the lumped chain's head) or moves as
 given from outside (w0 = 0, its height and velocity in ``ext``, updated before each step: the
@@ -108,6 +110,44 @@ def band_solve(Rp, inv2, b):
         _solve_any(Rp, inv2, b)
 
 
+TINY = 1e-40  # a column's entries below this fraction of its largest are left out (far below round-off)
+
+
+@njit(cache=True)
+def column_solve(Rp, inv2, b, j0, j1):
+    """Overwrite b, zero except on [j0, j1], with S^-1 b where that is not negligible, and return
+    the window (lo, hi) outside which b stays zero. S^-1 decays fast away from the right-hand side
+    (S is mass-dominated: below 1e-30 of its peak within ~120 coordinates on the EN line), so a column costs a few
+    hundred rows of the recurrences instead of the whole line. Each pass stops after kd consecutive
+    negligible values, past the right-hand side: the recurrence continues from those alone."""
+    N, kd = inv2.shape[0], Rp.shape[1] - 1
+    big, quiet, hi = 0.0, 0, N
+    for j in range(j0, N):  # (I + V^T) z = b from the first nonzero on
+        s = b[j]
+        for m in range(min(kd, j - j0), 0, -1):
+            s -= Rp[kd + j - m, m] * b[j - m]
+        b[j] = s
+        big = max(big, abs(s))
+        quiet = quiet + 1 if abs(s) <= TINY * big else 0
+        if quiet >= kd and j > j1:
+            hi = j + 1
+            break
+    for j in range(j0, hi):
+        b[j] *= inv2[j]
+    big, quiet, lo = 0.0, 0, 0
+    for i in range(hi - 1, -1, -1):  # (I + V) x = y from the last nonzero down
+        s = b[i]
+        for m in range(min(kd, hi - 1 - i), 0, -1):
+            s -= Rp[kd + i, m] * b[i + m]
+        b[i] = s
+        big = max(big, abs(s))
+        quiet = quiet + 1 if abs(s) <= TINY * big else 0
+        if quiet >= kd and i < j0:
+            lo = i
+            break
+    return lo, hi
+
+
 @njit(cache=True, fastmath=True)
 def band_products(BK, BD, qp, vp, y):
     """y += K q + D v, K and D as ``band_rows`` writes them, q and v padded by kd zeros each side
@@ -160,38 +200,45 @@ def small_solve(A, b):
 
 @njit(cache=True)
 def _new_element(c, e, cw, cs, Rp, inv2):
-    """Contact c enters CW element e: its coordinates, and their S^-1 columns (reused where the
-    previous element shares a node)."""
+    """Contact c enters CW element e: its coordinates, and their S^-1 columns (the shared node's
+    kept where the previous element has it: its rows are relabelled, not copied)."""
     elem_dofs = cw[2]
-    widx, cols, seg = cs[0], cs[1], cs[2]
-    N = cols.shape[2]
-    old = widx[c].copy()
-    kept = cols[c].copy()
+    widx, cols, seg, win, slot = cs[0], cs[1], cs[2], cs[5], cs[8]
+    used = np.zeros(5, np.bool_)
+    used[0] = True  # row 0: the strip's own column
+    new = np.full(5, -1, np.int64)
+    new[0] = 0
     for p in range(1, 5):
         j = elem_dofs[e, p - 1]
-        found = -1
         if seg[c] >= 0:
             for o in range(1, 5):
-                if old[o] == j:
-                    found = o
-        if found >= 0:
-            cols[c, p, :] = kept[found]
-        else:
-            col = np.zeros(N)
-            col[j] = 1.0
-            band_solve(Rp, inv2, col)
-            cols[c, p, :] = col
-        widx[c, p] = j
+                if widx[c, o] == j:
+                    new[p] = slot[c, o]
+                    used[slot[c, o]] = True
+    for p in range(1, 5):
+        if new[p] < 0:
+            r = 1
+            while used[r]:
+                r += 1
+            used[r] = True
+            new[p] = r
+            cols[c, r, win[c, r, 0]:win[c, r, 1]] = 0.0
+            j = elem_dofs[e, p - 1]
+            cols[c, r, j] = 1.0
+            win[c, r, 0], win[c, r, 1] = column_solve(Rp, inv2, cols[c, r], j, j)
+    for p in range(1, 5):
+        widx[c, p] = elem_dofs[e, p - 1]
+        slot[c, p] = new[p]
     seg[c] = e
 
 
 @njit(cache=True)
 def place(t, ct, cw, cs, Rp, inv2):
-    """Put every strip at x0 + v t: its element, its weights w = (1, -N0, -N1, -N2, -N3), the
-    reference part of the gap, and S^-1 w."""
+    """Put every strip at x0 + v t: its element (and the S^-1 columns of its coordinates), its
+    weights w = (1, -N0, -N1, -N2, -N3) and the reference part of the gap."""
     strip, x0, speed, ref_s, w0 = ct[0], ct[1], ct[2], ct[3], ct[4]
     node_x, chord, elem_dofs, ref = cw
-    widx, cols, seg, w, ref_w, u = cs[0], cs[1], cs[2], cs[3], cs[4], cs[5]
+    seg, w, ref_w = cs[2], cs[3], cs[4]
     n_el = chord.shape[0]
     for c in range(strip.shape[0]):
         x = x0[c] + speed * t
@@ -206,9 +253,6 @@ def place(t, ct, cw, cs, Rp, inv2):
         s0, s1, s2, s3 = 1 - 3 * x2 + 2 * x3, ln * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, ln * (-x2 + x3)
         w[c, 0], w[c, 1], w[c, 2], w[c, 3], w[c, 4] = w0[c], -s0, -s1, -s2, -s3
         ref_w[c] = s0 * ref[e, 0] + s1 * ref[e, 1] + s2 * ref[e, 2] + s3 * ref[e, 3]
-        for i in range(u.shape[1]):
-            u[c, i] = (cols[c, 0, i] + w[c, 1] * cols[c, 1, i] + w[c, 2] * cols[c, 2, i]
-                       + w[c, 3] * cols[c, 3, i] + w[c, 4] * cols[c, 4, i])
 
 
 @njit(cache=True)
@@ -257,22 +301,18 @@ def nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, out):
 @njit(cache=True)
 def _dropper_column(d, dr, ds, Rp, inv2):
     """S^-1 (e_top - e_bottom) of dropper d, solved the first time it is needed."""
-    have, ud = ds[1], ds[2]
+    have, ud, dwin = ds[1], ds[2], ds[3]
     if not have[d]:
-        col = np.zeros(ud.shape[1])
-        col[dr[0][d]] = 1.0
-        col[dr[1][d]] = -1.0
-        band_solve(Rp, inv2, col)
-        ud[d, :] = col
+        i, j = dr[0][d], dr[1][d]
+        ud[d, i], ud[d, j] = 1.0, -1.0
+        dwin[d, 0], dwin[d, 1] = column_solve(Rp, inv2, ud[d], min(i, j), max(i, j))
         have[d] = True
-    return ud[d]
 
 
 @njit(cache=True)
 def _terms(p, cs, dr, ds, Rp, inv2):
     """The force terms whose tangent is not in S, contacts first, then slack droppers: per term its
-    coordinates, weights, kappa, and where its S^-1 w is (0: row of the contacts' u, 1: of the
-    droppers' columns; the row)."""
+    coordinates, weights, kappa, and where its S^-1 w is (0: contact, 1: dropper; which)."""
     widx, w, kappa = cs[0], cs[3], cs[7]
     n_c = widx.shape[0]
     slack = ds[0]
@@ -299,8 +339,32 @@ def _terms(p, cs, dr, ds, Rp, inv2):
 
 
 @njit(cache=True)
-def _column(src, b, cs, ds):
-    return cs[5][src[b, 1]] if src[b, 0] == 0 else ds[2][src[b, 1]]
+def _term_at(src, b, j, cs, ds):
+    """Entry j of term b's S^-1 w."""
+    k = src[b, 1]
+    if src[b, 0] == 1:
+        return ds[2][k, j]
+    cols, w, slot = cs[1], cs[3], cs[8]
+    return (w[k, 0] * cols[k, 0, j] + w[k, 1] * cols[k, slot[k, 1], j] + w[k, 2] * cols[k, slot[k, 2], j]
+            + w[k, 3] * cols[k, slot[k, 3], j] + w[k, 4] * cols[k, slot[k, 4], j])
+
+
+@njit(cache=True)
+def _term_axpy(src, b, gb, xt, cs, ds):
+    """xt += gb S^-1 w of term b, over the columns' windows only."""
+    k = src[b, 1]
+    if src[b, 0] == 1:
+        ud, dwin = ds[2], ds[3]
+        for i in range(dwin[k, 0], dwin[k, 1]):
+            xt[i] += gb * ud[k, i]
+        return
+    cols, w, win, slot = cs[1], cs[3], cs[5], cs[8]
+    for p in range(5):
+        r = slot[k, p]
+        f = gb * w[k, p]
+        if f != 0.0:
+            for i in range(win[k, r, 0], win[k, r, 1]):
+                xt[i] += f * cols[k, r, i]
 
 
 @njit(cache=True)
@@ -314,12 +378,11 @@ def low_rank_correction(x, xt, idx, val, kd, src, cs, ds):
     A = np.eye(m)
     wd = np.zeros(m)
     for b in range(m):
-        u = _column(src, b, cs, ds)
         for a in range(m):
             for k in range(5):
                 j = idx[a, k]
                 if j >= 0:
-                    A[a, b] += kd[a] * val[a, k] * u[j]
+                    A[a, b] += kd[a] * val[a, k] * _term_at(src, b, j, cs, ds)
     for a in range(m):
         for k in range(5):
             j = idx[a, k]
@@ -332,10 +395,7 @@ def low_rank_correction(x, xt, idx, val, kd, src, cs, ds):
         g = small_solve(A, wd)
     for b in range(m):
         if g[b] != 0.0:
-            u = _column(src, b, cs, ds)
-            gb = g[b]
-            for i in range(xt.shape[0]):
-                xt[i] += gb * u[i]
+            _term_axpy(src, b, g[b], xt, cs, ds)
     return g
 
 

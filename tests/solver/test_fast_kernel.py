@@ -75,12 +75,12 @@ def test_the_compiled_contact_law_is_the_contact_modules_law(law):
 @pytest.mark.parametrize("kd", [3, 8, 11])  # padded to the register-window solve, that one, the general one
 def test_the_banded_solve_and_products_match_lapack_and_scipy(kd):
     rng = np.random.default_rng(2)
-    n = 300
+    n = 1200
     A = np.zeros((n, n))
     for m in range(kd + 1):
         d = rng.uniform(-1, 1, n - m)
         A += np.diag(d, m) + (np.diag(d, -m) if m else 0)
-    A += np.eye(n) * (2 * kd + 2)  # diagonally dominant: positive definite
+    A += np.eye(n) * (4 * kd + 4)  # diagonally dominant: positive definite, its inverse decays
     ab = np.zeros((kd + 1, n))
     for m in range(kd + 1):
         ab[kd - m, m:] = np.diag(A, m)
@@ -88,9 +88,19 @@ def test_the_banded_solve_and_products_match_lapack_and_scipy(kd):
     assert info == 0
     b = rng.normal(size=n)
     x = b.copy()
-    fast_kernel.band_solve(*fast_kernel.factor_rows(factor), x)
+    fact_rows = fast_kernel.factor_rows(factor)
+    fast_kernel.band_solve(*fact_rows, x)
     assert np.allclose(x, dpbtrs(factor, b, lower=0)[0], rtol=1e-12, atol=1e-14)
     assert np.allclose(A @ x, b, atol=1e-12)
+    for j0, j1 in ((0, 0), (600, 600), (570, 577), (n - 1, n - 1)):  # a column, a dropper's pair, the ends
+        e = np.zeros(n)
+        e[j0], e[j1] = 1.0, -1.0 if j1 != j0 else 1.0
+        full, part = e.copy(), e.copy()
+        fast_kernel.band_solve(*fast_kernel.factor_rows(factor), full)
+        lo, hi = fast_kernel.column_solve(*fact_rows, part, j0, j1)
+        assert lo <= j0 and hi > j1 and hi - lo < n // 2  # the inverse of this matrix decays: a window
+        assert np.all(part[:lo] == 0) and np.all(part[hi:] == 0)
+        assert np.max(np.abs(part - full)) <= 1e-15 * np.max(np.abs(full))  # round-off: the cut-off tail is far below it
     D = sparse.random(n, n, density=0.02, random_state=3) + sparse.eye(n)
     D = sparse.csr_matrix(D.toarray() * (np.abs(np.subtract.outer(np.arange(n), np.arange(n))) <= kd))
     v = rng.normal(size=n)
