@@ -1,21 +1,25 @@
 """Side-by-side measurements of docs/performance.md, "Speed for every study": the compiled and the
-numpy step of the fast solver in one process; the multibody pantograph on the fast catenary against
-the monolithic ANCF run; the fast solver's cost from 5 to 50 spans and its memory with four
-pantographs (each case in its own process). Prints one JSON line per result.
+numpy step of the fast solver in one process; the pieces of one compiled step (CPU time, each
+repeated inside numba); the multibody pantograph on the fast catenary against the monolithic ANCF
+run; the fast solver's cost from 5 to 50 spans and its memory with four pantographs (each case in
+its own process). Prints one JSON line per result.
 
-    python docs/scripts/speed_measurements.py [step] [multibody] [scaling]   [--quick: short stretches]
+    python docs/scripts/speed_measurements.py [step] [profile] [multibody] [scaling]   [--quick]
 """
 import json
 import sys
+import time
 from dataclasses import replace
 
 import numpy as np
+from numba import njit
 
 from pantocat.catenary.static_cache import cached_static_equilibrium
 from pantocat.config.registry import resolve
 from pantocat.config.simulation import PantographPlacement, load_simulation
 from pantocat.post.compare import statistics_table
 from pantocat.solver import fast
+from pantocat.solver import fast_kernel as fk
 from pantocat.solver.registry import simulate
 from pantocat.solver.scaffold import RunScaffold
 from pantocat.studies.benchmark import run_case, with_spans
@@ -34,6 +38,67 @@ def step(quick: bool) -> None:
         for kernel in ("compiled", "numpy"):
             r = fast.run(cfg, RunScaffold(cfg), static, kernel=kernel)
             show(f"step_ms_{kernel}_{rep}", 1e3 * r.wall_time["dynamics"] / r.steps)
+
+
+@njit
+def _repeat(n, which, k, c, b, t):
+    """Piece ``which`` of the step, n times (the state is the run's at its end)."""
+    p, vec, band, ct, cw, cs, dr, ds, st, work = k
+    for _ in range(n):
+        if which == 0:
+            fk.place(t, ct, cw, cs, band[0], band[1])
+        elif which == 1:
+            fk.predict(p, vec, band, c[1], c[0])
+        elif which == 2:
+            fk.band_products(band[2], band[3], vec[7], vec[8], c[3])
+        elif which == 3:
+            fk.band_solve(band[0], band[1], b)
+        elif which == 4:
+            b[:] = 0.0
+            b[2000] = 1.0
+            fk.column_solve(band[0], band[1], b, 2000, 2000)
+        elif which == 5:
+            vec[3][:] = c[2]
+            fk.newton(p, vec, band, c[0], ct, cs, dr, ds, st, work)
+
+
+def profile(quick: bool) -> None:
+    """CPU microseconds of each piece of one compiled step on the EN line, and the whole step."""
+    cfg = load_simulation(resolve("en50318-300kmh-fast", "study"))
+    cfg = shorten(cfg) if quick else cfg
+    cat = fast.cached_fast_catenary(cfg)
+    model = fast.LinearModel(cfg, cat)
+    contacts = [fast.Contact(model, cfg.contact, idx[0], ref, pl.start + s.x_offset, cfg.speed)
+                for pl, idx, ref in model.pantographs for s in pl.model.strips]
+    integ = fast.Integrator(cfg, model, contacts)
+    integ.start()
+    k = fast.KernelData(integ, model, contacts)
+    steps = int(round(cfg.duration / cfg.solver.time_step))
+    rec = tuple(np.empty((steps, n)) for n in (len(contacts), len(contacts), len(k.up_dofs)))
+    c0 = time.process_time()
+    solves = fk.run_steps(1, steps, k.p, k.vec, k.band, k.f0, k.ct, k.cw, k.cs, k.dr, k.ds, k.st, k.up_dofs,
+                          k.work, rec)[2]
+    whole = (time.process_time() - c0) / steps  # includes loading the cached kernel
+    c0 = time.process_time()
+    k2 = fast.KernelData(integ, model, contacts)
+    fk.run_steps(1, steps, k2.p, k2.vec, k2.band, k2.f0, k2.ct, k2.cw, k2.cs, k2.dr, k2.ds, k2.st, k2.up_dofs,
+                 k2.work, rec)
+    whole = min(whole, (time.process_time() - c0) / steps)
+    args = (k.p, k.vec, k.band, k.ct, k.cw, k.cs, k.dr, k.ds, k.st, k.work)
+    c = (np.zeros(model.size), k.f0, k.vec[3].copy(), np.zeros(model.size))
+    fk.predict(k.p, k.vec, k.band, k.f0, c[0])
+    out = {"coordinates": model.size, "half_bandwidth": int(k.band[0].shape[1] - 1),
+           "back_substitutions_per_step": solves / steps,
+           "whole_step_us_cpu": 1e6 * whole}
+    n = 200 if quick else 3000
+    for which, name in enumerate(("place", "predict_with_products", "band_products", "band_solve",
+                                  "column_solve", "newton")):
+        b = np.random.default_rng(0).random(model.size)
+        _repeat(1, which, args, c, b, steps * cfg.solver.time_step)
+        c0 = time.process_time()
+        _repeat(n, which, args, c, b, steps * cfg.solver.time_step)
+        out[f"{name}_us_cpu"] = 1e6 * (time.process_time() - c0) / n
+    show("step_profile", out)
 
 
 def multibody(quick: bool) -> None:
@@ -66,6 +131,6 @@ def scaling(quick: bool) -> None:
 
 if __name__ == "__main__":
     quick = quick_requested()
-    chosen = [a for a in sys.argv[1:] if not a.startswith("--")] or ["step", "multibody", "scaling"]
+    chosen = [a for a in sys.argv[1:] if not a.startswith("--")] or ["step", "profile", "multibody", "scaling"]
     for name in chosen:
-        {"step": step, "multibody": multibody, "scaling": scaling}[name](quick)
+        {"step": step, "profile": profile, "multibody": multibody, "scaling": scaling}[name](quick)
