@@ -20,6 +20,7 @@ beam, vertical coordinates), so friction is not modelled (as for ``mode: fast``)
 """
 from __future__ import annotations
 
+import bisect
 import time as _time
 
 import exudyn as exu
@@ -60,19 +61,26 @@ class _Sides:
         self.mb.Assemble()
         node_x, chord, elem, ref = self.k.cw
         self._cw = (node_x, chord, elem, ref)
+        # the same as Python lists for the per-step lookups
+        self._node_x, self._chord = node_x.tolist(), chord.tolist()
+        self._elem, self._ref = [tuple(r) for r in elem.tolist()], [tuple(r) for r in ref.tolist()]
 
     def wire_under_strip(self, c: int, t: float) -> tuple[float, float, float]:
-        """(height m, total derivative d/dt y_w(x(t), t), material velocity m/s) under strip c."""
+        """(height m, total derivative d/dt y_w(x(t), t), material velocity m/s) under strip c.
+        Scalar Python on lists (bisect, no numpy per call): called every step for every strip."""
         node_x, chord, elem, ref = self._cw
         q, v = self.k.vec[0], self.k.vec[1]
         x = self.strips[c].x(t)
-        e = int(np.clip(np.searchsorted(node_x, x, side="right") - 1, 0, len(chord) - 1))
-        dx = node_x[e + 1] - node_x[e]
-        n, dn, _ = hermite((x - node_x[e]) / dx, chord[e])
-        dofs = elem[e]
-        y_nodes = ref[e] + q[dofs]
-        y, slope, vw = float(np.dot(n, y_nodes)), float(np.dot(dn, y_nodes)) / dx, float(np.dot(n, v[dofs]))
-        return y, vw + self.cfg.speed * slope, vw
+        e = min(max(bisect.bisect_right(self._node_x, x) - 1, 0), len(chord) - 1)
+        dx = self._node_x[e + 1] - self._node_x[e]
+        n, dn, _ = hermite((x - self._node_x[e]) / dx, self._chord[e])
+        d0, d1, d2, d3 = self._elem[e]
+        r0, r1, r2, r3 = self._ref[e]
+        y_nodes = (r0 + q[d0], r1 + q[d1], r2 + q[d2], r3 + q[d3])
+        y = n[0] * y_nodes[0] + n[1] * y_nodes[1] + n[2] * y_nodes[2] + n[3] * y_nodes[3]
+        slope = (dn[0] * y_nodes[0] + dn[1] * y_nodes[1] + dn[2] * y_nodes[2] + dn[3] * y_nodes[3]) / dx
+        vw = n[0] * v[d0] + n[1] * v[d1] + n[2] * v[d2] + n[3] * v[d3]
+        return float(y), float(vw + self.cfg.speed * slope), float(vw)
 
 
 class _Coupler:
