@@ -285,8 +285,29 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if result["cost_3d_over_planar"]:
         c = result["cost_3d_over_planar"]
         print(f"exudyn: 3D / planar EN 50318 run: wall {c['wall_s']:.2f}x, dynamics {c['dynamics_s']:.2f}x")
+    _print_issue14(result.get("issue14", {}))
     print(f"wrote {out / 'bench.json'}")
     return 0
+
+
+def _print_issue14(figures: dict) -> None:
+    """The figures of issue 14 against their targets (at least the target for the sweep's ratio,
+    at most for the others)."""
+    for name, f in figures.items():
+        if isinstance(f, dict) and "value" in f:
+            at_least = name == "sweep_vs_one_process_per_case"
+            met = f["value"] >= f["target"] if at_least else f["value"] <= f["target"]
+            print(f"issue 14: {name}: {f['value']:.3f} (target {'>=' if at_least else '<='} {f['target']}): "
+                  f"{'met' if met else 'missed'}")
+    mb = figures.get("multibody", {})
+    if "rel_diff" in mb:
+        diffs = ", ".join(f"{k} {100 * v:+.2f} %" for k, v in mb["rel_diff"].items())
+        print(f"issue 14: multibody on the fast catenary vs monolithic: {diffs} (limits 1/3/5/5 %): "
+              f"{'met' if mb['within_limits'] else 'missed'}; dynamics {mb['dynamics_speed_up']:.1f}x faster")
+    if "cases_per_hour" in figures.get("sweep", {}):
+        sw = figures["sweep"]
+        print(f"issue 14: sweep of {sw['cases']} cases on {sw['workers']} workers: {sw['wall_s']:.1f} s "
+              f"({sw['cpu_s']:.1f} s CPU), {sw['cases_per_hour']:.0f} cases per hour")
 
 
 def cmd_frf(args: argparse.Namespace) -> int:
@@ -453,7 +474,8 @@ def _tool_commands(sub) -> None:
     b.add_argument("--out", default="out/bench", help="output folder (default: out/bench)")
     b.add_argument("--quick", action="store_true", help="short runs: a smoke test, not the figures")
     b.add_argument("--solver", action="append", choices=tuple(SOLVERS),
-                   help="run only this solver's cases (repeatable; default: monolithic and fast)")
+                   help="run only this solver's cases (repeatable; default: monolithic and fast); with fast "
+                        "and fast_cosim also issue 14's figures (multibody pair, 100-case sweep)")
     b.add_argument("--case", action="append",
                    help="run only this case (repeatable), e.g. --case en50318_300kmh --case en50318_300kmh_3d")
     b.set_defaults(func=cmd_bench)

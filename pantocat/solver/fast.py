@@ -639,13 +639,24 @@ class _Frames:
         return {"time": np.array(self.t), "coordinates": np.array(self.q)}
 
 
+def load_kernel(integrator: Integrator, model: LinearModel, contacts: list[Contact]) -> "KernelData":
+    """The kernel's arrays, and its machine code loaded (numba's on-disk cache; compiled on the first
+    run after an install): a call of no steps, so that the dynamics' time is the steps' alone."""
+    from . import fast_kernel as fk
+
+    k = KernelData(integrator, model, contacts)
+    rec = (np.empty((0, len(contacts))), np.empty((0, len(contacts))), np.empty((0, len(model.uplift_dofs))))
+    fk.run_steps(1, 0, k.p, k.vec, k.band, k.f0, k.ct, k.cw, k.cs, k.dr, k.ds, k.st, k.up_dofs, k.work, rec)
+    return k
+
+
 def _step_compiled(integrator: Integrator, model: LinearModel, contacts: list[Contact], steps: int,
-                   scaffold: RunScaffold, frames: _Frames | None = None):
+                   scaffold: RunScaffold, frames: _Frames | None = None, k: "KernelData | None" = None):
     """The same steps in the compiled kernel (``fast_kernel``), a progress period (or an output
     write period, when frames are drawn) per call."""
     from . import fast_kernel as fk
 
-    k = KernelData(integrator, model, contacts)
+    k = k if k is not None else KernelData(integrator, model, contacts)
     forces, heights, uplift = (np.empty((steps, n)) for n in (len(contacts), len(contacts), len(model.uplift_dofs)))
     chunk = frames.every if frames is not None else max(scaffold.every, 50)
     done = 0
@@ -764,9 +775,14 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
         static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
     drawing, drawn = describe_linear(cfg, static, model) if pictures else (None, None)
     frames = _Frames(cfg, drawn, integrator.q) if drawing else None
-    stepper = _step_compiled if kernel == "compiled" else _step_numpy
     t0 = _time.perf_counter()
-    forces, heights, uplift = stepper(integrator, model, contacts, steps, scaffold, frames)
+    k = load_kernel(integrator, model, contacts) if kernel == "compiled" else None
+    t_load = _time.perf_counter() - t0
+    t0 = _time.perf_counter()
+    if kernel == "compiled":
+        forces, heights, uplift = _step_compiled(integrator, model, contacts, steps, scaffold, frames, k)
+    else:
+        forces, heights, uplift = _step_numpy(integrator, model, contacts, steps, scaffold, frames)
     t_dyn = _time.perf_counter() - t0
     if drawing:
         drawing["frames"] = frames.record()
@@ -775,7 +791,8 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     forces, heights, uplift = (np.vstack([first, rest]) for first, rest in ((f0, forces), (h0, heights), (up0, uplift)))
     up = uplift + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
     strips = [StripSeries(name, s.name, s.x_offset, forces[:, k], heights[:, k]) for k, (name, s) in enumerate(series)]
-    return scaffold.result(tt, strips, up, {"static": t_static, "build": t_build, "dynamics": t_dyn}, steps,
+    return scaffold.result(tt, strips, up, {"static": t_static, "build": t_build, "kernel_load": t_load,
+                                            "dynamics": t_dyn}, steps,
                            integrator.iterations, {},
                            {"coordinates": model.size, "bandwidth": integrator.lu.bandwidth, "kernel": kernel},
                            drawing=drawing)

@@ -32,7 +32,7 @@ from ..config.simulation import SimulationConfig
 from ..pantograph import build_pantograph
 from . import fast_kernel as fk
 from .cosim import PantographStrip, extrapolate_motion, mb_max_step, pantograph_solver
-from .fast import Contact, FastCatenary, Integrator, KernelData, LinearModel, cached_fast_catenary
+from .fast import Contact, FastCatenary, Integrator, LinearModel, cached_fast_catenary, load_kernel
 from .result import RunResult, StripSeries
 from .scaffold import RunScaffold, SignalRecorder
 
@@ -47,7 +47,7 @@ class _Sides:
                     for p, _, _ in model.pantographs for s in p.model.strips]
         self.integrator = Integrator(cfg, model, contacts)
         self.integrator.start()
-        self.k = KernelData(self.integrator, model, contacts)
+        self.k = load_kernel(self.integrator, model, contacts)  # the compiled code loaded here, not in the steps
         self.SC = exu.SystemContainer()
         self.mb = self.SC.AddSystem()
         self.keep: list = []

@@ -1,5 +1,9 @@
 """Performance benchmark: real-time factor of the EN 50318 run, cost scaling with line length,
-two pantographs. Each case runs in its own process so its peak memory is its own."""
+two pantographs; with a fast solver also the figures of issue 14 (``issue_figures``): the step time,
+5 -> 50 spans and four pantographs, the multibody pantograph on the fast catenary against the
+monolithic run, a 100-case sweep on two warm workers against one process per case. Each case runs
+in its own process so its peak memory is its own; whole processes are timed from outside, with
+their CPU time (the load of a shared machine inflates wall times, not CPU times)."""
 from __future__ import annotations
 
 import json
@@ -23,21 +27,29 @@ from .run import simulate
 
 
 def _case(cfg: SimulationConfig, queue) -> None:
-    t0 = time.perf_counter()
+    from ..post.summary import summarize
+
+    t0, c0 = time.perf_counter(), time.process_time()
     try:
         r = simulate(cfg)
     except Exception as exc:  # reported, not raised: the other cases still run
         queue.put({"error": str(exc)})
         return
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     sim = float(r.time[-1] - r.time[0])
     f = r.total_force(cfg.pantographs[0].name)
+    try:
+        stats = summarize(r)["pantographs"][0]["stats"]
+    except ValueError:  # no analysis section on this stretch
+        stats = {}
     queue.put({
-        "wall_s": wall, "dynamics_s": r.wall_time["dynamics"], "static_s": r.wall_time["static"],
-        "build_s": r.wall_time["build"], "simulated_s": sim, "rtf": wall / sim, "rtf_dynamics": r.wall_time["dynamics"] / sim,
-        "steps": r.steps, "newton_per_step": r.newton_iterations / max(r.steps, 1),
+        "wall_s": wall, "cpu_s": cpu, "dynamics_s": r.wall_time["dynamics"], "static_s": r.wall_time["static"],
+        "build_s": r.wall_time["build"], "kernel_load_s": r.wall_time.get("kernel_load", 0.0), "simulated_s": sim,
+        "rtf": wall / sim, "rtf_dynamics": r.wall_time["dynamics"] / sim,
+        "steps": r.steps, "dynamics_ms_per_step": 1e3 * r.wall_time["dynamics"] / max(r.steps, 1),
+        "newton_per_step": r.newton_iterations / max(r.steps, 1),
         "peak_memory_MiB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
-        "mean_force_N": float(np.mean(f)),
+        "mean_force_N": float(np.mean(f)), "stats": stats, "load_average": os.getloadavg()[0],
     })
 
 
@@ -61,6 +73,7 @@ def with_spans(cfg: SimulationConfig, spans: int) -> SimulationConfig:
 
 # the reference (Exudyn's monolithic solver, ANCF wires) and the fast solver
 DEFAULT_SOLVERS = ("monolithic", "fast")
+SPANS_FAST = (5, 10, 20, 50)  # the fast solver also runs the 3 km line (issue 14: cost 5 -> 50 spans)
 # the shipped study each solver's whole `pantocat run` process is timed on (EN 50318, 300 km/h)
 PROCESS_STUDIES = {"monolithic": "en50318-300kmh", "fast": "en50318-300kmh-fast",
                    "fast_cosim": "en50318-300kmh-multibody-fast"}  # fast_cosim: the multibody pantograph
@@ -72,15 +85,35 @@ def time_process(study: str, statistics_only: bool = False) -> dict:
     cfg = load_simulation(KINDS["study"] / f"{study}.yaml")
     with tempfile.TemporaryDirectory(prefix="pantocat-bench-") as tmp:
         cmd = [sys.executable, "-m", "pantocat", "run", study, "--out", tmp] + (["--statistics-only"] if statistics_only else [])
-        env = dict(os.environ, EXUDYN_SUPPRESS_UI_WINDOW_OPEN="1", MPLBACKEND="Agg")
-        t0 = time.perf_counter()
-        p = subprocess.run(cmd, capture_output=True, text=True, env=env)
-        wall = time.perf_counter() - t0
-        if p.returncode != 0:
-            return {"study": study, "error": (p.stderr or p.stdout).strip().splitlines()[-1:]}
+        run = _timed(cmd)
+        if "error" in run:
+            return {"study": study, **run}
         mean = json.loads((Path(tmp) / "summary.json").read_text())["pantographs"][0]["stats"]["mean_N"]
-    return {"study": study, "statistics_only": statistics_only, "process_wall_s": wall,
-            "simulated_s": cfg.duration, "process_rtf": wall / cfg.duration, "mean_force_N": mean}
+    return {"study": study, "statistics_only": statistics_only, "process_wall_s": run["wall_s"],
+            "process_cpu_s": run["cpu_s"], "load_average": run["load_average"], "simulated_s": cfg.duration,
+            "process_rtf": run["wall_s"] / cfg.duration, "mean_force_N": mean}
+
+
+def _timed(cmd: list[str]) -> dict:
+    """Wall and CPU time (user + sys of the child processes) of a command, timed from outside."""
+    env = dict(os.environ, EXUDYN_SUPPRESS_UI_WINDOW_OPEN="1", MPLBACKEND="Agg")
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    load, t0 = os.getloadavg()[0], time.perf_counter()
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if p.returncode != 0:
+        return {"error": (p.stderr or p.stdout).strip().splitlines()[-1:]}
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return {"wall_s": wall, "cpu_s": cpu, "load_average": load}
+
+
+def _long_line(base: SimulationConfig, quick: bool) -> list[tuple[str, SimulationConfig]]:
+    """50 spans (3 km), the same travel as the other line lengths, alone and with four pantographs."""
+    line = replace(with_spans(base, 50), distance=(100.0 if quick else 250.0))
+    m = base.pantographs[0].model
+    four = tuple(PantographPlacement(f"p{i}", m, 10.0 + 200.0 * i) for i in range(4))
+    return [("spans_50", line), ("spans_50_four_pantographs", replace(line, pantographs=four))]
 
 
 def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEFAULT_SOLVERS,
@@ -103,6 +136,8 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
         cases["two_pantographs"] = replace(cases["two_pantographs"], distance=60.0)
     jobs = [(solver, name, replace(cfg, solver=with_mode(cfg.solver, solver)))
             for solver in solvers for name, cfg in cases.items()]
+    if "fast" in solvers:  # the 3 km line, alone and with four pantographs 200 m apart: the fast solver only
+        jobs += [("fast", name, replace(cfg, solver=with_mode(cfg.solver, "fast"))) for name, cfg in _long_line(base, quick)]
     if "monolithic" in solvers:  # 3D: the monolithic solver only
         c3 = load_simulation(KINDS["study"] / "en50318-300kmh-3d.yaml")
         c3 = replace(c3, output=replace(c3.output, solution_file=False), distance=cases["en50318_300kmh"].distance)
@@ -134,9 +169,12 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
         cost = np.array([results[f"{solver}/spans_{n}"].get("rtf_dynamics", np.nan) for n in (5, 10, 20)])
         exponent[solver] = float(np.polyfit(np.log(ns), np.log(cost), 1)[0]) if np.all(np.isfinite(cost)) else float("nan")
         scaling[solver] = {n: float(c / cost[0]) for n, c in zip((5, 10, 20), cost)}
+    issue = issue_figures(results, processes, quick, progress, solvers, extras=not only) \
+        if {"fast", "fast_cosim"} & set(solvers) else {}
     return {
         "machine": {"cpu": platform.processor() or platform.machine(), "cores": mp.cpu_count(),
-                    "python": platform.python_version()},
+                    "python": platform.python_version(), "load_average_at_end": os.getloadavg()},
+        "issue14": issue,
         "cases": results,
         "processes": processes,
         "cost_exponent_5_to_20_spans": exponent,
@@ -144,3 +182,81 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
         "cost_3d_over_planar": cost_3d,  # Exudyn ANCF, EN 50318 at 300 km/h, same line and pantograph
         "quick": quick,
     }
+
+
+# issue 14's limits on the multibody pantograph on the fast catenary against the monolithic run
+MULTIBODY_LIMITS = {"mean_N": 0.01, "std_N": 0.03, "max_N": 0.05, "min_N": 0.05}
+MULTIBODY_STUDIES = {"monolithic": "en50318-300kmh-multibody", "fast_cosim": "en50318-300kmh-multibody-fast"}
+
+
+def multibody_figure(quick: bool = False) -> dict:
+    """The multibody pantograph on the fast catenary against the monolithic ANCF run of the same
+    pantograph (each in its own process): the EN statistics' relative differences and their limits."""
+    runs = {}
+    for mode, study in MULTIBODY_STUDIES.items():
+        cfg = load_simulation(KINDS["study"] / f"{study}.yaml")
+        cfg = replace(cfg, output=replace(cfg.output, solution_file=False))
+        if quick:
+            cfg = replace(cfg, distance=40.0, analysis=replace(cfg.analysis, section=(20.0, 50.0)))
+        runs[mode] = run_case(cfg)
+    out = {"runs": runs}
+    a, b = runs["monolithic"].get("stats", {}), runs["fast_cosim"].get("stats", {})
+    if a and b:
+        out["rel_diff"] = {k: b[k] / a[k] - 1.0 for k in MULTIBODY_LIMITS}
+        out["within_limits"] = all(abs(out["rel_diff"][k]) <= lim for k, lim in MULTIBODY_LIMITS.items())
+        out["dynamics_speed_up"] = runs["monolithic"]["dynamics_s"] / runs["fast_cosim"]["dynamics_s"]
+    return out
+
+
+def time_sweep(cases: int = 100, workers: int = 2, study: str = "en50318-300kmh-fast") -> dict:
+    """``pantocat sweep`` of ``cases`` speeds (200-330 km/h) of a study on ``workers`` warm Dask
+    workers, statistics only, timed from outside: cases per hour."""
+    speeds = ", ".join(f"{v:.4f} km/h" for v in np.linspace(200.0, 330.0, cases))
+    with tempfile.TemporaryDirectory(prefix="pantocat-bench-sweep-") as tmp:
+        sweep = Path(tmp) / "sweep.yaml"
+        sweep.write_text(f"name: bench sweep\nsimulation: {KINDS['study'] / (study + '.yaml')}\n"
+                         f"sweep:\n  speed: [{speeds}]\n", encoding="utf-8")
+        run = _timed([sys.executable, "-m", "pantocat", "sweep", str(sweep), "--workers", str(workers),
+                      "--statistics-only", "--out", str(Path(tmp) / "out")])
+    if "error" in run:
+        return {"cases": cases, "workers": workers, **run}
+    return {"cases": cases, "workers": workers, "study": study, **run, "cases_per_hour": 3600.0 * cases / run["wall_s"]}
+
+
+def issue_figures(results: dict, processes: dict, quick: bool, progress=None,
+                  solvers: tuple[str, ...] = ("fast", "fast_cosim"), extras: bool = True) -> dict:
+    """Issue 14's figures from this run's cases, processes and (``extras``) two more measurements:
+    the multibody pantograph (with fast_cosim), the sweep (with fast); each ratio is formed from
+    numbers measured in this run."""
+    out: dict = {}
+    fast = results.get("fast/en50318_300kmh", {})
+    if "dynamics_ms_per_step" in fast:
+        out["fast_dynamics_ms_per_step"] = {"value": fast["dynamics_ms_per_step"], "target": 0.10}
+    for key, target in (("fast/en50318-300kmh-fast", 0.40), ("fast/en50318-300kmh-fast --statistics-only", 0.40),
+                        ("fast_cosim/en50318-300kmh-multibody-fast", 1.0),
+                        ("fast_cosim/en50318-300kmh-multibody-fast --statistics-only", 1.0)):
+        if "process_rtf" in processes.get(key, {}):
+            out[f"process_rtf {key}"] = {"value": processes[key]["process_rtf"], "target": target}
+    ns = [n for n in SPANS_FAST if f"fast/spans_{n}" in results and "rtf_dynamics" in results[f"fast/spans_{n}"]]
+    if len(ns) >= 2:
+        cost = [results[f"fast/spans_{n}"]["rtf_dynamics"] for n in ns]
+        out["fast_cost_exponent"] = {"spans": ns, "value": float(np.polyfit(np.log(ns), np.log(cost), 1)[0]),
+                                     "target": 1.1}
+    four = results.get("fast/spans_50_four_pantographs", {})
+    if "peak_memory_MiB" in four:
+        out["fast_peak_memory_50_spans_4_pantographs_MiB"] = {"value": four["peak_memory_MiB"], "target": 2048}
+    if extras and "fast_cosim" in solvers:
+        if progress:
+            progress(0, 1, "issue 14: multibody pantograph, fast catenary vs monolithic")
+        out["multibody"] = multibody_figure(quick)
+    single = processes.get("fast/en50318-300kmh-fast --statistics-only", {})
+    if extras and not quick and "process_wall_s" in single:
+        if progress:
+            progress(0, 1, "issue 14: 100-case sweep on 2 workers")
+        sweep = time_sweep()
+        out["sweep"] = sweep
+        if "cases_per_hour" in sweep:
+            per_process = 3600.0 / single["process_wall_s"]
+            out["sweep_vs_one_process_per_case"] = {"value": sweep["cases_per_hour"] / per_process, "target": 3.0,
+                                                    "one_process_per_case_cases_per_hour": per_process}
+    return out
