@@ -167,9 +167,9 @@ def write_drawing(drawing: dict, out: Path) -> list[Path]:
     if "frames" in drawing:
         frames = drawing["frames"]
 
-        def save(p: Path) -> None:
+        def save(p: Path) -> None:  # not compressed: 8.7 vs 6.5 MB on the EN run, 0.03 vs 0.34 s
             with open(p, "wb") as fh:
-                np.savez_compressed(fh, time=frames["time"], coordinates=frames["coordinates"])
+                np.savez(fh, time=frames["time"], coordinates=frames["coordinates"])
 
         files.append(atomic_path(out / FRAMES, save))
     else:

@@ -91,23 +91,26 @@ def unloaded_heights(static) -> dict[str, np.ndarray]:
     return out
 
 
-def describe_linear(cfg: SimulationConfig, static, model) -> tuple[dict, np.ndarray]:
+def describe_linear(cfg: SimulationConfig, model) -> tuple[dict, np.ndarray]:
     """The drawing description of the fast solver's model (solver/fast.py ``LinearModel``) and the
     model coordinates to record per frame, in the order of the description's columns: the height
-    coordinate of every wire node (kind ``height2d``: x stays at the reference), then every mass."""
-    heights = unloaded_heights(static)
+    coordinate of every wire node (kind ``height2d``: x stays at the reference), then every mass.
+    The unloaded static heights are the model's static state (the same numbers as the Exudyn
+    statics' ``unloaded_heights``)."""
+    cat = model.catenary
     wires, sel = [], []
-    for w, m in ((static.handles.contact_wire, cfg.catenary.contact_wire),
-                 (static.handles.messenger_wire, cfg.catenary.messenger_wire)):
+    for w, m in ((cat.contact_wire, cfg.catenary.contact_wire), (cat.messenger_wire, cfg.catenary.messenger_wire)):
         if w is None:
             continue
-        idx = model.new[model.height_dofs(w.name, np.arange(len(w.nodes)))]
+        natural = model.height_dofs(w.name, np.arange(len(w.nodes)))
+        static_y = (np.concatenate(cat.blocks.reference) + np.concatenate(cat.blocks.q_s))[natural]
+        idx = model.new[natural]
         wires.append({"name": w.name, "kind": "height2d", "columns": list(range(len(sel), len(sel) + len(idx))),
                       "reference": [[float(x), float(y)] for x, y in zip(w.node_x, model.reference[idx])],
-                      "static_y": [float(v) for v in heights[w.name]],
+                      "static_y": [float(v) for v in static_y],
                       "axial_stiffness_N": m.axial_stiffness, "tension_N": m.tension})
         sel += [int(i) for i in idx]
-    geo = static.geometry
+    geo = cat.geometry
     pantos = []
     for p, idx, strip_reference in model.pantographs:
         nodes = []
@@ -117,9 +120,9 @@ def describe_linear(cfg: SimulationConfig, static, model) -> tuple[dict, np.ndar
             sel.append(int(j))
         pantos.append({"name": p.name, "x0": p.start, "speed": cfg.speed, "nodes": nodes})
     supports = [{"wire": "contact_wire", "node": int(i), "x": float(x)} for i, x in zip(geo.support_nodes, geo.support_x)]
-    if static.handles.messenger_wire is not None:
+    if cat.messenger_wire is not None:
         supports += [{"wire": "messenger_wire", "node": int(i), "x": float(x)}
                      for i, x in zip(geo.support_nodes, geo.support_x)]
-    droppers = [[int(i), int(i)] for i in geo.dropper_nodes] if static.handles.messenger_wire is not None else []
+    droppers = [[int(i), int(i)] for i in geo.dropper_nodes] if cat.messenger_wire is not None else []
     return {"version": 1, "source": "frames.npz", "dimension": 2, "wires": wires, "supports": supports,
             "droppers": droppers, "pantographs": pantos}, np.array(sel, dtype=int)

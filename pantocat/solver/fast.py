@@ -771,9 +771,7 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
 
     steps = int(round(cfg.duration / cfg.solver.time_step))
     pictures = cfg.output.solution_file and cfg.output.files != "statistics"
-    if pictures and static is None:  # the drawing needs the live static state
-        static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
-    drawing, drawn = describe_linear(cfg, static, model) if pictures else (None, None)
+    drawing, drawn = describe_linear(cfg, model) if pictures else (None, None)
     frames = _Frames(cfg, drawn, integrator.q) if drawing else None
     t0 = _time.perf_counter()
     k = load_kernel(integrator, model, contacts) if kernel == "compiled" else None
