@@ -178,7 +178,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     sweep = load_sweep(resolve(args.study, "study"))
     if args.statistics_only:
-        sweep = replace(sweep, cases=tuple(replace(c, output=replace(c.output, files="statistics")) for c in sweep.cases))
+        sweep = replace(sweep, cases_=tuple(replace(c, config=replace(c.config, output=replace(c.config.output, files="statistics")))
+                                            for c in sweep.cases_))
     out = Path(args.out or f"out/{Path(sweep.file).stem}")
     t0 = time.perf_counter()
     with _engine(args) as engine, _cases_progress("sweep", [c.duration for c in sweep.cases]) as bar:
