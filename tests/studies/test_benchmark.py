@@ -11,7 +11,7 @@ def test_quick_benchmark_reports_every_case():
     r = benchmark(quick=True)
     names = {"en50318_300kmh", "spans_5", "spans_10", "spans_20", "two_pantographs"}
     assert set(r["cases"]) == ({f"{s}/{n}" for s in ("monolithic", "fast") for n in names}
-                               | {"monolithic/en50318_300kmh_3d"})
+                               | {"monolithic/en50318_300kmh_3d", "fast/spans_50", "fast/spans_50_four_pantographs"})
     assert r["cost_3d_over_planar"]["wall_s"] > 0
     for name, c in r["cases"].items():
         assert "error" not in c, (name, c)
@@ -19,6 +19,13 @@ def test_quick_benchmark_reports_every_case():
         assert c["steps"] > 0 and c["newton_per_step"] >= 1 and c["peak_memory_MiB"] > 10
     assert r["cases"]["fast/two_pantographs"]["pantographs"] == 2
     assert all(math.isfinite(e) for e in r["cost_exponent_5_to_20_spans"].values())
+    issue = r["issue14"]  # issue 14's figures, each from this run's own cases
+    assert issue["fast_cost_exponent"]["spans"] == [5, 10, 20, 50] and math.isfinite(issue["fast_cost_exponent"]["value"])
+    assert r["cases"]["fast/spans_50_four_pantographs"]["pantographs"] == 4
+    assert issue["fast_peak_memory_50_spans_4_pantographs_MiB"]["value"] == \
+        r["cases"]["fast/spans_50_four_pantographs"]["peak_memory_MiB"]
+    assert issue["fast_dynamics_ms_per_step"]["value"] == pytest.approx(
+        1e3 * r["cases"]["fast/en50318_300kmh"]["dynamics_s"] / r["cases"]["fast/en50318_300kmh"]["steps"])
     # the fast solver runs the same physics: the same mean force within 1 %
     for n in names:
         assert r["cases"][f"fast/{n}"]["mean_force_N"] == pytest.approx(r["cases"][f"monolithic/{n}"]["mean_force_N"], rel=0.01)
@@ -52,3 +59,12 @@ def test_a_statistics_only_run_writes_the_summary_and_resumes(tmp_path):
     assert sorted(p.name for p in (tmp_path / "case").iterdir()) == ["resolved_config.json", "summary.json"]
     again, resumed = run_or_resume(cfg, tmp_path / "case")
     assert resumed and again["pantographs"] == summary["pantographs"]
+
+
+def test_a_sweep_is_timed_from_outside_in_cases_per_hour():
+    from pantocat.studies.benchmark import time_sweep
+
+    r = time_sweep(cases=2, workers=0)
+    assert "error" not in r, r
+    assert r["cases_per_hour"] == pytest.approx(3600.0 * 2 / r["wall_s"])
+    assert 0 < r["cpu_s"] and r["wall_s"] > 1.0  # two whole EN runs and an interpreter
