@@ -474,6 +474,28 @@ def newton(p, vec, band, c, ct, cs, dr, ds, st, work):
 
 
 @njit(cache=True)
+def _update(p, q, v, a, acc, qs, vs, a_star):
+    """The state at t_n+1 from its accelerations; False if they are no longer finite (summed in four
+    independent partial sums: one sum would be a chain of dependent additions as long as the line)."""
+    ca, bq, gv = p[P_CA], p[P_BQ], p[P_GV]
+    s0 = s1 = s2 = s3 = 0.0
+    N = q.shape[0]
+    for i in range(0, N - 3, 4):
+        s0 += acc[i]
+        s1 += acc[i + 1]
+        s2 += acc[i + 2]
+        s3 += acc[i + 3]
+    for i in range(N - N % 4, N):
+        s0 += acc[i]
+    for i in range(N):
+        x = acc[i]
+        a[i] = a_star[i] + ca * x
+        q[i] = qs[i] + bq * x
+        v[i] = vs[i] + gv * x
+    return np.isfinite(s0 + s1 + s2 + s3)
+
+
+@njit(cache=True)
 def run_steps(first, count, p, vec, band, f0, ct, cw, cs, dr, ds, st, up_dofs, work, rec):
     """Steps first .. first + count - 1 (step k ends at t = k h); records contact force, strip
     height and support heights per step into rec[0..2] (row = step - first). Returns (status,
@@ -491,14 +513,7 @@ def run_steps(first, count, p, vec, band, f0, ct, cw, cs, dr, ds, st, up_dofs, w
         if n < 0:
             return NEWTON_FAILED, k, solves
         solves += n
-        s = 0.0
-        for i in range(q.shape[0]):
-            x = acc[i]
-            s += x
-            a[i] = a_star[i] + p[P_CA] * x
-            q[i] = qs[i] + p[P_BQ] * x
-            v[i] = vs[i] + p[P_GV] * x
-        if not np.isfinite(s):
+        if not _update(p, q, v, a, acc, qs, vs, a_star):
             return NOT_FINITE, k, solves
         for j in range(strip.shape[0]):
             rec[0][k, j] = cs[6][j]
