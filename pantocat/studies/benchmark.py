@@ -116,6 +116,19 @@ def _long_line(base: SimulationConfig, quick: bool) -> list[tuple[str, Simulatio
     return [("spans_50", line), ("spans_50_four_pantographs", replace(line, pantographs=four))]
 
 
+def _warm_up(base: SimulationConfig, solvers: tuple[str, ...]) -> dict:
+    """A short fast run before the cases: the first run after an install compiles the fast kernel
+    (numba's on-disk cache, ~35 s) and solves the statics into the cache folder; no case should carry
+    that. Reported apart."""
+    fast = [s for s in solvers if s in ("fast", "fast_cosim")]
+    if not fast:
+        return {}
+    t0 = time.perf_counter()
+    run_case(replace(base, distance=5.0, analysis=replace(base.analysis, section=None),
+                     solver=with_mode(base.solver, fast[0])))
+    return {"wall_s": time.perf_counter() - t0}
+
+
 def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEFAULT_SOLVERS,
               only: tuple[str, ...] | None = None) -> dict:
     """All cases for each solver; ``quick`` shortens the runs (for a smoke test, not for the figures).
@@ -145,6 +158,7 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
     if only:
         jobs = [j for j in jobs if j[1] in only]
     results: dict[str, dict] = {}
+    warm_up = _warm_up(base, solvers)
     for i, (solver, name, cfg) in enumerate(jobs):
         key = f"{solver}/{name}"
         if progress:
@@ -175,6 +189,7 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
         "machine": {"cpu": platform.processor() or platform.machine(), "cores": mp.cpu_count(),
                     "python": platform.python_version(), "load_average_at_end": os.getloadavg()},
         "issue14": issue,
+        "warm_up": warm_up,
         "cases": results,
         "processes": processes,
         "cost_exponent_5_to_20_spans": exponent,
