@@ -20,19 +20,19 @@ beam, vertical coordinates), so friction is not modelled (as for ``mode: fast``)
 """
 from __future__ import annotations
 
+import bisect
 import time as _time
 
 import exudyn as exu
 import numpy as np
 
 from ..catenary.cable2d import hermite
-from ..catenary.static_cache import cached_static_equilibrium
 from ..catenary.statics import StaticSolution
 from ..config.simulation import SimulationConfig
 from ..pantograph import build_pantograph
 from . import fast_kernel as fk
 from .cosim import PantographStrip, extrapolate_motion, mb_max_step, pantograph_solver
-from .fast import Contact, LinearModel, Integrator, KernelData
+from .fast import Contact, FastCatenary, Integrator, LinearModel, cached_fast_catenary, load_kernel
 from .result import RunResult, StripSeries
 from .scaffold import RunScaffold, SignalRecorder
 
@@ -40,14 +40,14 @@ from .scaffold import RunScaffold, SignalRecorder
 class _Sides:
     """The FE side (linear catenary, kernel arrays) and the MB side (Exudyn pantographs)."""
 
-    def __init__(self, cfg: SimulationConfig, static: StaticSolution):
+    def __init__(self, cfg: SimulationConfig, static: StaticSolution | FastCatenary):
         self.cfg = cfg
         self.model = model = LinearModel(cfg, static, chains=False)
         contacts = [Contact(model, cfg.contact, -1, 0.0, p.start + s.x_offset, cfg.speed)
                     for p, _, _ in model.pantographs for s in p.model.strips]
         self.integrator = Integrator(cfg, model, contacts)
         self.integrator.start()
-        self.k = KernelData(self.integrator, model, contacts)
+        self.k = load_kernel(self.integrator, model, contacts)  # the compiled code loaded here, not in the steps
         self.SC = exu.SystemContainer()
         self.mb = self.SC.AddSystem()
         self.keep: list = []
@@ -61,19 +61,26 @@ class _Sides:
         self.mb.Assemble()
         node_x, chord, elem, ref = self.k.cw
         self._cw = (node_x, chord, elem, ref)
+        # the same as Python lists for the per-step lookups
+        self._node_x, self._chord = node_x.tolist(), chord.tolist()
+        self._elem, self._ref = [tuple(r) for r in elem.tolist()], [tuple(r) for r in ref.tolist()]
 
     def wire_under_strip(self, c: int, t: float) -> tuple[float, float, float]:
-        """(height m, total derivative d/dt y_w(x(t), t), material velocity m/s) under strip c."""
+        """(height m, total derivative d/dt y_w(x(t), t), material velocity m/s) under strip c.
+        Scalar Python on lists (bisect, no numpy per call): called every step for every strip."""
         node_x, chord, elem, ref = self._cw
         q, v = self.k.vec[0], self.k.vec[1]
         x = self.strips[c].x(t)
-        e = int(np.clip(np.searchsorted(node_x, x, side="right") - 1, 0, len(chord) - 1))
-        dx = node_x[e + 1] - node_x[e]
-        n, dn, _ = hermite((x - node_x[e]) / dx, chord[e])
-        dofs = elem[e]
-        y_nodes = ref[e] + q[dofs]
-        y, slope, vw = float(np.dot(n, y_nodes)), float(np.dot(dn, y_nodes)) / dx, float(np.dot(n, v[dofs]))
-        return y, vw + self.cfg.speed * slope, vw
+        e = min(max(bisect.bisect_right(self._node_x, x) - 1, 0), len(chord) - 1)
+        dx = self._node_x[e + 1] - self._node_x[e]
+        n, dn, _ = hermite((x - self._node_x[e]) / dx, self._chord[e])
+        d0, d1, d2, d3 = self._elem[e]
+        r0, r1, r2, r3 = self._ref[e]
+        y_nodes = (r0 + q[d0], r1 + q[d1], r2 + q[d2], r3 + q[d3])
+        y = n[0] * y_nodes[0] + n[1] * y_nodes[1] + n[2] * y_nodes[2] + n[3] * y_nodes[3]
+        slope = (dn[0] * y_nodes[0] + dn[1] * y_nodes[1] + dn[2] * y_nodes[2] + dn[3] * y_nodes[3]) / dx
+        vw = n[0] * v[d0] + n[1] * v[d1] + n[2] * v[d2] + n[3] * v[d3]
+        return float(y), float(vw + self.cfg.speed * slope), float(vw)
 
 
 class _Coupler:
@@ -139,10 +146,9 @@ class _Coupler:
 def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None) -> RunResult:
     """Run one simulation: the fast catenary co-simulated with the Exudyn pantographs."""
     t0 = _time.perf_counter()
-    if static is None:
-        static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
+    catenary = cached_fast_catenary(cfg) if static is None else static
     t1 = _time.perf_counter()
-    sides = _Sides(cfg, static)
+    sides = _Sides(cfg, catenary)
     coupler = _Coupler(sides, scaffold)
     t2 = _time.perf_counter()
     h = cfg.solver.time_step

@@ -4,13 +4,20 @@
 The same algorithm as ``fast.Integrator`` (the numpy reference it is tested against, step for
 step), with these data layouts:
 
-- the Newton matrix S = U^T U by its banded Cholesky factor (LAPACK ``dpbtrf``, upper), kept by rows:
-  ``R[j, m] = U[j, j + m]``, ``invd[j] = 1 / U[j, j]``; a solve is a forward pass that updates the
-  ``kd`` entries below each new unknown and a backward pass of ``kd``-long dot products;
-- K and D in symmetric upper band storage ``B[m, i] = K[i, i + m]`` (one product per step);
+- the Newton matrix S = U^T U by its banded Cholesky factor (LAPACK ``dpbtrf``, upper) written as
+  U = diag(d) (I + V), V strictly upper: ``Rp[kd + j, m] = V[j, j + m]`` (kd zero rows on top, so the
+  forward pass reads V's columns without a negative index), ``inv2[j] = 1 / d_j^2``. A solve is two
+  recurrences of one fused multiply-add each per unknown (``factor_rows``); with kd = 8 (the two-wire
+  lines; smaller bands are padded to it) the last kd values are kept in registers, since the
+  recurrences are latency-bound, not flop-bound;
+- K and D as full bands by rows, ``BK[i, kd + m] = K[i, i + m]``, multiplied with q*, v* held in
+  arrays padded by kd zeros at each end (``qp``, ``vp``; q*, v* are views into them): one
+  contiguous dot product per row, no index check (``band_rows``);
 - per contact its five coordinates (strip, then the CW element's y0, y0', y1, y1'), their columns
   of S^-1 (kept while the strip stays in the element, the shared node's columns carried over to
-  the next element), per dropper S^-1 (e_top - e_bottom), solved when it first goes slack.
+  the next element by relabelling rows, ``slot``), per dropper S^-1 (e_top - e_bottom), solved when
+  it first goes slack; each column only where it is not negligible (``column_solve``: a window of
+  a few hundred coordinates, ``win``), which is also all that S^-1 w is summed and added over.
 
 A strip is either a coordinate of the model (weight w0 = 1: the lumped chain's head) or moves as
 given from outside (w0 = 0, its height and velocity in ``ext``, updated before each step: the
@@ -30,36 +37,127 @@ OK, NEWTON_FAILED, NOT_FINITE = 0, 1, 2
 MAX_NEWTON = 12
 
 
+KD_FIXED = 8  # the band the register-window solve is written for (two wires: 8)
+
+
+def factor_rows(ab: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(Rp, inv2) of a LAPACK upper banded Cholesky factor ``ab`` (``dpbtrf``, lower=0); bands
+    narrower than ``KD_FIXED`` are padded to it with zeros (same arithmetic on zeros: same result)."""
+    kd, N = ab.shape[0] - 1, ab.shape[1]
+    w = max(kd, KD_FIXED)
+    d = ab[kd].copy()
+    Rp = np.zeros((N + w, w + 1))
+    Rp[w:, 0] = 1.0
+    for m in range(1, kd + 1):
+        Rp[w:w + N - m, m] = ab[kd - m, m:] / d[:N - m]
+    return Rp, 1.0 / (d * d)
+
+
+def band_rows(A, kd: int) -> np.ndarray:
+    """B[i, kd + m] = A[i, i + m], |m| <= kd, of a sparse matrix (rows padded with zeros)."""
+    P = A.tocoo()
+    B = np.zeros((A.shape[0], 2 * kd + 1))
+    np.add.at(B, (P.row, kd + P.col - P.row), P.data)
+    return B
+
+
 @njit(cache=True)
-def band_solve(R, invd, b):
-    """Overwrite b with S^-1 b, S = U^T U (R: the factor by rows, invd: 1 / its diagonal)."""
-    N, kd = R.shape[0], R.shape[1] - 1
-    M = max(N - kd, 0)  # rows with a full band below them: a fixed-length inner loop
-    for j in range(N):          # U^T y = b
-        yj = b[j] * invd[j]
-        b[j] = yj
-        top = kd if j < M else N - 1 - j
-        for m in range(1, top + 1):
-            b[j + m] -= R[j, m] * yj
-    for i in range(N - 1, -1, -1):  # U x = y
+def _solve8(Rp, inv2, b):
+    """band_solve for kd = 8: the last 8 values of each recurrence in registers."""
+    N = inv2.shape[0]
+    z1 = z2 = z3 = z4 = z5 = z6 = z7 = z8 = 0.0
+    for j in range(N):  # (I + V^T) z = b; y = z / d^2
+        r = j + 8
+        s = b[j] - (Rp[r - 8, 8] * z8 + Rp[r - 7, 7] * z7 + Rp[r - 6, 6] * z6 + Rp[r - 5, 5] * z5
+                    + Rp[r - 4, 4] * z4 + Rp[r - 3, 3] * z3 + Rp[r - 2, 2] * z2)
+        s -= Rp[r - 1, 1] * z1  # the newest value last: one multiply-add on the recurrence
+        z8, z7, z6, z5, z4, z3, z2, z1 = z7, z6, z5, z4, z3, z2, z1, s
+        b[j] = s * inv2[j]
+    z1 = z2 = z3 = z4 = z5 = z6 = z7 = z8 = 0.0
+    for i in range(N - 1, -1, -1):  # (I + V) x = y
+        r = i + 8
+        s = b[i] - (Rp[r, 8] * z8 + Rp[r, 7] * z7 + Rp[r, 6] * z6 + Rp[r, 5] * z5 + Rp[r, 4] * z4
+                    + Rp[r, 3] * z3 + Rp[r, 2] * z2)
+        s -= Rp[r, 1] * z1
+        z8, z7, z6, z5, z4, z3, z2, z1 = z7, z6, z5, z4, z3, z2, z1, s
+        b[i] = s
+
+
+@njit(cache=True)
+def _solve_any(Rp, inv2, b):
+    """band_solve for any kd (the newest value last in each sum, as in _solve8)."""
+    N, kd = inv2.shape[0], Rp.shape[1] - 1
+    for j in range(N):
+        s = b[j]
+        for m in range(min(kd, j), 0, -1):
+            s -= Rp[kd + j - m, m] * b[j - m]
+        b[j] = s
+    for j in range(N):
+        b[j] *= inv2[j]
+    for i in range(N - 1, -1, -1):
         s = b[i]
-        top = kd if i < M else N - 1 - i
-        for m in range(1, top + 1):
-            s -= R[i, m] * b[i + m]
-        b[i] = s * invd[i]
+        for m in range(min(kd, N - 1 - i), 0, -1):
+            s -= Rp[kd + i, m] * b[i + m]
+        b[i] = s
 
 
 @njit(cache=True)
-def band_matvec(B, x, y):
-    """y += A x for a symmetric A in upper band storage B[m, i] = A[i, i + m]."""
-    N = B.shape[1]
+def band_solve(Rp, inv2, b):
+    """Overwrite b with S^-1 b (the factor as ``factor_rows`` writes it)."""
+    if Rp.shape[1] == KD_FIXED + 1:
+        _solve8(Rp, inv2, b)
+    else:
+        _solve_any(Rp, inv2, b)
+
+
+TINY = 1e-40  # a column's entries below this fraction of its largest are left out (far below round-off)
+
+
+@njit(cache=True)
+def column_solve(Rp, inv2, b, j0, j1):
+    """Overwrite b, zero except on [j0, j1], with S^-1 b where that is not negligible, and return
+    the window (lo, hi) outside which b stays zero. S^-1 decays fast away from the right-hand side
+    (S is mass-dominated: below 1e-30 of its peak within ~120 coordinates on the EN line), so a column costs a few
+    hundred rows of the recurrences instead of the whole line. Each pass stops after kd consecutive
+    negligible values, past the right-hand side: the recurrence continues from those alone."""
+    N, kd = inv2.shape[0], Rp.shape[1] - 1
+    big, quiet, hi = 0.0, 0, N
+    for j in range(j0, N):  # (I + V^T) z = b from the first nonzero on
+        s = b[j]
+        for m in range(min(kd, j - j0), 0, -1):
+            s -= Rp[kd + j - m, m] * b[j - m]
+        b[j] = s
+        big = max(big, abs(s))
+        quiet = quiet + 1 if abs(s) <= TINY * big else 0
+        if quiet >= kd and j > j1:
+            hi = j + 1
+            break
+    for j in range(j0, hi):
+        b[j] *= inv2[j]
+    big, quiet, lo = 0.0, 0, 0
+    for i in range(hi - 1, -1, -1):  # (I + V) x = y from the last nonzero down
+        s = b[i]
+        for m in range(min(kd, hi - 1 - i), 0, -1):
+            s -= Rp[kd + i, m] * b[i + m]
+        b[i] = s
+        big = max(big, abs(s))
+        quiet = quiet + 1 if abs(s) <= TINY * big else 0
+        if quiet >= kd and i < j0:
+            lo = i
+            break
+    return lo, hi
+
+
+@njit(cache=True, fastmath=True)
+def band_products(BK, BD, qp, vp, y):
+    """y += K q + D v, K and D as ``band_rows`` writes them, q and v padded by kd zeros each side
+    (fastmath: the row's dot product is summed in any order)."""
+    N, w = BK.shape
     for i in range(N):
-        y[i] += B[0, i] * x[i]
-    for m in range(1, B.shape[0]):
-        for i in range(N - m):
-            y[i] += B[m, i] * x[i + m]
-        for i in range(N - m):
-            y[i + m] += B[m, i] * x[i]
+        s = 0.0
+        for t in range(w):
+            s += BK[i, t] * qp[i + t] + BD[i, t] * vp[i + t]
+        y[i] += s
 
 
 @njit(cache=True)
@@ -101,39 +199,46 @@ def small_solve(A, b):
 
 
 @njit(cache=True)
-def _new_element(c, e, cw, cs, R, invd):
-    """Contact c enters CW element e: its coordinates, and their S^-1 columns (reused where the
-    previous element shares a node)."""
+def _new_element(c, e, cw, cs, Rp, inv2):
+    """Contact c enters CW element e: its coordinates, and their S^-1 columns (the shared node's
+    kept where the previous element has it: its rows are relabelled, not copied)."""
     elem_dofs = cw[2]
-    widx, cols, seg = cs[0], cs[1], cs[2]
-    N = cols.shape[2]
-    old = widx[c].copy()
-    kept = cols[c].copy()
+    widx, cols, seg, win, slot = cs[0], cs[1], cs[2], cs[5], cs[8]
+    used = np.zeros(5, np.bool_)
+    used[0] = True  # row 0: the strip's own column
+    new = np.full(5, -1, np.int64)
+    new[0] = 0
     for p in range(1, 5):
         j = elem_dofs[e, p - 1]
-        found = -1
         if seg[c] >= 0:
             for o in range(1, 5):
-                if old[o] == j:
-                    found = o
-        if found >= 0:
-            cols[c, p, :] = kept[found]
-        else:
-            col = np.zeros(N)
-            col[j] = 1.0
-            band_solve(R, invd, col)
-            cols[c, p, :] = col
-        widx[c, p] = j
+                if widx[c, o] == j:
+                    new[p] = slot[c, o]
+                    used[slot[c, o]] = True
+    for p in range(1, 5):
+        if new[p] < 0:
+            r = 1
+            while used[r]:
+                r += 1
+            used[r] = True
+            new[p] = r
+            cols[c, r, win[c, r, 0]:win[c, r, 1]] = 0.0
+            j = elem_dofs[e, p - 1]
+            cols[c, r, j] = 1.0
+            win[c, r, 0], win[c, r, 1] = column_solve(Rp, inv2, cols[c, r], j, j)
+    for p in range(1, 5):
+        widx[c, p] = elem_dofs[e, p - 1]
+        slot[c, p] = new[p]
     seg[c] = e
 
 
 @njit(cache=True)
-def place(t, ct, cw, cs, R, invd):
-    """Put every strip at x0 + v t: its element, its weights w = (1, -N0, -N1, -N2, -N3), the
-    reference part of the gap, and S^-1 w."""
+def place(t, ct, cw, cs, Rp, inv2):
+    """Put every strip at x0 + v t: its element (and the S^-1 columns of its coordinates), its
+    weights w = (1, -N0, -N1, -N2, -N3) and the reference part of the gap."""
     strip, x0, speed, ref_s, w0 = ct[0], ct[1], ct[2], ct[3], ct[4]
     node_x, chord, elem_dofs, ref = cw
-    widx, cols, seg, w, ref_w, u = cs[0], cs[1], cs[2], cs[3], cs[4], cs[5]
+    seg, w, ref_w = cs[2], cs[3], cs[4]
     n_el = chord.shape[0]
     for c in range(strip.shape[0]):
         x = x0[c] + speed * t
@@ -141,16 +246,13 @@ def place(t, ct, cw, cs, R, invd):
         if not (0 <= e < n_el and node_x[e] <= x < node_x[e + 1]):
             e = np.searchsorted(node_x, x, side="right") - 1
             e = min(max(e, 0), n_el - 1)
-            _new_element(c, e, cw, cs, R, invd)
+            _new_element(c, e, cw, cs, Rp, inv2)
         xi = (x - node_x[e]) / (node_x[e + 1] - node_x[e])
         ln = chord[e]
         x2, x3 = xi * xi, xi * xi * xi
         s0, s1, s2, s3 = 1 - 3 * x2 + 2 * x3, ln * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, ln * (-x2 + x3)
         w[c, 0], w[c, 1], w[c, 2], w[c, 3], w[c, 4] = w0[c], -s0, -s1, -s2, -s3
         ref_w[c] = s0 * ref[e, 0] + s1 * ref[e, 1] + s2 * ref[e, 2] + s3 * ref[e, 3]
-        for i in range(u.shape[1]):
-            u[c, i] = (cols[c, 0, i] + w[c, 1] * cols[c, 1, i] + w[c, 2] * cols[c, 2, i]
-                       + w[c, 3] * cols[c, 3, i] + w[c, 4] * cols[c, 4, i])
 
 
 @njit(cache=True)
@@ -197,24 +299,20 @@ def nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, out):
 
 
 @njit(cache=True)
-def _dropper_column(d, dr, ds, R, invd):
+def _dropper_column(d, dr, ds, Rp, inv2):
     """S^-1 (e_top - e_bottom) of dropper d, solved the first time it is needed."""
-    have, ud = ds[1], ds[2]
+    have, ud, dwin = ds[1], ds[2], ds[3]
     if not have[d]:
-        col = np.zeros(ud.shape[1])
-        col[dr[0][d]] = 1.0
-        col[dr[1][d]] = -1.0
-        band_solve(R, invd, col)
-        ud[d, :] = col
+        i, j = dr[0][d], dr[1][d]
+        ud[d, i], ud[d, j] = 1.0, -1.0
+        dwin[d, 0], dwin[d, 1] = column_solve(Rp, inv2, ud[d], min(i, j), max(i, j))
         have[d] = True
-    return ud[d]
 
 
 @njit(cache=True)
-def _terms(p, cs, dr, ds, R, invd):
+def _terms(p, cs, dr, ds, Rp, inv2):
     """The force terms whose tangent is not in S, contacts first, then slack droppers: per term its
-    coordinates, weights, kappa, and where its S^-1 w is (0: row of the contacts' u, 1: of the
-    droppers' columns; the row)."""
+    coordinates, weights, kappa, and where its S^-1 w is (0: contact, 1: dropper; which)."""
     widx, w, kappa = cs[0], cs[3], cs[7]
     n_c = widx.shape[0]
     slack = ds[0]
@@ -234,15 +332,39 @@ def _terms(p, cs, dr, ds, R, invd):
         if slack[d]:
             idx[t, 0], idx[t, 1], val[t, 0], val[t, 1] = dr[0][d], dr[1][d], 1.0, -1.0
             kd[t] = -(dr[2][d] * p[P_BQ] + dr[3][d] * p[P_GV])
-            _dropper_column(d, dr, ds, R, invd)
+            _dropper_column(d, dr, ds, Rp, inv2)
             src[t, 0], src[t, 1] = 1, d
             t += 1
     return idx, val, kd, src
 
 
 @njit(cache=True)
-def _column(src, b, cs, ds):
-    return cs[5][src[b, 1]] if src[b, 0] == 0 else ds[2][src[b, 1]]
+def _term_at(src, b, j, cs, ds):
+    """Entry j of term b's S^-1 w."""
+    k = src[b, 1]
+    if src[b, 0] == 1:
+        return ds[2][k, j]
+    cols, w, slot = cs[1], cs[3], cs[8]
+    return (w[k, 0] * cols[k, 0, j] + w[k, 1] * cols[k, slot[k, 1], j] + w[k, 2] * cols[k, slot[k, 2], j]
+            + w[k, 3] * cols[k, slot[k, 3], j] + w[k, 4] * cols[k, slot[k, 4], j])
+
+
+@njit(cache=True)
+def _term_axpy(src, b, gb, xt, cs, ds):
+    """xt += gb S^-1 w of term b, over the columns' windows only."""
+    k = src[b, 1]
+    if src[b, 0] == 1:
+        ud, dwin = ds[2], ds[3]
+        for i in range(dwin[k, 0], dwin[k, 1]):
+            xt[i] += gb * ud[k, i]
+        return
+    cols, w, win, slot = cs[1], cs[3], cs[5], cs[8]
+    for p in range(5):
+        r = slot[k, p]
+        f = gb * w[k, p]
+        if f != 0.0:
+            for i in range(win[k, r, 0], win[k, r, 1]):
+                xt[i] += f * cols[k, r, i]
 
 
 @njit(cache=True)
@@ -256,12 +378,11 @@ def low_rank_correction(x, xt, idx, val, kd, src, cs, ds):
     A = np.eye(m)
     wd = np.zeros(m)
     for b in range(m):
-        u = _column(src, b, cs, ds)
         for a in range(m):
             for k in range(5):
                 j = idx[a, k]
                 if j >= 0:
-                    A[a, b] += kd[a] * val[a, k] * u[j]
+                    A[a, b] += kd[a] * val[a, k] * _term_at(src, b, j, cs, ds)
     for a in range(m):
         for k in range(5):
             j = idx[a, k]
@@ -274,67 +395,104 @@ def low_rank_correction(x, xt, idx, val, kd, src, cs, ds):
         g = small_solve(A, wd)
     for b in range(m):
         if g[b] != 0.0:
-            u = _column(src, b, cs, ds)
-            gb = g[b]
-            for i in range(xt.shape[0]):
-                xt[i] += gb * u[i]
+            _term_axpy(src, b, g[b], xt, cs, ds)
     return g
 
 
 @njit(cache=True)
 def predict(p, vec, band, f0, c):
-    """q*, v*, a* from t_n; c = K q* + D v* - f."""
+    """q*, v*, a* from t_n; c = K q* + D v* - f (q*, v*: views into the padded vec[7], vec[8])."""
     q, v, a, acc, qs, vs, a_star = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]
     h, am, af, gamma = p[P_H], p[P_AM], p[P_AF], p[P_GAMMA]
     c1, c2 = p[P_C1], p[P_C2]
     s_acc, s_a = af / (1 - am), am / (1 - am)
-    for i in range(q.shape[0]):
-        ast = acc[i] * s_acc
-        if am != 0.0:
-            ast -= s_a * a[i]
+    hg, h1g = h * gamma, h * (1 - gamma)
+    for i in range(q.shape[0]):  # one branch-free pass (Newmark: s_a = 0)
+        ast = acc[i] * s_acc - s_a * a[i]
         a_star[i] = ast
         qs[i] = a[i] * c1 + q[i] + h * v[i] + c2 * ast
-        vs[i] = a[i] * (h * (1 - gamma)) + v[i] + (h * gamma) * ast
+        vs[i] = a[i] * h1g + v[i] + hg * ast
         c[i] = -f0[i]
-    band_matvec(band[2], qs, c)
-    band_matvec(band[3], vs, c)
+    band_products(band[2], band[3], vec[7], vec[8], c)
+
+
+@njit(cache=True)
+def _nonlinear_residual(f, f_new, idx, g, val, ct, cs, dr, st):
+    """max |f - f_new + W g| (the Newton residual, nonzero only on the non-linear elements'
+    coordinates); leaves f zero there (f is zero everywhere else)."""
+    for a in range(g.shape[0]):
+        for k in range(5):
+            if idx[a, k] >= 0:
+                f[idx[a, k]] += g[a] * val[a, k]
+    largest = 0.0
+    for group in (dr[0], dr[1], st[0], st[1]):
+        for j in group:
+            if j >= 0:
+                largest = max(largest, abs(f[j] - f_new[j]))
+    widx = cs[0]
+    for c in range(widx.shape[0]):
+        for k in range(5):
+            j = widx[c, k]
+            largest = max(largest, abs(f[j] - f_new[j]))
+    for group in (dr[0], dr[1], st[0], st[1]):
+        for j in group:
+            if j >= 0:
+                f[j] = 0.0
+    for c in range(widx.shape[0]):
+        for k in range(5):
+            f[widx[c, k]] = 0.0
+    return largest
 
 
 @njit(cache=True)
 def newton(p, vec, band, c, ct, cs, dr, ds, st, work):
     """The accelerations at t_n+1 into vec[3] (acc); returns the number of back-substitutions, or
-    -1 if Newton did not converge."""
+    -1 if Newton did not converge. The non-linear force vectors (work[0], work[1]) are zero outside
+    the non-linear elements' coordinates on entry and are left so."""
     qs, vs = vec[4], vec[5]
-    R, invd = band[0], band[1]
+    Rp, inv2 = band[0], band[1]
     f, f_new, xt, x = work[0], work[1], work[2], work[3]
     N = x.shape[0]
     x[:] = vec[3]
-    f[:] = 0.0
     nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, f)
     for it in range(MAX_NEWTON):
         for i in range(N):
             xt[i] = f[i] - c[i]
-        band_solve(R, invd, xt)
-        idx, val, kd, src = _terms(p, cs, dr, ds, R, invd)
+        band_solve(Rp, inv2, xt)
+        idx, val, kd, src = _terms(p, cs, dr, ds, Rp, inv2)
         g = low_rank_correction(x, xt, idx, val, kd, src, cs, ds)
-        x[:] = xt
-        f_new[:] = 0.0
+        x, xt = xt, x  # the new iterate; the old one's buffer is free
         nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, f_new)
         # the residual S x + c - f(x) without a product with S: S x = f - c + W g
-        for i in range(N):
-            f[i] -= f_new[i]
-        for a in range(kd.shape[0]):
-            for k in range(5):
-                if idx[a, k] >= 0:
-                    f[idx[a, k]] += g[a] * val[a, k]
-        largest = 0.0
-        for i in range(N):
-            largest = max(largest, abs(f[i]))
-        f[:] = f_new
+        largest = _nonlinear_residual(f, f_new, idx, g, val, ct, cs, dr, st)
+        f, f_new = f_new, f
         if largest <= p[P_TOL]:
             vec[3][:] = x
+            _nonlinear_residual(f, f, idx, g[:0], val, ct, cs, dr, st)  # zero f for the next step
             return it + 1
     return -1
+
+
+@njit(cache=True)
+def _update(p, q, v, a, acc, qs, vs, a_star):
+    """The state at t_n+1 from its accelerations; False if they are no longer finite (summed in four
+    independent partial sums: one sum would be a chain of dependent additions as long as the line)."""
+    ca, bq, gv = p[P_CA], p[P_BQ], p[P_GV]
+    s0 = s1 = s2 = s3 = 0.0
+    N = q.shape[0]
+    for i in range(0, N - 3, 4):
+        s0 += acc[i]
+        s1 += acc[i + 1]
+        s2 += acc[i + 2]
+        s3 += acc[i + 3]
+    for i in range(N - N % 4, N):
+        s0 += acc[i]
+    for i in range(N):
+        x = acc[i]
+        a[i] = a_star[i] + ca * x
+        q[i] = qs[i] + bq * x
+        v[i] = vs[i] + gv * x
+    return np.isfinite(s0 + s1 + s2 + s3)
 
 
 @njit(cache=True)
@@ -344,25 +502,18 @@ def run_steps(first, count, p, vec, band, f0, ct, cw, cs, dr, ds, st, up_dofs, w
     steps done, back-substitutions)."""
     q, v, a, acc, qs, vs, a_star = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]
     c = work[4]
-    R, invd = band[0], band[1]
+    Rp, inv2 = band[0], band[1]
     solves = 0
     strip, ref_s = ct[0], ct[3]
     for k in range(count):
         t = (first + k) * p[P_H]
-        place(t, ct, cw, cs, R, invd)
+        place(t, ct, cw, cs, Rp, inv2)
         predict(p, vec, band, f0, c)
         n = newton(p, vec, band, c, ct, cs, dr, ds, st, work)
         if n < 0:
             return NEWTON_FAILED, k, solves
         solves += n
-        s = 0.0
-        for i in range(q.shape[0]):
-            x = acc[i]
-            s += x
-            a[i] = a_star[i] + p[P_CA] * x
-            q[i] = qs[i] + p[P_BQ] * x
-            v[i] = vs[i] + p[P_GV] * x
-        if not np.isfinite(s):
+        if not _update(p, q, v, a, acc, qs, vs, a_star):
             return NOT_FINITE, k, solves
         for j in range(strip.shape[0]):
             rec[0][k, j] = cs[6][j]

@@ -4,6 +4,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from scipy import sparse
 from scipy.linalg.lapack import dpbtrf, dpbtrs
 
 from pantocat.catenary.static_cache import cached_static_equilibrium
@@ -71,28 +72,40 @@ def test_the_compiled_contact_law_is_the_contact_modules_law(law):
             assert dfdg == pytest.approx(fd, rel=1e-5)
 
 
-def test_the_banded_solve_matches_lapack():
+@pytest.mark.parametrize("kd", [3, 8, 11])  # padded to the register-window solve, that one, the general one
+def test_the_banded_solve_and_products_match_lapack_and_scipy(kd):
     rng = np.random.default_rng(2)
-    n, kd = 300, 6
+    n = 1200
     A = np.zeros((n, n))
     for m in range(kd + 1):
         d = rng.uniform(-1, 1, n - m)
         A += np.diag(d, m) + (np.diag(d, -m) if m else 0)
-    A += np.eye(n) * (2 * kd + 2)  # diagonally dominant: positive definite
+    A += np.eye(n) * (4 * kd + 4)  # diagonally dominant: positive definite, its inverse decays
     ab = np.zeros((kd + 1, n))
     for m in range(kd + 1):
         ab[kd - m, m:] = np.diag(A, m)
     factor, info = dpbtrf(ab, lower=0)
     assert info == 0
-    R = np.zeros((n, kd + 1))
-    for m in range(kd + 1):
-        R[:n - m, m] = factor[kd - m, m:]
     b = rng.normal(size=n)
     x = b.copy()
-    fast_kernel.band_solve(R, 1.0 / R[:, 0], x)
+    fact_rows = fast_kernel.factor_rows(factor)
+    fast_kernel.band_solve(*fact_rows, x)
     assert np.allclose(x, dpbtrs(factor, b, lower=0)[0], rtol=1e-12, atol=1e-14)
     assert np.allclose(A @ x, b, atol=1e-12)
-    y = np.zeros(n)
-    B = np.array([np.concatenate([np.diag(A, m), np.zeros(m)]) for m in range(kd + 1)])
-    fast_kernel.band_matvec(B, x, y)
-    assert np.allclose(y, b, atol=1e-12)
+    for j0, j1 in ((0, 0), (600, 600), (570, 577), (n - 1, n - 1)):  # a column, a dropper's pair, the ends
+        e = np.zeros(n)
+        e[j0], e[j1] = 1.0, -1.0 if j1 != j0 else 1.0
+        full, part = e.copy(), e.copy()
+        fast_kernel.band_solve(*fast_kernel.factor_rows(factor), full)
+        lo, hi = fast_kernel.column_solve(*fact_rows, part, j0, j1)
+        assert lo <= j0 and hi > j1 and hi - lo < n // 2  # the inverse of this matrix decays: a window
+        assert np.all(part[:lo] == 0) and np.all(part[hi:] == 0)
+        assert np.max(np.abs(part - full)) <= 1e-15 * np.max(np.abs(full))  # round-off: the cut-off tail is far below it
+    D = sparse.random(n, n, density=0.02, random_state=3) + sparse.eye(n)
+    D = sparse.csr_matrix(D.toarray() * (np.abs(np.subtract.outer(np.arange(n), np.arange(n))) <= kd))
+    v = rng.normal(size=n)
+    pad = np.zeros(kd)
+    y = np.ones(n)
+    fast_kernel.band_products(fast_kernel.band_rows(sparse.csr_matrix(A), kd), fast_kernel.band_rows(D, kd),
+                              np.concatenate([pad, x, pad]), np.concatenate([pad, v, pad]), y)
+    assert np.allclose(y, 1.0 + b + D @ v, atol=1e-12)
