@@ -51,6 +51,7 @@ class FlexibleBody:
     modes: int                          # fixed-interface eigenmodes kept beside the interface modes
     interfaces: tuple[str, ...]         # point names
     interface_positions: tuple[float, ...]   # m along the axis from ``start``
+    interface_tolerance: float = DEFAULT_TOLERANCE   # m, how far a joint point may lie from an interface
 
     @property
     def outer_radius(self) -> float:
@@ -147,10 +148,9 @@ def _read_axis(f: Reader, points: dict[str, tuple[float, float]]) -> tuple[np.nd
 
 
 def _read_interfaces(f: Reader, points: dict[str, tuple[float, float]], start: np.ndarray, direction: np.ndarray,
-                     length: float, spacing: float) -> tuple[list[str], list[float]]:
+                     length: float, spacing: float, tol: float) -> tuple[list[str], list[float]]:
     """Interface point names and their positions along the axis; each must lie on the body."""
     raw = f.data.get("interfaces") if f.has("interfaces") else None
-    tol = f.quantity("tolerance", "m", default=DEFAULT_TOLERANCE, positive=True)
     if not (isinstance(raw, list) and raw and all(isinstance(p, str) for p in raw)):
         f.error("interfaces", "expected a non-empty list of point names (where the body's joints attach)")
         return [], []
@@ -193,9 +193,11 @@ def read_flexible(f: Reader, points: dict[str, tuple[float, float]]) -> Flexible
     if mesh_size == mesh_size and length == length and mesh_size > length:
         f.error("mesh_size", f"{mesh_size:g} m is longer than the body ({length:g} m)")
     modes = f.integer("modes", minimum=1)
-    names, along = _read_interfaces(f, points, start, direction, length, outer)
+    tol = f.quantity("tolerance", "m", default=DEFAULT_TOLERANCE, positive=True)
+    names, along = _read_interfaces(f, points, start, direction, length, outer, tol)
     f.finish()
     return FlexibleBody(shape=shape, start=(float(start[0]), float(start[1])),
                         direction=(float(direction[0]), float(direction[1])), length=length,
                         outer_diameter=outer, inner_diameter=inner, material=material, mesh_size=mesh_size,
-                        modes=modes, interfaces=tuple(names), interface_positions=tuple(along))
+                        modes=modes, interfaces=tuple(names), interface_positions=tuple(along),
+                        interface_tolerance=tol)

@@ -5,23 +5,33 @@ on a 3D rigid-body node (Euler parameters) plus a ``NodeGenericODE2`` of modal c
 The body frame is the FE model's frame (tube axis along local x from 0 to its length); the modal
 coordinates are the Craig-Bampton basis without the first interface's rigid-body columns, so the
 floating frame follows the first interface. Joints attach through ``MarkerSuperElementRigid`` /
-``MarkerSuperElementPosition`` on an interface's node set (equal weights).
+``MarkerSuperElementPosition`` on an interface's node set, with weights that put the marker exactly
+on the interface point (equal weights, corrected by the least change that moves their mean there).
 
-Only a standalone use is built so far (a body in an otherwise empty system): the 3D pantograph
-that would place these bodies in the linkage is not in this version.
+:func:`flexible_body` builds a ``kind: flexible`` body of a 3D multibody pantograph as a
+:class:`~pantocat.pantograph.bodies2d.BodyItems` (nodes in creation order, a marker at a
+drawing-pose point): the body is placed like a rigid body (its drawing-pose centre of mass moved to
+``position`` and the body turned by ``rotation``); its reduced model comes from the cache.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Callable
 
 import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 from exudyn.FEM import ObjectFFRFreducedOrderInterface
 
-from .reduced_body import RIGID, ReducedModel
+from ..config.flexible import FlexibleBody
+from ..config.multibody import BodyModel
+from ..errors import PantocatError
+from .bodies2d import BodyItems
+from .linkage import GRAVITY
+from .reduced_body import RIGID, ReducedModel, reduced_model
 
 EULER_PARAMETERS = 4   # rotation coordinates of the rigid-body node
+RIGID_NODE_COORDINATES = 3 + EULER_PARAMETERS
 
 
 def _skew(v: np.ndarray) -> np.ndarray:
@@ -34,19 +44,32 @@ def ffrf_interface(model: ReducedModel) -> ObjectFFRFreducedOrderInterface:
     n_modes, n_nodes = basis.shape[1], len(model.nodes)
     data = {k: v for k, v in model.ffrf.items() if k != "trigList"}
     data.update(modeBasis=basis, trigList=model.ffrf["trigList"].tolist(), postProcessingModes={},
-                infoList=[n_modes, n_nodes, 3, EULER_PARAMETERS, 3 + EULER_PARAMETERS, 3 + EULER_PARAMETERS + n_modes],
+                infoList=[n_modes, n_nodes, 3, EULER_PARAMETERS, RIGID_NODE_COORDINATES,
+                          RIGID_NODE_COORDINATES + n_modes],
                 rigidBodyNodeType="NodeType.RotationEulerParameters", xRef=model.nodes.reshape(-1),
                 totalMass=float(model.ffrf["Mtt"][0, 0]), chiUtilde=_skew(model.ffrf["chiU"]))
     cms = ObjectFFRFreducedOrderInterface()
     cms.SetWithDictionary(data)
     cms.nModes, cms.nNodes, cms.dim3D = int(n_modes), int(n_nodes), 3
-    cms.nODE2rot, cms.nODE2rigid, cms.nODE2FFRFreduced = EULER_PARAMETERS, 3 + EULER_PARAMETERS, 3 + EULER_PARAMETERS + int(n_modes)
+    cms.nODE2rot, cms.nODE2rigid = EULER_PARAMETERS, RIGID_NODE_COORDINATES
+    cms.nODE2FFRFreduced = RIGID_NODE_COORDINATES + int(n_modes)
     return cms
+
+
+def exact_weights(points: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """Weights summing to one whose weighted mean of ``points`` (n, 3) is ``target``: equal weights
+    plus the least-norm correction (an interface's node set is not symmetric to the last node)."""
+    n = len(points)
+    w0 = np.full(n, 1.0 / n)
+    a = np.vstack([points.T, np.ones(n)])
+    b = np.r_[target, 1.0]
+    return w0 + a.T @ np.linalg.lstsq(a @ a.T, b - a @ w0, rcond=None)[0]
 
 
 @dataclass
 class FlexibleItems:
-    """What :func:`add_flexible_body` created; ``marker(interface, rigid)`` gives a joint marker."""
+    """What :func:`add_flexible_body` created; ``marker(interface, rigid)`` gives a joint marker
+    at interface ``interface``'s point (``points``: in the body frame, m)."""
 
     mbs: exu.MainSystem
     node: int                  # rigid-body node (reference frame)
@@ -55,38 +78,125 @@ class FlexibleItems:
     nodes: list[int]
     model: ReducedModel
     stiffness: np.ndarray      # reduced stiffness of the modal coordinates (as Exudyn uses it)
+    points: np.ndarray | None = None   # (n_interfaces, 3) interface points; None: their node sets' means
     _markers: dict = field(default_factory=dict)
+
+    def interface_point(self, interface: int) -> np.ndarray:
+        if self.points is not None:
+            return np.asarray(self.points[interface], float)
+        return self.model.nodes[self.model.interface_nodes[interface]].mean(axis=0)
 
     def marker(self, interface: int, rigid: bool = False) -> int:
         """A marker on interface ``interface``'s node set: position, or position and orientation."""
         key = (interface, rigid)
         if key not in self._markers:
-            nodes = [int(n) for n in self.model.interface_nodes[interface]]
-            weights = [1.0 / len(nodes)] * len(nodes)
+            nodes = self.model.interface_nodes[interface]
+            weights = exact_weights(self.model.nodes[nodes], self.interface_point(interface))
             cls = eii.MarkerSuperElementRigid if rigid else eii.MarkerSuperElementPosition
-            self._markers[key] = self.mbs.AddMarker(cls(bodyNumber=self.obj, meshNodeNumbers=nodes,
-                                                         weightingFactors=weights))
+            self._markers[key] = self.mbs.AddMarker(cls(bodyNumber=self.obj, meshNodeNumbers=[int(n) for n in nodes],
+                                                         weightingFactors=[float(w) for w in weights]))
         return self._markers[key]
+
+    def modal_coordinates(self) -> np.ndarray:
+        return np.asarray(self.mbs.GetNodeOutput(self.modal_node, exu.OutputVariableType.Coordinates), float)
+
+    def centre_of_mass(self) -> np.ndarray:
+        """m, global: the frame's position plus the rotated (deformed) local centre of mass
+        chi_U + Phi_t^T M Psi q / m (Exudyn's mass integrals of the body)."""
+        mbs, ffrf = self.mbs, self.model.ffrf
+        pos = np.asarray(mbs.GetNodeOutput(self.node, exu.OutputVariableType.Position), float)
+        rot = np.asarray(mbs.GetNodeOutput(self.node, exu.OutputVariableType.RotationMatrix), float).reshape(3, 3)
+        local = ffrf["chiU"] + ffrf["mPhitTPsi"] @ self.modal_coordinates() / float(ffrf["Mtt"][0, 0])
+        return pos + rot @ local
 
 
 def add_flexible_body(mbs: exu.MainSystem, model: ReducedModel, *, position=(0.0, 0.0, 0.0),
                       rotation: np.ndarray | None = None, velocity=(0.0, 0.0, 0.0),
                       angular_velocity=(0.0, 0.0, 0.0), modal_coordinates: np.ndarray | None = None,
-                      gravity=(0.0, 0.0, 0.0), name: str = "") -> FlexibleItems:
+                      gravity=(0.0, 0.0, 0.0), name: str = "", points: np.ndarray | None = None,
+                      color=(0.1, 0.6, 0.9, 1.0)) -> FlexibleItems:
     """Add the body with its frame at ``position`` (m) and ``rotation`` (3x3, body to global);
-    ``angular_velocity`` in global coordinates (rad/s); ``modal_coordinates``: initial deformation."""
+    ``angular_velocity`` in global coordinates (rad/s); ``modal_coordinates``: initial deformation;
+    ``gravity`` (m/s^2) as Exudyn's mass-proportional load; ``points``: interface points, body frame."""
     cms = ffrf_interface(model)
     rot = np.eye(3) if rotation is None else np.asarray(rotation, float)
     made = cms.AddObjectFFRFreducedOrder(mbs, positionRef=list(position), initialVelocity=list(velocity),
                                          rotationMatrixRef=rot, initialAngularVelocity=list(angular_velocity),
-                                         gravity=list(gravity), name=name)
+                                         gravity=list(gravity), name=name, color=list(color))
     if modal_coordinates is not None:
         mbs.SetNodeParameter(made["nGenericODE2"], "initialCoordinates", [float(v) for v in modal_coordinates])
+    mbs.SetObjectParameter(made["oFFRFreducedOrder"], "VshowNodes", False)
     return FlexibleItems(mbs, made["nRigidBody"], made["nGenericODE2"], made["oFFRFreducedOrder"],
-                         [made["nRigidBody"], made["nGenericODE2"]], model, np.asarray(cms.stiffnessMatrixReduced))
+                         [made["nRigidBody"], made["nGenericODE2"]], model, np.asarray(cms.stiffnessMatrixReduced),
+                         None if points is None else np.asarray(points, float))
 
 
 def strain_energy(mbs: exu.MainSystem, items: FlexibleItems) -> float:
     """J: 1/2 q^T K q of the modal coordinates (the body's only elastic term)."""
-    q = np.asarray(mbs.GetNodeOutput(items.modal_node, exu.OutputVariableType.Coordinates), float)
+    q = items.modal_coordinates()
     return 0.5 * float(q @ items.stiffness @ q)
+
+
+# -- a body of the 3D multibody pantograph ----------------------------------------------------
+def rotation_z(angle: float) -> np.ndarray:
+    """3x3 rotation about the global z axis (normal to the pantograph's plane), rad."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _in_plane(p: np.ndarray | tuple) -> np.ndarray:
+    """A drawing-pose point as 3D (x, y, z = 0 when only x, y are given)."""
+    p = np.asarray(p, float)
+    return np.r_[p, 0.0] if len(p) == 2 else p
+
+
+def drawing_frame(flex: FlexibleBody) -> tuple[np.ndarray, np.ndarray]:
+    """Origin (m) and rotation of the FE frame in the drawing pose: the tube's axis (local x) starts
+    at ``flex.start`` along ``flex.direction``; local y is in the pantograph's plane, z normal to it."""
+    d = np.asarray(flex.direction, float)
+    return _in_plane(flex.start), rotation_z(float(np.arctan2(d[1], d[0])))
+
+
+@dataclass
+class FlexibleBodyItems(BodyItems):
+    """``BodyItems`` of a flexible body (``node``: its floating frame) plus the body itself."""
+
+    items: FlexibleItems | None = None
+    model: ReducedModel | None = None
+
+
+def _interface_marker(items: FlexibleItems, flex: FlexibleBody, name: str, start: np.ndarray,
+                      rot_d: np.ndarray) -> Callable[[np.ndarray, bool], int]:
+    """marker(point in the drawing pose, rigid): on the interface at that point, else refused."""
+    def marker(p_draw: np.ndarray, rigid: bool = False) -> int:
+        local = rot_d.T @ (_in_plane(p_draw) - start)
+        dist = np.linalg.norm(items.points - local, axis=1)
+        i = int(np.argmin(dist))
+        if dist[i] > flex.interface_tolerance:
+            raise PantocatError(f"flexible body '{name}': nothing attaches at {np.round(_in_plane(p_draw), 4).tolist()} m "
+                                f"(drawing pose), {1e3 * dist[i]:.1f} mm from its nearest interface "
+                                f"'{flex.interfaces[i]}'; its interfaces are {', '.join(flex.interfaces)}")
+        return items.marker(i, rigid)
+    return marker
+
+
+def flexible_body(mbs: exu.MainSystem, body: BodyModel, position: np.ndarray, rotation: np.ndarray,
+                  initial: Callable[[int], np.ndarray] | None = None, *, gravity: float = GRAVITY,
+                  color=(0.1, 0.6, 0.9, 1.0)) -> FlexibleBodyItems:
+    """A ``kind: flexible`` body with its weight: the drawing pose moved so that the body's centre of
+    mass ``body.centre_of_mass`` is at ``position`` (m, 3D) and turned by ``rotation`` (3x3, from the
+    drawing pose). ``initial(n)`` gives the displacement coordinates of each node it creates, in
+    order (rigid-body node: 3 + 4 Euler parameters; modal node: the modes), e.g. a static state."""
+    flex = body.flexible
+    model = reduced_model(flex)
+    start, rot_d = drawing_frame(flex)
+    rot = np.asarray(rotation, float)
+    origin = np.asarray(position, float) + rot @ (start - _in_plane(body.centre_of_mass))
+    points = np.array([[s, 0.0, 0.0] for s in flex.interface_positions])
+    items = add_flexible_body(mbs, model, position=origin, rotation=rot @ rot_d, gravity=(0.0, -gravity, 0.0),
+                              name=body.name, points=points, color=color)
+    if initial is not None:
+        for node, n in ((items.node, RIGID_NODE_COORDINATES), (items.modal_node, model.basis.shape[1] - RIGID)):
+            mbs.SetNodeParameter(node, "initialCoordinates", [float(v) for v in initial(n)])
+    return FlexibleBodyItems(items.node, items.obj, list(items.nodes),
+                             _interface_marker(items, flex, body.name, start, rot_d), items=items, model=model)
