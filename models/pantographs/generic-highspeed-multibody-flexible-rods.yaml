@@ -4,8 +4,8 @@
 # geometry, so their mass and inertia follow from the tubes (2.70 kg and 0.94 kg here against
 # 2.5 kg and 1.5 kg of the rigid file, whose figures include the rod eyes). Not a real product:
 # every value is representative and labelled `assumed`.
-# Flexible bodies need the 3D pantograph (dimensions: 3), which is not in this version: a planar
-# run of this file is refused. `pantocat modes` computes the rods' reduced models.
+# Flexible bodies need the 3D pantograph (dimensions: 3): a planar run of this file is refused.
+# `pantocat modes` computes the rods' reduced models.
 name: Generic high-speed single-arm pantograph, flexible rods (multibody)
 type: multibody
 points:
@@ -27,10 +27,12 @@ bodies:
     mass: {value: 14 kg, provenance: assumed, source: "typical single-arm HS pantograph lower arm, steel tube 1.8 m"}
     inertia: {value: 3.8 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
     centre_of_mass: [0.8157 m, 0.3804 m]
+    width: 0.6 m   # across the track, 3D drawing only (a frame of two tubes)
   - name: upper_arm
     mass: {value: 8 kg, provenance: assumed, source: "typical HS pantograph aluminium upper arm, 2.1 m"}
     inertia: {value: 2.9 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
     centre_of_mass: [0.6396 m, 1.1054 m]
+    width: 0.4 m   # 3D drawing only
   - name: lower_rod
     kind: flexible
     flexible:
@@ -91,6 +93,7 @@ head:
       height: {value: 0.07 m, provenance: assumed, source: "spring-box height at mid stroke"}
       mass: {value: 1.8 kg, provenance: assumed, source: "typical carbon strip with aluminium carrier"}
       inertia: {value: 0.001 kg*m**2, provenance: assumed, source: "strip section ~0.07 m in the x-y plane"}
+      length: {value: 1.2 m, provenance: assumed, source: "working length up to the horns (their polylines start at z = +-0.6 m); high-speed strips 1.0-1.2 m"}   # 3D only
       suspension:
         stiffness: {value: 3500 N/m, provenance: assumed, source: "typical HS spring box, working zone"}
         damping: {value: 25 N*s/m, provenance: assumed, source: "spring-box friction as viscous, order of magnitude"}
@@ -102,13 +105,14 @@ head:
       height: {value: 0.07 m, provenance: assumed, source: "spring-box height at mid stroke"}
       mass: {value: 1.8 kg, provenance: assumed, source: "typical carbon strip with aluminium carrier"}
       inertia: {value: 0.001 kg*m**2, provenance: assumed, source: "strip section ~0.07 m in the x-y plane"}
+      length: {value: 1.2 m, provenance: assumed, source: "working length up to the horns (their polylines start at z = +-0.6 m); high-speed strips 1.0-1.2 m"}   # 3D only
       suspension:
         stiffness: {value: 3500 N/m, provenance: assumed, source: "typical HS spring box, working zone"}
         damping: {value: 25 N*s/m, provenance: assumed, source: "spring-box friction as viscous, order of magnitude"}
         travel_up: {value: 0.03 m, provenance: assumed, source: "typical +/-30 mm strip stroke"}
         travel_down: {value: 0.03 m, provenance: assumed, source: "typical +/-30 mm strip stroke"}
         stop_stiffness: {value: 1.0e5 N/m, provenance: assumed, source: "rubber stop, order of magnitude"}
-  horns:    # geometry only (drawing, later the 3D horn-guidance study): polylines [x, y, z lateral] on the bow
+  horns:    # polylines [x, y, z lateral] on the bow: drawn in 2D and 3D; in 3D also contact geometry (bow 2.0 m across the tips, 0.30 m fall, taken straight)
     - [[-0.3523 m, 1.60 m, 0.60 m], [-0.3523 m, 1.57 m, 0.80 m], [-0.3523 m, 1.45 m, 0.95 m], [-0.3523 m, 1.30 m, 1.00 m]]
     - [[-0.3523 m, 1.60 m, -0.60 m], [-0.3523 m, 1.57 m, -0.80 m], [-0.3523 m, 1.45 m, -0.95 m], [-0.3523 m, 1.30 m, -1.00 m]]
 actuation:

@@ -120,6 +120,14 @@ def with_mode(settings: SolverSettings, mode: str) -> SolverSettings:
     return replace(settings, mode=spec.name, wire_model=spec.settings_wire_model(settings.wire_model))
 
 
+def _refuse_flexible_in_2d(r: Reader, dimensions: int, placements: list[PantographPlacement]) -> None:
+    """Flexible (Craig-Bampton) bodies exist in the 3D pantograph only."""
+    for i, pl in enumerate(placements):
+        flexible = flexible_bodies(pl.model) if getattr(pl.model, "type", "") == "multibody" else []
+        if flexible and dimensions != 3:
+            r.error(f"pantographs[{i}].model", f"{pl.model.file}: " + NEEDS_3D.format(bodies=", ".join(flexible)))
+
+
 def _read_pantographs(r: Reader, file: str, catenary: CatenaryModel | None) -> list[PantographPlacement]:
     placements = []
     for p in r.sections("pantographs"):
@@ -134,9 +142,6 @@ def _read_pantographs(r: Reader, file: str, catenary: CatenaryModel | None) -> l
                 model = load_pantograph(resolve(model_name, "pantograph", file, file, p.key_path("model")))
             except ConfigError as exc:
                 r.problems.extend(exc.problems)
-        flexible = flexible_bodies(model) if getattr(model, "type", "") == "multibody" else []
-        if flexible:   # the simulation runs the planar model
-            p.error("model", f"{model.file}: " + NEEDS_3D.format(bodies=", ".join(flexible)))
         if catenary is not None and start == start and not 0.0 <= start < catenary.length:
             p.error("start", f"{start:g} m is outside the line (0 to {catenary.length:g} m)")
         placements.append(PantographPlacement(pname, model, start, lateral))
@@ -259,6 +264,7 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
     output = _read_outputs(r)
     dimensions = read_dimensions(r)
     notes = check_dimensions(r, dimensions, catenary, placements, solver)
+    _refuse_flexible_in_2d(r, dimensions, placements)
     r.finish()
     if catenary is not None and speed == speed and len(r.problems) == problems_before:
         _check_against_line(r, catenary, speed, distance, placements)

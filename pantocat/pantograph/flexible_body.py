@@ -200,3 +200,14 @@ def flexible_body(mbs: exu.MainSystem, body: BodyModel, position: np.ndarray, ro
             mbs.SetNodeParameter(node, "initialCoordinates", [float(v) for v in initial(n)])
     return FlexibleBodyItems(items.node, items.obj, list(items.nodes),
                              _interface_marker(items, flex, body.name, start, rot_d), items=items, model=model)
+
+
+def linkage_body(mbs: exu.MainSystem, body: BodyModel, ref: np.ndarray, init: Callable[[int], np.ndarray],
+                 graphics: list, kind=None) -> FlexibleBodyItems:
+    """The multibody builder's body-kind entry (``_BODY_BUILDERS['flexible']``): ``ref`` is the
+    planar pose (x, y, rotation) of the body's centre of mass, ``kind`` the layout's bodies module
+    (only the 3D one can carry a reduced-order body). ``graphics`` is not used: Exudyn draws the
+    deformed FE surface."""
+    if kind is not None and getattr(kind, "COORDINATES", 0) != 6:
+        raise PantocatError(f"flexible body '{body.name}' needs the 3D pantograph (dimensions: 3)")
+    return flexible_body(mbs, body, np.array([ref[0], ref[1], 0.0]), rotation_z(float(ref[2])), init)

@@ -22,7 +22,7 @@ from exudyn.utilities import CreateSymbolicUserFunction
 from ..config.multibody import BodyModel, MultibodyPantograph, StripBody, refuse_flexible_in_2d
 from ..errors import PantocatError, SolverError
 from ..exudyn_settings import quiet_settings
-from . import bodies2d, bodies3d
+from . import bodies2d, bodies3d, flexible_body
 from .base import PantographHandles, StripHandles
 from .bodies2d import BodyItems
 from .cam import CamProfile, design_cam, static_contact_force
@@ -89,9 +89,10 @@ def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_hei
                 rail_level: float = 0.0, dimensions: int = 2) -> Layout:
     """Solve the working configuration for strips at ``head_height`` (m, system frame); the rail
     is at ``rail_level`` in that frame, the roof datum ``model.roof_height`` above the rail.
-    ``dimensions``: planar (2) or 3D (3) bodies. A model with flexible bodies is refused (no
-    flexible body builder in the linkage yet)."""
-    refuse_flexible_in_2d(model)
+    ``dimensions``: planar (2) or 3D (3) bodies. Flexible bodies are refused in 2D (Exudyn's
+    reduced-order body is 3D)."""
+    if dimensions == 2:
+        refuse_flexible_in_2d(model)
     link = Linkage(model)
     roof = rail_level + model.roof_height
     h = head_height - roof
@@ -173,8 +174,8 @@ def _body_graphics(model: MultibodyPantograph, body: str, c0: np.ndarray, width:
             for line in lines]
 
 
-# one builder per body kind (config.multibody.BODY_KINDS): a flexible body is one more entry
-_BODY_BUILDERS = {"rigid": _rigid_body}
+# one builder per body kind (config.multibody.BODY_KINDS)
+_BODY_BUILDERS = {"rigid": _rigid_body, "flexible": flexible_body.linkage_body}
 
 
 def tree_joints(model: MultibodyPantograph) -> set[str]:
