@@ -15,7 +15,7 @@ drawing-pose point): the body is placed like a rigid body (its drawing-pose cent
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable
 
 import exudyn as exu
@@ -24,7 +24,7 @@ import numpy as np
 from exudyn.FEM import ObjectFFRFreducedOrderInterface
 
 from ..config.flexible import FlexibleBody
-from ..config.multibody import BodyModel
+from ..config.multibody import BodyModel, MultibodyPantograph
 from ..errors import PantocatError
 from .bodies2d import BodyItems
 from .linkage import GRAVITY
@@ -202,12 +202,28 @@ def flexible_body(mbs: exu.MainSystem, body: BodyModel, position: np.ndarray, ro
                              _interface_marker(items, flex, body.name, start, rot_d), items=items, model=model)
 
 
+def rigid_twin(model: MultibodyPantograph) -> MultibodyPantograph:
+    """The same pantograph with every flexible body rigid (its tube's mass, centre of mass and
+    inertia): the static start of a flexible pantograph. Why: Exudyn's static solver stagnated on the
+    linkage with a flexible tie rod (relative residual 2.6e-3 after 25 Newton steps, contraction 0.99
+    per step, also with numerical Jacobians), while the rigid linkage converges in a few steps; the
+    flexible bodies then start undeformed at the twin's equilibrium (their static sag under their own
+    weight and the rod forces is a transient of the first steps)."""
+    bodies = tuple(replace(b, kind="rigid", flexible=None) if b.flexible is not None else b for b in model.bodies)
+    return replace(model, bodies=bodies)
+
+
 def linkage_body(mbs: exu.MainSystem, body: BodyModel, ref: np.ndarray, init: Callable[[int], np.ndarray],
                  graphics: list, kind=None) -> FlexibleBodyItems:
     """The multibody builder's body-kind entry (``_BODY_BUILDERS['flexible']``): ``ref`` is the
     planar pose (x, y, rotation) of the body's centre of mass, ``kind`` the layout's bodies module
-    (only the 3D one can carry a reduced-order body). ``graphics`` is not used: Exudyn draws the
-    deformed FE surface."""
+    (only the 3D one can carry a reduced-order body); ``init(6)`` the rigid twin's displacement of
+    that pose (x, y, z, three angles: :func:`rigid_twin`), the body is built undeformed there.
+    ``graphics`` is not used: Exudyn draws the deformed FE surface."""
     if kind is not None and getattr(kind, "COORDINATES", 0) != 6:
         raise PantocatError(f"flexible body '{body.name}' needs the 3D pantograph (dimensions: 3)")
-    return flexible_body(mbs, body, np.array([ref[0], ref[1], 0.0]), rotation_z(float(ref[2])), init)
+    d = np.asarray(init(6), float)
+    if np.any(np.abs(d[2:5]) > 1e-9):
+        raise PantocatError(f"flexible body '{body.name}': its start pose leaves the pantograph's plane")
+    position = np.array([ref[0] + d[0], ref[1] + d[1], 0.0])
+    return flexible_body(mbs, body, position, rotation_z(float(ref[2] + d[5])))

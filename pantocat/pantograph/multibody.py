@@ -390,7 +390,8 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
     pressure controller: call it once per step (or :func:`install_pre_step` for a plain run)."""
     layout = plan_layout(model, x0=x0, speed=speed, head_height=head_height, rail_level=rail_level,
                          dimensions=dimensions)
-    static = solve_static_state(layout)
+    # flexible bodies start undeformed from the rigid twin's equilibrium (flexible_body.rigid_twin)
+    static = solve_static_state(dataclasses.replace(layout, model=flexible_body.rigid_twin(model)))
     built = _add_pantograph(mbs, layout, keep, static.coordinates)
 
     strips = []
