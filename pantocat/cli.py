@@ -329,7 +329,9 @@ def cmd_modes(args: argparse.Namespace) -> int:
         print(f"{b['name']}: {b['tetrahedra']} tetrahedra, {b['mass_kg']:.3f} kg ({cached}); bending free-free "
               f"{', '.join(f'{f:.1f}' for f in b['free_free_bending_Hz'])} Hz, interfaces held "
               f"{', '.join(f'{f:.1f}' for f in b['interfaces_held_bending_Hz'])} Hz")
-    print(f"pantograph modes: {summary['pantograph_modes']['reason']}")
+    pm = summary["pantograph_modes"]
+    print(f"pantograph modes at {pm['working_height_m']:.2f} m: {', '.join(f'{f:.2f}' for f in pm['flexible_Hz'][:8])} Hz "
+          f"(rigid twin {', '.join(f'{f:.2f}' for f in pm['rigid_twin_Hz'][:4])} Hz)")
     print(f"wrote {', '.join(Path(f).name for f in summary['files'])} to {args.out}")
     return 0
 

@@ -246,7 +246,11 @@ class _Assembly:
                                                           self.b))
 
     def joints(self) -> None:
-        tree = tree_joints(self.m)
+        # a joint on a flexible body holds it out of the plane as a tree joint does: its deformation
+        # removes the redundancy that makes loop-closing joints planar for rigid bodies (planar pins
+        # left the rods free out of the plane: spurious 5.9 and 7.5 Hz cantilever modes)
+        tree = tree_joints(self.m) | {j.name for j in self.m.joints
+                                      if any(self.m.body(b).flexible is not None for b in j.bodies if b != self.m.base_name)}
         for j in self.m.joints:
             mk = [self.marker(b, self.pts[j.point], self.b.RIGID_JOINT_MARKERS) for b in j.bodies]
             if j.type == "revolute":

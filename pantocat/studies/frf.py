@@ -91,7 +91,10 @@ def _build_rig(model: PantographModel, head_height: float, speed: float, displac
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     keep: list = []
-    handles = build_pantograph(mbs, model, name=model.name, x0=0.0, speed=speed, head_height=head_height, keep=keep)
+    # flexible (Craig-Bampton) bodies exist in the 3D linkage only; the rigid ones stay planar
+    dimensions = 3 if any(getattr(b, "flexible", None) is not None for b in getattr(model, "bodies", ())) else 2
+    handles = build_pantograph(mbs, model, name=model.name, x0=0.0, speed=speed, head_height=head_height, keep=keep,
+                               dimensions=dimensions)
     ground = mbs.AddMarker(eii.MarkerNodeCoordinate(
         nodeNumber=mbs.AddNode(eii.NodePointGround(visualization=_HIDDEN)), coordinate=0))
     # one drive per distinct strip coordinate (a lumped head carries all strips on one coordinate)

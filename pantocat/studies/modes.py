@@ -3,7 +3,10 @@
 Per flexible body: its reduced (Craig-Bampton) model's frequencies free-free (the six rigid-body
 modes left out) and with all its interfaces held, the bending frequencies among them, its mass, its
 mesh and how long the model took (built, or read from the cache). The pantograph's own modes at its
-working height need the 3D multibody assembly, which is not in this version: ``modes.json`` says so.
+nominal working height: the assembled 3D linkage (flexible bodies, joints, strips free on their
+head suspensions, pressure at its standstill set-point) in its static start, linearised by Exudyn
+(``mbs.ComputeODE2Eigenvalues``: mass and stiffness projected into the null space of the joints'
+constraint Jacobian), beside the same linkage with every flexible body rigid (its rigid twin).
 Files: ``modes.json`` (written atomically) and ``mode_shapes.png`` (the first free-free mode shapes
 of each body: the centre line's lateral displacement, sampled from the mesh nodes).
 """
@@ -20,13 +23,15 @@ from ..config.flexible import FlexibleBody
 from ..config.multibody import MultibodyPantograph
 from ..config.pantograph import load_pantograph
 from ..errors import ConfigError, Problem
+from ..exudyn_settings import quiet_settings
+from ..pantograph import build_pantograph, kind_of
+from ..pantograph.flexible_body import rigid_twin
 from ..pantograph.reduced_body import RIGID, ReducedModel, reduced_model
 from ..post.output import save_figure, write_json
 
 SHOWN_MODES = 10       # frequencies listed per body and case
 PLOTTED_MODES = 3      # distinct mode shapes drawn per body (a round tube's two planes drawn once)
-NOT_AVAILABLE = ("the pantograph's modes at its working height need the 3D multibody assembly (dimensions: 3), "
-                 "which is not in this version")
+PANTOGRAPH_MODES = 12   # frequencies listed for the assembled pantograph
 
 
 def _check_model(model, path: str) -> MultibodyPantograph:
@@ -52,6 +57,32 @@ def body_summary(name: str, flex: FlexibleBody, m: ReducedModel, wall_s: float) 
         "interfaces_held_bending_Hz": m.bending_frequencies(held_all, count=3),
         "from_cache": m.from_cache, "build_time_s": m.build_time_s, "wall_time_s": wall_s, "cache_key": m.key,
     }
+
+
+def linkage_frequencies(model: MultibodyPantograph, head_height: float | None = None) -> list[float]:
+    """Hz: the first undamped modes of the assembled 3D pantograph about its static start (strips
+    free), ascending, the near-zero ones (below 0.01 Hz) left out."""
+    import exudyn as exu
+
+    height = kind_of(model).nominal_height(model) if head_height is None else head_height
+    sc = exu.SystemContainer()
+    mbs = sc.AddSystem()
+    build_pantograph(mbs, model, name=model.name, x0=0.0, speed=0.0, head_height=height, keep=[], dimensions=3)
+    mbs.Assemble()
+    freqs, _ = mbs.ComputeODE2Eigenvalues(quiet_settings(), convert2Frequencies=True)
+    freqs = np.sort(np.asarray(freqs, float))
+    return [float(f) for f in freqs[freqs > 0.01][:PANTOGRAPH_MODES]]
+
+
+def pantograph_modes(model: MultibodyPantograph) -> dict:
+    """The assembled pantograph's frequencies, flexible and as its rigid twin, at the working height."""
+    t0 = time.perf_counter()
+    flexible = linkage_frequencies(model)
+    rigid = linkage_frequencies(rigid_twin(model))
+    return {"available": True, "working_height_m": kind_of(model).nominal_height(model),
+            "flexible_Hz": flexible, "rigid_twin_Hz": rigid, "wall_time_s": time.perf_counter() - t0,
+            "method": "3D linkage in its static start, strips free, Exudyn ComputeODE2Eigenvalues "
+                      "(constraint null-space projection)"}
 
 
 def mode_shapes_figure(models: list[tuple[str, ReducedModel]]):
@@ -94,9 +125,10 @@ def modes_command(pantograph_path: str, out_dir: str,
         m = reduced_model(b.flexible)
         bodies.append(body_summary(b.name, b.flexible, m, time.perf_counter() - t0))
         built.append((b.name, m))
+    say("the assembled pantograph's modes at its working height (3D linkage, linearised) ...")
     out = Path(out_dir)
     summary = {"pantograph": model.name, "file": str(pantograph_path), "bodies": bodies,
-               "pantograph_modes": {"available": False, "reason": NOT_AVAILABLE},
+               "pantograph_modes": pantograph_modes(model),
                "files": [str(out / "modes.json"), str(out / "mode_shapes.png")]}
     save_figure(mode_shapes_figure(built), out / "mode_shapes.png")
     write_json(out / "modes.json", summary)

@@ -5,6 +5,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 # finite-element builds (NGSolve meshes, Craig-Bampton reductions: about a minute each here): the
@@ -46,7 +47,15 @@ def test_modes_writes_the_rod_frequencies_near_timoshenko_and_the_mode_shapes(on
     assert (tmp_path / "o" / "mode_shapes.png").stat().st_size > 10_000
     (rod,) = result["bodies"]
     assert rod["name"] == "lower_rod" and not rod["from_cache"]
-    assert result["pantograph_modes"]["available"] is False and "dimensions: 3" in result["pantograph_modes"]["reason"]
+    modes = result["pantograph_modes"]
+    print(f"pantograph modes: flexible {np.round(modes['flexible_Hz'][:8], 2)} Hz, rigid twin "
+          f"{np.round(modes['rigid_twin_Hz'][:8], 2)} Hz")
+    assert modes["available"] is True and len(modes["flexible_Hz"]) > len(modes["rigid_twin_Hz"][:4])
+    # the rigid twin is the flexible linkage with its modal coordinates held: each of its
+    # frequencies bounds the flexible one's of the same rank from above (Rayleigh-Ritz); 1 %: the
+    # flexible rods start undeformed at the twin's equilibrium, not at their own
+    n = len(modes["rigid_twin_Hz"])
+    assert np.all(np.array(modes["flexible_Hz"][:n]) <= np.array(modes["rigid_twin_Hz"]) * 1.01)
     beam = timoshenko.tube(rod["length_m"], 0.030, 0.026, 210e9, 0.3, 7850.0)
     ref = timoshenko.frequencies(beam, ("free", "free"), 2, 400.0)
     print(f"lower rod free-free bending {rod['free_free_bending_Hz'][:2]} Hz, Timoshenko {ref} Hz; "

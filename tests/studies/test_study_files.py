@@ -49,7 +49,22 @@ def short(cfg: SimulationConfig) -> SimulationConfig:
                    analysis=replace(cfg.analysis, section=(lead + 0.3 * STRETCH, lead + STRETCH)))
 
 
-@pytest.mark.parametrize("path", sorted(STUDIES.glob("*.yaml")), ids=lambda p: p.stem)
+def _tiered(path):
+    """Studies with flexible (Craig-Bampton) bodies build finite-element models (about a minute per
+    body on a first run): the extended tier, like the other FE builds."""
+    flexible = any(b.get("kind") == "flexible" for p in yaml.safe_load(path.read_text()).get("pantographs", [])
+                   for b in _pantograph_bodies(path, p))
+    return pytest.param(path, marks=pytest.mark.extended) if flexible else path
+
+
+def _pantograph_bodies(study, placement) -> list:
+    model = (study.parent / placement.get("model", "")).resolve() if isinstance(placement, dict) else None
+    if model is None or not model.is_file():
+        return []
+    return yaml.safe_load(model.read_text()).get("bodies", []) or []
+
+
+@pytest.mark.parametrize("path", [_tiered(p) for p in sorted(STUDIES.glob("*.yaml"))], ids=lambda p: p.stem)
 def test_study_file_runs_a_short_stretch_with_its_own_solver(path):
     cfgs = simulations(path)
     assert cfgs, f"{path.name} stands for no simulation"

@@ -1,0 +1,63 @@
+"""The multibody pantograph with flexible rods (Craig-Bampton tie rod and levelling rod) in 3D,
+against its rigid twin (the same file with the rods rigid, of the tubes' mass and inertia:
+pantograph/flexible_body.py::rigid_twin): on the EN 50318 line at 300 km/h over 30 m the contact
+force keeps its mean and spread (the rods' first bending modes, 20-50 Hz pinned, are far stiffer
+than the head suspension), and the FRF at the strips follows the twin's below the rods' modes.
+
+Finite-element builds of both rods (about a minute each on a first run, then cached) and a 3D run:
+the extended tier."""
+import time
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from pantocat.config.simulation import load_simulation
+from pantocat.pantograph.flexible_body import rigid_twin
+from pantocat.solver.registry import simulate
+from pantocat.studies.frf import frf
+from tests.conftest import STUDIES
+
+pytestmark = pytest.mark.extended
+
+STUDY = STUDIES / "en50318-300kmh-multibody-flexible-3d.yaml"
+START, DISTANCE = 10.0, 30.0   # m
+
+
+def _short(cfg):
+    return replace(cfg, pantographs=(replace(cfg.pantographs[0], start=START),), distance=DISTANCE,
+                   output=replace(cfg.output, solution_file=False),
+                   analysis=replace(cfg.analysis, section=(START, START + DISTANCE)))
+
+
+@pytest.fixture(scope="module")
+def runs():
+    flexible = _short(load_simulation(STUDY))
+    twin = replace(flexible, pantographs=(replace(flexible.pantographs[0],
+                                                  model=rigid_twin(flexible.pantographs[0].model)),))
+    out = {}
+    for name, cfg in (("rigid twin", twin), ("flexible", flexible)):
+        t0 = time.process_time()
+        r = simulate(cfg)
+        out[name] = (r, time.process_time() - t0)
+    return out
+
+
+def test_flexible_rods_keep_the_contact_force_of_their_rigid_twin(runs):
+    (rigid, cpu_r), (flex, cpu_f) = runs["rigid twin"], runs["flexible"]
+    fr, ff = rigid.total_force("multibody"), flex.total_force("multibody")
+    print(f"rigid twin: mean {fr.mean():.2f} N, sigma {fr.std():.2f} N, cpu {cpu_r:.1f} s "
+          f"(dynamics wall {rigid.wall_time['dynamics']:.1f} s); flexible: mean {ff.mean():.2f} N, "
+          f"sigma {ff.std():.2f} N, cpu {cpu_f:.1f} s (dynamics wall {flex.wall_time['dynamics']:.1f} s)")
+    assert np.all(np.isfinite(ff)) and ff.min() >= 0.0
+    assert ff.mean() == pytest.approx(fr.mean(), rel=0.03)
+    assert ff.std() == pytest.approx(fr.std(), rel=0.10)
+
+
+def test_frf_of_the_flexible_pantograph_follows_its_rigid_twin_below_the_rod_modes():
+    model = load_simulation(STUDY).pantographs[0].model
+    f = np.array([3.0, 10.0])
+    k_flex = frf(model, f).dynamic_stiffness
+    k_rigid = frf(rigid_twin(model), f).dynamic_stiffness
+    print("|K| flexible", np.abs(k_flex).round(1), "rigid twin", np.abs(k_rigid).round(1))
+    assert np.abs(k_flex) == pytest.approx(np.abs(k_rigid), rel=0.05)
