@@ -87,8 +87,9 @@ def test_mass_given_on_a_flexible_body_is_refused(flex_data, tmp_path):
 
 
 def test_planar_runs_of_a_flexible_pantograph_are_refused(tmp_path):
-    """frf and static-force build the planar linkage; a simulation file runs the planar model."""
-    for cmd in ("frf", "static-force"):
+    """static-force builds the planar linkage; a simulation file runs the planar model unless it
+    says dimensions: 3 (frf builds a flexible pantograph in 3D: tests/solver/test_multibody_flexible3d.py)."""
+    for cmd in ("static-force",):
         r = run_cli(cmd, str(FLEX_FILE), "--out", str(tmp_path / cmd), cwd=tmp_path)
         assert r.returncode == 2, r.stderr
         assert f"{FLEX_FILE}: bodies[2].kind: flexible bodies need dimensions: 3" in r.stderr
