@@ -22,7 +22,7 @@ from exudyn.utilities import CreateSymbolicUserFunction
 from ..config.multibody import BodyModel, MultibodyPantograph, StripBody, refuse_flexible_in_2d
 from ..errors import PantocatError, SolverError
 from ..exudyn_settings import quiet_settings
-from . import bodies2d, bodies3d
+from . import bodies2d, bodies3d, flexible_body
 from .base import PantographHandles, StripHandles
 from .bodies2d import BodyItems
 from .cam import CamProfile, design_cam, static_contact_force
@@ -89,9 +89,10 @@ def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_hei
                 rail_level: float = 0.0, dimensions: int = 2) -> Layout:
     """Solve the working configuration for strips at ``head_height`` (m, system frame); the rail
     is at ``rail_level`` in that frame, the roof datum ``model.roof_height`` above the rail.
-    ``dimensions``: planar (2) or 3D (3) bodies. A model with flexible bodies is refused (no
-    flexible body builder in the linkage yet)."""
-    refuse_flexible_in_2d(model)
+    ``dimensions``: planar (2) or 3D (3) bodies. Flexible bodies are refused in 2D (Exudyn's
+    reduced-order body is 3D)."""
+    if dimensions == 2:
+        refuse_flexible_in_2d(model)
     link = Linkage(model)
     roof = rail_level + model.roof_height
     h = head_height - roof
@@ -173,8 +174,8 @@ def _body_graphics(model: MultibodyPantograph, body: str, c0: np.ndarray, width:
             for line in lines]
 
 
-# one builder per body kind (config.multibody.BODY_KINDS): a flexible body is one more entry
-_BODY_BUILDERS = {"rigid": _rigid_body}
+# one builder per body kind (config.multibody.BODY_KINDS)
+_BODY_BUILDERS = {"rigid": _rigid_body, "flexible": flexible_body.linkage_body}
 
 
 def tree_joints(model: MultibodyPantograph) -> set[str]:
@@ -245,7 +246,11 @@ class _Assembly:
                                                           self.b))
 
     def joints(self) -> None:
-        tree = tree_joints(self.m)
+        # a joint on a flexible body holds it out of the plane as a tree joint does: its deformation
+        # removes the redundancy that makes loop-closing joints planar for rigid bodies (planar pins
+        # left the rods free out of the plane: spurious 5.9 and 7.5 Hz cantilever modes)
+        tree = tree_joints(self.m) | {j.name for j in self.m.joints
+                                      if any(self.m.body(b).flexible is not None for b in j.bodies if b != self.m.base_name)}
         for j in self.m.joints:
             mk = [self.marker(b, self.pts[j.point], self.b.RIGID_JOINT_MARKERS) for b in j.bodies]
             if j.type == "revolute":
@@ -389,7 +394,8 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
     pressure controller: call it once per step (or :func:`install_pre_step` for a plain run)."""
     layout = plan_layout(model, x0=x0, speed=speed, head_height=head_height, rail_level=rail_level,
                          dimensions=dimensions)
-    static = solve_static_state(layout)
+    # flexible bodies start undeformed from the rigid twin's equilibrium (flexible_body.rigid_twin)
+    static = solve_static_state(dataclasses.replace(layout, model=flexible_body.rigid_twin(model)))
     built = _add_pantograph(mbs, layout, keep, static.coordinates)
 
     strips = []

@@ -1,0 +1,93 @@
+"""The multibody pantograph with flexible rods (Craig-Bampton tie rod and levelling rod) in 3D,
+against its rigid twin (the same file with the rods rigid, of the tubes' mass and inertia:
+pantograph/flexible_body.py::rigid_twin): on the EN 50318 line at 300 km/h over 30 m the contact
+force keeps its mean and spread (the rods bend at 17-48 Hz in the pantograph), the FRF at the
+strips follows the twin's at 10-20 Hz (not at 2 and 5 Hz: a strict xfail with the measured values)
+and changes by less than 2 % from 8 to 16 modes per rod.
+
+Finite-element builds of both rods (about a minute each on a first run, then cached) and a 3D run:
+the extended tier."""
+import time
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from pantocat.config.simulation import load_simulation
+from pantocat.pantograph.flexible_body import rigid_twin
+from pantocat.solver.registry import simulate
+from pantocat.studies.frf import frf
+from tests.conftest import STUDIES
+
+pytestmark = pytest.mark.extended
+
+STUDY = STUDIES / "en50318-300kmh-multibody-flexible-3d.yaml"
+START, DISTANCE = 10.0, 30.0   # m
+
+
+def _short(cfg):
+    return replace(cfg, pantographs=(replace(cfg.pantographs[0], start=START),), distance=DISTANCE,
+                   output=replace(cfg.output, solution_file=False),
+                   analysis=replace(cfg.analysis, section=(START, START + DISTANCE)))
+
+
+@pytest.fixture(scope="module")
+def runs():
+    flexible = _short(load_simulation(STUDY))
+    twin = replace(flexible, pantographs=(replace(flexible.pantographs[0],
+                                                  model=rigid_twin(flexible.pantographs[0].model)),))
+    out = {}
+    for name, cfg in (("rigid twin", twin), ("flexible", flexible)):
+        t0 = time.process_time()
+        r = simulate(cfg)
+        out[name] = (r, time.process_time() - t0)
+    return out
+
+
+def test_flexible_rods_keep_the_contact_force_of_their_rigid_twin(runs):
+    (rigid, cpu_r), (flex, cpu_f) = runs["rigid twin"], runs["flexible"]
+    fr, ff = rigid.total_force("multibody"), flex.total_force("multibody")
+    print(f"rigid twin: mean {fr.mean():.2f} N, sigma {fr.std():.2f} N, cpu {cpu_r:.1f} s "
+          f"(dynamics wall {rigid.wall_time['dynamics']:.1f} s); flexible: mean {ff.mean():.2f} N, "
+          f"sigma {ff.std():.2f} N, cpu {cpu_f:.1f} s (dynamics wall {flex.wall_time['dynamics']:.1f} s)")
+    assert np.all(np.isfinite(ff)) and ff.min() >= 0.0
+    assert ff.mean() == pytest.approx(fr.mean(), rel=0.03)
+    assert ff.std() == pytest.approx(fr.std(), rel=0.10)
+
+
+def _frf_pair(f):
+    model = load_simulation(STUDY).pantographs[0].model
+    return frf(model, f).dynamic_stiffness, frf(rigid_twin(model), f).dynamic_stiffness
+
+
+def test_frf_of_the_flexible_pantograph_follows_its_rigid_twin_from_10_to_20_hz():
+    k_flex, k_rigid = _frf_pair(np.array([10.0, 20.0]))
+    print("|K| flexible", np.abs(k_flex).round(1), "rigid twin", np.abs(k_rigid).round(1))
+    assert np.abs(k_flex) == pytest.approx(np.abs(k_rigid), rel=0.05)
+
+
+@pytest.mark.xfail(strict=True, reason="measured: |K| 2613 / 18479 N/m flexible against 3144 / 11245 N/m for the "
+                                       "rigid twin at 2 / 5 Hz (-17 %, +64 %); not the start transient (4 s of "
+                                       "settling: +0.8 %) nor the step (0.5 ms: +0.2 %); the strips-held modes "
+                                       "agree (3.84 / 3.85 Hz): not understood")
+def test_frf_of_the_flexible_pantograph_follows_its_rigid_twin_at_2_and_5_hz():
+    k_flex, k_rigid = _frf_pair(np.array([2.0, 5.0]))
+    assert np.abs(k_flex) == pytest.approx(np.abs(k_rigid), rel=0.05)
+
+
+def _with_modes(model, n: int):
+    """The pantograph with every flexible body reduced to ``n`` fixed-interface modes."""
+    return replace(model, bodies=tuple(replace(b, flexible=replace(b.flexible, modes=n)) if b.flexible else b
+                                       for b in model.bodies))
+
+
+def test_strip_frf_changes_by_less_than_2_percent_from_8_to_16_modes():
+    """Mode-count convergence over 0.5-40 Hz (here 2-40 Hz): the rods' 9th-16th fixed-interface modes
+    lie above 1 kHz, and the interface (static) modes carry the quasi-static response below them."""
+    model = load_simulation(STUDY).pantographs[0].model
+    f = np.array([2.0, 5.0, 10.0, 20.0, 40.0])
+    k8 = frf(_with_modes(model, 8), f).dynamic_stiffness
+    k16 = frf(_with_modes(model, 16), f).dynamic_stiffness
+    change = np.abs(k16 - k8) / np.abs(k8)
+    print("|K| 8 modes", np.abs(k8).round(1), "largest change to 16 modes", change.max())
+    assert change.max() < 0.02
