@@ -69,12 +69,18 @@ def held_frame(mbs: exu.MainSystem, reference: np.ndarray, initial: np.ndarray, 
     node = mbs.AddNode(eii.NodeRigidBody2D(referenceCoordinates=list(reference), initialCoordinates=list(initial),
                                            initialVelocities=list(_AT_REST)))
     obj = mbs.AddObject(eii.ObjectRigidBody2D(nodeNumber=node, mass=1.0, inertia=1.0))
-    for coord in range(COORDINATES):
+    hold_to_ground(mbs, node, COORDINATES, ground_marker, vertical_offset)
+    return BodyItems(node, obj, [node], rigid_markers(mbs, obj, np.zeros(2)))
+
+
+def hold_to_ground(mbs: exu.MainSystem, node: int, coordinates: int, ground_marker: int,
+                   vertical_offset: Callable | int = 0) -> None:
+    """Hold a node's first ``coordinates`` to the ground; the vertical one (y) follows ``vertical_offset``."""
+    for coord in range(coordinates):
         mk = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=coord))
         mbs.AddObject(eii.ObjectConnectorCoordinate(markerNumbers=[ground_marker, mk],
                                                     offsetUserFunction=vertical_offset if coord == Y else 0,
                                                     visualization=_HIDDEN))
-    return BodyItems(node, obj, [node], rigid_markers(mbs, obj, np.zeros(2)))
 
 
 def revolute(mbs: exu.MainSystem, markers: list[int], tree: bool = True) -> int:

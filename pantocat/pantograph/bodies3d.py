@@ -37,7 +37,7 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
-from .bodies2d import BodyItems, add_weight
+from .bodies2d import BodyItems, add_weight, hold_to_ground
 
 X, Y, Z, ROTATION = 0, 1, 2, 5
 COORDINATES = 6  # per 3D rigid-body node (x, y, z, three Tait-Bryan angles)
@@ -94,11 +94,7 @@ def held_frame(mbs: exu.MainSystem, reference: np.ndarray, initial: np.ndarray, 
     Exudyn offset user function) moves it vertically (car-body motion)."""
     node = _node(mbs, reference, initial)
     obj = _body(mbs, node, 1.0, 1.0, [])
-    for coord in range(COORDINATES):
-        mk = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=coord))
-        mbs.AddObject(eii.ObjectConnectorCoordinate(markerNumbers=[ground_marker, mk],
-                                                    offsetUserFunction=vertical_offset if coord == Y else 0,
-                                                    visualization=_HIDDEN))
+    hold_to_ground(mbs, node, COORDINATES, ground_marker, vertical_offset)  # y is coordinate 1 in both
     return BodyItems(node, obj, [node], rigid_markers(mbs, obj, np.zeros(2)))
 
 

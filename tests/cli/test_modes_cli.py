@@ -87,7 +87,8 @@ def test_bad_flexible_input_exits_2_with_file_and_key_and_writes_nothing(one_fle
     assert r.returncode == 2
     assert f"{f}: {key}: " in r.stderr and message in r.stderr, r.stderr
     assert "Traceback" not in r.stderr
-    assert not (tmp_path / "o").exists() and not (tmp_path / "cache").exists()
+    # no result folder and no reduced model built (the cache may hold the units read: not a result)
+    assert not (tmp_path / "o").exists() and not list((tmp_path / "cache").rglob("*.npz"))
 
 
 def test_modes_of_a_pantograph_without_flexible_bodies_is_refused(tmp_path):
