@@ -8,10 +8,18 @@ import numpy as np
 from ..solver.result import RunResult
 from .lateral import lateral_block, lateral_columns, lateral_figure, strip_use_figure
 from .output import save_figure, write_csv, write_json
-from .statistics import force_statistics, lowpass, max_uplift_at_supports
+from .statistics import ForceStatistics, force_statistics, lowpass, max_uplift_at_supports
 from ..pantograph import mean_contact_force
 
 QUANTITIES = ("mean_N", "std_N", "stat_max_N", "stat_min_N", "max_N", "min_N", "contact_loss_pct", "uplift_max_mm")
+
+
+def pantograph_statistics(result: RunResult, name: str) -> ForceStatistics:
+    """EN 50317 statistics of a pantograph's force (the sum of its strips, at the pantograph's
+    position) over the analysis section."""
+    cfg = result.config
+    return force_statistics(result.time, result.total_force(name), result.positions[name], cfg.section(),
+                            cfg.analysis.filter_hz)
 
 
 def summarize(result: RunResult) -> dict:
@@ -21,8 +29,7 @@ def summarize(result: RunResult) -> dict:
     for p in cfg.pantographs:
         strips = result.strips_of(p.name)
         # the pantograph's force is the sum of its strips, taken at the pantograph position
-        total = force_statistics(result.time, result.total_force(p.name), result.positions[p.name], section,
-                                 cfg.analysis.filter_hz)
+        total = pantograph_statistics(result, p.name)
         entry = {"name": p.name, "model": p.model.name, "start_m": p.start,
                  "expected_mean_N": mean_contact_force(p.model, cfg.speed), "stats": total.as_dict()}
         if len(strips) > 1:

@@ -20,7 +20,7 @@ from typing import Callable
 from ..config.simulation import SimulationConfig
 from ..errors import SolverError
 from ..pantograph import mean_contact_force
-from ..post.statistics import force_statistics
+from ..post.summary import pantograph_statistics
 from ..solver.result import RunResult
 
 TOLERANCE = 0.0025   # relative: a quarter of the 1 % the head-suspension studies ask for
@@ -40,10 +40,8 @@ def with_uplifts(cfg: SimulationConfig, uplifts: dict[str, float]) -> Simulation
 
 
 def mean_force(result: RunResult, name: str) -> float:
-    cfg = result.config
-    st = force_statistics(result.time, result.total_force(name), result.positions[name], cfg.section(),
-                          cfg.analysis.filter_hz)
-    return float(st.mean_N)
+    """The mean a summary reports for this pantograph (N)."""
+    return float(pantograph_statistics(result, name).mean_N)
 
 
 def _force_balance_slope(cfg: SimulationConfig, name: str, uplift: float) -> float:
