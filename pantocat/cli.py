@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 import time
 from pathlib import Path
 
@@ -97,6 +97,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     from .config.registry import resolve
     from .config.simulation import load_simulation
+    from .post.figure_process import FigureProcess
     from .studies.run import run_to_folder
 
     path = resolve(args.simulation, "study") if args.simulation else _default_study()
@@ -115,7 +116,9 @@ def cmd_run(args: argparse.Namespace) -> int:
             bar.n = min(round(t, 3), bar.total)
             bar.set_postfix_str(f"x = {x:.0f} m", refresh=True)
 
-        summary = run_to_folder(cfg, out, progress, force=args.force)
+        # the figures' process imports matplotlib on the other core while this one simulates
+        with FigureProcess() if cfg.output.files != "statistics" else nullcontext() as figures:
+            summary = run_to_folder(cfg, out, progress, force=args.force, figures=figures)
     print(_run_table(summary))
     if cfg.output.files == "statistics":
         print(f"wrote {out}/summary.json")

@@ -7,6 +7,7 @@ import os
 import re
 import tempfile
 from functools import lru_cache
+from pathlib import Path
 
 from .cache import cache_folder
 
@@ -24,10 +25,15 @@ class UnitError(ValueError):
 def _registry():
     """pint's registry, built on first use: importing pint and parsing its definitions cost
     0.3-1 s, more than a fast run's dynamics; pint keeps the parsed definitions in the cache folder."""
+    import hashlib
+
     import pint
 
     folder = cache_folder()
-    ureg = pint.UnitRegistry(cache_folder=str(folder / "pint") if folder else None)
+    # pint's cache holds the paths of the definition files it parsed: one cache per pint install
+    # (another virtual environment's cache pointed at files that had been deleted with it)
+    install = hashlib.sha256(f"{pint.__version__} {Path(pint.__file__).resolve()}".encode()).hexdigest()[:16]
+    ureg = pint.UnitRegistry(cache_folder=str(folder / "pint" / install) if folder else None)
     ureg.define("kmh = kilometer / hour")
     return ureg
 

@@ -21,7 +21,8 @@ from .pantograph_base import HornModel, StripModel, read_aerodynamic
 # "flexible": a Craig-Bampton body (config/flexible.py); it needs the 3D pantograph to be built
 BODY_KINDS = ("rigid", "flexible")
 NEEDS_3D = ("flexible bodies need dimensions: 3 (Exudyn's reduced-order body sits on a 3D rigid-body node); the "
-            "planar (2D) model cannot carry {bodies}: set dimensions: 3 or use a variant of the file with rigid bodies")
+            "planar (2D) model cannot carry {bodies}: set dimensions: 3, or solver mode cosim or fast_cosim (they "
+            "build the pantograph in a 3D system of its own), or use a variant of the file with rigid bodies")
 JOINT_TYPES = ("revolute", "bushing")
 
 

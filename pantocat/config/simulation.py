@@ -121,8 +121,12 @@ def with_mode(settings: SolverSettings, mode: str) -> SolverSettings:
     return replace(settings, mode=spec.name, wire_model=spec.settings_wire_model(settings.wire_model))
 
 
-def _refuse_flexible_in_2d(r: Reader, dimensions: int, placements: list[PantographPlacement]) -> None:
-    """Flexible (Craig-Bampton) bodies exist in the 3D pantograph only."""
+def _refuse_flexible_in_2d(r: Reader, dimensions: int, placements: list[PantographPlacement],
+                           solver: SolverSettings) -> None:
+    """Flexible (Craig-Bampton) bodies exist in the 3D pantograph only: a planar line takes them
+    only from a solver that builds the pantographs in a system of their own (the co-simulations)."""
+    if SOLVERS[solver.mode].own_pantograph_system:
+        return
     for i, pl in enumerate(placements):
         flexible = flexible_bodies(pl.model) if getattr(pl.model, "type", "") == "multibody" else []
         if flexible and dimensions != 3:
@@ -266,7 +270,7 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
     output = _read_outputs(r)
     dimensions = read_dimensions(r)
     notes = check_dimensions(r, dimensions, catenary, placements, solver)
-    _refuse_flexible_in_2d(r, dimensions, placements)
+    _refuse_flexible_in_2d(r, dimensions, placements, solver)
     r.finish()
     if catenary is not None and speed == speed and len(r.problems) == problems_before:
         _check_against_line(r, catenary, speed, distance, placements)

@@ -24,6 +24,9 @@ class SolverSpec:
     wire_models: tuple[str, ...] = WIRE_MODELS    # dynamic wire models it integrates
     default_wire_model: str = "ancf"
     solution_file: bool = True                    # does it write Exudyn's solution file for the viewer?
+    # does it build the pantographs in a system of their own, meeting the line at the strips only?
+    # (then a flexible pantograph is built in 3D on a planar line: pantograph.own_system_dimensions)
+    own_pantograph_system: bool = False
 
     def problems(self, pantographs, contact, wire_model: str) -> list[tuple[str, str]]:
         """Why this solver cannot run these pantographs (placements), this contact law and wire
@@ -71,7 +74,7 @@ SOLVERS: dict[str, SolverSpec] = {
     "cosim": SolverSpec(
         "cosim", "pantocat.solver.cosim",
         "FE-MB co-simulation: catenary and pantographs in two Exudyn systems (docs/cosimulation.md)",
-        wire_models=("ancf",)),
+        wire_models=("ancf",), own_pantograph_system=True),
     "fast": SolverSpec(
         "fast", "pantocat.solver.fast",
         "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",
@@ -80,7 +83,8 @@ SOLVERS: dict[str, SolverSpec] = {
     "fast_cosim": SolverSpec(
         "fast_cosim", "pantocat.solver.fast_cosim",
         "any pantograph (Exudyn, its own system) co-simulated with the fast solver's linearised catenary",
-        friction=False, wire_models=("tensioned_beam",), default_wire_model="tensioned_beam", solution_file=False),
+        friction=False, wire_models=("tensioned_beam",), default_wire_model="tensioned_beam", solution_file=False,
+        own_pantograph_system=True),
 }
 # names files written before a solver was renamed may still use
 ALIASES = {"linear": "fast"}

@@ -49,6 +49,13 @@ def mean_contact_force(model: PantographModel, speed: float) -> float:
     return kind_of(model).mean_contact_force(model, speed)
 
 
+def own_system_dimensions(model: PantographModel) -> int:
+    """The dimensions of a pantograph built in a system of its own (a co-simulation's pantograph
+    side, the FRF rig), which meets the line only at its strips: 3 when it has flexible
+    (Craig-Bampton) bodies, which exist in the 3D linkage only, else planar."""
+    return 3 if any(getattr(b, "flexible", None) is not None for b in getattr(model, "bodies", ())) else 2
+
+
 def build_pantograph(mbs: exu.MainSystem, model: PantographModel, *, name: str, x0: float, speed: float,
                      head_height: float, keep: list, rail_level: float = 0.0, dimensions: int = 2) -> PantographHandles:
     """Add a pantograph of any registered kind to ``mbs``, strips at ``head_height`` in static
@@ -61,4 +68,4 @@ def build_pantograph(mbs: exu.MainSystem, model: PantographModel, *, name: str, 
 
 
 __all__ = ["KINDS", "MultibodyHandles", "PantographHandles", "PantographKind", "StripHandles", "build_pantograph",
-           "kind_of", "mean_contact_force"]
+           "kind_of", "mean_contact_force", "own_system_dimensions"]

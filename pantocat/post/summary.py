@@ -7,7 +7,7 @@ import numpy as np
 
 from ..solver.result import RunResult
 from .lateral import lateral_block, lateral_columns, lateral_figure, strip_use_figure
-from .output import save_figure, write_csv, write_json
+from .output import write_csv, write_json
 from .statistics import ForceStatistics, force_statistics, lowpass, max_uplift_at_supports
 from ..pantograph import mean_contact_force
 
@@ -92,18 +92,33 @@ def timeseries_columns(result: RunResult) -> dict[str, np.ndarray]:
     return cols
 
 
-def write_run_outputs(result: RunResult, out: Path, summary: dict) -> list[Path]:
-    """timeseries.csv, plots, report.html and summary.json (written last: its presence means complete)."""
+def figure_names(result: RunResult) -> list[str]:
+    """The PNG figures of a run's folder."""
+    names = ["contact_force.png", "uplift.png"]
+    return names + (["lateral.png", "strip_use.png"] if result.config.dimensions == 3 else [])
+
+
+def figure(name: str, result: RunResult, summary: dict):
+    """The matplotlib figure ``name`` (one of :func:`figure_names`) of a run."""
     from .plots import contact_force_figure, uplift_figure
+    draw = {"contact_force.png": lambda: contact_force_figure(result, summary),
+            "uplift.png": lambda: uplift_figure(result, summary),
+            "lateral.png": lambda: lateral_figure(result),
+            "strip_use.png": lambda: strip_use_figure(summary)}
+    return draw[name]()
+
+
+def write_run_outputs(result: RunResult, out: Path, summary: dict, pending=None) -> list[Path]:
+    """timeseries.csv, plots, report.html and summary.json (written last: its presence means
+    complete). ``pending``: the PNGs of :func:`figure_names` handed to a
+    :class:`~pantocat.post.figure_process.FigureProcess` (None: drawn here)."""
+    from .figure_process import draw_figures
     from .report import write_run_report
 
     out = Path(out)
-    files = [write_csv(out / "timeseries.csv", timeseries_columns(result)),
-             save_figure(contact_force_figure(result, summary), out / "contact_force.png"),
-             save_figure(uplift_figure(result, summary), out / "uplift.png")]
-    if result.config.dimensions == 3:
-        files += [save_figure(lateral_figure(result), out / "lateral.png"),
-                  save_figure(strip_use_figure(summary), out / "strip_use.png")]
+    names = figure_names(result)
+    files = [write_csv(out / "timeseries.csv", timeseries_columns(result))]
+    files += pending.wait() if pending is not None else draw_figures(names, result, summary, out)
     files.append(write_run_report(out, summary))
     files.append(write_json(out / "summary.json", summary))
     return files

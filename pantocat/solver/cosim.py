@@ -49,7 +49,7 @@ from ..catenary.statics import StaticSolution
 from ..config.simulation import ContactLaw, SimulationConfig, SolverSettings
 from ..contact.moving_contact import contact_force
 from ..exudyn_settings import quiet_settings
-from ..pantograph import PantographHandles, StripHandles, build_pantograph
+from ..pantograph import PantographHandles, StripHandles, build_pantograph, own_system_dimensions
 from .monolithic import dynamic_settings, set_initial_state
 from .result import RunResult, StripSeries
 from .drawing import describe_system, unloaded_heights
@@ -302,7 +302,7 @@ def build_cosim(cfg: SimulationConfig, static: StaticSolution | None, coupling: 
     strips: list[CoupledStrip] = []
     for p, head in zip(cfg.pantographs, start.head_heights):
         ph = build_pantograph(mb, p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=head, keep=keep,
-                              rail_level=-cfg.catenary.contact_wire_height)
+                              rail_level=-cfg.catenary.contact_wire_height, dimensions=own_system_dimensions(p.model))
         pantos.append(ph)
         for sh in ph.strips:
             strips.append(CoupledStrip(fe, mb, cfg.contact, cat.contact_wire, ph, sh, p.start + sh.x_offset,

@@ -16,7 +16,9 @@ Per FE step t_n -> t_n+1 (Gauss-Seidel, FE first, the "strip" coupling of cosim.
 4. the recorded force is the MB side's at t_n+1 (against the exact wire position there).
 
 The pantograph physics is the Exudyn model's, unchanged; the catenary is the fast one (tensioned
-beam, vertical coordinates), so friction is not modelled (as for ``mode: fast``).
+beam, vertical coordinates), so friction is not modelled (as for ``mode: fast``). A pantograph
+with flexible bodies is built in 3D in its system (``pantograph.own_system_dimensions``); it meets
+the planar line at its strips' centres.
 """
 from __future__ import annotations
 
@@ -29,7 +31,7 @@ import numpy as np
 from ..catenary.cable2d import hermite
 from ..catenary.statics import StaticSolution
 from ..config.simulation import SimulationConfig
-from ..pantograph import build_pantograph
+from ..pantograph import build_pantograph, own_system_dimensions
 from . import fast_kernel as fk
 from .cosim import PantographStrip, extrapolate_motion, mb_max_step, pantograph_solver
 from .fast import Contact, FastCatenary, Integrator, LinearModel, cached_fast_catenary, load_kernel
@@ -54,7 +56,8 @@ class _Sides:
         self.pantographs, self.strips = [], []
         for p, _, head in model.pantographs:
             ph = build_pantograph(self.mb, p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=head,
-                                  keep=self.keep, rail_level=-cfg.catenary.contact_wire_height)
+                                  keep=self.keep, rail_level=-cfg.catenary.contact_wire_height,
+                                  dimensions=own_system_dimensions(p.model))
             self.pantographs.append(ph)
             self.strips += [PantographStrip(self.mb, cfg.contact, ph, sh, p.start + sh.x_offset, cfg.speed,
                                             cfg.solver.interpolation) for sh in ph.strips]

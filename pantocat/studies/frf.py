@@ -20,7 +20,7 @@ import numpy as np
 
 from ..config.pantograph import LumpedPantograph, PantographModel
 from ..exudyn_settings import quiet_settings
-from ..pantograph import build_pantograph, kind_of
+from ..pantograph import build_pantograph, kind_of, own_system_dimensions
 from ..pantograph.lumped import chain_matrices
 from ..post.output import save_figure, write_text
 
@@ -91,10 +91,8 @@ def _build_rig(model: PantographModel, head_height: float, speed: float, displac
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     keep: list = []
-    # flexible (Craig-Bampton) bodies exist in the 3D linkage only; the rigid ones stay planar
-    dimensions = 3 if any(getattr(b, "flexible", None) is not None for b in getattr(model, "bodies", ())) else 2
     handles = build_pantograph(mbs, model, name=model.name, x0=0.0, speed=speed, head_height=head_height, keep=keep,
-                               dimensions=dimensions)
+                               dimensions=own_system_dimensions(model))
     ground = mbs.AddMarker(eii.MarkerNodeCoordinate(
         nodeNumber=mbs.AddNode(eii.NodePointGround(visualization=_HIDDEN)), coordinate=0))
     # one drive per distinct strip coordinate (a lumped head carries all strips on one coordinate)

@@ -9,7 +9,8 @@ from typing import Callable
 from ..config.simulation import SimulationConfig
 from ..post.geometry import FRAMES, GEOMETRY, write_drawing
 from ..post.output import plain, write_json
-from ..post.summary import summarize, write_run_outputs
+from ..post.figure_process import FigureProcess
+from ..post.summary import figure_names, summarize, write_run_outputs
 from ..solver import registry
 from ..solver.cost import check_cost
 from ..solver.result import RunResult
@@ -55,10 +56,11 @@ def cached_summary(cfg: SimulationConfig, out: str | Path) -> dict | None:
 
 
 def run_to_folder(cfg: SimulationConfig, out: str | Path,
-                  progress: Callable[[float, float], None] | None = None, force: bool = False) -> dict:
+                  progress: Callable[[float, float], None] | None = None, force: bool = False,
+                  figures: FigureProcess | None = None) -> dict:
     """Simulate and write the result files into ``out`` (``outputs: files: statistics``: the
     summary and the resolved configuration only, no time series, plots or solution file);
-    returns the summary."""
+    returns the summary. ``figures``: a process that draws the PNGs (started before the run)."""
     out = Path(out)
     statistics_only = cfg.output.files == "statistics"
     solution = out / "solution.sol" if cfg.output.solution_file and not statistics_only else None
@@ -69,25 +71,27 @@ def run_to_folder(cfg: SimulationConfig, out: str | Path,
     result = simulate(cfg, progress, solution, force=force)
     if solution is not None and result.solution_file is None:
         solution.unlink(missing_ok=True)  # the fast solver writes none: no stale file from an older run
-    return write_result_folder(result, out, cfg)
+    return write_result_folder(result, out, cfg, figures)
 
 
-def write_result_folder(result: RunResult, out: str | Path, cfg: SimulationConfig | None = None) -> dict:
+def write_result_folder(result: RunResult, out: str | Path, cfg: SimulationConfig | None = None,
+                        figures: FigureProcess | None = None) -> dict:
     """Every result file of a finished simulation into ``out`` (summary.json last); returns the summary.
     ``cfg``: the configuration as asked (a held mean force's run has another static uplift), which a
-    resumed study compares."""
+    resumed study compares. ``figures``: a process that draws the PNGs while this one writes the rest."""
     out = Path(out)
     summary = summarize(result)
     write_json(out / "resolved_config.json", resolved_configuration(cfg or result.config))
     if result.config.output.files == "statistics":
         write_json(out / "summary.json", summary)  # written last: its presence means complete
         return summary
+    pending = figures.submit(figure_names(result), result, summary, out) if figures is not None else None
     if result.drawing is not None:
         write_drawing(result.drawing, out)  # what `pantocat render` and `export` read
     else:
         for stale in (GEOMETRY, FRAMES):
             (out / stale).unlink(missing_ok=True)
-    write_run_outputs(result, out, summary)
+    write_run_outputs(result, out, summary, pending)
     return summary
 
 

@@ -103,3 +103,19 @@ def test_planar_runs_of_a_flexible_pantograph_are_refused(tmp_path):
     assert r.returncode == 2, r.stderr
     assert "sim.yaml: pantographs[0].model: " in r.stderr and "flexible bodies need dimensions: 3" in r.stderr
     assert "lower_rod, upper_rod" in r.stderr and "Traceback" not in r.stderr and not (tmp_path / "run").exists()
+
+
+def test_the_co_simulations_take_a_flexible_pantograph_on_a_planar_line():
+    """cosim and fast_cosim build the pantograph in a system of its own, in 3D when it has flexible
+    bodies; the planar monolithic solver still refuses it (above). The runs themselves are compared
+    with the monolithic 3D run in tests/solver/test_multibody_flexible3d.py (extended)."""
+    from dataclasses import replace
+
+    from pantocat.config.simulation import load_simulation, with_mode
+    from pantocat.pantograph import own_system_dimensions
+
+    cfg = load_simulation(STUDIES / "en50318-300kmh-multibody-flexible-fast.yaml")
+    assert cfg.dimensions == 2 and cfg.solver.mode == "fast_cosim"
+    assert own_system_dimensions(cfg.pantographs[0].model) == 3
+    assert own_system_dimensions(load_simulation(STUDIES / "en50318-300kmh-multibody-fast.yaml").pantographs[0].model) == 2
+    assert replace(cfg, solver=with_mode(cfg.solver, "cosim")).solver.mode == "cosim"

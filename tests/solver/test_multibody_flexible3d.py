@@ -13,7 +13,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pantocat.config.simulation import load_simulation
+from pantocat.config.simulation import load_simulation, with_mode
 from pantocat.pantograph.flexible_body import rigid_twin
 from pantocat.solver.registry import simulate
 from pantocat.studies.frf import frf
@@ -53,6 +53,44 @@ def test_flexible_rods_keep_the_contact_force_of_their_rigid_twin(runs):
     assert np.all(np.isfinite(ff)) and ff.min() >= 0.0
     assert ff.mean() == pytest.approx(fr.mean(), rel=0.03)
     assert ff.std() == pytest.approx(fr.std(), rel=0.10)
+
+
+@pytest.fixture(scope="module")
+def planar_cosims():
+    """The same 30 m on the planar line with the co-simulations, which build the flexible
+    pantograph in a 3D system of its own (the fast catenary, and the ANCF one), and the rigid twin
+    on the fast catenary."""
+    cfg = _short(load_simulation(STUDIES / "en50318-300kmh-multibody-flexible-fast.yaml"))
+    twin = replace(cfg, pantographs=(replace(cfg.pantographs[0], model=rigid_twin(cfg.pantographs[0].model)),))
+    out = {mode: simulate(replace(cfg, solver=with_mode(cfg.solver, mode))) for mode in ("fast_cosim", "cosim")}
+    out["fast_cosim twin"] = simulate(twin)
+    return {k: r.total_force("multibody") for k, r in out.items()}
+
+
+def test_the_flexible_pantograph_on_the_fast_catenary_follows_the_ancf_co_simulation(planar_cosims):
+    """Same pantograph side, two catenaries: the performance issue's limits for the fast catenary."""
+    ref, got = planar_cosims["cosim"], planar_cosims["fast_cosim"]
+    print(f"fast_cosim: mean {got.mean():.2f} / sigma {got.std():.2f} / max {got.max():.1f} / min {got.min():.1f} N; "
+          f"cosim (ANCF) {ref.mean():.2f} / {ref.std():.2f} / {ref.max():.1f} / {ref.min():.1f} N")
+    assert got.mean() == pytest.approx(ref.mean(), rel=0.01)
+    assert got.std() == pytest.approx(ref.std(), rel=0.03)
+    assert got.max() == pytest.approx(ref.max(), rel=0.05)
+    assert got.min() == pytest.approx(ref.min(), rel=0.05)
+
+
+def test_the_co_simulation_sees_the_flexibility_the_monolithic_3d_solver_sees(runs, planar_cosims):
+    """What making the rods flexible does to the force, planar line co-simulated against 3D line
+    monolithic (their lines differ by ~1 % in mean over these first 30 m, the same for the rigid
+    twin, so the flexibility is compared as flexible minus twin). Whole EN line: sigma x1.031 on
+    the fast catenary, x1.039 monolithic (docs/flexible-bodies.md)."""
+    mono_f, mono_t = runs["flexible"][0].total_force("multibody"), runs["rigid twin"][0].total_force("multibody")
+    co_f, co_t = planar_cosims["fast_cosim"], planar_cosims["fast_cosim twin"]
+    d_mono, d_co = mono_f.mean() - mono_t.mean(), co_f.mean() - co_t.mean()
+    r_mono, r_co = mono_f.std() / mono_t.std(), co_f.std() / co_t.std()
+    print(f"flexible - twin: mean {d_co:+.2f} N co-simulated, {d_mono:+.2f} N monolithic 3D; "
+          f"sigma x{r_co:.4f} / x{r_mono:.4f}")
+    assert d_co == pytest.approx(d_mono, abs=0.0025 * mono_t.mean())
+    assert r_co == pytest.approx(r_mono, rel=0.05)
 
 
 def _frf_pair(f):

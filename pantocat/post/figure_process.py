@@ -1,0 +1,122 @@
+"""A run's PNG figures drawn in a second Python process, so that importing matplotlib (0.5-1 s)
+and drawing run beside the simulation on the machine's other core instead of after it.
+
+``pantocat run`` starts the process before it simulates (:class:`FigureProcess`); the process
+imports matplotlib and the plot code, then waits for one job on its stdin: the run's result (its
+pictures' frames left out), its summary and the figures' paths. The run waits for the figures
+before it writes the report (which embeds them) and ``summary.json``, so a folder is complete when
+the command returns, exactly as when the figures are drawn in-process. If the process fails for
+any reason the figures are drawn in-process, so a real error in the plot code is raised there.
+
+Studies do not use it: their warm workers import matplotlib once for all their cases.
+The job travels as a pickle between two processes of the same run; nothing user-written is
+unpickled (``python -m pantocat.post.figure_process`` reads only its parent's pipe).
+"""
+from __future__ import annotations
+
+import dataclasses
+import os
+import pickle
+import subprocess
+import sys
+from pathlib import Path
+
+
+class FigureProcess:
+    """The second processes (``count``, one per figure drawn at once); ``submit`` hands them
+    the job and returns what to wait on."""
+
+    def __init__(self, count: int = 2) -> None:
+        self._procs: list[subprocess.Popen] = []
+        for _ in range(count):
+            try:
+                self._procs.append(subprocess.Popen(
+                    [sys.executable, "-m", "pantocat.post.figure_process"], stdin=subprocess.PIPE,
+                    stdout=subprocess.PIPE, stderr=subprocess.DEVNULL))
+            except OSError:
+                break
+
+    def submit(self, names: list[str], result, summary: dict, out: Path) -> "_Pending":
+        """Send the figures ``names`` into ``out``, shared out between the processes."""
+        procs, self._procs = self._procs, []
+        light = dataclasses.replace(result, drawing=None)  # the frames are not drawn here: not sent
+        jobs = []
+        for i, proc in enumerate(procs):
+            job = (list(names[i::len(procs)]), light, summary, str(out))
+            try:
+                proc.stdin.write(pickle.dumps(job, protocol=pickle.HIGHEST_PROTOCOL) if job[0] else b"")
+                proc.stdin.close()
+            except OSError:
+                proc.kill()
+                proc.wait()
+                proc = None
+            jobs.append((proc, job))
+        return _Pending(jobs or [(None, (list(names), light, summary, str(out)))])
+
+    def close(self) -> None:
+        """Stop unused processes (a run that failed)."""
+        for proc in self._procs:
+            proc.kill()
+            proc.wait()
+        self._procs = []
+
+    def __enter__(self) -> "FigureProcess":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+class _Pending:
+    def __init__(self, jobs: list[tuple[subprocess.Popen | None, tuple]]) -> None:
+        self.jobs = jobs
+
+    def wait(self) -> list[Path]:
+        """The figures' paths, drawn by the processes, or here where one failed."""
+        files = []
+        for proc, (names, result, summary, out) in self.jobs:
+            if proc is not None:
+                stdout = proc.stdout.read()  # stdin was closed by submit: communicate() would flush it
+                proc.wait()
+                if proc.returncode == 0 and stdout.decode().split() == names:
+                    files += [Path(out) / n for n in names]
+                    continue
+            files += draw_figures(names, result, summary, Path(out))
+        return files
+
+
+def draw_figures(names: list[str], result, summary: dict, out: Path) -> list[Path]:
+    """Draw and save the run figures ``names`` (written atomically) into ``out``."""
+    from .output import save_figure
+    from .summary import figure
+    return [save_figure(figure(n, result, summary), out / n) for n in names]
+
+
+def _warm_up(plt) -> None:
+    """Draw a small figure with text while the run simulates: loads the fonts and the renderer."""
+    import io
+    fig, ax = plt.subplots(figsize=(2, 1))
+    ax.plot([0, 1], [0, 1], label="warm-up")
+    ax.legend()
+    ax.set_title("warm-up")
+    fig.savefig(io.BytesIO(), format="png", dpi=60)
+    plt.close(fig)
+
+
+def _serve() -> int:
+    from . import plots  # noqa: F401  (matplotlib: the import this process exists for)
+    from . import lateral  # noqa: F401
+    _warm_up(plots.plt)
+    data = sys.stdin.buffer.read()
+    if not data:
+        return 0  # the run needed no figures
+    names, result, summary, out = pickle.loads(data)
+    draw_figures(names, result, summary, Path(out))
+    sys.stdout.write(" ".join(names) + "\n")
+    sys.stdout.flush()
+    return 0
+
+
+if __name__ == "__main__":
+    code = _serve()
+    os._exit(code)  # the files are closed and renamed: skip the interpreter's teardown (0.1-0.5 s)
