@@ -105,9 +105,12 @@ def test_frf_of_the_flexible_pantograph_follows_its_rigid_twin_from_10_to_20_hz(
 
 
 @pytest.mark.xfail(strict=True, reason="measured: |K| 2613 / 18479 N/m flexible against 3144 / 11245 N/m for the "
-                                       "rigid twin at 2 / 5 Hz (-17 %, +64 %); not the start transient (4 s of "
-                                       "settling: +0.8 %) nor the step (0.5 ms: +0.2 %); the strips-held modes "
-                                       "agree (3.84 / 3.85 Hz): not understood")
+                                       "rigid twin at 2 / 5 Hz (-17 %, +64 %); not the start transient (10 s of "
+                                       "settling: +0.4 %), the amplitude (1 or 4 mm: +-0.5 %) nor the step; it is "
+                                       "the tie rod (the levelling rod alone flexible: within 0.3 %; the tie rod "
+                                       "with E x100: the twin's K to 0.1 %), and the damping part: K(2 Hz) = "
+                                       "-2614+70j against -2550+1841j N/m, while the reduced rod's axial "
+                                       "stiffness is EA/L (5.30e-5 m per kN); not understood")
 def test_frf_of_the_flexible_pantograph_follows_its_rigid_twin_at_2_and_5_hz():
     k_flex, k_rigid = _frf_pair(np.array([2.0, 5.0]))
     assert np.abs(k_flex) == pytest.approx(np.abs(k_rigid), rel=0.05)
