@@ -66,6 +66,28 @@ def exact_weights(points: np.ndarray, target: np.ndarray) -> np.ndarray:
     return w0 + a.T @ np.linalg.lstsq(a @ a.T, b - a @ w0, rcond=None)[0]
 
 
+MARKER_NODES = 8   # nodes of an interface a joint marker reads (spread around it)
+
+
+def marker_nodes(points: np.ndarray, centre: np.ndarray, count: int = MARKER_NODES) -> np.ndarray:
+    """Indices of ``count`` of an interface's nodes ``points`` (n, 3), spread by angle around
+    ``centre`` and taken farthest from it. The reduction ties an interface's nodes rigidly (RBE2:
+    its six static modes move them as one rigid body, the fixed-interface modes not at all), so any
+    few non-collinear nodes give the joint the motion all of them give; the markers' cost in
+    Exudyn grows with their nodes (the constraints' terms were the largest part of the flexible
+    linkage's residual with 72-75 nodes each)."""
+    if len(points) <= count:
+        return np.arange(len(points))
+    d = points - centre
+    _, _, vt = np.linalg.svd(d, full_matrices=False)  # the interface's plane: its two main directions
+    angle = np.arctan2(d @ vt[1], d @ vt[0])
+    radius = np.hypot(d @ vt[0], d @ vt[1])
+    sectors = np.floor((angle + np.pi) / (2 * np.pi) * count).astype(int) % count
+    picked = [int(np.flatnonzero(sectors == k)[np.argmax(radius[sectors == k])]) for k in range(count)
+              if np.any(sectors == k)]
+    return np.array(sorted(picked))
+
+
 @dataclass
 class FlexibleItems:
     """What :func:`add_flexible_body` created; ``marker(interface, rigid)`` gives a joint marker
@@ -91,6 +113,7 @@ class FlexibleItems:
         key = (interface, rigid)
         if key not in self._markers:
             nodes = self.model.interface_nodes[interface]
+            nodes = nodes[marker_nodes(self.model.nodes[nodes], self.interface_point(interface))]
             weights = exact_weights(self.model.nodes[nodes], self.interface_point(interface))
             cls = eii.MarkerSuperElementRigid if rigid else eii.MarkerSuperElementPosition
             self._markers[key] = self.mbs.AddMarker(cls(bodyNumber=self.obj, meshNodeNumbers=[int(n) for n in nodes],

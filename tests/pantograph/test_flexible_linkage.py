@@ -128,3 +128,37 @@ def test_markers_sit_on_interfaces_and_refuse_other_points():
         expected = np.array([1.0, 2.0, 0.0]) + rotation_z(0.3) @ (np.array(p) - np.array([0.5, 0.0, 0.0]))
         got = mbs.GetMarkerOutput(k, exu.OutputVariableType.Position)
         assert got == pytest.approx(expected, abs=1e-9)
+
+
+def test_an_interface_moves_rigidly_so_a_few_of_its_nodes_carry_the_joint():
+    """The joint markers read MARKER_NODES of an interface's nodes (flexible_body.marker_nodes):
+    every column of the reduced basis moves an interface's nodes as one rigid body (RBE2), and a
+    deformed body's marker on the few nodes sits where the marker on all of them does."""
+    from pantocat.pantograph.flexible_body import MARKER_NODES, exact_weights, marker_nodes
+    from pantocat.pantograph.reduced_body import reduced_model
+
+    model = reduced_model(TUBE)
+    for nodes in model.interface_nodes:
+        r = model.nodes[nodes] - model.nodes[nodes].mean(axis=0)
+        rigid = np.hstack([np.tile(np.eye(3), (len(nodes), 1)),
+                           np.vstack([np.array([[0, z, -y], [-z, 0, x], [y, -x, 0]]) for x, y, z in r])])
+        u = model.basis.reshape(len(model.nodes), 3, -1)[nodes].reshape(3 * len(nodes), -1)
+        fit = np.linalg.lstsq(rigid, u, rcond=None)[0]
+        assert np.abs(rigid @ fit - u).max() <= 1e-9 * max(np.abs(u).max(), 1.0)
+        picked = marker_nodes(model.nodes[nodes], model.nodes[nodes].mean(axis=0))
+        assert len(picked) == min(MARKER_NODES, len(nodes)) < len(nodes)
+    sc = exu.SystemContainer()
+    mbs = sc.AddSystem()
+    arm = flexible_body(mbs, ARM, np.array([0.5, 0.0, 0.0]), np.eye(3))
+    few = arm.marker(np.array([1.0, 0.0]), False)
+    nodes = model.interface_nodes[1]
+    every = mbs.AddMarker(eii.MarkerSuperElementPosition(
+        bodyNumber=arm.items.obj, meshNodeNumbers=[int(n) for n in nodes],
+        weightingFactors=[float(w) for w in exact_weights(model.nodes[nodes], arm.items.interface_point(1))]))
+    mbs.Assemble()
+    q = np.asarray(mbs.GetNodeOutput(arm.items.modal_node, exu.OutputVariableType.Coordinates), float)
+    deformed = np.random.default_rng(1).normal(scale=1e-3, size=q.shape)
+    mbs.systemData.SetODE2Coordinates(np.r_[mbs.systemData.GetODE2Coordinates()[:-len(q)], deformed])
+    a, b = (np.asarray(mbs.GetMarkerOutput(k, exu.OutputVariableType.Position)) for k in (few, every))
+    assert np.linalg.norm(a - np.array([1.0, 0.0, 0.0])) > 1e-5   # the body is deformed there
+    assert a == pytest.approx(b, abs=1e-12)
