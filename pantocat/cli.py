@@ -319,10 +319,34 @@ def cmd_frf(args: argparse.Namespace) -> int:
     from .studies.impedance import frf_command
 
     path = resolve(args.pantograph, "pantograph")
-    summary = frf_command(str(path), args.out, identify=not args.no_identify)
+    summary = frf_command(str(path), args.out, identify=not args.no_identify, frequencies=_frf_frequencies(args))
     fit = summary.get("fit_error_percent")
     print(f"FRF of {path.name} written to {args.out}" + (f"; equivalent 3-mass fit error {fit:.2f} %" if fit is not None else ""))
     return 0
+
+
+def _frf_frequencies(args: argparse.Namespace):
+    """The log-spaced frequencies of ``pantocat frf`` (Hz) from its options; bad ones exit 2."""
+    import numpy as np
+
+    from .errors import ConfigError, Problem
+    from .units import UnitError, parse_quantity
+
+    bounds = []
+    for key, text in (("--min-frequency", args.min_frequency), ("--max-frequency", args.max_frequency)):
+        try:
+            value = parse_quantity(text, "Hz")
+        except UnitError as exc:
+            raise ConfigError([Problem("command line", key, str(exc))]) from None
+        if not value > 0:
+            raise ConfigError([Problem("command line", key, f"must be > 0 Hz, got {text!r}")])
+        bounds.append(value)
+    if bounds[1] <= bounds[0]:
+        raise ConfigError([Problem("command line", "--max-frequency",
+                                   f"must be above --min-frequency ({args.min_frequency}), got {args.max_frequency!r}")])
+    if args.points < 2:
+        raise ConfigError([Problem("command line", "--points", f"needs at least 2 frequencies, got {args.points}")])
+    return np.geomspace(bounds[0], bounds[1], args.points)
 
 
 def cmd_static_force(args: argparse.Namespace) -> int:
@@ -486,9 +510,13 @@ def _tool_commands(sub) -> None:
                    help="run only this case (repeatable), e.g. --case en50318_300kmh --case en50318_300kmh_3d")
     b.set_defaults(func=cmd_bench)
 
-    f = sub.add_parser("frf", help="dynamic impedance of a pantograph at its strips, 0-20 Hz, and a 3-mass fit")
+    f = sub.add_parser("frf", help="dynamic impedance of a pantograph at its strips (0.5-20 Hz unless asked) "
+                                   "and a 3-mass fit")
     f.add_argument("pantograph", help="pantograph YAML file or shipped name")
     f.add_argument("--out", default="out/frf", help="output folder (default: out/frf)")
+    f.add_argument("--min-frequency", default="0.5 Hz", help="lowest frequency (default: 0.5 Hz)")
+    f.add_argument("--max-frequency", default="20 Hz", help="highest frequency (default: 20 Hz; e.g. 40 Hz)")
+    f.add_argument("--points", type=int, default=40, help="frequencies, log-spaced (default: 40)")
     f.add_argument("--no-identify", action="store_true", help="skip the equivalent 3-mass identification")
     f.set_defaults(func=cmd_frf)
 

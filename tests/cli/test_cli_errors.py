@@ -45,3 +45,17 @@ def test_static_force_command_writes_the_curve_and_refuses_a_bad_speed(tmp_path)
                   cwd=tmp_path)
     assert bad.returncode == 2 and "--speed: '300' needs a unit" in bad.stderr and "Traceback" not in bad.stderr
     assert not (tmp_path / "b").exists()
+
+
+def test_frf_frequency_options_refuse_bad_values(tmp_path):
+    """pantocat frf --min-frequency/--max-frequency/--points: one message naming the option, exit 2,
+    nothing written (the FRF itself over 0.5-40 Hz: docs/multibody-pantograph.md)."""
+    cases = ((("--max-frequency", "40"), "--max-frequency: '40' needs a unit"),
+             (("--min-frequency", "-1 Hz"), "--min-frequency: must be > 0 Hz"),
+             (("--max-frequency", "0.2 Hz"), "--max-frequency: must be above --min-frequency (0.5 Hz)"),
+             (("--max-frequency", "3 m"), "--max-frequency"),
+             (("--points", "1"), "--points: needs at least 2 frequencies"))
+    for args, message in cases:
+        r = run_cli("frf", "generic-highspeed-multibody", *args, "--out", str(tmp_path / "o"), cwd=tmp_path)
+        assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr, (args, r.stderr)
+        assert not (tmp_path / "o").exists()
