@@ -96,7 +96,10 @@ def time_process(study: str, statistics_only: bool = False) -> dict:
 
 def _timed(cmd: list[str]) -> dict:
     """Wall and CPU time (user + sys of the child processes) of a command, timed from outside."""
-    env = dict(os.environ, EXUDYN_SUPPRESS_UI_WINDOW_OPEN="1", MPLBACKEND="Agg")
+    # a user's shell: EXUDYN_SUPPRESS_UI_WINDOW_OPEN (set by the test runs, .ci/run) makes Exudyn
+    # import matplotlib at its own import (0.2-0.7 s of CPU here); a run opens no window without it
+    env = {k: v for k, v in os.environ.items() if k != "EXUDYN_SUPPRESS_UI_WINDOW_OPEN"}
+    env["MPLBACKEND"] = "Agg"
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     load, t0 = os.getloadavg()[0], time.perf_counter()
     p = subprocess.run(cmd, capture_output=True, text=True, env=env)
