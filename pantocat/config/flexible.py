@@ -1,7 +1,8 @@
 """Flexible bodies of a multibody pantograph (``kind: flexible``): geometry, material, mesh and
 reduction settings of one Craig-Bampton body, read from the body's ``flexible:`` section.
 
-Shapes: ``tube`` — a straight circular tube whose axis starts at the first of two named points of
+Shapes: ``frame`` — tubes between named points meshed as one solid (``config/frame.py``);
+``tube`` — a straight circular tube whose axis starts at the first of two named points of
 the drawing pose and runs towards the second, ``length`` long (default: the distance between the
 two points). Its wall is ``wall`` or ``(outer_diameter - inner_diameter) / 2``.
 
@@ -20,8 +21,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .fields import Reader
+from .frame import FrameMember, default_interface_radii, mass_properties, read_default_section, read_members, read_section
 
-SHAPES = ("tube",)
+SHAPES = ("tube", "frame")
 DEFAULT_TOLERANCE = 1e-3   # m, how far an interface point may lie from the tube's axis segment
 
 
@@ -52,6 +54,19 @@ class FlexibleBody:
     interfaces: tuple[str, ...]         # point names
     interface_positions: tuple[float, ...]   # m along the axis from ``start``
     interface_tolerance: float = DEFAULT_TOLERANCE   # m, how far a joint point may lie from an interface
+    # shape "frame" (config/frame.py): members and interfaces in the local FE frame, node-set radii,
+    # and the solid's (mass kg, drawing-pose centre of mass (x, y) m, inertia about it kg m^2)
+    members: tuple[FrameMember, ...] = ()
+    frame_interfaces: tuple[tuple[float, float, float], ...] = ()
+    interface_radii: tuple[float, ...] = ()
+    solid_properties: tuple[float, tuple[float, float], float] | None = None
+
+    @property
+    def interface_points(self) -> tuple[tuple[float, float, float], ...]:
+        """Interface points in the local FE frame (m)."""
+        if self.shape == "frame":
+            return self.frame_interfaces
+        return tuple((float(s), 0.0, 0.0) for s in self.interface_positions)
 
     @property
     def outer_radius(self) -> float:
@@ -73,10 +88,14 @@ class FlexibleBody:
 
     @property
     def mass(self) -> float:
+        if self.solid_properties is not None:
+            return self.solid_properties[0]
         return self.material.density * self.area * self.length
 
     @property
     def centre_of_mass(self) -> tuple[float, float]:
+        if self.solid_properties is not None:
+            return self.solid_properties[1]
         s, d = np.array(self.start), np.array(self.direction)
         c = s + 0.5 * self.length * d
         return float(c[0]), float(c[1])
@@ -84,10 +103,20 @@ class FlexibleBody:
     @property
     def inertia(self) -> float:
         """About the centre of mass, normal to the drawing plane (kg m^2): m (3 (Ro^2 + Ri^2) + L^2) / 12."""
+        if self.solid_properties is not None:
+            return self.solid_properties[2]
         return self.mass * (3.0 * (self.outer_radius ** 2 + self.inner_radius ** 2) + self.length ** 2) / 12.0
 
     def fe_inputs(self) -> dict:
         """Everything the reduced model depends on, in SI units (the cache key is made from it)."""
+        if self.shape == "frame":
+            return {"shape": self.shape, "members_m": [[list(m.start), list(m.end), m.outer_diameter, m.inner_diameter]
+                                                       for m in self.members],
+                    "member_points": [list(m.points) for m in self.members],
+                    "youngs_modulus_Pa": self.material.youngs_modulus, "poissons_ratio": self.material.poissons_ratio,
+                    "density_kg_m3": self.material.density, "mesh_size_m": self.mesh_size, "modes": self.modes,
+                    "interface_points_m": [list(p) for p in self.frame_interfaces],
+                    "interface_radii_m": list(self.interface_radii)}
         return {"shape": self.shape, "length_m": self.length, "outer_diameter_m": self.outer_diameter,
                 "inner_diameter_m": self.inner_diameter, "youngs_modulus_Pa": self.material.youngs_modulus,
                 "poissons_ratio": self.material.poissons_ratio, "density_kg_m3": self.material.density,
@@ -104,27 +133,6 @@ def read_material(r: Reader | None) -> Material:
     r.string("name", default="")
     r.finish()
     return m
-
-
-def _read_diameters(f: Reader) -> tuple[float, float]:
-    """Outer and inner diameter (m) from ``outer_diameter`` and ``wall`` or ``inner_diameter``."""
-    outer = f.quantity("outer_diameter", "m", positive=True)
-    has_wall, has_inner = f.has("wall"), f.has("inner_diameter")
-    if has_wall == has_inner:
-        f.error("wall", "give the tube's 'wall' thickness or its 'inner_diameter' (one of the two)")
-        return outer, float("nan")
-    if has_wall:
-        wall = f.quantity("wall", "m", positive=True)
-        if wall > 0 and outer == outer and wall >= 0.5 * outer:
-            f.error("wall", f"{wall * 1e3:g} mm is not less than the outer radius {0.5e3 * outer:g} mm: "
-                            "a tube needs a hole (a solid rod is not a tube shape yet)")
-            return outer, float("nan")
-        return outer, outer - 2.0 * wall
-    inner = f.quantity("inner_diameter", "m", positive=True)
-    if inner > 0 and outer == outer and inner >= outer:
-        f.error("inner_diameter", f"{inner * 1e3:g} mm must be less than the outer diameter {outer * 1e3:g} mm")
-        return outer, float("nan")
-    return outer, inner
 
 
 def _read_axis(f: Reader, points: dict[str, tuple[float, float]]) -> tuple[np.ndarray, np.ndarray, float]:
@@ -185,9 +193,11 @@ def _read_interfaces(f: Reader, points: dict[str, tuple[float, float]], start: n
 def read_flexible(f: Reader, points: dict[str, tuple[float, float]]) -> FlexibleBody:
     """The ``flexible:`` section of a body; problems are recorded on ``f`` with their key paths."""
     shape = f.choice("shape", SHAPES)
+    if shape == "frame":
+        return _read_frame(f, points)
     start, direction, dist = _read_axis(f, points)
     length = f.quantity("length", "m", default=dist, positive=True)
-    outer, inner = _read_diameters(f)
+    outer, inner = read_section(f, None)
     material = read_material(f.section("material"))
     mesh_size = f.quantity("mesh_size", "m", positive=True)
     if mesh_size == mesh_size and length == length and mesh_size > length:
@@ -201,3 +211,83 @@ def read_flexible(f: Reader, points: dict[str, tuple[float, float]]) -> Flexible
                         outer_diameter=outer, inner_diameter=inner, material=material, mesh_size=mesh_size,
                         modes=modes, interfaces=tuple(names), interface_positions=tuple(along),
                         interface_tolerance=tol)
+
+
+def _first_member_axis(f: Reader, points: dict[str, tuple[float, float]]) -> tuple[np.ndarray, np.ndarray]:
+    """Origin and unit direction of the local frame: the first member's first point and direction
+    (identity when the first member is unusable: its problems are reported by ``read_members``)."""
+    raw = f.data.get("members")
+    try:
+        a, b = (np.array(points[p], float) for p in raw[0]["points"])
+        if np.linalg.norm(b - a) > 0:
+            return a, (b - a) / np.linalg.norm(b - a)
+    except (TypeError, KeyError, IndexError, ValueError):
+        pass
+    return np.zeros(2), np.array([1.0, 0.0])
+
+
+def _frame_interfaces(f: Reader, points: dict[str, tuple[float, float]], members: list[FrameMember],
+                      start: np.ndarray, rot: np.ndarray, tol: float, radius: float) -> tuple[list, list, list]:
+    """Interface names, local points and node-set radii; each point on the frame (within ``tol`` of a
+    member's axis), and the node sets of two interfaces must not overlap."""
+    raw = f.data.get("interfaces") if f.has("interfaces") else None
+    if not (isinstance(raw, list) and raw and all(isinstance(p, str) for p in raw)):
+        f.error("interfaces", "expected a non-empty list of point names (where the body's joints attach)")
+        return [], [], []
+    if len(set(raw)) != len(raw):
+        f.error("interfaces", f"interface points must be distinct, got {raw}")
+    names, local = [], []
+    for i, p in enumerate(raw):
+        if p not in points:
+            f.error(f"interfaces[{i}]", f"point '{p}' is not defined under 'points'")
+            continue
+        q = np.r_[rot @ (np.array(points[p], float) - start), 0.0]
+        off = min((m.distance(q) for m in members), default=float("inf"))
+        if members and off > tol:
+            f.error(f"interfaces[{i}]", f"point '{p}' is {off * 1e3:.1f} mm off the frame (from its nearest "
+                                        f"member's axis; tolerance {tol * 1e3:g} mm)")
+            continue
+        names.append(p)
+        local.append(q)
+    radii = [radius] * len(local) if radius == radius else default_interface_radii(members, local)
+    for i in range(len(local)):
+        for j in range(i + 1, len(local)):
+            gap = float(np.linalg.norm(local[i] - local[j]))
+            if gap < radii[i] + radii[j]:
+                f.error("interfaces", f"points '{names[i]}' and '{names[j]}' are {gap * 1e3:.0f} mm apart: their "
+                                      f"node sets ({radii[i] * 1e3:.0f} and {radii[j] * 1e3:.0f} mm radius) overlap")
+    return names, local, radii
+
+
+def _read_frame(f: Reader, points: dict[str, tuple[float, float]]) -> FlexibleBody:
+    """``shape: frame`` (config/frame.py)."""
+    before = len(f.problems)
+    start, direction = _first_member_axis(f, points)
+    angle = float(np.arctan2(direction[1], direction[0]))
+    rot = np.array([[np.cos(angle), np.sin(angle)], [-np.sin(angle), np.cos(angle)]])   # drawing -> local
+    default = read_default_section(f)
+    members = read_members(f, points, start, rot, default)
+    material = read_material(f.section("material"))
+    mesh_size = f.quantity("mesh_size", "m", positive=True)
+    total = sum(m.length for m in members) if members else float("nan")
+    if mesh_size == mesh_size and total == total and mesh_size > total:
+        f.error("mesh_size", f"{mesh_size:g} m is longer than the frame's members ({total:g} m)")
+    modes = f.integer("modes", minimum=1)
+    tol = f.quantity("tolerance", "m", default=DEFAULT_TOLERANCE, positive=True)
+    radius = f.quantity("interface_radius", "m", default=float("nan"), positive=True)
+    names, local, radii = _frame_interfaces(f, points, members, start, rot, tol, radius)
+    f.finish()
+    props = None
+    if len(f.problems) == before and members:
+        mass, c_local, izz = mass_properties(tuple(members), material.density)
+        c = start + rot.T @ c_local[:2]
+        props = (mass, (float(c[0]), float(c[1])), izz)
+    widest = max(members, key=lambda m: m.outer_diameter) if members else None
+    return FlexibleBody(shape="frame", start=(float(start[0]), float(start[1])),
+                        direction=(float(direction[0]), float(direction[1])), length=total,
+                        outer_diameter=widest.outer_diameter if widest else float("nan"),
+                        inner_diameter=widest.inner_diameter if widest else float("nan"), material=material,
+                        mesh_size=mesh_size, modes=modes, interfaces=tuple(names),
+                        interface_positions=tuple(float(q[0]) for q in local), interface_tolerance=tol,
+                        members=tuple(members), frame_interfaces=tuple(tuple(map(float, q)) for q in local),
+                        interface_radii=tuple(radii), solid_properties=props)

@@ -375,14 +375,11 @@ def _read_control(r: Reader) -> ControlModel | None:
 
 def _check_flexible_attachments(r: Reader, bodies: list[BodyModel], joints: list[JointModel], head_body: str,
                                 strip_bodies: list[StripBody], actuation: Actuation | None) -> None:
-    """Every joint (and strip seat) on a flexible body attaches at one of its interface points;
-    the actuated body stays rigid (the piston acts on its rotation coordinate)."""
+    """Every joint (and strip seat) on a flexible body attaches at one of its interface points (a
+    flexible actuated body takes the piston torque at its actuated joint: multibody._Assembly.actuation)."""
     for i, b in enumerate(bodies):
         if b.flexible is None:
             continue
-        if actuation is not None and actuation.body == b.name:
-            r.error(f"bodies[{i}].kind", f"'{b.name}' is the actuated body (its rotation carries the piston "
-                                         "torque): it must stay rigid")
         attached = [(f"joints[{k}].point", j.point) for k, j in enumerate(joints) if b.name in j.bodies]
         if b.name == head_body:
             attached += [(f"head.strips[{k}].base_point", s.base_point) for k, s in enumerate(strip_bodies)]

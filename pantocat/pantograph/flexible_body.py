@@ -150,11 +150,21 @@ def _in_plane(p: np.ndarray | tuple) -> np.ndarray:
     return np.r_[p, 0.0] if len(p) == 2 else p
 
 
+def frame_angle(flex: FlexibleBody) -> float:
+    """rad: the FE frame's x axis (the tube axis, a frame's first member) in the drawing pose."""
+    return float(np.arctan2(flex.direction[1], flex.direction[0]))
+
+
+def drawing_to_local(flex: FlexibleBody, p_draw) -> np.ndarray:
+    """A drawing-pose point in the FE frame (m)."""
+    start, rot_d = drawing_frame(flex)
+    return rot_d.T @ (_in_plane(p_draw) - start)
+
+
 def drawing_frame(flex: FlexibleBody) -> tuple[np.ndarray, np.ndarray]:
     """Origin (m) and rotation of the FE frame in the drawing pose: the tube's axis (local x) starts
     at ``flex.start`` along ``flex.direction``; local y is in the pantograph's plane, z normal to it."""
-    d = np.asarray(flex.direction, float)
-    return _in_plane(flex.start), rotation_z(float(np.arctan2(d[1], d[0])))
+    return _in_plane(flex.start), rotation_z(frame_angle(flex))
 
 
 @dataclass
@@ -192,7 +202,7 @@ def flexible_body(mbs: exu.MainSystem, body: BodyModel, position: np.ndarray, ro
     start, rot_d = drawing_frame(flex)
     rot = np.asarray(rotation, float)
     origin = np.asarray(position, float) + rot @ (start - _in_plane(body.centre_of_mass))
-    points = np.array([[s, 0.0, 0.0] for s in flex.interface_positions])
+    points = np.array(flex.interface_points, float)
     items = add_flexible_body(mbs, model, position=origin, rotation=rot @ rot_d, gravity=(0.0, -gravity, 0.0),
                               name=body.name, points=points, color=color)
     if initial is not None:

@@ -80,6 +80,8 @@ class Built:
     piston: int = -1
     aero_load: int = -1
     sensor_arm: int = -1
+    arm_index: int = 0          # the lower arm's rotation in the sensor's values
+    arm_offset: float = 0.0     # rad, subtracted from it (a flexible arm's reference angle)
     bushings: list[int] = field(default_factory=list)       # CartesianSpringDamper per bushing joint
     suspensions: list[tuple[int, float]] = field(default_factory=list)  # (SpringDamper, preload N) per strip
     heads: list = field(default_factory=list)                           # head_suspension.HeadItems per strip
@@ -120,7 +122,9 @@ def _piston_law(cam: CamProfile, phi_ref: float):
     """Cam torque on the lower-arm rotation: -F_piston * r(phi); F_piston is the connector's
     ``stiffness`` parameter, which the controller sets each step."""
     def law(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
-        phi = esym.Real(phi_ref) + displacement
+        # offset: 0 on the rigid arm's rotation coordinate; a flexible arm's torsional connector reads
+        # the absolute angle of its interface frame, and the offset is that angle in the reference pose
+        phi = esym.Real(phi_ref) + displacement - offset
         phi = esym.IfThenElse(phi < esym.Real(cam.phi_lo), esym.Real(cam.phi_lo), phi)
         phi = esym.IfThenElse(phi > esym.Real(cam.phi_hi), esym.Real(cam.phi_hi), phi)
         x = phi - esym.Real(cam.phi_mid)
@@ -261,15 +265,13 @@ class _Assembly:
     def actuation(self) -> None:
         """Piston torque through the cam and the base damper on the lower arm's rotation; its sensor."""
         mbs, m, out, layout = self.mbs, self.m, self.out, self.layout
+        piston_fn, damper_fn = self._actuation_laws()
+        body = self.items[m.actuation.body]
+        if isinstance(body, flexible_body.FlexibleBodyItems):
+            self._flexible_actuation(body, piston_fn, damper_fn)
+            return
         arm = out.body_nodes[m.actuation.body]
         arm_rot = self.b.coordinate_marker(mbs, arm, self.b.ROTATION)
-        piston_fn = CreateSymbolicUserFunction(mbs, _piston_law(layout.cam, layout.phi), 'springForceUserFunction',
-                                               itemTypeName='ObjectConnectorCoordinateSpringDamper')
-        damper_fn = CreateSymbolicUserFunction(mbs, _damper_law(m.actuation.damper_raising,
-                                                                m.actuation.damper_lowering),
-                                               'springForceUserFunction',
-                                               itemTypeName='ObjectConnectorCoordinateSpringDamper')
-        self.keep.extend([piston_fn, damper_fn])
         out.piston = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
             markerNumbers=[out.ground_coordinate, arm_rot], stiffness=layout.pressure * m.actuation.piston_area,
             springForceUserFunction=piston_fn, visualization=_HIDDEN))
@@ -277,6 +279,38 @@ class _Assembly:
             markerNumbers=[out.ground_coordinate, arm_rot], springForceUserFunction=damper_fn, visualization=_HIDDEN))
         out.sensor_arm = mbs.AddSensor(eii.SensorNode(nodeNumber=arm, outputVariableType=exu.OutputVariableType.Coordinates,
                                                       storeInternal=True, writeToFile=False))
+        out.arm_index = self.b.ROTATION
+
+    def _actuation_laws(self) -> tuple:
+        m, layout = self.m, self.layout
+        item = "ObjectConnectorCoordinateSpringDamper"
+        if isinstance(self.items[m.actuation.body], flexible_body.FlexibleBodyItems):
+            item = "ObjectConnectorTorsionalSpringDamper"
+        name = "springForceUserFunction" if "Coordinate" in item else "springTorqueUserFunction"
+        piston_fn = CreateSymbolicUserFunction(self.mbs, _piston_law(layout.cam, layout.phi), name, itemTypeName=item)
+        damper_fn = CreateSymbolicUserFunction(self.mbs, _damper_law(m.actuation.damper_raising,
+                                                                     m.actuation.damper_lowering), name,
+                                               itemTypeName=item)
+        self.keep.extend([piston_fn, damper_fn])
+        return piston_fn, damper_fn
+
+    def _flexible_actuation(self, body: "flexible_body.FlexibleBodyItems", piston_fn, damper_fn) -> None:
+        """A flexible actuated arm: piston and damper torques between the base and the arm's interface
+        at the actuated joint (torsional connectors about z); their angle is the interface frame's
+        absolute angle, so the offset is that angle in the reference pose (the rigid coordinate's zero)."""
+        mbs, m, out, layout = self.mbs, self.m, self.out, self.layout
+        joint = next(j for j in m.joints if j.name == m.actuation.joint)
+        base, arm = (self.marker(b, self.pts[joint.point], rigid=True) for b in (m.base_name, m.actuation.body))
+        i = [b.name for b in m.bodies].index(m.actuation.body)
+        offset = float(layout.pose_q[i, 2]) + flexible_body.frame_angle(m.body(m.actuation.body).flexible)
+        out.piston = mbs.AddObject(eii.ObjectConnectorTorsionalSpringDamper(
+            markerNumbers=[base, arm], stiffness=layout.pressure * m.actuation.piston_area, offset=offset,
+            springTorqueUserFunction=piston_fn, visualization=_HIDDEN))
+        mbs.AddObject(eii.ObjectConnectorTorsionalSpringDamper(
+            markerNumbers=[base, arm], offset=offset, springTorqueUserFunction=damper_fn, visualization=_HIDDEN))
+        out.sensor_arm = mbs.AddSensor(eii.SensorObject(objectNumber=out.piston, storeInternal=True, writeToFile=False,
+                                                        outputVariableType=exu.OutputVariableType.Rotation))
+        out.arm_index, out.arm_offset = 0, offset
 
     def strips(self) -> None:
         """Strips: rigid bodies sliding on the bow's vertical axis, each on its own spring box."""
@@ -407,10 +441,10 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
                                     stroke=layout.cam.stroke(layout.phi))
     cam, phi_ref = layout.cam, layout.phi
     sensor, piston, aero_load = built.sensor_arm, built.piston, built.aero_load
-    rotation = layout.bodies.ROTATION
+    rotation, arm_offset = built.arm_index, built.arm_offset
 
     def arm_rotation(mbs_: exu.MainSystem) -> float:
-        return phi_ref + float(mbs_.GetSensorValues(sensor)[rotation])
+        return phi_ref + float(np.atleast_1d(mbs_.GetSensorValues(sensor))[rotation]) - arm_offset
 
     def pressure_control(mbs_: exu.MainSystem, t: float) -> None:
         force = controller.step(t, cam.stroke(arm_rotation(mbs_)))
@@ -439,12 +473,21 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
                 setattr(controller, key, value)
         mbs_.SetObjectParameter(piston, "stiffness", controller.force)
 
-    c0 = {b.name: np.array(b.centre_of_mass) for b in model.bodies}
-    probes = {key: (built.bodies[body], [*(p - c0[body]), 0.0]) for key, (body, p) in response_points(model).items()}
+    probes = {key: (built.bodies[body], body_local_point(model.body(body), p))
+              for key, (body, p) in response_points(model).items()}
     return MultibodyHandles(
         name, x0, strips, float(sum(static.strip_forces)), list(built.nodes), [pressure_control], signals, probes,
         [reset_controller], list(built.heads), controller=controller, set_speed=set_speed, layout=layout, built=built,
         static_strip_forces=static.strip_forces)
+
+
+def body_local_point(body: BodyModel, p_draw: np.ndarray) -> list[float]:
+    """A drawing-pose point in the body's own frame (a sensor's local position): from the centre of
+    mass for a rigid body, in the FE frame for a flexible one (the floating frame's point: its
+    deformation is not included)."""
+    if body.flexible is not None:
+        return [float(v) for v in flexible_body.drawing_to_local(body.flexible, p_draw)]
+    return [float(p_draw[0] - body.centre_of_mass[0]), float(p_draw[1] - body.centre_of_mass[1]), 0.0]
 
 
 def mean_contact_force(model: MultibodyPantograph, speed: float) -> float:

@@ -27,6 +27,7 @@ import numpy as np
 from scipy.linalg import eigh
 
 from ..config.flexible import FlexibleBody
+from ..config.frame import frame_solid, joints_of
 from . import reduced_cache
 
 RIGID = 6            # columns per interface in the basis
@@ -137,15 +138,41 @@ def _mesh(flex: FlexibleBody):
     import ngsolve as ngs
     from netgen.occ import X, Cylinder, OCCGeometry, Pnt
 
+    if flex.shape == "frame":
+        return ngs.Mesh(OCCGeometry(frame_solid(flex.members)).GenerateMesh(maxh=flex.mesh_size))
     outer = Cylinder(Pnt(0, 0, 0), X, r=flex.outer_radius, h=flex.length)
     inner = Cylinder(Pnt(0, 0, 0), X, r=flex.inner_radius, h=flex.length)
     return ngs.Mesh(OCCGeometry(outer - inner).GenerateMesh(maxh=flex.mesh_size))
 
 
+def frame_node_sets(nodes: np.ndarray, flex: FlexibleBody) -> list[np.ndarray]:
+    """A frame's interfaces: the end face of an open tube end (a point only one member ends at),
+    else every node within the interface's radius of its point (config/frame.py)."""
+    ends = joints_of(flex.members)
+    tol = 1e-6 * max(flex.length, flex.outer_diameter)
+    out = []
+    for name, p, radius in zip(flex.interfaces, np.asarray(flex.interface_points), flex.interface_radii):
+        dist = np.linalg.norm(nodes - p, axis=1)
+        owners = ends.get(name, [])
+        if len(owners) == 1:
+            m = flex.members[owners[0]]
+            d = (np.subtract(m.end, m.start)) / m.length
+            sel = np.flatnonzero((np.abs((nodes - p) @ d) <= tol) & (dist <= m.outer_radius + tol))
+        else:
+            sel = np.flatnonzero(dist <= radius)
+        if len(sel) < 3:
+            raise ValueError(f"interface '{name}' found {len(sel)} mesh nodes")
+        out.append(sel)
+    return out
+
+
 def interface_node_sets(fem, flex: FlexibleBody) -> list[np.ndarray]:
     """Node numbers of each interface: the end face at an end of the tube, else a ring of
-    outer-surface nodes within one outer radius of the interface's axial position."""
+    outer-surface nodes within one outer radius of the interface's axial position (a frame:
+    :func:`frame_node_sets`)."""
     nodes = fem.GetNodePositionsAsArray()
+    if flex.shape == "frame":
+        return frame_node_sets(nodes, flex)
     radius = np.hypot(nodes[:, 1], nodes[:, 2])
     tol = 1e-6 * max(flex.length, flex.outer_diameter)
     out = []

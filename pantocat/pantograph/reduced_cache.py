@@ -3,7 +3,7 @@
 The key is the sha256 of a canonical JSON (sorted keys, ``repr`` floats) of the body's FE inputs
 (geometry, material, mesh size, modes, interface positions — ``FlexibleBody.fe_inputs()``) plus the
 versions of pantocat, Exudyn and NGSolve, the file format and a hash of the builder's source
-(``reduced_body.py``: a changed pipeline rebuilds). A file is one ``.npz`` of plain arrays
+(``reduced_body.py`` and the frame geometry ``config/frame.py``: a changed pipeline rebuilds). A file is one ``.npz`` of plain arrays
 (no pickle), written to a temporary name and renamed, so a reader never sees half a file. A file
 that cannot be read, lacks an array or carries another key is rebuilt, never trusted.
 
@@ -34,7 +34,10 @@ def versions() -> dict[str, str]:
 
     from .. import __version__
 
-    builder = hashlib.sha256((Path(__file__).parent / "reduced_body.py").read_bytes()).hexdigest()
+    here = Path(__file__).parent
+    # the builder's source and the frame geometry's (config/frame.py): a changed pipeline rebuilds
+    builder = hashlib.sha256(b"".join((p.read_bytes() for p in (here / "reduced_body.py",
+                                                                 here.parent / "config" / "frame.py")))).hexdigest()
     return {"pantocat": __version__, "exudyn": exudyn.__version__, "ngsolve": ngsolve.__version__,
             "builder": builder}
 
