@@ -315,8 +315,18 @@ def cmd_frf(args: argparse.Namespace) -> int:
     from .config.registry import resolve
     from .studies.impedance import frf_command
 
+    import numpy as np
+
+    from .errors import ConfigError, Problem
+
     path = resolve(args.pantograph, "pantograph")
-    summary = frf_command(str(path), args.out, identify=not args.no_identify)
+    lo, hi = args.band or (0.5, 20.0)
+    points = args.points or 40
+    if not (0 < lo < hi) or points < 2:
+        raise ConfigError([Problem("command line", "--band/--points",
+                                   f"need 0 < F_MIN < F_MAX and at least 2 points, got {lo:g} {hi:g}, {points}")])
+    summary = frf_command(str(path), args.out, identify=not args.no_identify,
+                          frequencies_hz=np.geomspace(lo, hi, points))
     fit = summary.get("fit_error_percent")
     print(f"FRF of {path.name} written to {args.out}" + (f"; equivalent 3-mass fit error {fit:.2f} %" if fit is not None else ""))
     return 0
@@ -487,6 +497,9 @@ def _tool_commands(sub) -> None:
     f.add_argument("pantograph", help="pantograph YAML file or shipped name")
     f.add_argument("--out", default="out/frf", help="output folder (default: out/frf)")
     f.add_argument("--no-identify", action="store_true", help="skip the equivalent 3-mass identification")
+    f.add_argument("--band", nargs=2, type=float, metavar=("F_MIN", "F_MAX"),
+                   help="frequency band in Hz (default 0.5 20), log-spaced points")
+    f.add_argument("--points", type=int, help="number of frequencies (default 40)")
     f.set_defaults(func=cmd_frf)
 
     sf = sub.add_parser("static-force", help="static contact force of a multibody pantograph over its working range")

@@ -12,11 +12,13 @@ from .frf import FRF_METHODS, frf, frf_lumped, write_frf
 from .identify import identify_three_mass, write_lumped_yaml
 
 
-def frf_command(pantograph_path: str, out_dir: str, identify: bool = True) -> dict:
+def frf_command(pantograph_path: str, out_dir: str, identify: bool = True,
+                frequencies_hz: np.ndarray | None = None) -> dict:
     """``pantocat frf PANTOGRAPH.yaml --out DIR``: FRF files, and for a multibody model the
-    identified equivalent 3-mass model (``equivalent-3mass.yaml``) with its fit error."""
+    identified equivalent 3-mass model (``equivalent-3mass.yaml``) with its fit error;
+    ``frequencies_hz``: default 40 points over 0.5-20 Hz (frf.DEFAULT_FREQUENCIES)."""
     model = load_pantograph(pantograph_path)
-    result = frf(model)
+    result = frf(model, frequencies_hz)
     out = Path(out_dir)
     summary: dict = {"pantograph": model.name, "file": str(pantograph_path), "type": model.type,
                      "frequencies_Hz": [float(result.frequencies[0]), float(result.frequencies[-1])],

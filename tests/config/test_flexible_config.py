@@ -70,13 +70,18 @@ def test_bad_flexible_input_is_refused_with_file_and_key(flex_data, tmp_path, ch
     assert any(p.startswith(f"{tmp_path / 'bad.yaml'}: {key}: ") and message in p for p in probs), probs
 
 
-def test_a_joint_off_the_interfaces_and_a_flexible_actuated_body_are_refused(flex_data, tmp_path):
+def test_a_joint_off_the_interfaces_is_refused_also_on_a_flexible_actuated_body(flex_data, tmp_path):
+    """A flexible actuated body is built (its piston torque acts at its pivot interface), but its
+    joints must still attach at its interfaces."""
     data = copy.deepcopy(flex_data)
     _lower_rod(data)["interfaces"] = ["B"]
     data["bodies"][0] = {"name": "lower_arm", "kind": "flexible", "flexible": copy.deepcopy(_lower_rod(flex_data))}
+    data["bodies"][0]["flexible"]["axis"] = ["A", "K"]
+    data["bodies"][0]["flexible"]["interfaces"] = ["A", "K"]
     probs = _problems(data, tmp_path)
     assert any("joints[3].point: attaches flexible body 'lower_rod' at point 'C'" in p for p in probs), probs
-    assert any("bodies[0].kind: 'lower_arm' is the actuated body" in p for p in probs), probs
+    assert any("joints[5].point: attaches flexible body 'lower_arm' at point 'D'" in p for p in probs), probs
+    assert not any("actuated body" in p for p in probs), probs
 
 
 def test_mass_given_on_a_flexible_body_is_refused(flex_data, tmp_path):
@@ -103,3 +108,106 @@ def test_planar_runs_of_a_flexible_pantograph_are_refused(tmp_path):
     assert r.returncode == 2, r.stderr
     assert "sim.yaml: pantographs[0].model: " in r.stderr and "flexible bodies need dimensions: 3" in r.stderr
     assert "lower_rod, upper_rod" in r.stderr and "Traceback" not in r.stderr and not (tmp_path / "run").exists()
+
+
+# -- shape: frame (config/frame.py) ------------------------------------------------------------
+RIGID_FILE = MODELS / "pantographs" / "generic-highspeed-multibody.yaml"
+FULL_FILE = MODELS / "pantographs" / "generic-highspeed-multibody-flexible-full.yaml"
+PARTIAL_FILE = MODELS / "pantographs" / "generic-highspeed-multibody-flexible-partial.yaml"
+
+
+@pytest.fixture(scope="module")
+def full_data() -> dict:
+    return yaml.safe_load(FULL_FILE.read_text(encoding="utf-8"))
+
+
+def test_partial_and_full_variants_load_with_frame_bodies_of_the_rigid_masses():
+    rigid = load_pantograph(RIGID_FILE)
+    partial, full = load_pantograph(PARTIAL_FILE), load_pantograph(FULL_FILE)
+    assert [b.kind for b in partial.bodies] == ["rigid", "flexible", "flexible", "flexible", "flexible"]
+    assert all(b.kind == "flexible" for b in full.bodies)
+    for b in full.bodies:
+        print(f"{b.name}: {b.flexible.shape} {b.mass:.3f} kg (rigid file {rigid.body(b.name).mass:g} kg)")
+        assert b.mass == pytest.approx(rigid.body(b.name).mass, rel=0.01)
+    bow = full.body("bow").flexible
+    assert bow.shape == "frame" and bow.interfaces == ("H", "E", "SF", "SR", "BC") and len(bow.members) == 4
+    # the local frame starts at the first member's first point (SR) along it (SR -> BC, along +x)
+    assert bow.interface_points[3] == pytest.approx((0.0, 0.0, 0.0))
+    assert bow.interface_points[2] == pytest.approx((0.5, 0.0, 0.0))
+    arm = full.body("upper_arm").flexible
+    assert [m.points for m in arm.members] == [("K", "H"), ("K", "C")]
+    assert full.provenance["bodies[1].flexible.material.density"].label == "assumed"
+
+
+def _frame(points, members, **extra):
+    from pantocat.config.fields import Reader
+    from pantocat.config.flexible import read_flexible
+
+    data = {"shape": "frame", "outer_diameter": "30 mm", "wall": "5 mm", "members": members,
+            "material": {k: {"value": v, "provenance": "assumed", "source": "test"}
+                         for k, v in (("youngs_modulus", "70 GPa"), ("poissons_ratio", 0.33),
+                                      ("density", "2700 kg/m**3"))},
+            "mesh_size": "10 mm", "modes": 4, "interfaces": list(points)[:2], **extra}
+    r = Reader("t.yaml", data, "flexible")
+    body = read_flexible(r, points)
+    r.raise_if_problems()
+    return body
+
+
+def test_frame_mass_properties_are_the_tubes_the_junction_sphere_inside_collinear_members():
+    area = np.pi * (0.015 ** 2 - 0.010 ** 2)
+    one = _frame({"A": (0.0, 0.0), "B": (0.6, 0.8)}, [{"points": ["A", "B"]}])
+    assert one.mass == pytest.approx(2700 * area * 1.0, rel=1e-6)
+    assert one.centre_of_mass == pytest.approx((0.3, 0.4), abs=1e-9)
+    assert one.inertia == pytest.approx(one.mass * (3 * (0.015 ** 2 + 0.010 ** 2) + 1.0) / 12, rel=1e-6)
+    split = _frame({"A": (0.0, 0.0), "B": (0.6, 0.8), "M": (0.24, 0.32)},
+                   [{"points": ["A", "M"]}, {"points": ["M", "B"]}])
+    assert split.mass == pytest.approx(one.mass, rel=1e-6)
+    # an L: two tubes plus the corner (the sphere fills the gap outside the bend, the overlap counts once)
+    ell = _frame({"A": (0.0, 0.0), "B": (0.5, 0.0), "C": (0.5, 0.5)}, [{"points": ["A", "B"]}, {"points": ["B", "C"]}])
+    assert 2700 * area * 0.985 < ell.mass < 2700 * area * 1.0
+
+
+def _upper_arm(data: dict) -> dict:
+    return data["bodies"][1]["flexible"]
+
+
+@pytest.mark.parametrize("change, key, message", [
+    (lambda f: f.update(wall="0 mm"), "bodies[1].flexible.wall", "must be > 0"),
+    (lambda f: f["members"][0].update(wall="-1 mm"), "bodies[1].flexible.members[0].wall", "must be > 0"),
+    (lambda f: f["members"][1].update(points=["K", "Q"]), "bodies[1].flexible.members[1].points[1]",
+     "point 'Q' is not defined"),
+    (lambda f: f["members"][1].update(points=["K", "K"]), "bodies[1].flexible.members[1].points",
+     "a member of zero length"),
+    (lambda f: f.update(interfaces=["K", "C", "H", "E"]), "bodies[1].flexible.interfaces[3]", "off the frame"),
+    (lambda f: f.update(modes=0), "bodies[1].flexible.modes", "must be >= 1, got 0"),
+    (lambda f: f["material"]["youngs_modulus"].update(value=70e9),
+     "bodies[1].flexible.material.youngs_modulus.value", "needs a unit"),
+    (lambda f: f.update(interface_radius="0.1 m"), "bodies[1].flexible.interfaces", "overlap"),
+    (lambda f: f.update(members=[]), "bodies[1].flexible.members", "non-empty list"),
+])
+def test_bad_frame_input_is_refused_with_file_and_key(full_data, tmp_path, change, key, message):
+    data = copy.deepcopy(full_data)
+    change(_upper_arm(data))
+    probs = _problems(data, tmp_path)
+    assert any(p.startswith(f"{tmp_path / 'bad.yaml'}: {key}: ") and message in p for p in probs), probs
+
+
+def test_bad_frame_input_exits_2_from_modes_and_writes_nothing(full_data, tmp_path):
+    import subprocess
+    import sys
+
+    from tests.conftest import ROOT
+
+    data = copy.deepcopy(full_data)
+    _upper_arm(data)["members"][1]["points"] = ["K", "K"]
+    f = tmp_path / "bad.yaml"
+    f.write_text(yaml.safe_dump(data), encoding="utf-8")
+    env = {"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin", "EXUDYN_SUPPRESS_UI_WINDOW_OPEN": "1",
+           "MPLBACKEND": "Agg", "PANTOCAT_CACHE": str(tmp_path / "cache"), "HOME": str(tmp_path)}
+    r = subprocess.run([sys.executable, "-m", "pantocat", "modes", str(f), "--out", str(tmp_path / "o")],
+                       cwd=tmp_path, capture_output=True, text=True, env=env, timeout=120)
+    assert r.returncode == 2, r.stderr
+    assert f"{f}: bodies[1].flexible.members[1].points: " in r.stderr and "zero length" in r.stderr
+    assert "Traceback" not in r.stderr
+    assert not (tmp_path / "o").exists() and not list((tmp_path / "cache").rglob("*.npz"))
