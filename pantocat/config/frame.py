@@ -22,8 +22,8 @@ sphere of the largest outer radius at every point where two or more members meet
 of their inner cylinders and inner spheres (``netgen.occ``). The solid is hollow throughout and the
 members join at the spheres. A member end that no other member shares is an open tube end.
 
-Interface node sets (``reduced_body``): at an open tube end, its end face (as for a tube); elsewhere
-every mesh node within ``interface_radius`` of the point (default 1.25 times the largest outer
+Interface node sets (``reduced_body``): at an open tube end, its end face (as for a tube); elsewhere the outer-surface
+nodes within ``interface_radius`` of the point (default 1.25 times the largest outer
 radius of the members through the point). Mass, centre of mass and in-plane inertia are the
 solid's (OCC's volume properties times the density), so the rigid twin and the FE model describe
 the same body. The frame lies in the drawing plane: a lower or upper arm that is two parallel tubes

@@ -66,6 +66,26 @@ def exact_weights(points: np.ndarray, target: np.ndarray) -> np.ndarray:
     return w0 + a.T @ np.linalg.lstsq(a @ a.T, b - a @ w0, rcond=None)[0]
 
 
+MARKER_NODES = 12   # nodes per joint marker (of an interface's node set)
+
+
+def spread_nodes(points: np.ndarray, nodes: np.ndarray, count: int) -> np.ndarray:
+    """``count`` nodes of the set spread over it (farthest-point sampling from the node farthest from
+    the set's mean). Why: with RBE2 interfaces every basis vector moves an interface's node set
+    rigidly, so a few non-collinear nodes give the same marker motion as all of them, while a joint
+    marker costs per node and per mode in every residual (the constraint terms dominated the step)."""
+    nodes = np.asarray(nodes)
+    if len(nodes) <= count:
+        return nodes
+    p = points[nodes]
+    chosen = [int(np.argmax(np.linalg.norm(p - p.mean(axis=0), axis=1)))]
+    dist = np.linalg.norm(p - p[chosen[0]], axis=1)
+    while len(chosen) < count:
+        chosen.append(int(np.argmax(dist)))
+        dist = np.minimum(dist, np.linalg.norm(p - p[chosen[-1]], axis=1))
+    return nodes[np.sort(chosen)]
+
+
 @dataclass
 class FlexibleItems:
     """What :func:`add_flexible_body` created; ``marker(interface, rigid)`` gives a joint marker
@@ -90,7 +110,7 @@ class FlexibleItems:
         """A marker on interface ``interface``'s node set: position, or position and orientation."""
         key = (interface, rigid)
         if key not in self._markers:
-            nodes = self.model.interface_nodes[interface]
+            nodes = spread_nodes(self.model.nodes, self.model.interface_nodes[interface], MARKER_NODES)
             weights = exact_weights(self.model.nodes[nodes], self.interface_point(interface))
             cls = eii.MarkerSuperElementRigid if rigid else eii.MarkerSuperElementPosition
             self._markers[key] = self.mbs.AddMarker(cls(bodyNumber=self.obj, meshNodeNumbers=[int(n) for n in nodes],

@@ -31,6 +31,7 @@ from .head_suspension import add_head_suspension
 from .linkage import GRAVITY, Linkage
 
 esym = exu.symbolic
+HUB_MASS, HUB_INERTIA = 0.01, 1e-4   # kg, kg m^2: numerical pivot hub of a flexible actuated arm (_pivot_hub)
 _HIDDEN = {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
 
 
@@ -80,8 +81,6 @@ class Built:
     piston: int = -1
     aero_load: int = -1
     sensor_arm: int = -1
-    arm_index: int = 0          # the lower arm's rotation in the sensor's values
-    arm_offset: float = 0.0     # rad, subtracted from it (a flexible arm's reference angle)
     bushings: list[int] = field(default_factory=list)       # CartesianSpringDamper per bushing joint
     suspensions: list[tuple[int, float]] = field(default_factory=list)  # (SpringDamper, preload N) per strip
     heads: list = field(default_factory=list)                           # head_suspension.HeadItems per strip
@@ -122,9 +121,7 @@ def _piston_law(cam: CamProfile, phi_ref: float):
     """Cam torque on the lower-arm rotation: -F_piston * r(phi); F_piston is the connector's
     ``stiffness`` parameter, which the controller sets each step."""
     def law(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
-        # offset: 0 on the rigid arm's rotation coordinate; a flexible arm's torsional connector reads
-        # the absolute angle of its interface frame, and the offset is that angle in the reference pose
-        phi = esym.Real(phi_ref) + displacement - offset
+        phi = esym.Real(phi_ref) + displacement
         phi = esym.IfThenElse(phi < esym.Real(cam.phi_lo), esym.Real(cam.phi_lo), phi)
         phi = esym.IfThenElse(phi > esym.Real(cam.phi_hi), esym.Real(cam.phi_hi), phi)
         x = phi - esym.Real(cam.phi_mid)
@@ -215,6 +212,7 @@ class _Assembly:
         self.out = Built()
         self.items: dict[str, BodyItems] = {}
         self._init = iter(initial) if initial is not None else None
+        self._arm_start = np.zeros(self.b.COORDINATES)   # a flexible actuated arm's start (its pivot hub)
 
     def init(self, n: int) -> np.ndarray:
         return np.asarray(next(self._init), float) if self._init is not None else np.zeros(n)
@@ -246,8 +244,12 @@ class _Assembly:
         for i, b in enumerate(self.m.bodies):
             width = b.width if self.layout.dimensions == 3 else 0.0   # the planar drawing stays a line
             graphics = _body_graphics(self.m, b.name, np.array(b.centre_of_mass), width)
-            self._register(b.name, _BODY_BUILDERS[b.kind](self.mbs, b, self.layout.pose_q[i], self.init, graphics,
-                                                          self.b))
+            init = self.init
+            if b.flexible is not None and self.m.actuation is not None and b.name == self.m.actuation.body:
+                def init(n: int) -> np.ndarray:   # the pivot hub starts at the arm's static rotation
+                    self._arm_start = self.init(n)
+                    return self._arm_start
+            self._register(b.name, _BODY_BUILDERS[b.kind](self.mbs, b, self.layout.pose_q[i], init, graphics, self.b))
 
     def joints(self) -> None:
         # a joint on a flexible body holds it out of the plane as a tree joint does: its deformation
@@ -265,13 +267,18 @@ class _Assembly:
     def actuation(self) -> None:
         """Piston torque through the cam and the base damper on the lower arm's rotation; its sensor."""
         mbs, m, out, layout = self.mbs, self.m, self.out, self.layout
-        piston_fn, damper_fn = self._actuation_laws()
-        body = self.items[m.actuation.body]
-        if isinstance(body, flexible_body.FlexibleBodyItems):
-            self._flexible_actuation(body, piston_fn, damper_fn)
-            return
-        arm = out.body_nodes[m.actuation.body]
+        if isinstance(self.items[m.actuation.body], flexible_body.FlexibleBodyItems):
+            arm = self._pivot_hub()
+        else:
+            arm = out.body_nodes[m.actuation.body]
         arm_rot = self.b.coordinate_marker(mbs, arm, self.b.ROTATION)
+        piston_fn = CreateSymbolicUserFunction(mbs, _piston_law(layout.cam, layout.phi), 'springForceUserFunction',
+                                               itemTypeName='ObjectConnectorCoordinateSpringDamper')
+        damper_fn = CreateSymbolicUserFunction(mbs, _damper_law(m.actuation.damper_raising,
+                                                                m.actuation.damper_lowering),
+                                               'springForceUserFunction',
+                                               itemTypeName='ObjectConnectorCoordinateSpringDamper')
+        self.keep.extend([piston_fn, damper_fn])
         out.piston = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
             markerNumbers=[out.ground_coordinate, arm_rot], stiffness=layout.pressure * m.actuation.piston_area,
             springForceUserFunction=piston_fn, visualization=_HIDDEN))
@@ -279,38 +286,28 @@ class _Assembly:
             markerNumbers=[out.ground_coordinate, arm_rot], springForceUserFunction=damper_fn, visualization=_HIDDEN))
         out.sensor_arm = mbs.AddSensor(eii.SensorNode(nodeNumber=arm, outputVariableType=exu.OutputVariableType.Coordinates,
                                                       storeInternal=True, writeToFile=False))
-        out.arm_index = self.b.ROTATION
 
-    def _actuation_laws(self) -> tuple:
-        m, layout = self.m, self.layout
-        item = "ObjectConnectorCoordinateSpringDamper"
-        if isinstance(self.items[m.actuation.body], flexible_body.FlexibleBodyItems):
-            item = "ObjectConnectorTorsionalSpringDamper"
-        name = "springForceUserFunction" if "Coordinate" in item else "springTorqueUserFunction"
-        piston_fn = CreateSymbolicUserFunction(self.mbs, _piston_law(layout.cam, layout.phi), name, itemTypeName=item)
-        damper_fn = CreateSymbolicUserFunction(self.mbs, _damper_law(m.actuation.damper_raising,
-                                                                     m.actuation.damper_lowering), name,
-                                               itemTypeName=item)
-        self.keep.extend([piston_fn, damper_fn])
-        return piston_fn, damper_fn
-
-    def _flexible_actuation(self, body: "flexible_body.FlexibleBodyItems", piston_fn, damper_fn) -> None:
-        """A flexible actuated arm: piston and damper torques between the base and the arm's interface
-        at the actuated joint (torsional connectors about z); their angle is the interface frame's
-        absolute angle, so the offset is that angle in the reference pose (the rigid coordinate's zero)."""
-        mbs, m, out, layout = self.mbs, self.m, self.out, self.layout
+    def _pivot_hub(self) -> int:
+        """A flexible actuated arm (3D only): a light rigid hub at its pivot, welded to the arm's
+        interface there; the piston and damper act on the hub's rotation coordinate as on a rigid arm's
+        (same laws, sensor and static start). Why: torsional connectors on the arm's interface marker
+        made modified Newton recompute its Jacobian 1.8 times per step (60 ms per step against 11 ms).
+        The hub's mass and inertia are numerical (0.01 kg, 1e-4 kg m^2: under 0.1 % of the arm's)."""
+        mbs, m, layout = self.mbs, self.m, self.layout
         joint = next(j for j in m.joints if j.name == m.actuation.joint)
-        base, arm = (self.marker(b, self.pts[joint.point], rigid=True) for b in (m.base_name, m.actuation.body))
         i = [b.name for b in m.bodies].index(m.actuation.body)
-        offset = float(layout.pose_q[i, 2]) + flexible_body.frame_angle(m.body(m.actuation.body).flexible)
-        out.piston = mbs.AddObject(eii.ObjectConnectorTorsionalSpringDamper(
-            markerNumbers=[base, arm], stiffness=layout.pressure * m.actuation.piston_area, offset=offset,
-            springTorqueUserFunction=piston_fn, visualization=_HIDDEN))
-        mbs.AddObject(eii.ObjectConnectorTorsionalSpringDamper(
-            markerNumbers=[base, arm], offset=offset, springTorqueUserFunction=damper_fn, visualization=_HIDDEN))
-        out.sensor_arm = mbs.AddSensor(eii.SensorObject(objectNumber=out.piston, storeInternal=True, writeToFile=False,
-                                                        outputVariableType=exu.OutputVariableType.Rotation))
-        out.arm_index, out.arm_offset = 0, offset
+        p = np.asarray(self.pts[joint.point], float)
+        ref = np.array([p[0] + layout.shift[0], p[1] + layout.shift[1], layout.pose_q[i, 2]])
+        start = np.zeros(self.b.COORDINATES)
+        start[self.b.ROTATION] = self._arm_start[self.b.ROTATION]
+        hub = self.b.rigid_body(mbs, HUB_MASS, HUB_INERTIA, ref, start, p, [])
+        angle = flexible_body.frame_angle(m.body(m.actuation.body).flexible)
+        mbs.AddObject(eii.ObjectJointGeneric(
+            markerNumbers=[hub.marker(p, True), self.marker(m.actuation.body, p, rigid=True)],
+            constrainedAxes=[1] * 6, rotationMarker1=flexible_body.rotation_z(-angle).tolist(),
+            visualization=eii.VObjectJointGeneric(show=False)))
+        self.out.nodes.append(hub.node)
+        return hub.node
 
     def strips(self) -> None:
         """Strips: rigid bodies sliding on the bow's vertical axis, each on its own spring box."""
@@ -441,10 +438,10 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
                                     stroke=layout.cam.stroke(layout.phi))
     cam, phi_ref = layout.cam, layout.phi
     sensor, piston, aero_load = built.sensor_arm, built.piston, built.aero_load
-    rotation, arm_offset = built.arm_index, built.arm_offset
+    rotation = layout.bodies.ROTATION
 
     def arm_rotation(mbs_: exu.MainSystem) -> float:
-        return phi_ref + float(np.atleast_1d(mbs_.GetSensorValues(sensor))[rotation]) - arm_offset
+        return phi_ref + float(mbs_.GetSensorValues(sensor)[rotation])
 
     def pressure_control(mbs_: exu.MainSystem, t: float) -> None:
         force = controller.step(t, cam.stroke(arm_rotation(mbs_)))

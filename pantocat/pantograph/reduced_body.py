@@ -145,11 +145,32 @@ def _mesh(flex: FlexibleBody):
     return ngs.Mesh(OCCGeometry(outer - inner).GenerateMesh(maxh=flex.mesh_size))
 
 
+def outer_surface(nodes: np.ndarray, flex: FlexibleBody) -> np.ndarray:
+    """Mask of a frame's nodes on its outer surface: inside no member's outer cylinder and no
+    junction sphere (wall nodes are inside one; the hollow has none). Why: joint markers cost per
+    node in every step, and the surface nodes carry the interface as the tube's ring does."""
+    tol = 1e-4 * min(m.outer_radius for m in flex.members)
+    inside = np.zeros(len(nodes), bool)
+    point_at = {}
+    for m in flex.members:
+        a, b = np.asarray(m.start), np.asarray(m.end)
+        d = (b - a) / m.length
+        s = np.clip((nodes - a) @ d, 0.0, m.length)
+        inside |= np.linalg.norm(nodes - a - s[:, None] * d, axis=1) < m.outer_radius - tol
+        point_at.update({m.points[0]: a, m.points[1]: b})
+    for name, idx in joints_of(flex.members).items():
+        if len(idx) > 1:
+            radius = max(flex.members[k].outer_radius for k in idx)
+            inside |= np.linalg.norm(nodes - point_at[name], axis=1) < radius - tol
+    return ~inside
+
+
 def frame_node_sets(nodes: np.ndarray, flex: FlexibleBody) -> list[np.ndarray]:
     """A frame's interfaces: the end face of an open tube end (a point only one member ends at),
-    else every node within the interface's radius of its point (config/frame.py)."""
+    else the outer-surface nodes within the interface's radius of its point (config/frame.py)."""
     ends = joints_of(flex.members)
     tol = 1e-6 * max(flex.length, flex.outer_diameter)
+    outer = outer_surface(nodes, flex)
     out = []
     for name, p, radius in zip(flex.interfaces, np.asarray(flex.interface_points), flex.interface_radii):
         dist = np.linalg.norm(nodes - p, axis=1)
@@ -159,7 +180,7 @@ def frame_node_sets(nodes: np.ndarray, flex: FlexibleBody) -> list[np.ndarray]:
             d = (np.subtract(m.end, m.start)) / m.length
             sel = np.flatnonzero((np.abs((nodes - p) @ d) <= tol) & (dist <= m.outer_radius + tol))
         else:
-            sel = np.flatnonzero(dist <= radius)
+            sel = np.flatnonzero((dist <= radius) & outer)
         if len(sel) < 3:
             raise ValueError(f"interface '{name}' found {len(sel)} mesh nodes")
         out.append(sel)

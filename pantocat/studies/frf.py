@@ -87,6 +87,19 @@ class _Rig:
     keep: tuple = ()   # the system container and symbolic functions must outlive the runs
 
 
+def _point_sensor(mbs: exu.MainSystem, body: int, local: list[float]) -> int:
+    """Position sensor at a body's local point; on a flexible (reduced-order) body, which has no
+    body-position output, the mesh node nearest the point (its deformation included)."""
+    if mbs.GetObject(body)["objectType"] == "FFRFreducedOrder":
+        nodes = np.asarray(mbs.GetObjectParameter(body, "referencePositions"), float).reshape(-1, 3)
+        node = int(np.argmin(np.linalg.norm(nodes - np.asarray(local, float), axis=1)))
+        return mbs.AddSensor(eii.SensorSuperElement(bodyNumber=body, meshNodeNumber=node, storeInternal=True,
+                                                    outputVariableType=exu.OutputVariableType.Position,
+                                                    writeToFile=False))
+    return mbs.AddSensor(eii.SensorBody(bodyNumber=body, localPosition=local, storeInternal=True,
+                                        outputVariableType=exu.OutputVariableType.Position, writeToFile=False))
+
+
 def _build_rig(model: PantographModel, head_height: float, speed: float, displacement) -> _Rig:
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
@@ -103,10 +116,7 @@ def _build_rig(model: PantographModel, head_height: float, speed: float, displac
               for mk in driven.values()]
     sensors = [mbs.AddSensor(eii.SensorObject(objectNumber=d, outputVariableType=exu.OutputVariableType.Force,
                                               storeInternal=True, writeToFile=False)) for d in drives]
-    point_sensors = {key: mbs.AddSensor(eii.SensorBody(bodyNumber=body, localPosition=local,
-                                                       outputVariableType=exu.OutputVariableType.Position,
-                                                       storeInternal=True, writeToFile=False))
-                     for key, (body, local) in handles.probes.items()}
+    point_sensors = {key: _point_sensor(mbs, body, local) for key, (body, local) in handles.probes.items()}
     hooks = list(handles.pre_step)
 
     def pre_step(mbs_, t):
