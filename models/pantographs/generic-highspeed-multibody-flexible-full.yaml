@@ -1,12 +1,17 @@
-# Generic high-speed single-arm pantograph, multibody, with the two rods flexible (issue 12).
-# The same linkage as generic-highspeed-multibody.yaml (its header explains the geometry); the
-# lower (tie) rod and the upper (levelling) rod are Craig-Bampton bodies meshed from their tube
-# geometry, so their mass and inertia follow from the tubes (2.70 kg and 0.94 kg here against
-# 2.5 kg and 1.5 kg of the rigid file, whose figures include the rod eyes). Not a real product:
-# every value is representative and labelled `assumed`.
+# Generic high-speed single-arm pantograph, multibody, with every linkage body (lower arm, upper arm, both rods, bow) flexible (issue 12).
+# The same linkage as generic-highspeed-multibody.yaml (its header explains the geometry). Flexible
+# bodies are Craig-Bampton bodies meshed from tubes: the rods as `shape: tube`, the arms and the bow
+# as `shape: frame` (tubes between drawing-pose points, one solid). Planar-frame approximation: the
+# lower arm's two tubes 0.6 m apart and the upper arm's 0.4 m apart are one tube each in the drawing
+# plane, and the bow's lateral extent (strip carriers, horns) is lumped into a planar frame, so these
+# bodies are stiff in the plane as the real ones and too soft out of it (see docs/flexible-bodies.md).
+# Tube sizes were chosen so that the masses follow the rigid file: lower arm 14.09 kg (14), upper arm
+# 8.03 kg (8), tie rod 2.52 kg (2.5), levelling rod 1.51 kg (1.5), bow 6.00 kg (6); centres of mass
+# and inertias follow from the tubes (bow: 0.12 kg m^2 about z against the rigid file's 1.4, which
+# is m L^2/12 of its 1.7 m lateral length). The bow's point BC between the strip seats carries the
+# aerodynamic force. Not a real product: every value is representative and labelled `assumed`.
 # Flexible bodies need the 3D pantograph (dimensions: 3): a planar run of this file is refused.
-# `pantocat modes` computes the rods' reduced models.
-name: Generic high-speed single-arm pantograph, flexible rods (multibody)
+name: Generic high-speed single-arm pantograph, fully flexible (multibody)
 type: multibody
 points:
   A:  [0.0 m, 0.0 m]          # lower arm on the base frame

@@ -101,3 +101,22 @@ def test_l_frame_tip_load_deflections_against_beam_theory():
           f"{short[1] * 1e3:.4f} mm ({100 * (dy / full[1] - 1):+.2f} %); {m.tets} tetrahedra")
     assert abs(dx / full[0] - 1) < 0.02
     assert abs(dy / full[1] - 1) < 0.01
+
+
+def test_a_joint_marker_on_12_spread_nodes_moves_as_the_whole_interface_set():
+    """RBE2 interfaces move their node sets rigidly in every basis vector, so the marker's weighted
+    mean displacement from 12 spread nodes equals the one from all nodes (flexible_body.spread_nodes),
+    for any reduced coordinates; its weights still put it on the interface point."""
+    from pantocat.pantograph.flexible_body import MARKER_NODES, exact_weights, spread_nodes
+
+    body = frame({"A": (0.0, 0.0), "B": (0.6, 0.8)}, [["A", "B"]], ["A", "B"])
+    m = reduced_body.reduced_model(body)
+    q = np.random.default_rng(1).normal(size=m.basis.shape[1]) * 1e-3
+    u = m.displacements(q)
+    for i, target in enumerate(np.asarray(body.interface_points)):
+        full = m.interface_nodes[i]
+        few = spread_nodes(m.nodes, full, MARKER_NODES)
+        w_full, w_few = exact_weights(m.nodes[full], target), exact_weights(m.nodes[few], target)
+        assert len(few) == MARKER_NODES < len(full)
+        assert w_few @ m.nodes[few] == pytest.approx(target, abs=1e-12)
+        assert w_few @ u[few] == pytest.approx(w_full @ u[full], rel=1e-8, abs=1e-12)
