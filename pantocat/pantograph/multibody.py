@@ -301,10 +301,12 @@ class _Assembly:
         start = np.zeros(self.b.COORDINATES)
         start[self.b.ROTATION] = self._arm_start[self.b.ROTATION]
         hub = self.b.rigid_body(mbs, HUB_MASS, HUB_INERTIA, ref, start, p, [])
+        # the weld's hub frame is turned by the FE frame's angle, so it coincides with the arm's interface frame
         angle = flexible_body.frame_angle(m.body(m.actuation.body).flexible)
+        on_hub = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=hub.obj, localHT=exu.HT(
+            rotation=flexible_body.rotation_z(angle), translation=[0.0, 0.0, 0.0])))
         mbs.AddObject(eii.ObjectJointGeneric(
-            markerNumbers=[hub.marker(p, True), self.marker(m.actuation.body, p, rigid=True)],
-            constrainedAxes=[1] * 6, rotationMarker1=flexible_body.rotation_z(-angle).tolist(),
+            markerNumbers=[self.marker(m.actuation.body, p, rigid=True), on_hub], constrainedAxes=[1] * 6,
             visualization=eii.VObjectJointGeneric(show=False)))
         self.out.nodes.append(hub.node)
         return hub.node
