@@ -66,26 +66,24 @@ def exact_weights(points: np.ndarray, target: np.ndarray) -> np.ndarray:
     return w0 + a.T @ np.linalg.lstsq(a @ a.T, b - a @ w0, rcond=None)[0]
 
 
-MARKER_NODES = 8   # nodes of an interface a joint marker reads (spread around it)
+MARKER_NODES = 12   # nodes per joint marker (of an interface's node set)
 
 
-def marker_nodes(points: np.ndarray, centre: np.ndarray, count: int = MARKER_NODES) -> np.ndarray:
-    """Indices of ``count`` of an interface's nodes ``points`` (n, 3), spread by angle around
-    ``centre`` and taken farthest from it. The reduction ties an interface's nodes rigidly (RBE2:
-    its six static modes move them as one rigid body, the fixed-interface modes not at all), so any
-    few non-collinear nodes give the joint the motion all of them give; the markers' cost in
-    Exudyn grows with their nodes (the constraints' terms were the largest part of the flexible
-    linkage's residual with 72-75 nodes each)."""
-    if len(points) <= count:
-        return np.arange(len(points))
-    d = points - centre
-    _, _, vt = np.linalg.svd(d, full_matrices=False)  # the interface's plane: its two main directions
-    angle = np.arctan2(d @ vt[1], d @ vt[0])
-    radius = np.hypot(d @ vt[0], d @ vt[1])
-    sectors = np.floor((angle + np.pi) / (2 * np.pi) * count).astype(int) % count
-    picked = [int(np.flatnonzero(sectors == k)[np.argmax(radius[sectors == k])]) for k in range(count)
-              if np.any(sectors == k)]
-    return np.array(sorted(picked))
+def spread_nodes(points: np.ndarray, nodes: np.ndarray, count: int) -> np.ndarray:
+    """``count`` nodes of the set spread over it (farthest-point sampling from the node farthest from
+    the set's mean). Why: with RBE2 interfaces every basis vector moves an interface's node set
+    rigidly, so a few non-collinear nodes give the same marker motion as all of them, while a joint
+    marker costs per node and per mode in every residual (the constraint terms dominated the step)."""
+    nodes = np.asarray(nodes)
+    if len(nodes) <= count:
+        return nodes
+    p = points[nodes]
+    chosen = [int(np.argmax(np.linalg.norm(p - p.mean(axis=0), axis=1)))]
+    dist = np.linalg.norm(p - p[chosen[0]], axis=1)
+    while len(chosen) < count:
+        chosen.append(int(np.argmax(dist)))
+        dist = np.minimum(dist, np.linalg.norm(p - p[chosen[-1]], axis=1))
+    return nodes[np.sort(chosen)]
 
 
 @dataclass
@@ -112,8 +110,7 @@ class FlexibleItems:
         """A marker on interface ``interface``'s node set: position, or position and orientation."""
         key = (interface, rigid)
         if key not in self._markers:
-            nodes = self.model.interface_nodes[interface]
-            nodes = nodes[marker_nodes(self.model.nodes[nodes], self.interface_point(interface))]
+            nodes = spread_nodes(self.model.nodes, self.model.interface_nodes[interface], MARKER_NODES)
             weights = exact_weights(self.model.nodes[nodes], self.interface_point(interface))
             cls = eii.MarkerSuperElementRigid if rigid else eii.MarkerSuperElementPosition
             self._markers[key] = self.mbs.AddMarker(cls(bodyNumber=self.obj, meshNodeNumbers=[int(n) for n in nodes],
@@ -173,11 +170,21 @@ def _in_plane(p: np.ndarray | tuple) -> np.ndarray:
     return np.r_[p, 0.0] if len(p) == 2 else p
 
 
+def frame_angle(flex: FlexibleBody) -> float:
+    """rad: the FE frame's x axis (the tube axis, a frame's first member) in the drawing pose."""
+    return float(np.arctan2(flex.direction[1], flex.direction[0]))
+
+
+def drawing_to_local(flex: FlexibleBody, p_draw) -> np.ndarray:
+    """A drawing-pose point in the FE frame (m)."""
+    start, rot_d = drawing_frame(flex)
+    return rot_d.T @ (_in_plane(p_draw) - start)
+
+
 def drawing_frame(flex: FlexibleBody) -> tuple[np.ndarray, np.ndarray]:
     """Origin (m) and rotation of the FE frame in the drawing pose: the tube's axis (local x) starts
     at ``flex.start`` along ``flex.direction``; local y is in the pantograph's plane, z normal to it."""
-    d = np.asarray(flex.direction, float)
-    return _in_plane(flex.start), rotation_z(float(np.arctan2(d[1], d[0])))
+    return _in_plane(flex.start), rotation_z(frame_angle(flex))
 
 
 @dataclass
@@ -215,7 +222,7 @@ def flexible_body(mbs: exu.MainSystem, body: BodyModel, position: np.ndarray, ro
     start, rot_d = drawing_frame(flex)
     rot = np.asarray(rotation, float)
     origin = np.asarray(position, float) + rot @ (start - _in_plane(body.centre_of_mass))
-    points = np.array([[s, 0.0, 0.0] for s in flex.interface_positions])
+    points = np.array(flex.interface_points, float)
     items = add_flexible_body(mbs, model, position=origin, rotation=rot @ rot_d, gravity=(0.0, -gravity, 0.0),
                               name=body.name, points=points, color=color)
     if initial is not None:

@@ -31,6 +31,7 @@ from .head_suspension import add_head_suspension
 from .linkage import GRAVITY, Linkage
 
 esym = exu.symbolic
+HUB_MASS, HUB_INERTIA = 0.01, 1e-4   # kg, kg m^2: numerical pivot hub of a flexible actuated arm (_pivot_hub)
 _HIDDEN = {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
 
 
@@ -211,6 +212,7 @@ class _Assembly:
         self.out = Built()
         self.items: dict[str, BodyItems] = {}
         self._init = iter(initial) if initial is not None else None
+        self._arm_start = np.zeros(self.b.COORDINATES)   # a flexible actuated arm's start (its pivot hub)
 
     def init(self, n: int) -> np.ndarray:
         return np.asarray(next(self._init), float) if self._init is not None else np.zeros(n)
@@ -242,8 +244,12 @@ class _Assembly:
         for i, b in enumerate(self.m.bodies):
             width = b.width if self.layout.dimensions == 3 else 0.0   # the planar drawing stays a line
             graphics = _body_graphics(self.m, b.name, np.array(b.centre_of_mass), width)
-            self._register(b.name, _BODY_BUILDERS[b.kind](self.mbs, b, self.layout.pose_q[i], self.init, graphics,
-                                                          self.b))
+            init = self.init
+            if b.flexible is not None and self.m.actuation is not None and b.name == self.m.actuation.body:
+                def init(n: int) -> np.ndarray:   # the pivot hub starts at the arm's static rotation
+                    self._arm_start = self.init(n)
+                    return self._arm_start
+            self._register(b.name, _BODY_BUILDERS[b.kind](self.mbs, b, self.layout.pose_q[i], init, graphics, self.b))
 
     def joints(self) -> None:
         # a joint on a flexible body holds it out of the plane as a tree joint does: its deformation
@@ -261,7 +267,10 @@ class _Assembly:
     def actuation(self) -> None:
         """Piston torque through the cam and the base damper on the lower arm's rotation; its sensor."""
         mbs, m, out, layout = self.mbs, self.m, self.out, self.layout
-        arm = out.body_nodes[m.actuation.body]
+        if isinstance(self.items[m.actuation.body], flexible_body.FlexibleBodyItems):
+            arm = self._pivot_hub()
+        else:
+            arm = out.body_nodes[m.actuation.body]
         arm_rot = self.b.coordinate_marker(mbs, arm, self.b.ROTATION)
         piston_fn = CreateSymbolicUserFunction(mbs, _piston_law(layout.cam, layout.phi), 'springForceUserFunction',
                                                itemTypeName='ObjectConnectorCoordinateSpringDamper')
@@ -277,6 +286,30 @@ class _Assembly:
             markerNumbers=[out.ground_coordinate, arm_rot], springForceUserFunction=damper_fn, visualization=_HIDDEN))
         out.sensor_arm = mbs.AddSensor(eii.SensorNode(nodeNumber=arm, outputVariableType=exu.OutputVariableType.Coordinates,
                                                       storeInternal=True, writeToFile=False))
+
+    def _pivot_hub(self) -> int:
+        """A flexible actuated arm (3D only): a light rigid hub at its pivot, welded to the arm's
+        interface there; the piston and damper act on the hub's rotation coordinate as on a rigid arm's
+        (same laws, sensor and static start). Why: torsional connectors on the arm's interface marker
+        made modified Newton recompute its Jacobian 1.8 times per step (60 ms per step against 11 ms).
+        The hub's mass and inertia are numerical (0.01 kg, 1e-4 kg m^2: under 0.1 % of the arm's)."""
+        mbs, m, layout = self.mbs, self.m, self.layout
+        joint = next(j for j in m.joints if j.name == m.actuation.joint)
+        i = [b.name for b in m.bodies].index(m.actuation.body)
+        p = np.asarray(self.pts[joint.point], float)
+        ref = np.array([p[0] + layout.shift[0], p[1] + layout.shift[1], layout.pose_q[i, 2]])
+        start = np.zeros(self.b.COORDINATES)
+        start[self.b.ROTATION] = self._arm_start[self.b.ROTATION]
+        hub = self.b.rigid_body(mbs, HUB_MASS, HUB_INERTIA, ref, start, p, [])
+        # the weld's hub frame is turned by the FE frame's angle, so it coincides with the arm's interface frame
+        angle = flexible_body.frame_angle(m.body(m.actuation.body).flexible)
+        on_hub = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=hub.obj, localHT=exu.HT(
+            rotation=flexible_body.rotation_z(angle), translation=[0.0, 0.0, 0.0])))
+        mbs.AddObject(eii.ObjectJointGeneric(
+            markerNumbers=[self.marker(m.actuation.body, p, rigid=True), on_hub], constrainedAxes=[1] * 6,
+            visualization=eii.VObjectJointGeneric(show=False)))
+        self.out.nodes.append(hub.node)
+        return hub.node
 
     def strips(self) -> None:
         """Strips: rigid bodies sliding on the bow's vertical axis, each on its own spring box."""
@@ -439,12 +472,21 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
                 setattr(controller, key, value)
         mbs_.SetObjectParameter(piston, "stiffness", controller.force)
 
-    c0 = {b.name: np.array(b.centre_of_mass) for b in model.bodies}
-    probes = {key: (built.bodies[body], [*(p - c0[body]), 0.0]) for key, (body, p) in response_points(model).items()}
+    probes = {key: (built.bodies[body], body_local_point(model.body(body), p))
+              for key, (body, p) in response_points(model).items()}
     return MultibodyHandles(
         name, x0, strips, float(sum(static.strip_forces)), list(built.nodes), [pressure_control], signals, probes,
         [reset_controller], list(built.heads), controller=controller, set_speed=set_speed, layout=layout, built=built,
         static_strip_forces=static.strip_forces)
+
+
+def body_local_point(body: BodyModel, p_draw: np.ndarray) -> list[float]:
+    """A drawing-pose point in the body's own frame (a sensor's local position): from the centre of
+    mass for a rigid body, in the FE frame for a flexible one (the floating frame's point: its
+    deformation is not included)."""
+    if body.flexible is not None:
+        return [float(v) for v in flexible_body.drawing_to_local(body.flexible, p_draw)]
+    return [float(p_draw[0] - body.centre_of_mass[0]), float(p_draw[1] - body.centre_of_mass[1]), 0.0]
 
 
 def mean_contact_force(model: MultibodyPantograph, speed: float) -> float:

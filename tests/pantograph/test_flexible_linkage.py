@@ -131,10 +131,10 @@ def test_markers_sit_on_interfaces_and_refuse_other_points():
 
 
 def test_an_interface_moves_rigidly_so_a_few_of_its_nodes_carry_the_joint():
-    """The joint markers read MARKER_NODES of an interface's nodes (flexible_body.marker_nodes):
+    """The joint markers read MARKER_NODES of an interface's nodes (flexible_body.spread_nodes):
     every column of the reduced basis moves an interface's nodes as one rigid body (RBE2), and a
     deformed body's marker on the few nodes sits where the marker on all of them does."""
-    from pantocat.pantograph.flexible_body import MARKER_NODES, exact_weights, marker_nodes
+    from pantocat.pantograph.flexible_body import MARKER_NODES, exact_weights, spread_nodes
     from pantocat.pantograph.reduced_body import reduced_model
 
     model = reduced_model(TUBE)
@@ -145,7 +145,7 @@ def test_an_interface_moves_rigidly_so_a_few_of_its_nodes_carry_the_joint():
         u = model.basis.reshape(len(model.nodes), 3, -1)[nodes].reshape(3 * len(nodes), -1)
         fit = np.linalg.lstsq(rigid, u, rcond=None)[0]
         assert np.abs(rigid @ fit - u).max() <= 1e-9 * max(np.abs(u).max(), 1.0)
-        picked = marker_nodes(model.nodes[nodes], model.nodes[nodes].mean(axis=0))
+        picked = spread_nodes(model.nodes, nodes, MARKER_NODES)
         assert len(picked) == min(MARKER_NODES, len(nodes)) < len(nodes)
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
