@@ -3,8 +3,9 @@
 on a 3D rigid-body node (Euler parameters) plus a ``NodeGenericODE2`` of modal coordinates.
 
 The body frame is the FE model's frame (tube axis along local x from 0 to its length); the modal
-coordinates are the Craig-Bampton basis without the first interface's rigid-body columns, so the
-floating frame follows the first interface. Joints attach through ``MarkerSuperElementRigid`` /
+coordinates are the Craig-Bampton basis without the six columns that fix the floating frame
+(``ReducedModel.frame_columns``): the chord frame, at the first interface's point with its x axis
+through the last interface's point (a single interface: clamped to it). Joints attach through ``MarkerSuperElementRigid`` /
 ``MarkerSuperElementPosition`` on an interface's node set, with weights that put the marker exactly
 on the interface point (equal weights, corrected by the least change that moves their mean there).
 
@@ -40,7 +41,7 @@ def _skew(v: np.ndarray) -> np.ndarray:
 
 def ffrf_interface(model: ReducedModel) -> ObjectFFRFreducedOrderInterface:
     """Exudyn's interface object filled from a (cached) reduced model, without the FE matrices."""
-    basis = model.basis[:, RIGID:]
+    basis = model.basis[:, model.frame_columns]
     n_modes, n_nodes = basis.shape[1], len(model.nodes)
     data = {k: v for k, v in model.ffrf.items() if k != "trigList"}
     data.update(modeBasis=basis, trigList=model.ffrf["trigList"].tolist(), postProcessingModes={},

@@ -13,10 +13,22 @@ The reduced basis Psi (3 n_nodes x (6 n_interfaces + modes)) is ordered: 6 colum
 then the fixed-interface eigenmodes. Reduced K_r = Psi^T K Psi and M_r = Psi^T M Psi. With
 interface i held, its six columns are dropped: all held gives the fixed-interface modes, none held
 the free-free modes (six rigid-body modes near 0 Hz first). The basis for Exudyn's floating-frame
-body (``ObjectFFRFreducedOrder``) is Psi without the first interface's six columns (what
-``excludeRigidBodyMotion=True`` gives); the mass integrals that body needs (``mPsiTildePsi``, ...)
-are computed at build time by Exudyn's ``ObjectFFRFreducedOrderInterface`` from the full mass
-matrix and kept in :attr:`ReducedModel.ffrf` (the full matrices are not stored).
+body (``ObjectFFRFreducedOrder``) is Psi without the six columns that fix its frame
+(:func:`frame_columns`): with two or more interfaces the *chord frame* (the first interface's
+translations and its twist about the axis, the last interface's two translations across the axis:
+the frame's x axis runs through both interface points), with one interface that interface's six
+columns (what ``excludeRigidBodyMotion=True`` gives). The mass integrals that body needs
+(``mPsiTildePsi``, ...) are computed at build time by Exudyn's ``ObjectFFRFreducedOrderInterface``
+from the full mass matrix and kept in :attr:`ReducedModel.ffrf` (the full matrices are not stored).
+
+Why the chord frame: the modes are linear in the floating frame, so a frame clamped to the first
+interface of a body pinned there (the rods) may turn away from the chord, and the cantilever
+deflection that brings the far end back onto the chord lengthens it by w^2 / 2L: a tension T then
+lowers the stiffness of that motion from 3 EI / L^3 to 3 EI / L^3 - T / L, and above
+T = 3 EI / L^2 (2.85 kN for the generic tie rod, which carries ~2.87 kN) the rod no longer holds
+its length (tests/pantograph/test_flexible_rod_axial.py). In the chord frame the far end cannot
+leave the frame's axis, a rotation of the rod is the frame's, and the bending modes are those
+between the two interfaces.
 """
 from __future__ import annotations
 
@@ -37,6 +49,18 @@ _ARRAYS = ("nodes", "basis", "stiffness", "mass", "held_eigenvalues", "interface
            "counts", "build_time_s") + tuple(f"ffrf_{k}" for k in FFRF_ARRAYS)
 
 
+def frame_columns(n_interfaces: int, n_columns: int) -> np.ndarray:
+    """Columns of the basis the floating-frame body keeps: all but the six that fix the frame, the
+    chord frame with two or more interfaces (first interface: translations x, y, z and the twist
+    about x; last interface: translations y, z), else the first interface's six."""
+    if n_interfaces < 2:
+        drop = set(range(RIGID))
+    else:
+        last = RIGID * (n_interfaces - 1)
+        drop = {0, 1, 2, 3, last + 1, last + 2}
+    return np.array([c for c in range(n_columns) if c not in drop])
+
+
 @dataclass
 class ReducedModel:
     """A body's reduced model, in the body's frame (axis along x from 0 to its length)."""
@@ -50,7 +74,7 @@ class ReducedModel:
     interface_nodes: list[np.ndarray]
     tets: int
     build_time_s: float             # time the build took when it was made
-    ffrf: dict                      # FFRF_ARRAYS: Exudyn's floating-frame terms of the basis without interface 0
+    ffrf: dict                      # FFRF_ARRAYS: Exudyn's floating-frame terms of the basis's frame_columns
     from_cache: bool = False
     load_time_s: float = 0.0
 
@@ -64,6 +88,32 @@ class ReducedModel:
         q = np.zeros(self.basis.shape[1])
         q[[RIGID * i + axis for i in range(self.n_interfaces)]] = 1.0
         return q
+
+    @property
+    def frame_columns(self) -> np.ndarray:
+        """Columns of :attr:`basis` that are the floating-frame body's modal coordinates."""
+        return frame_columns(self.n_interfaces, self.basis.shape[1])
+
+    def rigid_motion(self, translation: np.ndarray, rotation: np.ndarray) -> np.ndarray:
+        """Reduced coordinates of a small rigid motion: every node displaced by
+        ``translation + Skew(p - c0) rotation`` (the RBE2 columns' convention, c0 the first
+        interface's reference point), the eigenmode coordinates zero."""
+        centres = [self.nodes[s].mean(axis=0) for s in self.interface_nodes]
+        q = np.zeros(self.basis.shape[1])
+        for i, c in enumerate(centres):
+            d = c - centres[0]
+            q[RIGID * i:RIGID * i + 3] = translation + np.cross(d, rotation)
+            q[RIGID * i + 3:RIGID * i + 6] = rotation
+        return q
+
+    def frame_part(self, reduced: np.ndarray) -> np.ndarray:
+        """The floating-frame body's modal coordinates of a deformation given in all columns: its
+        rigid part (the frame's motion, zero on the columns that fix the frame) taken out."""
+        cols = self.frame_columns
+        fixed = np.setdiff1d(np.arange(self.basis.shape[1]), cols)
+        unit = np.column_stack([self.rigid_motion(*np.split(e, 2)) for e in np.eye(RIGID)])
+        rigid = unit @ np.linalg.solve(unit[fixed], reduced[fixed])
+        return (reduced - rigid)[cols]
 
     @property
     def total_mass(self) -> float:
@@ -178,7 +228,7 @@ def build_reduced(flex: FlexibleBody, key: str = "") -> ReducedModel:
     k_full, m_full = fem.GetStiffnessMatrix(sparse=True), fem.GetMassMatrix(sparse=True)
     k_r, m_r = psi.T @ (k_full @ psi), psi.T @ (m_full @ psi)
     held = np.sort(np.asarray(fem.eigenValues, float))
-    fem.modeBasis = {"matrix": psi[:, RIGID:], "type": "HCBmodes"}   # the floating frame follows interface 0
+    fem.modeBasis = {"matrix": psi[:, frame_columns(len(sets), psi.shape[1])], "type": "HCBmodes"}   # the chord frame
     ffrf = _ffrf_terms(fem)
     return ReducedModel(key=key, nodes=fem.GetNodePositionsAsArray(), basis=psi, stiffness=0.5 * (k_r + k_r.T),
                         mass=0.5 * (m_r + m_r.T), held_eigenvalues=held, interface_nodes=sets, tets=int(mesh.ne),

@@ -31,23 +31,14 @@ def model():
     return reduced_body.reduced_model(TUBE)
 
 
-def _skew(d):
-    return np.array([[0.0, -d[2], d[1]], [d[2], 0.0, -d[0]], [-d[1], d[0], 0.0]])
-
-
 def first_mode_deformation(m: reduced_body.ReducedModel, amplitude: float) -> tuple[np.ndarray, float]:
-    """Modal coordinates (basis without interface 0) of the first free-free bending mode, scaled to
-    ``amplitude`` (m, largest nodal displacement), with its rigid part (the motion of interface 0,
-    which the floating frame carries) taken out; and the mode's frequency (Hz)."""
+    """Modal coordinates (the floating-frame body's columns, ``ReducedModel.frame_columns``) of the
+    first free-free bending mode, scaled to ``amplitude`` (m, largest nodal displacement), with its
+    rigid part (which the floating frame carries) taken out; and the mode's frequency (Hz)."""
     freqs, vecs = m.eigen()
     k = RIGID      # the first elastic free-free mode: bending (1 m tube)
     v = vecs[:, k] * amplitude / np.abs(m.displacements(vecs[:, k])).max()
-    centres = [m.nodes[s].mean(axis=0) for s in m.interface_nodes]
-    rigid = np.zeros_like(v)
-    for i, c in enumerate(centres):   # RBE2 convention: node displacement = t + Skew(p - p0) theta
-        rigid[RIGID * i:RIGID * i + 3] = v[:3] + _skew(c - centres[0]) @ v[3:6]
-        rigid[RIGID * i + 3:RIGID * i + 6] = v[3:6]
-    return (v - rigid)[RIGID:], float(freqs[k])
+    return m.frame_part(v), float(freqs[k])
 
 
 def _system(m, q0, velocity, angular_velocity):
