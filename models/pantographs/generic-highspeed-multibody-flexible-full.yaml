@@ -46,6 +46,7 @@ bodies:
         density: {value: 7850 kg/m**3, provenance: assumed, source: "structural steel, handbook value"}
       mesh_size: 25 mm
       modes: 8
+      damping_ratio: {value: 0.02, provenance: assumed, source: "structural damping of bolted and welded steel or aluminium frames, typically 1-5 %; modal, each elastic mode"}
       interfaces: [A, K, D]
   - name: upper_arm
     kind: flexible
@@ -64,6 +65,7 @@ bodies:
         density: {value: 2700 kg/m**3, provenance: assumed, source: "wrought aluminium alloy, handbook value"}
       mesh_size: 25 mm
       modes: 8
+      damping_ratio: {value: 0.02, provenance: assumed, source: "structural damping of bolted and welded steel or aluminium frames, typically 1-5 %; modal, each elastic mode"}
       interfaces: [K, C, H]
   - name: lower_rod
     kind: flexible
@@ -79,6 +81,7 @@ bodies:
         density: {value: 7850 kg/m**3, provenance: assumed, source: "structural steel, handbook value"}
       mesh_size: 20 mm
       modes: 8
+      damping_ratio: {value: 0.02, provenance: assumed, source: "structural damping of bolted and welded steel or aluminium frames, typically 1-5 %; modal, each elastic mode"}
       interfaces: [B, C]
   - name: upper_rod
     kind: flexible
@@ -94,6 +97,7 @@ bodies:
         density: {value: 2700 kg/m**3, provenance: assumed, source: "wrought aluminium alloy, handbook value"}
       mesh_size: 20 mm
       modes: 8
+      damping_ratio: {value: 0.02, provenance: assumed, source: "structural damping of bolted and welded steel or aluminium frames, typically 1-5 %; modal, each elastic mode"}
       interfaces: [D, E]
   - name: bow
     kind: flexible
@@ -114,6 +118,7 @@ bodies:
         density: {value: 7850 kg/m**3, provenance: assumed, source: "structural steel, handbook value"}
       mesh_size: 20 mm
       modes: 8
+      damping_ratio: {value: 0.02, provenance: assumed, source: "structural damping of bolted and welded steel or aluminium frames, typically 1-5 %; modal, each elastic mode"}
       interfaces: [H, E, SF, SR, BC]   # pivot, levelling rod, the two strip seats, the aerodynamic load (BC)
 joints:
   - {name: lower_arm_pivot, type: revolute, bodies: [base, lower_arm], point: A}

@@ -54,6 +54,7 @@ class FlexibleBody:
     interfaces: tuple[str, ...]         # point names
     interface_positions: tuple[float, ...]   # m along the axis from ``start``
     interface_tolerance: float = DEFAULT_TOLERANCE   # m, how far a joint point may lie from an interface
+    damping_ratio: float = 0.0   # structural (modal) damping ratio of each elastic mode
     # shape "frame" (config/frame.py): members and interfaces in the local FE frame, node-set radii,
     # and the solid's (mass kg, drawing-pose centre of mass (x, y) m, inertia about it kg m^2)
     members: tuple[FrameMember, ...] = ()
@@ -205,12 +206,13 @@ def read_flexible(f: Reader, points: dict[str, tuple[float, float]]) -> Flexible
     modes = f.integer("modes", minimum=1)
     tol = f.quantity("tolerance", "m", default=DEFAULT_TOLERANCE, positive=True)
     names, along = _read_interfaces(f, points, start, direction, length, outer, tol)
+    zeta = f.parameter("damping_ratio", "1", default=0.0, minimum=0.0, maximum=1.0)
     f.finish()
     return FlexibleBody(shape=shape, start=(float(start[0]), float(start[1])),
                         direction=(float(direction[0]), float(direction[1])), length=length,
                         outer_diameter=outer, inner_diameter=inner, material=material, mesh_size=mesh_size,
                         modes=modes, interfaces=tuple(names), interface_positions=tuple(along),
-                        interface_tolerance=tol)
+                        interface_tolerance=tol, damping_ratio=zeta)
 
 
 def _first_member_axis(f: Reader, points: dict[str, tuple[float, float]]) -> tuple[np.ndarray, np.ndarray]:
@@ -276,6 +278,7 @@ def _read_frame(f: Reader, points: dict[str, tuple[float, float]]) -> FlexibleBo
     tol = f.quantity("tolerance", "m", default=DEFAULT_TOLERANCE, positive=True)
     radius = f.quantity("interface_radius", "m", default=float("nan"), positive=True)
     names, local, radii = _frame_interfaces(f, points, members, start, rot, tol, radius)
+    zeta = f.parameter("damping_ratio", "1", default=0.0, minimum=0.0, maximum=1.0)
     f.finish()
     props = None
     if len(f.problems) == before and members:
@@ -289,5 +292,6 @@ def _read_frame(f: Reader, points: dict[str, tuple[float, float]]) -> FlexibleBo
                         inner_diameter=widest.inner_diameter if widest else float("nan"), material=material,
                         mesh_size=mesh_size, modes=modes, interfaces=tuple(names),
                         interface_positions=tuple(float(q[0]) for q in local), interface_tolerance=tol,
+                        damping_ratio=zeta,
                         members=tuple(members), frame_interfaces=tuple(tuple(map(float, q)) for q in local),
                         interface_radii=tuple(radii), solid_properties=props)

@@ -22,6 +22,7 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 from exudyn.FEM import ObjectFFRFreducedOrderInterface
+from scipy.linalg import eigh
 
 from ..config.flexible import FlexibleBody
 from ..config.multibody import BodyModel, MultibodyPantograph
@@ -130,14 +131,26 @@ class FlexibleItems:
         return pos + rot @ local
 
 
+def modal_damping(stiffness: np.ndarray, mass: np.ndarray, damping_ratio: float) -> np.ndarray:
+    """Damping matrix of the modal coordinates that gives each of their eigenmodes (the body with its
+    first interface held: the floating frame's coordinates) the damping ratio ``damping_ratio``:
+    D = M Phi diag(2 zeta omega_i) Phi^T M with Phi mass-normalised. Why modal, not proportional: the
+    in-linkage modes of a body (pinned ends, 13-25 Hz here) lie far below its own first held or
+    free-free mode, where stiffness-proportional damping would leave them almost undamped."""
+    lam, phi = eigh(stiffness, mass)
+    mp = mass @ phi
+    return mp @ np.diag(2.0 * damping_ratio * np.sqrt(np.abs(lam))) @ mp.T
+
+
 def add_flexible_body(mbs: exu.MainSystem, model: ReducedModel, *, position=(0.0, 0.0, 0.0),
                       rotation: np.ndarray | None = None, velocity=(0.0, 0.0, 0.0),
                       angular_velocity=(0.0, 0.0, 0.0), modal_coordinates: np.ndarray | None = None,
                       gravity=(0.0, 0.0, 0.0), name: str = "", points: np.ndarray | None = None,
-                      color=(0.1, 0.6, 0.9, 1.0)) -> FlexibleItems:
+                      color=(0.1, 0.6, 0.9, 1.0), damping_ratio: float = 0.0) -> FlexibleItems:
     """Add the body with its frame at ``position`` (m) and ``rotation`` (3x3, body to global);
     ``angular_velocity`` in global coordinates (rad/s); ``modal_coordinates``: initial deformation;
-    ``gravity`` (m/s^2) as Exudyn's mass-proportional load; ``points``: interface points, body frame."""
+    ``gravity`` (m/s^2) as Exudyn's mass-proportional load; ``points``: interface points, body frame;
+    ``damping_ratio``: structural damping of each elastic mode (:func:`modal_damping`)."""
     cms = ffrf_interface(model)
     rot = np.eye(3) if rotation is None else np.asarray(rotation, float)
     made = cms.AddObjectFFRFreducedOrder(mbs, positionRef=list(position), initialVelocity=list(velocity),
@@ -145,6 +158,10 @@ def add_flexible_body(mbs: exu.MainSystem, model: ReducedModel, *, position=(0.0
                                          gravity=list(gravity), name=name, color=list(color))
     if modal_coordinates is not None:
         mbs.SetNodeParameter(made["nGenericODE2"], "initialCoordinates", [float(v) for v in modal_coordinates])
+    if damping_ratio > 0.0:
+        damping = modal_damping(np.asarray(cms.stiffnessMatrixReduced), np.asarray(cms.massMatrixReduced),
+                                damping_ratio)
+        mbs.SetObjectParameter(made["oFFRFreducedOrder"], "dampingMatrixReduced", damping)
     mbs.SetObjectParameter(made["oFFRFreducedOrder"], "VshowNodes", False)
     return FlexibleItems(mbs, made["nRigidBody"], made["nGenericODE2"], made["oFFRFreducedOrder"],
                          [made["nRigidBody"], made["nGenericODE2"]], model, np.asarray(cms.stiffnessMatrixReduced),
@@ -224,7 +241,7 @@ def flexible_body(mbs: exu.MainSystem, body: BodyModel, position: np.ndarray, ro
     origin = np.asarray(position, float) + rot @ (start - _in_plane(body.centre_of_mass))
     points = np.array(flex.interface_points, float)
     items = add_flexible_body(mbs, model, position=origin, rotation=rot @ rot_d, gravity=(0.0, -gravity, 0.0),
-                              name=body.name, points=points, color=color)
+                              name=body.name, points=points, color=color, damping_ratio=flex.damping_ratio)
     if initial is not None:
         for node, n in ((items.node, RIGID_NODE_COORDINATES), (items.modal_node, model.basis.shape[1] - RIGID)):
             mbs.SetNodeParameter(node, "initialCoordinates", [float(v) for v in initial(n)])

@@ -137,6 +137,8 @@ def test_partial_and_full_variants_load_with_frame_bodies_of_the_rigid_masses():
     arm = full.body("upper_arm").flexible
     assert [m.points for m in arm.members] == [("K", "H"), ("K", "C")]
     assert full.provenance["bodies[1].flexible.material.density"].label == "assumed"
+    assert all(b.flexible.damping_ratio == 0.02 for b in full.bodies)
+    assert full.provenance["bodies[4].flexible.damping_ratio"].label == "assumed"
 
 
 def _frame(points, members, **extra):
@@ -185,6 +187,8 @@ def _upper_arm(data: dict) -> dict:
      "bodies[1].flexible.material.youngs_modulus.value", "needs a unit"),
     (lambda f: f.update(interface_radius="0.1 m"), "bodies[1].flexible.interfaces", "overlap"),
     (lambda f: f.update(members=[]), "bodies[1].flexible.members", "non-empty list"),
+    (lambda f: f.update(damping_ratio=0.02), "bodies[1].flexible.damping_ratio", "needs a value and its provenance"),
+    (lambda f: f["damping_ratio"].update(value=-0.1), "bodies[1].flexible.damping_ratio.value", "must be >= 0"),
 ])
 def test_bad_frame_input_is_refused_with_file_and_key(full_data, tmp_path, change, key, message):
     data = copy.deepcopy(full_data)
