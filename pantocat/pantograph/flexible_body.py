@@ -41,6 +41,11 @@ def _skew(v: np.ndarray) -> np.ndarray:
 
 def ffrf_interface(model: ReducedModel) -> ObjectFFRFreducedOrderInterface:
     """Exudyn's interface object filled from a (cached) reduced model, without the FE matrices."""
+    if model.n_interfaces > 1:   # the chord frame fixes the rigid motion only with its interfaces apart along x
+        first, last = (model.nodes[model.interface_nodes[i]][:, 0].mean() for i in (0, -1))
+        if abs(last - first) < 1e-3 * np.ptp(model.nodes[:, 0]):
+            raise PantocatError("a flexible body's chord frame needs its last interface apart from the first "
+                                "along the body's axis (local x)")
     basis = model.basis[:, model.frame_columns]
     n_modes, n_nodes = basis.shape[1], len(model.nodes)
     data = {k: v for k, v in model.ffrf.items() if k != "trigList"}

@@ -2,8 +2,7 @@
 against its rigid twin (the same file with the rods rigid, of the tubes' mass and inertia:
 pantograph/flexible_body.py::rigid_twin): on the EN 50318 line at 300 km/h over 30 m the contact
 force keeps its mean and spread (the rods bend at 17-48 Hz in the pantograph), the FRF at the
-strips follows the twin's at 10-20 Hz (not at 2 and 5 Hz: a strict xfail with the measured values)
-and changes by less than 2 % from 8 to 16 modes per rod.
+strips follows the twin's at 2-20 Hz and changes by less than 2 % from 8 to 16 modes per rod.
 
 Finite-element builds of both rods (about a minute each on a first run, then cached) and a 3D run:
 the extended tier."""
@@ -104,16 +103,15 @@ def test_frf_of_the_flexible_pantograph_follows_its_rigid_twin_from_10_to_20_hz(
     assert np.abs(k_flex) == pytest.approx(np.abs(k_rigid), rel=0.05)
 
 
-@pytest.mark.xfail(strict=True, reason="measured: |K| 2613 / 18479 N/m flexible against 3144 / 11245 N/m for the "
-                                       "rigid twin at 2 / 5 Hz (-17 %, +64 %); not the start transient (10 s of "
-                                       "settling: +0.4 %), the amplitude (1 or 4 mm: +-0.5 %) nor the step; it is "
-                                       "the tie rod (the levelling rod alone flexible: within 0.3 %; the tie rod "
-                                       "with E x100: the twin's K to 0.1 %), and the damping part: K(2 Hz) = "
-                                       "-2614+70j against -2550+1841j N/m, while the reduced rod's axial "
-                                       "stiffness is EA/L (5.30e-5 m per kN); not understood")
 def test_frf_of_the_flexible_pantograph_follows_its_rigid_twin_at_2_and_5_hz():
+    """Below the rods' bending the tie rod acts as a bar (measured: -0.4 % / -1.4 % in |K|). With
+    the floating frame clamped to the rod's base eye it had been an xfail (|K| -17 % / +64 %: the
+    rod's tension, ~2.87 kN, above the 3 EI / L^2 = 2.85 kN that frame could carry;
+    tests/pantograph/test_flexible_rod_axial.py)."""
     k_flex, k_rigid = _frf_pair(np.array([2.0, 5.0]))
+    print("K flexible", np.round(k_flex, 1), "rigid twin", np.round(k_rigid, 1))
     assert np.abs(k_flex) == pytest.approx(np.abs(k_rigid), rel=0.05)
+    assert np.all(np.abs(k_flex - k_rigid) <= 0.05 * np.abs(k_rigid))   # the phase too (measured 0.6 % / 1.5 %)
 
 
 def _with_modes(model, n: int):
