@@ -215,6 +215,21 @@ def read_flexible(f: Reader, points: dict[str, tuple[float, float]]) -> Flexible
                         interface_tolerance=tol, damping_ratio=zeta)
 
 
+def _chord_axis(f: Reader, points: dict[str, tuple[float, float]]) -> tuple[np.ndarray, np.ndarray]:
+    """Origin and unit direction of a frame's local frame: its chord, from the first interface's
+    point towards the last one's, which the floating frame follows (reduced_body.frame_columns:
+    a frame clamped to one interface lets a body pinned there lose its length under tension);
+    the first member's axis when the interfaces give no chord (their problems are reported later)."""
+    raw = f.data.get("interfaces")
+    try:
+        a, b = (np.array(points[raw[i]], float) for i in (0, -1))
+        if np.linalg.norm(b - a) > 0:
+            return a, (b - a) / np.linalg.norm(b - a)
+    except (TypeError, KeyError, IndexError, ValueError):
+        pass
+    return _first_member_axis(f, points)
+
+
 def _first_member_axis(f: Reader, points: dict[str, tuple[float, float]]) -> tuple[np.ndarray, np.ndarray]:
     """Origin and unit direction of the local frame: the first member's first point and direction
     (identity when the first member is unusable: its problems are reported by ``read_members``)."""
@@ -264,7 +279,7 @@ def _frame_interfaces(f: Reader, points: dict[str, tuple[float, float]], members
 def _read_frame(f: Reader, points: dict[str, tuple[float, float]]) -> FlexibleBody:
     """``shape: frame`` (config/frame.py)."""
     before = len(f.problems)
-    start, direction = _first_member_axis(f, points)
+    start, direction = _chord_axis(f, points)
     angle = float(np.arctan2(direction[1], direction[0]))
     rot = np.array([[np.cos(angle), np.sin(angle)], [-np.sin(angle), np.cos(angle)]])   # drawing -> local
     default = read_default_section(f)

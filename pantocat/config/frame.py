@@ -16,8 +16,8 @@ flexible:
   # interface_radius: 40 mm    # node sets: nodes within this distance of the point
 ```
 
-Geometry (local FE frame, as the tube's: origin at the first member's first point, x along that
-member, y in the drawing plane, z normal to it): the union of the members' outer cylinders and a
+Geometry (local FE frame: origin at the first interface's point, x towards the last interface's
+point, the chord the floating frame follows, y in the drawing plane, z normal to it): the union of the members' outer cylinders and a
 sphere of the largest outer radius at every point where two or more members meet, minus the union
 of their inner cylinders and inner spheres (``netgen.occ``). The solid is hollow throughout and the
 members join at the spheres. A member end that no other member shares is an open tube end.

@@ -146,10 +146,11 @@ def test_partial_and_full_variants_load_with_frame_bodies_of_the_rigid_masses():
         print(f"{b.name}: {b.flexible.shape} {b.mass:.3f} kg (rigid file {rigid.body(b.name).mass:g} kg)")
         assert b.mass == pytest.approx(rigid.body(b.name).mass, rel=0.01)
     bow = full.body("bow").flexible
-    assert bow.shape == "frame" and bow.interfaces == ("H", "E", "SF", "SR", "BC") and len(bow.members) == 4
-    # the local frame starts at the first member's first point (SR) along it (SR -> BC, along +x)
-    assert bow.interface_points[3] == pytest.approx((0.0, 0.0, 0.0))
-    assert bow.interface_points[2] == pytest.approx((0.5, 0.0, 0.0))
+    assert bow.shape == "frame" and bow.interfaces == ("H", "SF", "SR", "BC", "E") and len(bow.members) == 4
+    # the local frame is the chord: from the first interface (H) towards the last (E), along +x
+    assert bow.interface_points[0] == pytest.approx((0.0, 0.0, 0.0))
+    assert bow.interface_points[-1] == pytest.approx((np.hypot(-0.1371 + 0.3523, 1.6248 - 1.45), 0.0, 0.0))
+    assert np.linalg.norm(np.subtract(bow.interface_points[1], bow.interface_points[2])) == pytest.approx(0.5)
     arm = full.body("upper_arm").flexible
     assert [m.points for m in arm.members] == [("K", "H"), ("K", "C")]
     assert full.provenance["bodies[1].flexible.material.density"].label == "assumed"
