@@ -76,19 +76,37 @@ class _Pending:
         files = []
         for proc, (names, result, summary, out) in self.jobs:
             if proc is not None:
-                stdout = proc.stdout.read()  # stdin was closed by submit: communicate() would flush it
-                proc.wait()
-                if proc.returncode == 0 and stdout.decode().split() == names:
+                # EOF when the process has drawn them (it closes its end before its interpreter's
+                # teardown, 0.1-0.5 s, which is not waited for); communicate() would flush the closed stdin
+                stdout = proc.stdout.read()
+                proc.stdout.close()
+                if stdout.decode().split() == names:
                     files += [Path(out) / n for n in names]
                     continue
             files += draw_figures(names, result, summary, Path(out))
         return files
 
 
+def figure_names(result) -> list[str]:
+    """The PNG figures of a run's folder."""
+    names = ["contact_force.png", "uplift.png"]
+    return names + (["lateral.png", "strip_use.png"] if result.config.dimensions == 3 else [])
+
+
+def figure(name: str, result, summary: dict):
+    """The matplotlib figure ``name`` (one of :func:`figure_names`) of a run."""
+    from .lateral import lateral_figure, strip_use_figure
+    from .plots import contact_force_figure, uplift_figure
+    draw = {"contact_force.png": lambda: contact_force_figure(result, summary),
+            "uplift.png": lambda: uplift_figure(result, summary),
+            "lateral.png": lambda: lateral_figure(result),
+            "strip_use.png": lambda: strip_use_figure(summary)}
+    return draw[name]()
+
+
 def draw_figures(names: list[str], result, summary: dict, out: Path) -> list[Path]:
     """Draw and save the run figures ``names`` (written atomically) into ``out``."""
     from .output import save_figure
-    from .summary import figure
     return [save_figure(figure(n, result, summary), out / n) for n in names]
 
 
@@ -114,9 +132,9 @@ def _serve() -> int:
     draw_figures(names, result, summary, Path(out))
     sys.stdout.write(" ".join(names) + "\n")
     sys.stdout.flush()
+    os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # the parent reads EOF now
     return 0
 
 
 if __name__ == "__main__":
-    code = _serve()
-    os._exit(code)  # the files are closed and renamed: skip the interpreter's teardown (0.1-0.5 s)
+    sys.exit(_serve())

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from ..solver.result import RunResult
-from .lateral import lateral_block, lateral_columns, lateral_figure, strip_use_figure
+from .lateral import lateral_block, lateral_columns
 from .output import write_csv, write_json
 from .statistics import ForceStatistics, force_statistics, lowpass, max_uplift_at_supports
 from ..pantograph import mean_contact_force
@@ -92,27 +92,11 @@ def timeseries_columns(result: RunResult) -> dict[str, np.ndarray]:
     return cols
 
 
-def figure_names(result: RunResult) -> list[str]:
-    """The PNG figures of a run's folder."""
-    names = ["contact_force.png", "uplift.png"]
-    return names + (["lateral.png", "strip_use.png"] if result.config.dimensions == 3 else [])
-
-
-def figure(name: str, result: RunResult, summary: dict):
-    """The matplotlib figure ``name`` (one of :func:`figure_names`) of a run."""
-    from .plots import contact_force_figure, uplift_figure
-    draw = {"contact_force.png": lambda: contact_force_figure(result, summary),
-            "uplift.png": lambda: uplift_figure(result, summary),
-            "lateral.png": lambda: lateral_figure(result),
-            "strip_use.png": lambda: strip_use_figure(summary)}
-    return draw[name]()
-
-
 def write_run_outputs(result: RunResult, out: Path, summary: dict, pending=None) -> list[Path]:
     """timeseries.csv, plots, report.html and summary.json (written last: its presence means
     complete). ``pending``: the PNGs of :func:`figure_names` handed to a
     :class:`~pantocat.post.figure_process.FigureProcess` (None: drawn here)."""
-    from .figure_process import draw_figures
+    from .figure_process import draw_figures, figure_names
     from .report import write_run_report
 
     out = Path(out)

@@ -9,8 +9,8 @@ from typing import Callable
 from ..config.simulation import SimulationConfig
 from ..post.geometry import FRAMES, GEOMETRY, write_drawing
 from ..post.output import plain, write_json
-from ..post.figure_process import FigureProcess
-from ..post.summary import figure_names, summarize, write_run_outputs
+from ..post.figure_process import FigureProcess, figure_names
+from ..post.summary import summarize, write_run_outputs
 from ..solver import registry
 from ..solver.cost import check_cost
 from ..solver.result import RunResult

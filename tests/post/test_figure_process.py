@@ -4,8 +4,7 @@ import base64
 
 import pytest
 
-from pantocat.post.figure_process import FigureProcess
-from pantocat.post.summary import figure_names
+from pantocat.post.figure_process import FigureProcess, figure_names
 from pantocat.studies.run import write_result_folder
 
 from .pictures import short_run
