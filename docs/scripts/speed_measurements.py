@@ -50,7 +50,7 @@ def _repeat(n, which, k, c, b, t):
         elif which == 1:
             fk.predict(p, vec, band, c[1], c[0])
         elif which == 2:
-            fk.band_products(band[2], band[3], vec[7], vec[8], c[3])
+            fk.products(band, vec[7], vec[8], c[3])
         elif which == 3:
             fk.band_solve(band[0], band[1], b)
         elif which == 4:

@@ -683,14 +683,18 @@ class KernelData:
     """The integrator's matrices and state as the arrays ``fast_kernel`` works on (layouts there)."""
 
     def __init__(self, integ: Integrator, model: LinearModel, contacts: list[Contact]):
-        from .fast_kernel import band_rows, factor_rows
+        from .fast_kernel import KD_FIXED, band_rows, factor_rows, half_band
 
         N = model.size
         law = integ.cfg.contact
         self.p = np.array([integ.h, integ.am, integ.af, integ.gamma, integ.ca, integ.bq, integ.gv, integ.c1,
                            integ.c2, integ.tol, law.stiffness, law.exponent, law.damping])
         kd = _bandwidth(model.K + model.D)
-        self.band = (*factor_rows(integ.lu.factor), band_rows(model.K, kd), band_rows(model.D, kd))
+        if kd <= KD_FIXED:  # symmetric half bands (fast_kernel.sym_products8), padded to 8
+            kd = KD_FIXED
+            self.band = (*factor_rows(integ.lu.factor), half_band(model.K, model.D), np.zeros((0, 0)))
+        else:
+            self.band = (*factor_rows(integ.lu.factor), band_rows(model.K, kd), band_rows(model.D, kd))
         self.f0 = np.ascontiguousarray(model.f, dtype=float)
         qp, vp = np.zeros(N + 2 * kd), np.zeros(N + 2 * kd)  # q*, v* padded for the band products
         self.vec = (integ.q.copy(), integ.v.copy(), integ.a.copy(), integ.acc.copy(),

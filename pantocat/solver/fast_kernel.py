@@ -10,9 +10,13 @@ step), with these data layouts:
   recurrences of one fused multiply-add each per unknown (``factor_rows``); with kd = 8 (the two-wire
   lines; smaller bands are padded to it) the last kd values are kept in registers, since the
   recurrences are latency-bound, not flop-bound;
-- K and D as full bands by rows, ``BK[i, kd + m] = K[i, i + m]``, multiplied with q*, v* held in
-  arrays padded by kd zeros at each end (``qp``, ``vp``; q*, v* are views into them): one
-  contiguous dot product per row, no index check (``band_rows``);
+- K and D (symmetric) by the diagonals of their upper triangles, ``G[m, 8 + i] = K[i, i + m]``,
+  ``G[9 + m, 8 + i] = D[i, i + m]`` (``half_band``, half-bandwidth <= 8: 9 diagonals each instead of
+  a full band's 17, so the step reads half the bytes, which is its cost once the bands leave the L2
+  cache on long lines), multiplied with q*, v* held in arrays padded by 8 zeros at each end (``qp``,
+  ``vp``; q*, v* are views into them): all 34 terms of a row in one expression, which LLVM
+  vectorises across rows (``sym_products8``). Wider bands: full bands by rows, one dot product per
+  row (``band_rows``, ``band_products``);
 - per contact its five coordinates (strip, then the CW element's y0, y0', y1, y1'), their columns
   of S^-1 (kept while the strip stays in the element, the shared node's columns carried over to
   the next element by relabelling rows, ``slot``), per dropper S^-1 (e_top - e_bottom), solved when
@@ -158,6 +162,53 @@ def band_products(BK, BD, qp, vp, y):
         for t in range(w):
             s += BK[i, t] * qp[i + t] + BD[i, t] * vp[i + t]
         y[i] += s
+
+
+def half_band(K, D) -> np.ndarray:
+    """G[m, 8 + i] = K[i, i + m], G[9 + m, 8 + i] = D[i, i + m], m = 0..8, of symmetric K, D of
+    half-bandwidth <= 8 (upper triangles; K and D equal their transposes to round-off, and S's
+    factor is built from the same upper triangles); 8 zero columns in front, so that the lower
+    triangle's G[m, 8 + i - m] reads 0 above the first row."""
+    N = K.shape[0]
+    G = np.zeros((2 * (KD_FIXED + 1), N + KD_FIXED))
+    for base, A in ((0, K), (KD_FIXED + 1, D)):
+        P = A.tocoo()
+        up = P.col >= P.row
+        m = P.col[up] - P.row[up]
+        if m.size and m.max() > KD_FIXED:
+            raise ValueError(f"half_band: half-bandwidth {m.max()} > {KD_FIXED}")
+        np.add.at(G, (base + m, KD_FIXED + P.row[up]), P.data[up])
+    return G
+
+
+@njit(cache=True, fastmath=True)
+def sym_products8(G, qp, vp, y):
+    """y += K q + D v from ``half_band``'s G, q and v padded by 8 zeros each side: row i's 17 terms
+    of each matrix, the lower triangle's read from the upper one's diagonals (G[m, r - m]); one
+    expression per row, vectorised across rows (fastmath: summed in any order)."""
+    for i in range(y.shape[0]):
+        r = i + 8
+        y[i] += (G[0, r] * qp[r] + G[1, r] * qp[r + 1] + G[2, r] * qp[r + 2] + G[3, r] * qp[r + 3]
+                 + G[4, r] * qp[r + 4] + G[5, r] * qp[r + 5] + G[6, r] * qp[r + 6] + G[7, r] * qp[r + 7]
+                 + G[8, r] * qp[r + 8]
+                 + G[1, r - 1] * qp[r - 1] + G[2, r - 2] * qp[r - 2] + G[3, r - 3] * qp[r - 3]
+                 + G[4, r - 4] * qp[r - 4] + G[5, r - 5] * qp[r - 5] + G[6, r - 6] * qp[r - 6]
+                 + G[7, r - 7] * qp[r - 7] + G[8, r - 8] * qp[r - 8]
+                 + G[9, r] * vp[r] + G[10, r] * vp[r + 1] + G[11, r] * vp[r + 2] + G[12, r] * vp[r + 3]
+                 + G[13, r] * vp[r + 4] + G[14, r] * vp[r + 5] + G[15, r] * vp[r + 6] + G[16, r] * vp[r + 7]
+                 + G[17, r] * vp[r + 8]
+                 + G[10, r - 1] * vp[r - 1] + G[11, r - 2] * vp[r - 2] + G[12, r - 3] * vp[r - 3]
+                 + G[13, r - 4] * vp[r - 4] + G[14, r - 5] * vp[r - 5] + G[15, r - 6] * vp[r - 6]
+                 + G[16, r - 7] * vp[r - 7] + G[17, r - 8] * vp[r - 8])
+
+
+@njit(cache=True)
+def products(band, qp, vp, y):
+    """y += K q + D v with the band's storage: ``half_band`` (band[3] empty) or full rows."""
+    if band[3].shape[0] == 0:
+        sym_products8(band[2], qp, vp, y)
+    else:
+        band_products(band[2], band[3], qp, vp, y)
 
 
 @njit(cache=True)
@@ -413,7 +464,7 @@ def predict(p, vec, band, f0, c):
         qs[i] = a[i] * c1 + q[i] + h * v[i] + c2 * ast
         vs[i] = a[i] * h1g + v[i] + hg * ast
         c[i] = -f0[i]
-    band_products(band[2], band[3], vec[7], vec[8], c)
+    products(band, vec[7], vec[8], c)
 
 
 @njit(cache=True)

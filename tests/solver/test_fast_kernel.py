@@ -109,3 +109,24 @@ def test_the_banded_solve_and_products_match_lapack_and_scipy(kd):
     fast_kernel.band_products(fast_kernel.band_rows(sparse.csr_matrix(A), kd), fast_kernel.band_rows(D, kd),
                               np.concatenate([pad, x, pad]), np.concatenate([pad, v, pad]), y)
     assert np.allclose(y, 1.0 + b + D @ v, atol=1e-12)
+
+
+@pytest.mark.parametrize("kd", [3, 8])
+def test_the_half_band_products_match_scipy(kd):
+    """K and D from their upper triangles' diagonals (the lower read by symmetry), narrow bands padded."""
+    rng = np.random.default_rng(4)
+    n = 700
+    mats = []
+    for _ in range(2):
+        U = sparse.random(n, n, density=0.3, random_state=rng, format="csr")
+        U = sparse.triu(U) - sparse.triu(U, kd + 1)
+        mats.append(sparse.csr_matrix(U + sparse.triu(U, 1).T))
+    K, D = mats
+    G = fast_kernel.half_band(K, D)
+    pad = np.zeros(fast_kernel.KD_FIXED)
+    q, v = rng.normal(size=n), rng.normal(size=n)
+    y = np.ones(n)
+    fast_kernel.sym_products8(G, np.concatenate([pad, q, pad]), np.concatenate([pad, v, pad]), y)
+    assert np.max(np.abs(y - (1.0 + K @ q + D @ v))) < 1e-12 * np.max(np.abs(K @ q + D @ v))
+    with pytest.raises(ValueError, match="half-bandwidth 9"):
+        fast_kernel.half_band(K + sparse.eye(n, k=9), D)
