@@ -752,15 +752,27 @@ def _bandwidth(A: sparse.spmatrix) -> int:
     return int(np.max(np.abs(P.col - P.row))) if P.nnz else 0
 
 
-def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None,
-        kernel: str = "compiled") -> RunResult:
-    """Run one simulation with the fast solver (no Exudyn solution file: with ``output:
-    solution_file`` on, the node heights are recorded every write period for pictures instead).
-    ``kernel``: ``compiled`` (numba, fast_kernel) or ``numpy`` (the reference)."""
+@dataclass
+class _Setup:
+    """One case built and at its start state, ready to step (``run``, ``run_batch``)."""
+
+    cfg: SimulationConfig
+    scaffold: RunScaffold
+    model: LinearModel
+    contacts: list
+    series: list
+    integrator: "Integrator"
+    start: tuple            # forces, strip heights, support heights at t = 0
+    steps: int
+    drawing: dict | None
+    frames: "_Frames | None"
+    wall: dict
+
+
+def _setup(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | FastCatenary | None) -> _Setup:
     t0 = _time.perf_counter()
     model = LinearModel(cfg, cached_fast_catenary(cfg) if static is None else static)
     t1 = _time.perf_counter()
-    t_static = t1 - t0
     contacts, series = [], []
     for p, idx, strip_ref in model.pantographs:
         for s in p.model.strips:
@@ -768,33 +780,43 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
             series.append((p.name, s))
     integrator = Integrator(cfg, model, contacts)
     integrator.start()
-    f0 = [ct.force for ct in contacts]
-    h0 = [ct.ref_s + integrator.q[ct.dof] for ct in contacts]
-    up0 = integrator.q[model.uplift_dofs]
-    t_build = _time.perf_counter() - t1
-
+    start = ([ct.force for ct in contacts], [ct.ref_s + integrator.q[ct.dof] for ct in contacts],
+             integrator.q[model.uplift_dofs])
     steps = int(round(cfg.duration / cfg.solver.time_step))
     pictures = cfg.output.solution_file and cfg.output.files != "statistics"
     drawing, drawn = describe_linear(cfg, model) if pictures else (None, None)
     frames = _Frames(cfg, drawn, integrator.q) if drawing else None
+    return _Setup(cfg, scaffold, model, contacts, series, integrator, start, steps, drawing, frames,
+                  {"static": t1 - t0, "build": _time.perf_counter() - t1})
+
+
+def _result(su: _Setup, forces: np.ndarray, heights: np.ndarray, uplift: np.ndarray, kernel: str) -> RunResult:
+    cfg, model, steps = su.cfg, su.model, su.steps
+    if su.drawing:
+        su.drawing["frames"] = su.frames.record()
+    tt = np.arange(steps + 1) * cfg.solver.time_step
+    forces, heights, uplift = (np.vstack([first, rest]) for first, rest in zip(su.start, (forces, heights, uplift)))
+    up = uplift + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
+    strips = [StripSeries(name, s.name, s.x_offset, forces[:, k], heights[:, k]) for k, (name, s) in enumerate(su.series)]
+    return su.scaffold.result(tt, strips, up, su.wall, steps, su.integrator.iterations, {},
+                              {"coordinates": model.size, "bandwidth": su.integrator.lu.bandwidth, "kernel": kernel},
+                              drawing=su.drawing)
+
+
+def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None,
+        kernel: str = "compiled") -> RunResult:
+    """Run one simulation with the fast solver (no Exudyn solution file: with ``output:
+    solution_file`` on, the node heights are recorded every write period for pictures instead).
+    ``kernel``: ``compiled`` (numba, fast_kernel) or ``numpy`` (the reference)."""
+    su = _setup(cfg, scaffold, static)
+    integrator, model, contacts = su.integrator, su.model, su.contacts
     t0 = _time.perf_counter()
     k = load_kernel(integrator, model, contacts) if kernel == "compiled" else None
-    t_load = _time.perf_counter() - t0
+    su.wall["kernel_load"] = _time.perf_counter() - t0
     t0 = _time.perf_counter()
     if kernel == "compiled":
-        forces, heights, uplift = _step_compiled(integrator, model, contacts, steps, scaffold, frames, k)
+        out = _step_compiled(integrator, model, contacts, su.steps, scaffold, su.frames, k)
     else:
-        forces, heights, uplift = _step_numpy(integrator, model, contacts, steps, scaffold, frames)
-    t_dyn = _time.perf_counter() - t0
-    if drawing:
-        drawing["frames"] = frames.record()
-
-    tt = np.arange(steps + 1) * cfg.solver.time_step
-    forces, heights, uplift = (np.vstack([first, rest]) for first, rest in ((f0, forces), (h0, heights), (up0, uplift)))
-    up = uplift + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
-    strips = [StripSeries(name, s.name, s.x_offset, forces[:, k], heights[:, k]) for k, (name, s) in enumerate(series)]
-    return scaffold.result(tt, strips, up, {"static": t_static, "build": t_build, "kernel_load": t_load,
-                                            "dynamics": t_dyn}, steps,
-                           integrator.iterations, {},
-                           {"coordinates": model.size, "bandwidth": integrator.lu.bandwidth, "kernel": kernel},
-                           drawing=drawing)
+        out = _step_numpy(integrator, model, contacts, su.steps, scaffold, su.frames)
+    su.wall["dynamics"] = _time.perf_counter() - t0
+    return _result(su, *out, kernel)

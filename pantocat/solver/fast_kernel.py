@@ -182,11 +182,9 @@ def half_band(K, D) -> np.ndarray:
 
 
 @njit(cache=True, fastmath=True)
-def sym_products8(G, qp, vp, y):
-    """y += K q + D v from ``half_band``'s G, q and v padded by 8 zeros each side: row i's 17 terms
-    of each matrix, the lower triangle's read from the upper one's diagonals (G[m, r - m]); one
-    expression per row, vectorised across rows (fastmath: summed in any order)."""
-    for i in range(y.shape[0]):
+def _sym_rows(G, qp, vp, y, i0, i1):
+    """Rows i0 .. i1 - 1 of sym_products8."""
+    for i in range(i0, i1):
         r = i + 8
         y[i] += (G[0, r] * qp[r] + G[1, r] * qp[r + 1] + G[2, r] * qp[r + 2] + G[3, r] * qp[r + 3]
                  + G[4, r] * qp[r + 4] + G[5, r] * qp[r + 5] + G[6, r] * qp[r + 6] + G[7, r] * qp[r + 7]
@@ -200,6 +198,14 @@ def sym_products8(G, qp, vp, y):
                  + G[10, r - 1] * vp[r - 1] + G[11, r - 2] * vp[r - 2] + G[12, r - 3] * vp[r - 3]
                  + G[13, r - 4] * vp[r - 4] + G[14, r - 5] * vp[r - 5] + G[15, r - 6] * vp[r - 6]
                  + G[16, r - 7] * vp[r - 7] + G[17, r - 8] * vp[r - 8])
+
+
+@njit(cache=True)
+def sym_products8(G, qp, vp, y):
+    """y += K q + D v from ``half_band``'s G, q and v padded by 8 zeros each side: row i's 17 terms
+    of each matrix, the lower triangle's read from the upper one's diagonals (G[m, r - m]); one
+    expression per row, vectorised across rows (fastmath: summed in any order)."""
+    _sym_rows(G, qp, vp, y, 0, y.shape[0])
 
 
 @njit(cache=True)
@@ -451,19 +457,25 @@ def low_rank_correction(x, xt, idx, val, kd, src, cs, ds):
 
 
 @njit(cache=True)
-def predict(p, vec, band, f0, c):
-    """q*, v*, a* from t_n; c = K q* + D v* - f (q*, v*: views into the padded vec[7], vec[8])."""
+def predict_vectors(p, vec, f0, c):
+    """q*, v*, a* from t_n (one branch-free pass; Newmark: s_a = 0); c = -f, the products to come."""
     q, v, a, acc, qs, vs, a_star = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]
     h, am, af, gamma = p[P_H], p[P_AM], p[P_AF], p[P_GAMMA]
     c1, c2 = p[P_C1], p[P_C2]
     s_acc, s_a = af / (1 - am), am / (1 - am)
     hg, h1g = h * gamma, h * (1 - gamma)
-    for i in range(q.shape[0]):  # one branch-free pass (Newmark: s_a = 0)
+    for i in range(q.shape[0]):
         ast = acc[i] * s_acc - s_a * a[i]
         a_star[i] = ast
         qs[i] = a[i] * c1 + q[i] + h * v[i] + c2 * ast
         vs[i] = a[i] * h1g + v[i] + hg * ast
         c[i] = -f0[i]
+
+
+@njit(cache=True)
+def predict(p, vec, band, f0, c):
+    """q*, v*, a* from t_n; c = K q* + D v* - f (q*, v*: views into the padded vec[7], vec[8])."""
+    predict_vectors(p, vec, f0, c)
     products(band, vec[7], vec[8], c)
 
 
@@ -496,20 +508,31 @@ def _nonlinear_residual(f, f_new, idx, g, val, ct, cs, dr, st):
 
 
 @njit(cache=True)
-def newton(p, vec, band, c, ct, cs, dr, ds, st, work):
-    """The accelerations at t_n+1 into vec[3] (acc); returns the number of back-substitutions, or
-    -1 if Newton did not converge. The non-linear force vectors (work[0], work[1]) are zero outside
-    the non-linear elements' coordinates on entry and are left so."""
+def newton_rhs(p, vec, c, ct, cs, dr, ds, st, work):
+    """Newton's start: the non-linear forces f at the predicted accelerations, and the first
+    right-hand side f - c in work[2] (solved with S next: alone, or with other cases' in a batch)."""
+    f, xt, x = work[0], work[2], work[3]
+    x[:] = vec[3]
+    nonlinear(p, vec[4], vec[5], x, ct, cs, dr, ds, st, f)
+    for i in range(x.shape[0]):
+        xt[i] = f[i] - c[i]
+
+
+@njit(cache=True)
+def newton_solved(p, vec, band, c, ct, cs, dr, ds, st, work):
+    """Newton from its first right-hand side solved with S (work[2] = S^-1 (f - c)): the
+    accelerations at t_n+1 into vec[3] (acc); returns the number of back-substitutions, or -1 if
+    Newton did not converge. The non-linear force vectors (work[0], work[1]) are zero outside the
+    non-linear elements' coordinates on entry and are left so."""
     qs, vs = vec[4], vec[5]
     Rp, inv2 = band[0], band[1]
     f, f_new, xt, x = work[0], work[1], work[2], work[3]
     N = x.shape[0]
-    x[:] = vec[3]
-    nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, f)
     for it in range(MAX_NEWTON):
-        for i in range(N):
-            xt[i] = f[i] - c[i]
-        band_solve(Rp, inv2, xt)
+        if it > 0:
+            for i in range(N):
+                xt[i] = f[i] - c[i]
+            band_solve(Rp, inv2, xt)
         idx, val, kd, src = _terms(p, cs, dr, ds, Rp, inv2)
         g = low_rank_correction(x, xt, idx, val, kd, src, cs, ds)
         x, xt = xt, x  # the new iterate; the old one's buffer is free
@@ -522,6 +545,14 @@ def newton(p, vec, band, c, ct, cs, dr, ds, st, work):
             _nonlinear_residual(f, f, idx, g[:0], val, ct, cs, dr, st)  # zero f for the next step
             return it + 1
     return -1
+
+
+@njit(cache=True)
+def newton(p, vec, band, c, ct, cs, dr, ds, st, work):
+    """The accelerations at t_n+1 into vec[3] (acc): ``newton_rhs``, the solve, ``newton_solved``."""
+    newton_rhs(p, vec, c, ct, cs, dr, ds, st, work)
+    band_solve(band[0], band[1], work[2])
+    return newton_solved(p, vec, band, c, ct, cs, dr, ds, st, work)
 
 
 @njit(cache=True)
@@ -572,3 +603,114 @@ def run_steps(first, count, p, vec, band, f0, ct, cw, cs, dr, ds, st, up_dofs, w
         for j in range(up_dofs.shape[0]):
             rec[2][k, j] = q[up_dofs[j]]
     return OK, count, solves
+
+
+# -- several cases with the same S in lock-step (fast.run_batch) -----------------------------------
+
+BLOCK = 512  # rows of the half bands (74 kB) kept in cache while every case's products use them
+
+
+@njit(cache=True)
+def products_many(band, QP, VP, C, live):
+    """C[c] += K QP[c] + D VP[c] for the cases c in ``live``, the bands read once for all of them
+    (block by block)."""
+    N = C.shape[1]
+    if band[3].shape[0] != 0:
+        for c in live:
+            band_products(band[2], band[3], QP[c], VP[c], C[c])
+        return
+    for i0 in range(0, N, BLOCK):
+        i1 = min(i0 + BLOCK, N)
+        for c in live:
+            _sym_rows(band[2], QP[c], VP[c], C[c], i0, i1)
+
+
+@njit(cache=True)
+def solve_many(Rp, inv2, B, Z, live):
+    """B[c, :N] = S^-1 B[c, :N] for the cases c in ``live`` at once, Rp read once for all: per column
+    the very operations of _solve8 in the same order (so the same result to the bit), the columns'
+    recurrences independent of each other, so that they fill the pipeline one latency-bound
+    recurrence leaves idle. B: (k, N + 8), its last 8 columns zero; Z: (k, N + 8) scratch, its first
+    8 columns zero (the forward pass's unscaled values, which _solve8 keeps in registers)."""
+    N = inv2.shape[0]
+    if Rp.shape[1] != KD_FIXED + 1:
+        for c in live:
+            _solve_any(Rp, inv2, B[c, :N])
+        return
+    for j in range(N):  # (I + V^T) z = b; y = z / d^2
+        r = j + 8
+        r8, r7, r6, r5 = Rp[r - 8, 8], Rp[r - 7, 7], Rp[r - 6, 6], Rp[r - 5, 5]
+        r4, r3, r2, r1 = Rp[r - 4, 4], Rp[r - 3, 3], Rp[r - 2, 2], Rp[r - 1, 1]
+        w = inv2[j]
+        for c in live:
+            z = Z[c]
+            s = B[c, j] - (r8 * z[j] + r7 * z[j + 1] + r6 * z[j + 2] + r5 * z[j + 3] + r4 * z[j + 4]
+                           + r3 * z[j + 5] + r2 * z[j + 6])
+            s -= r1 * z[j + 7]
+            z[j + 8] = s
+            B[c, j] = s * w
+    for i in range(N - 1, -1, -1):  # (I + V) x = y
+        r = i + 8
+        r8, r7, r6, r5 = Rp[r, 8], Rp[r, 7], Rp[r, 6], Rp[r, 5]
+        r4, r3, r2, r1 = Rp[r, 4], Rp[r, 3], Rp[r, 2], Rp[r, 1]
+        for c in live:
+            b = B[c]
+            s = b[i] - (r8 * b[i + 8] + r7 * b[i + 7] + r6 * b[i + 6] + r5 * b[i + 5] + r4 * b[i + 4]
+                        + r3 * b[i + 3] + r2 * b[i + 2])
+            s -= r1 * b[i + 1]
+            b[i] = s
+
+
+@njit(cache=True)
+def _record(step, vec, cs, ct, up_dofs, rec):
+    q, strip, ref_s = vec[0], ct[0], ct[3]
+    for j in range(strip.shape[0]):
+        rec[0][step - 1, j] = cs[6][j]
+        rec[1][step - 1, j] = ref_s[j] + q[strip[j]]
+    for j in range(up_dofs.shape[0]):
+        rec[2][step - 1, j] = q[up_dofs[j]]
+
+
+@njit(cache=True)
+def run_batch_steps(first, count, band, cases, last, status, done, solves, shared):
+    """Steps first .. first + count - 1 of every case c of the batch still running (status OK,
+    step <= last[c]), in lock-step: per step each case's placement and predictor, the K and D
+    products of all at once, each one's Newton start, the first back-substitution of all at once
+    (``solve_many``), then each one's Newton (a case needing another iteration solves alone), update
+    and records (rec[.][step - 1]). ``cases[c]``: (p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work,
+    rec) with vec[7], vec[8], work[4] and work[2] rows of shared = (QP, VP, C, B, Z). A failed case
+    stops (status, done = its last good step); the others go on."""
+    QP, VP, C, B, Z = shared
+    Rp, inv2 = band[0], band[1]
+    k = len(cases)
+    rows = np.empty(k, np.int64)
+    for step in range(first, first + count):
+        n = 0
+        for c in range(k):
+            if status[c] == OK and step <= last[c]:
+                rows[n] = c
+                n += 1
+        if n == 0:
+            return
+        live = rows[:n]
+        for c in live:
+            p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work, rec = cases[c]
+            place(step * p[P_H], ct, cw, cs, Rp, inv2)
+            predict_vectors(p, vec, f0, work[4])
+        products_many(band, QP, VP, C, live)
+        for c in live:
+            p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work, rec = cases[c]
+            newton_rhs(p, vec, work[4], ct, cs, dr, ds, st, work)
+        solve_many(Rp, inv2, B, Z, live)
+        for c in live:
+            p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work, rec = cases[c]
+            it = newton_solved(p, vec, band, work[4], ct, cs, dr, ds, st, work)
+            if it < 0:
+                status[c] = NEWTON_FAILED
+                continue
+            solves[c] += it
+            if not _update(p, vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]):
+                status[c] = NOT_FINITE
+                continue
+            _record(step, vec, cs, ct, up_dofs, rec)
+            done[c] = step
