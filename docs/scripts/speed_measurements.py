@@ -1,10 +1,11 @@
 """Side-by-side measurements of docs/performance.md, "Speed for every study": the compiled and the
-numpy step of the fast solver in one process; the pieces of one compiled step (CPU time, each
+numpy step of the fast solver in one process; cases stepped together (``fast_batch``: per-case
+step cost for k = 1, 2, 4, 8 cases of different speeds, CPU and wall, alternating); the pieces of one compiled step (CPU time, each
 repeated inside numba); the multibody pantograph on the fast catenary against the monolithic ANCF
 run; the fast solver's cost from 5 to 50 spans and its memory with four pantographs (each case in
 its own process). Prints one JSON line per result.
 
-    python docs/scripts/speed_measurements.py [step] [profile] [multibody] [scaling]   [--quick]
+    python docs/scripts/speed_measurements.py [step] [profile] [multibody] [scaling] [batch] [--spans N] [--quick]
 """
 import json
 import sys
@@ -113,6 +114,70 @@ def multibody(quick: bool) -> None:
                                   "fast_cosim_mb_side": b.info["mb_wall_time_s"]})
 
 
+def _kernels(cfgs):
+    from pantocat.solver import fast_batch
+
+    setups = [fast._setup(c, RunScaffold(c), None) for c in cfgs]
+    return setups, [fast.KernelData(su.integrator, su.model, su.contacts) for su in setups], fast_batch
+
+
+def _alone(cfgs) -> tuple[float, float]:
+    """CPU and wall seconds of every case's steps, one case after the other (fast.run's kernel)."""
+    setups, kernels, _ = _kernels(cfgs)
+    cpu = wall = 0.0
+    for su, k in zip(setups, kernels):
+        rec = tuple(np.empty((su.steps, n)) for n in (len(su.contacts), len(su.contacts), len(k.up_dofs)))
+        args = (k.p, k.vec, k.band, k.f0, k.ct, k.cw, k.cs, k.dr, k.ds, k.st, k.up_dofs, k.work, rec)
+        fk.run_steps(1, 0, *args)
+        c0, t0 = time.process_time(), time.perf_counter()
+        status = fk.run_steps(1, su.steps, *args)[0]
+        cpu, wall = cpu + time.process_time() - c0, wall + time.perf_counter() - t0
+        assert status == fk.OK
+    return cpu, wall
+
+
+def _together(cfgs) -> tuple[float, float]:
+    """CPU and wall seconds of the same steps with all the cases stepped together."""
+    setups, kernels, fb = _kernels(cfgs)
+    shared, List = fb._shared(kernels)
+    cases = List()
+    for su, k in zip(setups, kernels):
+        rec = tuple(np.empty((su.steps, n)) for n in (len(su.contacts), len(su.contacts), len(k.up_dofs)))
+        cases.append((k.p, k.vec, k.f0, k.ct, k.cw, k.cs, k.dr, k.ds, k.st, k.up_dofs, k.work, rec))
+    last = np.array([su.steps for su in setups], dtype=np.int64)
+    status, done, solves = (np.zeros(len(cfgs), np.int64) for _ in range(3))
+    fk.run_batch_steps(1, 0, kernels[0].band, cases, last, status, done, solves, shared)
+    c0, t0 = time.process_time(), time.perf_counter()
+    fk.run_batch_steps(1, int(last.max()), kernels[0].band, cases, last, status, done, solves, shared)
+    assert np.all(status == fk.OK) and np.all(done == last)
+    return time.process_time() - c0, time.perf_counter() - t0
+
+
+def batch(quick: bool) -> None:
+    """Per-case cost of a step with k = 1, 2, 4, 8 cases (speeds 250-320 km/h) stepped together
+    against the same cases one after the other, inside numba (no build, no Python per step),
+    alternately, best of 3, CPU and wall."""
+    import os
+
+    base = load_simulation(resolve("en50318-300kmh-fast", "study"))
+    spans = int(sys.argv[sys.argv.index("--spans") + 1]) if "--spans" in sys.argv else 0
+    if spans:
+        base = replace(with_spans(base, spans), distance=250.0)
+    base = shorten(base) if quick else base
+    for k in (1, 2, 4, 8):
+        cfgs = [replace(base, speed=v / 3.6, distance=base.travel()) for v in np.linspace(250.0, 320.0, k)]
+        steps = sum(int(round(c.duration / c.solver.time_step)) for c in cfgs)
+        best = {}
+        for _ in range(3):
+            for name, fn in (("alone", _alone), ("together", _together)):
+                cpu, wall = fn(cfgs)
+                best[name + "_cpu"] = min(best.get(name + "_cpu", 1e9), cpu)
+                best[name + "_wall"] = min(best.get(name + "_wall", 1e9), wall)
+        show(f"batch_{k}", {"cases": k, "steps": steps, "coordinates": fast.LinearModel(base, fast.cached_fast_catenary(base)).size,
+                            **{f"{n}_us_per_case_step": 1e6 * v / steps for n, v in best.items()},
+                            "load_average": os.getloadavg()[0]})
+
+
 def scaling(quick: bool) -> None:
     base = load_simulation(resolve("en50318-300kmh-fast", "study"))
     spans = (5, 10) if quick else (5, 10, 20, 50)
@@ -131,6 +196,6 @@ def scaling(quick: bool) -> None:
 
 if __name__ == "__main__":
     quick = quick_requested()
-    chosen = [a for a in sys.argv[1:] if not a.startswith("--")] or ["step", "profile", "multibody", "scaling"]
+    chosen = [a for a in sys.argv[1:] if not a.startswith("--") and not a.isdigit()] or ["step", "profile", "multibody", "scaling"]
     for name in chosen:
-        {"step": step, "profile": profile, "multibody": multibody, "scaling": scaling}[name](quick)
+        {"step": step, "profile": profile, "multibody": multibody, "scaling": scaling, "batch": batch}[name](quick)

@@ -70,21 +70,22 @@ def run_batch(cfgs: list[SimulationConfig], scaffolds: list[RunScaffold] | None 
 
 
 def _shared(kernels: list[KernelData]) -> tuple:
-    """The rows the batched products and solve work on: each case's padded q*, v*, c and first
-    right-hand side become rows of one array (its kernel tuples rebound to views of them)."""
+    """The arrays the batched products and solve work on: each case's padded q*, v* and c become
+    rows of one array (its kernel tuples rebound to views of them); the first right-hand sides are
+    copied into the columns of X for the solve and back."""
     from numba.typed import List
 
     k0 = kernels[0]
     N = k0.vec[0].shape[0]
     pad = (k0.vec[7].shape[0] - N) // 2
     QP, VP = np.zeros((len(kernels), N + 2 * pad)), np.zeros((len(kernels), N + 2 * pad))
-    C, B, Z = np.zeros((len(kernels), N)), np.zeros((len(kernels), N + 8)), np.zeros((len(kernels), N + 8))
+    C, X, Z = np.zeros((len(kernels), N)), np.zeros((N + 16, len(kernels))), np.zeros((N + 16, len(kernels)))  # solve_many: lanes
     for c, k in enumerate(kernels):
         v = k.vec
         k.vec = (v[0], v[1], v[2], v[3], QP[c, pad:pad + N], VP[c, pad:pad + N], v[6], QP[c], VP[c])
         w = k.work
-        k.work = (w[0], w[1], B[c, :N], w[3], C[c])
-    return (QP, VP, C, B, Z), List
+        k.work = (w[0], w[1], w[2], w[3], C[c])
+    return (QP, VP, C, X, Z), List
 
 
 def _step_together(setups: list, kernels: list[KernelData]) -> list[RunResult | SolverError]:

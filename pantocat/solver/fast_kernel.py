@@ -184,7 +184,9 @@ def half_band(K, D) -> np.ndarray:
 @njit(cache=True, fastmath=True)
 def _sym_rows(G, qp, vp, y, i0, i1):
     """Rows i0 .. i1 - 1 of sym_products8."""
-    for i in range(i0, i1):
+    # through uint32: LLVM then knows every index below is >= 0, so it emits no negative-index
+    # wraparound select and vectorises the loop (it cannot tell from i0 >= 0 alone)
+    for i in range(np.int64(np.uint32(i0)), np.int64(np.uint32(i1))):
         r = i + 8
         y[i] += (G[0, r] * qp[r] + G[1, r] * qp[r + 1] + G[2, r] * qp[r + 2] + G[3, r] * qp[r + 3]
                  + G[4, r] * qp[r + 4] + G[5, r] * qp[r + 5] + G[6, r] * qp[r + 6] + G[7, r] * qp[r + 7]
@@ -626,39 +628,41 @@ def products_many(band, QP, VP, C, live):
 
 
 @njit(cache=True)
-def solve_many(Rp, inv2, B, Z, live):
-    """B[c, :N] = S^-1 B[c, :N] for the cases c in ``live`` at once, Rp read once for all: per column
-    the very operations of _solve8 in the same order (so the same result to the bit), the columns'
-    recurrences independent of each other, so that they fill the pipeline one latency-bound
-    recurrence leaves idle. B: (k, N + 8), its last 8 columns zero; Z: (k, N + 8) scratch, its first
-    8 columns zero (the forward pass's unscaled values, which _solve8 keeps in registers)."""
+def solve_many(Rp, inv2, X, Z):
+    """Solve S y = x for L right-hand sides at once (kd = 8): X, Z flat (N + 16) x L, row-major,
+    column t of row 8 + i at X[(8 + i) L + t], so that the per-row work of all the columns is one
+    vector operation: a single column's solve is bound by its scalar multiply-adds, not by the
+    recurrence's latency (_solve8 already overlaps the off-chain products), so SIMD lanes are what
+    can gain. Per column these are the very operations of _solve8 in the same order (the same
+    result to the bit). X's first and last 8 rows and Z's first 8 are zero (Z: the forward pass's
+    unscaled values). Unsigned indices: numba then emits no negative-index wraparound, and LLVM
+    vectorises the lane loop (L at run time; with a constant L it unrolls it and leaves it scalar)."""
     N = inv2.shape[0]
-    if Rp.shape[1] != KD_FIXED + 1:
-        for c in live:
-            _solve_any(Rp, inv2, B[c, :N])
-        return
+    L = np.uint64(X.shape[0] // (N + 16))
+    L2, L3, L4, L5 = np.uint64(2) * L, np.uint64(3) * L, np.uint64(4) * L, np.uint64(5) * L
+    L6, L7, L8 = np.uint64(6) * L, np.uint64(7) * L, np.uint64(8) * L
     for j in range(N):  # (I + V^T) z = b; y = z / d^2
         r = j + 8
         r8, r7, r6, r5 = Rp[r - 8, 8], Rp[r - 7, 7], Rp[r - 6, 6], Rp[r - 5, 5]
         r4, r3, r2, r1 = Rp[r - 4, 4], Rp[r - 3, 3], Rp[r - 2, 2], Rp[r - 1, 1]
         w = inv2[j]
-        for c in live:
-            z = Z[c]
-            s = B[c, j] - (r8 * z[j] + r7 * z[j + 1] + r6 * z[j + 2] + r5 * z[j + 3] + r4 * z[j + 4]
-                           + r3 * z[j + 5] + r2 * z[j + 6])
-            s -= r1 * z[j + 7]
-            z[j + 8] = s
-            B[c, j] = s * w
+        o = np.uint64(j) * L
+        for t in range(L):
+            s = X[o + L8 + t] - (r8 * Z[o + t] + r7 * Z[o + L + t] + r6 * Z[o + L2 + t] + r5 * Z[o + L3 + t]
+                                 + r4 * Z[o + L4 + t] + r3 * Z[o + L5 + t] + r2 * Z[o + L6 + t])
+            s -= r1 * Z[o + L7 + t]
+            Z[o + L8 + t] = s
+            X[o + L8 + t] = s * w
     for i in range(N - 1, -1, -1):  # (I + V) x = y
         r = i + 8
         r8, r7, r6, r5 = Rp[r, 8], Rp[r, 7], Rp[r, 6], Rp[r, 5]
         r4, r3, r2, r1 = Rp[r, 4], Rp[r, 3], Rp[r, 2], Rp[r, 1]
-        for c in live:
-            b = B[c]
-            s = b[i] - (r8 * b[i + 8] + r7 * b[i + 7] + r6 * b[i + 6] + r5 * b[i + 5] + r4 * b[i + 4]
-                        + r3 * b[i + 3] + r2 * b[i + 2])
-            s -= r1 * b[i + 1]
-            b[i] = s
+        o = np.uint64(r) * L
+        for t in range(L):
+            s = X[o + t] - (r8 * X[o + L8 + t] + r7 * X[o + L7 + t] + r6 * X[o + L6 + t] + r5 * X[o + L5 + t]
+                            + r4 * X[o + L4 + t] + r3 * X[o + L3 + t] + r2 * X[o + L2 + t])
+            s -= r1 * X[o + L + t]
+            X[o + t] = s
 
 
 @njit(cache=True)
@@ -678,10 +682,12 @@ def run_batch_steps(first, count, band, cases, last, status, done, solves, share
     products of all at once, each one's Newton start, the first back-substitution of all at once
     (``solve_many``), then each one's Newton (a case needing another iteration solves alone), update
     and records (rec[.][step - 1]). ``cases[c]``: (p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work,
-    rec) with vec[7], vec[8], work[4] and work[2] rows of shared = (QP, VP, C, B, Z). A failed case
-    stops (status, done = its last good step); the others go on."""
-    QP, VP, C, B, Z = shared
+    rec) with vec[7], vec[8] and work[4] rows of shared = (QP, VP, C, X, Z), X and Z (N + 16, k)
+    zero-padded for ``solve_many``. A failed case stops (status, done = its last good step); the
+    others go on."""
+    QP, VP, C, X, Z = shared
     Rp, inv2 = band[0], band[1]
+    N = C.shape[1]
     k = len(cases)
     rows = np.empty(k, np.int64)
     for step in range(first, first + count):
@@ -698,10 +704,24 @@ def run_batch_steps(first, count, band, cases, last, status, done, solves, share
             place(step * p[P_H], ct, cw, cs, Rp, inv2)
             predict_vectors(p, vec, f0, work[4])
         products_many(band, QP, VP, C, live)
-        for c in live:
-            p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work, rec = cases[c]
+        lanes = n > 1 and Rp.shape[1] == KD_FIXED + 1
+        for t in range(n):
+            p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work, rec = cases[live[t]]
             newton_rhs(p, vec, work[4], ct, cs, dr, ds, st, work)
-        solve_many(Rp, inv2, B, Z, live)
+            if lanes:
+                xt = work[2]
+                for i in range(N):  # explicit loops: numba's strided slice assignment is slower
+                    X[8 + i, t] = xt[i]
+            else:
+                band_solve(Rp, inv2, work[2])
+        if lanes:
+            if n < k:
+                X[8:N + 8, n:] = 0.0  # finished cases' lanes: zeros stay zeros (no growth, no denormals)
+            solve_many(Rp, inv2, X.ravel(), Z.ravel())
+            for t in range(n):
+                xt = cases[live[t]][10][2]
+                for i in range(N):
+                    xt[i] = X[8 + i, t]
         for c in live:
             p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work, rec = cases[c]
             it = newton_solved(p, vec, band, work[4], ct, cs, dr, ds, st, work)
