@@ -99,3 +99,44 @@ def run_or_resume(cfg: SimulationConfig, out: str | Path,
     if summary is not None:
         return summary, True
     return run_to_folder(cfg, out, progress), False
+
+
+def run_batch_to_folders(cases: list[tuple[SimulationConfig, str | Path]],
+                         progress: Callable[[int, float, float], None] | None = None) -> list[tuple[dict, bool]]:
+    """(summary, resumed) per case, like ``run_or_resume`` of each, with the fast-solver cases
+    that share their iteration matrix stepped together (``solver.fast_batch.run_batch``); the
+    others run one by one. Each case's folder is written as its own run's would be (summary.json
+    last: atomic, so an interrupted batch leaves its unfinished cases to run again, and only
+    them). A case that diverges raises its error after the others' results are written."""
+    from ..solver import fast_batch
+    from ..solver.scaffold import RunScaffold
+
+    out: list = [None] * len(cases)
+    together = []
+    for i, (cfg, folder) in enumerate(cases):
+        summary = cached_summary(cfg, folder)
+        if summary is not None:
+            out[i] = (summary, True)
+        elif fast_batch.batch_key(cfg) is None or len(cases) == 1:
+            cb = (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None
+            out[i] = (run_to_folder(cfg, folder, cb), False)
+        else:
+            registry.check(cfg)
+            check_cost(cfg)  # refused before anything is written
+            together.append(i)
+    if together:
+        scaffolds = [RunScaffold(cases[i][0], (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None)
+                     for i in together]
+        results = fast_batch.run_batch([cases[i][0] for i in together], scaffolds)
+        failed = None
+        for i, res in zip(together, results):
+            if isinstance(res, Exception):
+                failed = failed or res
+                continue
+            cfg, folder = cases[i]
+            if cfg.output.solution_file and cfg.output.files != "statistics":
+                (Path(folder) / "solution.sol").unlink(missing_ok=True)  # none written: no stale file
+            out[i] = (write_result_folder(res, folder, cfg), False)
+        if failed is not None:
+            raise failed
+    return out
