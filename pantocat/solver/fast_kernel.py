@@ -558,12 +558,11 @@ def newton(p, vec, band, c, ct, cs, dr, ds, st, work):
 
 
 @njit(cache=True)
-def _update(p, q, v, a, acc, qs, vs, a_star):
-    """The state at t_n+1 from its accelerations; False if they are no longer finite (summed in four
-    independent partial sums: one sum would be a chain of dependent additions as long as the line)."""
-    ca, bq, gv = p[P_CA], p[P_BQ], p[P_GV]
+def _finite(acc):
+    """False if the accelerations are no longer finite (summed in four independent partial sums:
+    one sum would be a chain of dependent additions as long as the line)."""
     s0 = s1 = s2 = s3 = 0.0
-    N = q.shape[0]
+    N = acc.shape[0]
     for i in range(0, N - 3, 4):
         s0 += acc[i]
         s1 += acc[i + 1]
@@ -571,12 +570,43 @@ def _update(p, q, v, a, acc, qs, vs, a_star):
         s3 += acc[i + 3]
     for i in range(N - N % 4, N):
         s0 += acc[i]
-    for i in range(N):
+    return np.isfinite(s0 + s1 + s2 + s3)
+
+
+@njit(cache=True)
+def _update(p, q, v, a, acc, qs, vs, a_star):
+    """The state at t_n+1 from its accelerations; False if they are no longer finite."""
+    ca, bq, gv = p[P_CA], p[P_BQ], p[P_GV]
+    for i in range(q.shape[0]):
         x = acc[i]
         a[i] = a_star[i] + ca * x
         q[i] = qs[i] + bq * x
         v[i] = vs[i] + gv * x
-    return np.isfinite(s0 + s1 + s2 + s3)
+    return _finite(acc)
+
+
+@njit(cache=True)
+def _update_predict(p, vec, f0, c):
+    """_update, then predict_vectors for the next step, in one pass: the state just written is
+    not read back from memory (the same operations in the same order: the same result to the bit)."""
+    q, v, a, acc, qs, vs, a_star = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]
+    ca, bq, gv = p[P_CA], p[P_BQ], p[P_GV]
+    h, am, af, gamma = p[P_H], p[P_AM], p[P_AF], p[P_GAMMA]
+    c1, c2 = p[P_C1], p[P_C2]
+    s_acc, s_a = af / (1 - am), am / (1 - am)
+    hg, h1g = h * gamma, h * (1 - gamma)
+    for i in range(q.shape[0]):
+        x = acc[i]
+        ai = a_star[i] + ca * x
+        qi = qs[i] + bq * x
+        vi = vs[i] + gv * x
+        a[i], q[i], v[i] = ai, qi, vi
+        ast = x * s_acc - s_a * ai
+        a_star[i] = ast
+        qs[i] = ai * c1 + qi + h * vi + c2 * ast
+        vs[i] = ai * h1g + vi + hg * ast
+        c[i] = -f0[i]
+    return _finite(acc)
 
 
 @njit(cache=True)
@@ -592,12 +622,16 @@ def run_steps(first, count, p, vec, band, f0, ct, cw, cs, dr, ds, st, up_dofs, w
     for k in range(count):
         t = (first + k) * p[P_H]
         place(t, ct, cw, cs, Rp, inv2)
-        predict(p, vec, band, f0, c)
+        if k == 0:  # later steps' predictors ran fused with the update before them
+            predict_vectors(p, vec, f0, c)
+        products(band, vec[7], vec[8], c)
         n = newton(p, vec, band, c, ct, cs, dr, ds, st, work)
         if n < 0:
             return NEWTON_FAILED, k, solves
         solves += n
-        if not _update(p, q, v, a, acc, qs, vs, a_star):
+        # the last step of a call updates only: callers may read or change the state in between
+        finite = _update_predict(p, vec, f0, c) if k + 1 < count else _update(p, q, v, a, acc, qs, vs, a_star)
+        if not finite:
             return NOT_FINITE, k, solves
         for j in range(strip.shape[0]):
             rec[0][k, j] = cs[6][j]
