@@ -117,7 +117,7 @@ def multibody(quick: bool) -> None:
 def _kernels(cfgs):
     from pantocat.solver import fast_batch
 
-    setups = [fast._setup(c, RunScaffold(c), None) for c in cfgs]
+    setups = [fast.prepare_case(c, RunScaffold(c), None) for c in cfgs]
     return setups, [fast.KernelData(su.integrator, su.model, su.contacts) for su in setups], fast_batch
 
 
@@ -139,7 +139,7 @@ def _alone(cfgs) -> tuple[float, float]:
 def _together(cfgs) -> tuple[float, float]:
     """CPU and wall seconds of the same steps with all the cases stepped together."""
     setups, kernels, fb = _kernels(cfgs)
-    shared, List = fb._shared(kernels)
+    shared, List = fb.shared_arrays(kernels)
     cases = List()
     for su, k in zip(setups, kernels):
         rec = tuple(np.empty((su.steps, n)) for n in (len(su.contacts), len(su.contacts), len(k.up_dofs)))

@@ -753,7 +753,7 @@ def _bandwidth(A: sparse.spmatrix) -> int:
 
 
 @dataclass
-class _Setup:
+class PreparedCase:
     """One case built and at its start state, ready to step (``run``, ``run_batch``)."""
 
     cfg: SimulationConfig
@@ -769,7 +769,8 @@ class _Setup:
     wall: dict
 
 
-def _setup(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | FastCatenary | None) -> _Setup:
+def prepare_case(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | FastCatenary | None) -> PreparedCase:
+    """The model, contacts and integrator of one case at its start state (``run``, ``fast_batch``)."""
     t0 = _time.perf_counter()
     model = LinearModel(cfg, cached_fast_catenary(cfg) if static is None else static)
     t1 = _time.perf_counter()
@@ -786,11 +787,12 @@ def _setup(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution 
     pictures = cfg.output.solution_file and cfg.output.files != "statistics"
     drawing, drawn = describe_linear(cfg, model) if pictures else (None, None)
     frames = _Frames(cfg, drawn, integrator.q) if drawing else None
-    return _Setup(cfg, scaffold, model, contacts, series, integrator, start, steps, drawing, frames,
+    return PreparedCase(cfg, scaffold, model, contacts, series, integrator, start, steps, drawing, frames,
                   {"static": t1 - t0, "build": _time.perf_counter() - t1})
 
 
-def _result(su: _Setup, forces: np.ndarray, heights: np.ndarray, uplift: np.ndarray, kernel: str) -> RunResult:
+def case_result(su: PreparedCase, forces: np.ndarray, heights: np.ndarray, uplift: np.ndarray, kernel: str) -> RunResult:
+    """The RunResult of a prepared case from its per-step records."""
     cfg, model, steps = su.cfg, su.model, su.steps
     if su.drawing:
         su.drawing["frames"] = su.frames.record()
@@ -808,7 +810,7 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     """Run one simulation with the fast solver (no Exudyn solution file: with ``output:
     solution_file`` on, the node heights are recorded every write period for pictures instead).
     ``kernel``: ``compiled`` (numba, fast_kernel) or ``numpy`` (the reference)."""
-    su = _setup(cfg, scaffold, static)
+    su = prepare_case(cfg, scaffold, static)
     integrator, model, contacts = su.integrator, su.model, su.contacts
     t0 = _time.perf_counter()
     k = load_kernel(integrator, model, contacts) if kernel == "compiled" else None
@@ -819,4 +821,4 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     else:
         out = _step_numpy(integrator, model, contacts, su.steps, scaffold, su.frames)
     su.wall["dynamics"] = _time.perf_counter() - t0
-    return _result(su, *out, kernel)
+    return case_result(su, *out, kernel)

@@ -27,7 +27,7 @@ from ..catenary.static_cache import static_key
 from ..config.simulation import SimulationConfig
 from ..errors import SolverError
 from ..pantograph.lumped import chain_links
-from .fast import KernelData, _result, _setup, divergence_error
+from .fast import KernelData, case_result, divergence_error, prepare_case
 from .result import RunResult
 from .scaffold import RunScaffold
 
@@ -35,9 +35,7 @@ from .scaffold import RunScaffold
 def batch_key(cfg: SimulationConfig) -> tuple | None:
     """What the iteration matrix depends on, for grouping a study's cases (None: the case runs
     alone: not the fast solver, a held mean force: several runs of changing uplift)."""
-    from ..studies.trim import held
-
-    if cfg.solver.mode != "fast" or cfg.dimensions != 2 or held(cfg):
+    if cfg.solver.mode != "fast" or cfg.dimensions != 2 or any(p.mean_force is not None for p in cfg.pantographs):
         return None
     s = cfg.solver
     chains = tuple((repr(tuple(m.mass for m in p.model.masses)), repr(chain_links(p.model))) for p in cfg.pantographs)
@@ -57,7 +55,7 @@ def run_batch(cfgs: list[SimulationConfig], scaffolds: list[RunScaffold] | None 
     """Each configuration's ``fast.run`` result (or its divergence error), the cases with the same
     matrices stepped together (module docstring)."""
     scaffolds = scaffolds or [RunScaffold(cfg) for cfg in cfgs]
-    setups = [_setup(cfg, sc, None) for cfg, sc in zip(cfgs, scaffolds)]
+    setups = [prepare_case(cfg, sc, None) for cfg, sc in zip(cfgs, scaffolds)]
     kernels = [KernelData(su.integrator, su.model, su.contacts) for su in setups]
     groups: dict[str, list[int]] = {}
     for i, k in enumerate(kernels):
@@ -69,7 +67,7 @@ def run_batch(cfgs: list[SimulationConfig], scaffolds: list[RunScaffold] | None 
     return out
 
 
-def _shared(kernels: list[KernelData]) -> tuple:
+def shared_arrays(kernels: list[KernelData]) -> tuple:
     """The arrays the batched products and solve work on: each case's padded q*, v* and c become
     rows of one array (its kernel tuples rebound to views of them); the first right-hand sides are
     copied into the columns of X for the solve and back."""
@@ -92,7 +90,7 @@ def _step_together(setups: list, kernels: list[KernelData]) -> list[RunResult | 
     from . import fast_kernel as fk
 
     t0 = _time.perf_counter()
-    shared, List = _shared(kernels)
+    shared, List = shared_arrays(kernels)
     recs = [tuple(np.empty((su.steps, n)) for n in (len(su.contacts), len(su.contacts), len(k.up_dofs)))
             for su, k in zip(setups, kernels)]
     cases = List()
@@ -131,7 +129,7 @@ def _step_together(setups: list, kernels: list[KernelData]) -> list[RunResult | 
             continue
         # the batch's time shared out by steps: a case's own cost, summed over the batch = its wall
         su.wall.update(kernel_load=t_load * su.steps / total, dynamics=t_dyn * su.steps / total)
-        res = _result(su, *recs[c], "compiled")
+        res = case_result(su, *recs[c], "compiled")
         res.info["batch"] = {"cases": n, "dynamics_s": t_dyn}
         out.append(res)
     return out
