@@ -5,7 +5,8 @@ repeated inside numba); the multibody pantograph on the fast catenary against th
 run; the fast solver's cost from 5 to 50 spans and its memory with four pantographs (each case in
 its own process). Prints one JSON line per result.
 
-    python docs/scripts/speed_measurements.py [step] [profile] [multibody] [scaling] [batch] [--spans N] [--quick]
+    python docs/scripts/speed_measurements.py [step] [profile] [multibody] [scaling] [kernel_scaling] [batch]
+        [--spans N] [--quick]
 """
 import json
 import sys
@@ -178,6 +179,25 @@ def batch(quick: bool) -> None:
                             "load_average": os.getloadavg()[0]})
 
 
+def kernel_scaling(quick: bool) -> None:
+    """The compiled step alone (``run_steps`` over the whole run, no build, no Python per step) at
+    5 / 10 / 20 / 50 spans (250 m of travel) and on the EN line: best of 3, CPU and wall per step,
+    and the exponent 5 -> 50 spans of each."""
+    import os
+
+    base = load_simulation(resolve("en50318-300kmh-fast", "study"))
+    spans, travel = ((5, 10), 30.0) if quick else ((5, 10, 20, 50), 250.0)
+    out = {"load_average": os.getloadavg()[0]}
+    for name, cfg in [(f"spans_{n}", replace(with_spans(base, n), distance=travel)) for n in spans] + [("en50318", base)]:
+        runs = [_alone([cfg]) for _ in range(3)]
+        steps = int(round(cfg.duration / cfg.solver.time_step))
+        out[name] = {"cpu_us": 1e6 * min(c for c, _ in runs) / steps, "wall_us": 1e6 * min(w for _, w in runs) / steps}
+    for kind in ("cpu_us", "wall_us"):
+        cost = [out[f"spans_{n}"][kind] for n in spans]
+        out[f"exponent_{kind}"] = float(np.polyfit(np.log(spans), np.log(cost), 1)[0])
+    show("kernel_scaling", out)
+
+
 def scaling(quick: bool) -> None:
     base = load_simulation(resolve("en50318-300kmh-fast", "study"))
     spans = (5, 10) if quick else (5, 10, 20, 50)
@@ -198,4 +218,5 @@ if __name__ == "__main__":
     quick = quick_requested()
     chosen = [a for a in sys.argv[1:] if not a.startswith("--") and not a.isdigit()] or ["step", "profile", "multibody", "scaling"]
     for name in chosen:
-        {"step": step, "profile": profile, "multibody": multibody, "scaling": scaling, "batch": batch}[name](quick)
+        {"step": step, "profile": profile, "multibody": multibody, "scaling": scaling, "batch": batch,
+         "kernel_scaling": kernel_scaling}[name](quick)
