@@ -49,5 +49,7 @@ def test_a_diverging_case_fails_alone():
     cfgs = _cases()[:2]
     cfgs[1] = replace(cfgs[1], contact=ContactLaw(stiffness=1e14))  # Newton cannot follow this law
     good, bad = fast_batch.run_batch(cfgs)
-    assert good.steps == int(round(cfgs[0].duration / cfgs[0].solver.time_step))
+    assert good.info["batch"]["cases"] == 2  # the law is not in S: one group
+    alone = fast.run(cfgs[0], RunScaffold(cfgs[0]))
+    assert np.max(np.abs(good.strips[0].force - alone.strips[0].force)) <= 1e-10 * np.max(np.abs(alone.strips[0].force))
     assert isinstance(bad, Exception) and ("Newton" in str(bad) or "finite" in str(bad))
