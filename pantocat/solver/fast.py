@@ -683,14 +683,18 @@ class KernelData:
     """The integrator's matrices and state as the arrays ``fast_kernel`` works on (layouts there)."""
 
     def __init__(self, integ: Integrator, model: LinearModel, contacts: list[Contact]):
-        from .fast_kernel import band_rows, factor_rows
+        from .fast_kernel import KD_FIXED, band_rows, factor_rows, half_band
 
         N = model.size
         law = integ.cfg.contact
         self.p = np.array([integ.h, integ.am, integ.af, integ.gamma, integ.ca, integ.bq, integ.gv, integ.c1,
                            integ.c2, integ.tol, law.stiffness, law.exponent, law.damping])
         kd = _bandwidth(model.K + model.D)
-        self.band = (*factor_rows(integ.lu.factor), band_rows(model.K, kd), band_rows(model.D, kd))
+        if kd <= KD_FIXED:  # symmetric half bands (fast_kernel.sym_products8), padded to 8
+            kd = KD_FIXED
+            self.band = (*factor_rows(integ.lu.factor), half_band(model.K, model.D), np.zeros((0, 0)))
+        else:
+            self.band = (*factor_rows(integ.lu.factor), band_rows(model.K, kd), band_rows(model.D, kd))
         self.f0 = np.ascontiguousarray(model.f, dtype=float)
         qp, vp = np.zeros(N + 2 * kd), np.zeros(N + 2 * kd)  # q*, v* padded for the band products
         self.vec = (integ.q.copy(), integ.v.copy(), integ.a.copy(), integ.acc.copy(),
@@ -748,15 +752,28 @@ def _bandwidth(A: sparse.spmatrix) -> int:
     return int(np.max(np.abs(P.col - P.row))) if P.nnz else 0
 
 
-def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None,
-        kernel: str = "compiled") -> RunResult:
-    """Run one simulation with the fast solver (no Exudyn solution file: with ``output:
-    solution_file`` on, the node heights are recorded every write period for pictures instead).
-    ``kernel``: ``compiled`` (numba, fast_kernel) or ``numpy`` (the reference)."""
+@dataclass
+class PreparedCase:
+    """One case built and at its start state, ready to step (``run``, ``run_batch``)."""
+
+    cfg: SimulationConfig
+    scaffold: RunScaffold
+    model: LinearModel
+    contacts: list
+    series: list
+    integrator: "Integrator"
+    start: tuple            # forces, strip heights, support heights at t = 0
+    steps: int
+    drawing: dict | None
+    frames: "_Frames | None"
+    wall: dict
+
+
+def prepare_case(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | FastCatenary | None) -> PreparedCase:
+    """The model, contacts and integrator of one case at its start state (``run``, ``fast_batch``)."""
     t0 = _time.perf_counter()
     model = LinearModel(cfg, cached_fast_catenary(cfg) if static is None else static)
     t1 = _time.perf_counter()
-    t_static = t1 - t0
     contacts, series = [], []
     for p, idx, strip_ref in model.pantographs:
         for s in p.model.strips:
@@ -764,33 +781,44 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
             series.append((p.name, s))
     integrator = Integrator(cfg, model, contacts)
     integrator.start()
-    f0 = [ct.force for ct in contacts]
-    h0 = [ct.ref_s + integrator.q[ct.dof] for ct in contacts]
-    up0 = integrator.q[model.uplift_dofs]
-    t_build = _time.perf_counter() - t1
-
+    start = ([ct.force for ct in contacts], [ct.ref_s + integrator.q[ct.dof] for ct in contacts],
+             integrator.q[model.uplift_dofs])
     steps = int(round(cfg.duration / cfg.solver.time_step))
     pictures = cfg.output.solution_file and cfg.output.files != "statistics"
     drawing, drawn = describe_linear(cfg, model) if pictures else (None, None)
     frames = _Frames(cfg, drawn, integrator.q) if drawing else None
+    return PreparedCase(cfg, scaffold, model, contacts, series, integrator, start, steps, drawing, frames,
+                  {"static": t1 - t0, "build": _time.perf_counter() - t1})
+
+
+def case_result(su: PreparedCase, forces: np.ndarray, heights: np.ndarray, uplift: np.ndarray, kernel: str) -> RunResult:
+    """The RunResult of a prepared case from its per-step records."""
+    cfg, model, steps = su.cfg, su.model, su.steps
+    if su.drawing:
+        su.drawing["frames"] = su.frames.record()
+    tt = np.arange(steps + 1) * cfg.solver.time_step
+    forces, heights, uplift = (np.vstack([first, rest]) for first, rest in zip(su.start, (forces, heights, uplift)))
+    up = uplift + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
+    strips = [StripSeries(name, s.name, s.x_offset, forces[:, k], heights[:, k]) for k, (name, s) in enumerate(su.series)]
+    return su.scaffold.result(tt, strips, up, su.wall, steps, su.integrator.iterations, {},
+                              {"coordinates": model.size, "bandwidth": su.integrator.lu.bandwidth, "kernel": kernel},
+                              drawing=su.drawing)
+
+
+def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None,
+        kernel: str = "compiled") -> RunResult:
+    """Run one simulation with the fast solver (no Exudyn solution file: with ``output:
+    solution_file`` on, the node heights are recorded every write period for pictures instead).
+    ``kernel``: ``compiled`` (numba, fast_kernel) or ``numpy`` (the reference)."""
+    su = prepare_case(cfg, scaffold, static)
+    integrator, model, contacts = su.integrator, su.model, su.contacts
     t0 = _time.perf_counter()
     k = load_kernel(integrator, model, contacts) if kernel == "compiled" else None
-    t_load = _time.perf_counter() - t0
+    su.wall["kernel_load"] = _time.perf_counter() - t0
     t0 = _time.perf_counter()
     if kernel == "compiled":
-        forces, heights, uplift = _step_compiled(integrator, model, contacts, steps, scaffold, frames, k)
+        out = _step_compiled(integrator, model, contacts, su.steps, scaffold, su.frames, k)
     else:
-        forces, heights, uplift = _step_numpy(integrator, model, contacts, steps, scaffold, frames)
-    t_dyn = _time.perf_counter() - t0
-    if drawing:
-        drawing["frames"] = frames.record()
-
-    tt = np.arange(steps + 1) * cfg.solver.time_step
-    forces, heights, uplift = (np.vstack([first, rest]) for first, rest in ((f0, forces), (h0, heights), (up0, uplift)))
-    up = uplift + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
-    strips = [StripSeries(name, s.name, s.x_offset, forces[:, k], heights[:, k]) for k, (name, s) in enumerate(series)]
-    return scaffold.result(tt, strips, up, {"static": t_static, "build": t_build, "kernel_load": t_load,
-                                            "dynamics": t_dyn}, steps,
-                           integrator.iterations, {},
-                           {"coordinates": model.size, "bandwidth": integrator.lu.bandwidth, "kernel": kernel},
-                           drawing=drawing)
+        out = _step_numpy(integrator, model, contacts, su.steps, scaffold, su.frames)
+    su.wall["dynamics"] = _time.perf_counter() - t0
+    return case_result(su, *out, kernel)

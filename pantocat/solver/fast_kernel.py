@@ -10,9 +10,13 @@ step), with these data layouts:
   recurrences of one fused multiply-add each per unknown (``factor_rows``); with kd = 8 (the two-wire
   lines; smaller bands are padded to it) the last kd values are kept in registers, since the
   recurrences are latency-bound, not flop-bound;
-- K and D as full bands by rows, ``BK[i, kd + m] = K[i, i + m]``, multiplied with q*, v* held in
-  arrays padded by kd zeros at each end (``qp``, ``vp``; q*, v* are views into them): one
-  contiguous dot product per row, no index check (``band_rows``);
+- K and D (symmetric) by the diagonals of their upper triangles, ``G[m, 8 + i] = K[i, i + m]``,
+  ``G[9 + m, 8 + i] = D[i, i + m]`` (``half_band``, half-bandwidth <= 8: 9 diagonals each instead of
+  a full band's 17, so the step reads half the bytes, which is its cost once the bands leave the L2
+  cache on long lines), multiplied with q*, v* held in arrays padded by 8 zeros at each end (``qp``,
+  ``vp``; q*, v* are views into them): all 34 terms of a row in one expression, which LLVM
+  vectorises across rows (``sym_products8``). Wider bands: full bands by rows, one dot product per
+  row (``band_rows``, ``band_products``);
 - per contact its five coordinates (strip, then the CW element's y0, y0', y1, y1'), their columns
   of S^-1 (kept while the strip stays in the element, the shared node's columns carried over to
   the next element by relabelling rows, ``slot``), per dropper S^-1 (e_top - e_bottom), solved when
@@ -158,6 +162,61 @@ def band_products(BK, BD, qp, vp, y):
         for t in range(w):
             s += BK[i, t] * qp[i + t] + BD[i, t] * vp[i + t]
         y[i] += s
+
+
+def half_band(K, D) -> np.ndarray:
+    """G[m, 8 + i] = K[i, i + m], G[9 + m, 8 + i] = D[i, i + m], m = 0..8, of symmetric K, D of
+    half-bandwidth <= 8 (upper triangles; K and D equal their transposes to round-off, and S's
+    factor is built from the same upper triangles); 8 zero columns in front, so that the lower
+    triangle's G[m, 8 + i - m] reads 0 above the first row."""
+    N = K.shape[0]
+    G = np.zeros((2 * (KD_FIXED + 1), N + KD_FIXED))
+    for base, A in ((0, K), (KD_FIXED + 1, D)):
+        P = A.tocoo()
+        up = P.col >= P.row
+        m = P.col[up] - P.row[up]
+        if m.size and m.max() > KD_FIXED:
+            raise ValueError(f"half_band: half-bandwidth {m.max()} > {KD_FIXED}")
+        np.add.at(G, (base + m, KD_FIXED + P.row[up]), P.data[up])
+    return G
+
+
+@njit(cache=True, fastmath=True)
+def _sym_rows(G, qp, vp, y, i0, i1):
+    """Rows i0 .. i1 - 1 of sym_products8."""
+    # through uint32: LLVM then knows every index below is >= 0, so it emits no negative-index
+    # wraparound select and vectorises the loop (it cannot tell from i0 >= 0 alone)
+    for i in range(np.int64(np.uint32(i0)), np.int64(np.uint32(i1))):
+        r = i + 8
+        y[i] += (G[0, r] * qp[r] + G[1, r] * qp[r + 1] + G[2, r] * qp[r + 2] + G[3, r] * qp[r + 3]
+                 + G[4, r] * qp[r + 4] + G[5, r] * qp[r + 5] + G[6, r] * qp[r + 6] + G[7, r] * qp[r + 7]
+                 + G[8, r] * qp[r + 8]
+                 + G[1, r - 1] * qp[r - 1] + G[2, r - 2] * qp[r - 2] + G[3, r - 3] * qp[r - 3]
+                 + G[4, r - 4] * qp[r - 4] + G[5, r - 5] * qp[r - 5] + G[6, r - 6] * qp[r - 6]
+                 + G[7, r - 7] * qp[r - 7] + G[8, r - 8] * qp[r - 8]
+                 + G[9, r] * vp[r] + G[10, r] * vp[r + 1] + G[11, r] * vp[r + 2] + G[12, r] * vp[r + 3]
+                 + G[13, r] * vp[r + 4] + G[14, r] * vp[r + 5] + G[15, r] * vp[r + 6] + G[16, r] * vp[r + 7]
+                 + G[17, r] * vp[r + 8]
+                 + G[10, r - 1] * vp[r - 1] + G[11, r - 2] * vp[r - 2] + G[12, r - 3] * vp[r - 3]
+                 + G[13, r - 4] * vp[r - 4] + G[14, r - 5] * vp[r - 5] + G[15, r - 6] * vp[r - 6]
+                 + G[16, r - 7] * vp[r - 7] + G[17, r - 8] * vp[r - 8])
+
+
+@njit(cache=True)
+def sym_products8(G, qp, vp, y):
+    """y += K q + D v from ``half_band``'s G, q and v padded by 8 zeros each side: row i's 17 terms
+    of each matrix, the lower triangle's read from the upper one's diagonals (G[m, r - m]); one
+    expression per row, vectorised across rows (fastmath: summed in any order)."""
+    _sym_rows(G, qp, vp, y, 0, y.shape[0])
+
+
+@njit(cache=True)
+def products(band, qp, vp, y):
+    """y += K q + D v with the band's storage: ``half_band`` (band[3] empty) or full rows."""
+    if band[3].shape[0] == 0:
+        sym_products8(band[2], qp, vp, y)
+    else:
+        band_products(band[2], band[3], qp, vp, y)
 
 
 @njit(cache=True)
@@ -400,20 +459,26 @@ def low_rank_correction(x, xt, idx, val, kd, src, cs, ds):
 
 
 @njit(cache=True)
-def predict(p, vec, band, f0, c):
-    """q*, v*, a* from t_n; c = K q* + D v* - f (q*, v*: views into the padded vec[7], vec[8])."""
+def predict_vectors(p, vec, f0, c):
+    """q*, v*, a* from t_n (one branch-free pass; Newmark: s_a = 0); c = -f, the products to come."""
     q, v, a, acc, qs, vs, a_star = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]
     h, am, af, gamma = p[P_H], p[P_AM], p[P_AF], p[P_GAMMA]
     c1, c2 = p[P_C1], p[P_C2]
     s_acc, s_a = af / (1 - am), am / (1 - am)
     hg, h1g = h * gamma, h * (1 - gamma)
-    for i in range(q.shape[0]):  # one branch-free pass (Newmark: s_a = 0)
+    for i in range(q.shape[0]):
         ast = acc[i] * s_acc - s_a * a[i]
         a_star[i] = ast
         qs[i] = a[i] * c1 + q[i] + h * v[i] + c2 * ast
         vs[i] = a[i] * h1g + v[i] + hg * ast
         c[i] = -f0[i]
-    band_products(band[2], band[3], vec[7], vec[8], c)
+
+
+@njit(cache=True)
+def predict(p, vec, band, f0, c):
+    """q*, v*, a* from t_n; c = K q* + D v* - f (q*, v*: views into the padded vec[7], vec[8])."""
+    predict_vectors(p, vec, f0, c)
+    products(band, vec[7], vec[8], c)
 
 
 @njit(cache=True)
@@ -445,20 +510,31 @@ def _nonlinear_residual(f, f_new, idx, g, val, ct, cs, dr, st):
 
 
 @njit(cache=True)
-def newton(p, vec, band, c, ct, cs, dr, ds, st, work):
-    """The accelerations at t_n+1 into vec[3] (acc); returns the number of back-substitutions, or
-    -1 if Newton did not converge. The non-linear force vectors (work[0], work[1]) are zero outside
-    the non-linear elements' coordinates on entry and are left so."""
+def newton_rhs(p, vec, c, ct, cs, dr, ds, st, work):
+    """Newton's start: the non-linear forces f at the predicted accelerations, and the first
+    right-hand side f - c in work[2] (solved with S next: alone, or with other cases' in a batch)."""
+    f, xt, x = work[0], work[2], work[3]
+    x[:] = vec[3]
+    nonlinear(p, vec[4], vec[5], x, ct, cs, dr, ds, st, f)
+    for i in range(x.shape[0]):
+        xt[i] = f[i] - c[i]
+
+
+@njit(cache=True)
+def newton_solved(p, vec, band, c, ct, cs, dr, ds, st, work):
+    """Newton from its first right-hand side solved with S (work[2] = S^-1 (f - c)): the
+    accelerations at t_n+1 into vec[3] (acc); returns the number of back-substitutions, or -1 if
+    Newton did not converge. The non-linear force vectors (work[0], work[1]) are zero outside the
+    non-linear elements' coordinates on entry and are left so."""
     qs, vs = vec[4], vec[5]
     Rp, inv2 = band[0], band[1]
     f, f_new, xt, x = work[0], work[1], work[2], work[3]
     N = x.shape[0]
-    x[:] = vec[3]
-    nonlinear(p, qs, vs, x, ct, cs, dr, ds, st, f)
     for it in range(MAX_NEWTON):
-        for i in range(N):
-            xt[i] = f[i] - c[i]
-        band_solve(Rp, inv2, xt)
+        if it > 0:
+            for i in range(N):
+                xt[i] = f[i] - c[i]
+            band_solve(Rp, inv2, xt)
         idx, val, kd, src = _terms(p, cs, dr, ds, Rp, inv2)
         g = low_rank_correction(x, xt, idx, val, kd, src, cs, ds)
         x, xt = xt, x  # the new iterate; the old one's buffer is free
@@ -474,12 +550,19 @@ def newton(p, vec, band, c, ct, cs, dr, ds, st, work):
 
 
 @njit(cache=True)
-def _update(p, q, v, a, acc, qs, vs, a_star):
-    """The state at t_n+1 from its accelerations; False if they are no longer finite (summed in four
-    independent partial sums: one sum would be a chain of dependent additions as long as the line)."""
-    ca, bq, gv = p[P_CA], p[P_BQ], p[P_GV]
+def newton(p, vec, band, c, ct, cs, dr, ds, st, work):
+    """The accelerations at t_n+1 into vec[3] (acc): ``newton_rhs``, the solve, ``newton_solved``."""
+    newton_rhs(p, vec, c, ct, cs, dr, ds, st, work)
+    band_solve(band[0], band[1], work[2])
+    return newton_solved(p, vec, band, c, ct, cs, dr, ds, st, work)
+
+
+@njit(cache=True)
+def _finite(acc):
+    """False if the accelerations are no longer finite (summed in four independent partial sums:
+    one sum would be a chain of dependent additions as long as the line)."""
     s0 = s1 = s2 = s3 = 0.0
-    N = q.shape[0]
+    N = acc.shape[0]
     for i in range(0, N - 3, 4):
         s0 += acc[i]
         s1 += acc[i + 1]
@@ -487,12 +570,43 @@ def _update(p, q, v, a, acc, qs, vs, a_star):
         s3 += acc[i + 3]
     for i in range(N - N % 4, N):
         s0 += acc[i]
-    for i in range(N):
+    return np.isfinite(s0 + s1 + s2 + s3)
+
+
+@njit(cache=True)
+def _update(p, q, v, a, acc, qs, vs, a_star):
+    """The state at t_n+1 from its accelerations; False if they are no longer finite."""
+    ca, bq, gv = p[P_CA], p[P_BQ], p[P_GV]
+    for i in range(q.shape[0]):
         x = acc[i]
         a[i] = a_star[i] + ca * x
         q[i] = qs[i] + bq * x
         v[i] = vs[i] + gv * x
-    return np.isfinite(s0 + s1 + s2 + s3)
+    return _finite(acc)
+
+
+@njit(cache=True)
+def _update_predict(p, vec, f0, c):
+    """_update, then predict_vectors for the next step, in one pass: the state just written is
+    not read back from memory (the same operations in the same order: the same result to the bit)."""
+    q, v, a, acc, qs, vs, a_star = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]
+    ca, bq, gv = p[P_CA], p[P_BQ], p[P_GV]
+    h, am, af, gamma = p[P_H], p[P_AM], p[P_AF], p[P_GAMMA]
+    c1, c2 = p[P_C1], p[P_C2]
+    s_acc, s_a = af / (1 - am), am / (1 - am)
+    hg, h1g = h * gamma, h * (1 - gamma)
+    for i in range(q.shape[0]):
+        x = acc[i]
+        ai = a_star[i] + ca * x
+        qi = qs[i] + bq * x
+        vi = vs[i] + gv * x
+        a[i], q[i], v[i] = ai, qi, vi
+        ast = x * s_acc - s_a * ai
+        a_star[i] = ast
+        qs[i] = ai * c1 + qi + h * vi + c2 * ast
+        vs[i] = ai * h1g + vi + hg * ast
+        c[i] = -f0[i]
+    return _finite(acc)
 
 
 @njit(cache=True)
@@ -508,12 +622,16 @@ def run_steps(first, count, p, vec, band, f0, ct, cw, cs, dr, ds, st, up_dofs, w
     for k in range(count):
         t = (first + k) * p[P_H]
         place(t, ct, cw, cs, Rp, inv2)
-        predict(p, vec, band, f0, c)
+        if k == 0:  # later steps' predictors ran fused with the update before them
+            predict_vectors(p, vec, f0, c)
+        products(band, vec[7], vec[8], c)
         n = newton(p, vec, band, c, ct, cs, dr, ds, st, work)
         if n < 0:
             return NEWTON_FAILED, k, solves
         solves += n
-        if not _update(p, q, v, a, acc, qs, vs, a_star):
+        # the last step of a call updates only: callers may read or change the state in between
+        finite = _update_predict(p, vec, f0, c) if k + 1 < count else _update(p, q, v, a, acc, qs, vs, a_star)
+        if not finite:
             return NOT_FINITE, k, solves
         for j in range(strip.shape[0]):
             rec[0][k, j] = cs[6][j]
@@ -521,3 +639,132 @@ def run_steps(first, count, p, vec, band, f0, ct, cw, cs, dr, ds, st, up_dofs, w
         for j in range(up_dofs.shape[0]):
             rec[2][k, j] = q[up_dofs[j]]
     return OK, count, solves
+
+
+# -- several cases with the same S in lock-step (fast.run_batch) -----------------------------------
+
+BLOCK = 512  # rows of the half bands (74 kB) kept in cache while every case's products use them
+
+
+@njit(cache=True)
+def products_many(band, QP, VP, C, live):
+    """C[c] += K QP[c] + D VP[c] for the cases c in ``live``, the bands read once for all of them
+    (block by block)."""
+    N = C.shape[1]
+    if band[3].shape[0] != 0:
+        for c in live:
+            band_products(band[2], band[3], QP[c], VP[c], C[c])
+        return
+    for i0 in range(0, N, BLOCK):
+        i1 = min(i0 + BLOCK, N)
+        for c in live:
+            _sym_rows(band[2], QP[c], VP[c], C[c], i0, i1)
+
+
+@njit(cache=True)
+def solve_many(Rp, inv2, X, Z):
+    """Solve S y = x for L right-hand sides at once (kd = 8): X, Z flat (N + 16) x L, row-major,
+    column t of row 8 + i at X[(8 + i) L + t], so that the per-row work of all the columns is one
+    vector operation: a single column's solve is bound by its scalar multiply-adds, not by the
+    recurrence's latency (_solve8 already overlaps the off-chain products), so SIMD lanes are what
+    can gain. Per column these are the very operations of _solve8 in the same order (the same
+    result to the bit). X's first and last 8 rows and Z's first 8 are zero (Z: the forward pass's
+    unscaled values). Unsigned indices: numba then emits no negative-index wraparound, and LLVM
+    vectorises the lane loop (L at run time; with a constant L it unrolls it and leaves it scalar)."""
+    N = inv2.shape[0]
+    L = np.uint64(X.shape[0] // (N + 16))
+    L2, L3, L4, L5 = np.uint64(2) * L, np.uint64(3) * L, np.uint64(4) * L, np.uint64(5) * L
+    L6, L7, L8 = np.uint64(6) * L, np.uint64(7) * L, np.uint64(8) * L
+    for j in range(N):  # (I + V^T) z = b; y = z / d^2
+        r = j + 8
+        r8, r7, r6, r5 = Rp[r - 8, 8], Rp[r - 7, 7], Rp[r - 6, 6], Rp[r - 5, 5]
+        r4, r3, r2, r1 = Rp[r - 4, 4], Rp[r - 3, 3], Rp[r - 2, 2], Rp[r - 1, 1]
+        w = inv2[j]
+        o = np.uint64(j) * L
+        for t in range(L):
+            s = X[o + L8 + t] - (r8 * Z[o + t] + r7 * Z[o + L + t] + r6 * Z[o + L2 + t] + r5 * Z[o + L3 + t]
+                                 + r4 * Z[o + L4 + t] + r3 * Z[o + L5 + t] + r2 * Z[o + L6 + t])
+            s -= r1 * Z[o + L7 + t]
+            Z[o + L8 + t] = s
+            X[o + L8 + t] = s * w
+    for i in range(N - 1, -1, -1):  # (I + V) x = y
+        r = i + 8
+        r8, r7, r6, r5 = Rp[r, 8], Rp[r, 7], Rp[r, 6], Rp[r, 5]
+        r4, r3, r2, r1 = Rp[r, 4], Rp[r, 3], Rp[r, 2], Rp[r, 1]
+        o = np.uint64(r) * L
+        for t in range(L):
+            s = X[o + t] - (r8 * X[o + L8 + t] + r7 * X[o + L7 + t] + r6 * X[o + L6 + t] + r5 * X[o + L5 + t]
+                            + r4 * X[o + L4 + t] + r3 * X[o + L3 + t] + r2 * X[o + L2 + t])
+            s -= r1 * X[o + L + t]
+            X[o + t] = s
+
+
+@njit(cache=True)
+def _record(step, vec, cs, ct, up_dofs, rec):
+    q, strip, ref_s = vec[0], ct[0], ct[3]
+    for j in range(strip.shape[0]):
+        rec[0][step - 1, j] = cs[6][j]
+        rec[1][step - 1, j] = ref_s[j] + q[strip[j]]
+    for j in range(up_dofs.shape[0]):
+        rec[2][step - 1, j] = q[up_dofs[j]]
+
+
+@njit(cache=True)
+def run_batch_steps(first, count, band, cases, last, status, done, solves, shared):
+    """Steps first .. first + count - 1 of every case c of the batch still running (status OK,
+    step <= last[c]), in lock-step: per step each case's placement and predictor, the K and D
+    products of all at once, each one's Newton start, the first back-substitution of all at once
+    (``solve_many``), then each one's Newton (a case needing another iteration solves alone), update
+    and records (rec[.][step - 1]). ``cases[c]``: (p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work,
+    rec) with vec[7], vec[8] and work[4] rows of shared = (QP, VP, C, X, Z), X and Z (N + 16, k)
+    zero-padded for ``solve_many``. A failed case stops (status, done = its last good step); the
+    others go on."""
+    QP, VP, C, X, Z = shared
+    Rp, inv2 = band[0], band[1]
+    N = C.shape[1]
+    k = len(cases)
+    rows = np.empty(k, np.int64)
+    for step in range(first, first + count):
+        n = 0
+        for c in range(k):
+            if status[c] == OK and step <= last[c]:
+                rows[n] = c
+                n += 1
+        if n == 0:
+            return
+        live = rows[:n]
+        for c in live:
+            p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work, rec = cases[c]
+            place(step * p[P_H], ct, cw, cs, Rp, inv2)
+            predict_vectors(p, vec, f0, work[4])
+        products_many(band, QP, VP, C, live)
+        lanes = n > 1 and Rp.shape[1] == KD_FIXED + 1
+        for t in range(n):
+            p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work, rec = cases[live[t]]
+            newton_rhs(p, vec, work[4], ct, cs, dr, ds, st, work)
+            if lanes:
+                xt = work[2]
+                for i in range(N):  # explicit loops: numba's strided slice assignment is slower
+                    X[8 + i, t] = xt[i]
+            else:
+                band_solve(Rp, inv2, work[2])
+        if lanes:
+            if n < k:
+                X[8:N + 8, n:] = 0.0  # finished cases' lanes: zeros stay zeros (no growth, no denormals)
+            solve_many(Rp, inv2, X.ravel(), Z.ravel())
+            for t in range(n):
+                xt = cases[live[t]][10][2]
+                for i in range(N):
+                    xt[i] = X[8 + i, t]
+        for c in live:
+            p, vec, f0, ct, cw, cs, dr, ds, st, up_dofs, work, rec = cases[c]
+            it = newton_solved(p, vec, band, work[4], ct, cs, dr, ds, st, work)
+            if it < 0:
+                status[c] = NEWTON_FAILED
+                continue
+            solves[c] += it
+            if not _update(p, vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6]):
+                status[c] = NOT_FINITE
+                continue
+            _record(step, vec, cs, ct, up_dofs, rec)
+            done[c] = step
