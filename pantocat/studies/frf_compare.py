@@ -42,13 +42,13 @@ def figure(curves: list[tuple[str, np.ndarray, np.ndarray]]):
     fig, (ax, ph) = plt.subplots(2, 1, figsize=(7.5, 6.0), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
     for label, freq, k in curves:
         ax.loglog(freq, np.abs(k), marker=".", label=label)
-        ph.semilogx(freq, np.degrees(np.angle(k)), marker=".", label=label)
+        ph.semilogx(freq, np.degrees(np.angle(k)) % 360.0, marker=".", label=label)   # 0-360: no wrap at 180
     ax.set_ylabel("|K| = |F / u| at the strips [N/m]")
     ax.set_title("Dynamic stiffness at the strips (strips driven together, 2 mm)", fontsize=10)
     ax.grid(which="both", alpha=0.3)
     ax.legend(fontsize=8)
     ph.set_xlabel("frequency [Hz]")
-    ph.set_ylabel("phase [deg]")
+    ph.set_ylabel("phase [deg, 0-360]")
     ph.grid(which="both", alpha=0.3)
     fig.tight_layout()
     return fig
