@@ -105,7 +105,7 @@ bodies:
       mesh_size: 20 mm
       modes: 8
       damping_ratio: {value: 0.02, provenance: assumed, source: "structural damping of bolted and welded steel or aluminium frames, typically 1-5 %; modal, each elastic mode"}
-      interfaces: [H, SF, SR, BC, E]   # pivot, the two strip seats, the aerodynamic load (BC), levelling rod: H-E is the chord
+      interfaces: [SR, H, E, BC, SF]   # strip seat, pivot, levelling rod, aerodynamic load (BC), strip seat: the chord SR-SF is level, like the rigid bow's frame (the strips slide along its y)
 joints:
   - {name: lower_arm_pivot, type: revolute, bodies: [base, lower_arm], point: A}
   - {name: tie_rod_base, type: revolute, bodies: [base, lower_rod], point: B}

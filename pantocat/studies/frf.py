@@ -19,6 +19,7 @@ import exudyn.itemInterface as eii
 import numpy as np
 
 from ..config.pantograph import LumpedPantograph, PantographModel
+from ..errors import SolverError
 from ..exudyn_settings import quiet_settings
 from ..pantograph import build_pantograph, kind_of, own_system_dimensions
 from ..pantograph.lumped import chain_matrices
@@ -183,7 +184,12 @@ def frf_time_domain(model: PantographModel, frequencies_hz: np.ndarray | None = 
         t_fit0 = drive["ramp"] + max(settle_time, period)
         t_end = t_fit0 + fit_periods * period
         _restart(rig)
-        rig.mbs.SolveDynamic(_rig_settings(t_end, dt))
+        try:
+            rig.mbs.SolveDynamic(_rig_settings(t_end, dt))
+        except exu.SolverError as exc:   # one clear message, not Exudyn's traceback
+            raise SolverError(f"{model.file}: the FRF rig's time integration failed at {fi:g} Hz ({exc}), "
+                              f"{amplitude * 1e3:g} mm drive; check the model's static state (pantocat modes, "
+                              f"static-force) or try fewer modes of its flexible bodies") from None
         data = [rig.mbs.GetSensorStoredData(s) for s in rig.force_sensors]
         t = data[0][:, 0]
         sel = t >= t_fit0 - 1e-12

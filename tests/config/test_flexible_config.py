@@ -146,11 +146,11 @@ def test_partial_and_full_variants_load_with_frame_bodies_of_the_rigid_masses():
         print(f"{b.name}: {b.flexible.shape} {b.mass:.3f} kg (rigid file {rigid.body(b.name).mass:g} kg)")
         assert b.mass == pytest.approx(rigid.body(b.name).mass, rel=0.01)
     bow = full.body("bow").flexible
-    assert bow.shape == "frame" and bow.interfaces == ("H", "SF", "SR", "BC", "E") and len(bow.members) == 4
-    # the local frame is the chord: from the first interface (H) towards the last (E), along +x
+    assert bow.shape == "frame" and bow.interfaces == ("SR", "H", "E", "BC", "SF") and len(bow.members) == 4
+    # the local frame is the chord: from the first interface (SR) towards the last (SF), along +x
     assert bow.interface_points[0] == pytest.approx((0.0, 0.0, 0.0))
-    assert bow.interface_points[-1] == pytest.approx((np.hypot(-0.1371 + 0.3523, 1.6248 - 1.45), 0.0, 0.0))
-    assert np.linalg.norm(np.subtract(bow.interface_points[1], bow.interface_points[2])) == pytest.approx(0.5)
+    assert bow.interface_points[-1] == pytest.approx((0.5, 0.0, 0.0))
+    assert bow.interface_points[1] == pytest.approx((0.25, -0.08, 0.0))   # H, 80 mm below the seats
     arm = full.body("upper_arm").flexible
     assert [m.points for m in arm.members] == [("K", "H"), ("K", "C")]
     assert full.provenance["bodies[1].flexible.material.density"].label == "assumed"
@@ -232,3 +232,12 @@ def test_bad_frame_input_exits_2_from_modes_and_writes_nothing(full_data, tmp_pa
     assert f"{f}: bodies[1].flexible.members[1].points: " in r.stderr and "zero length" in r.stderr
     assert "Traceback" not in r.stderr
     assert not (tmp_path / "o").exists() and not list((tmp_path / "cache").rglob("*.npz"))
+
+
+def test_a_flexible_head_body_needs_a_level_chord(full_data, tmp_path):
+    """The strips slide along the head body's frame y; a flexible body's frame is its chord."""
+    data = copy.deepcopy(full_data)
+    bow = next(b for b in data["bodies"] if b["name"] == "bow")
+    bow["flexible"]["interfaces"] = ["H", "SF", "SR", "BC", "E"]
+    probs = _problems(data, tmp_path)
+    assert any("interfaces: the head body 'bow' is flexible: its chord" in p and "must be level" in p for p in probs), probs
