@@ -97,7 +97,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     from .config.registry import resolve
     from .config.simulation import load_simulation
-    from .post.figure_process import FigureProcess
+    from .post.figure_process import FigureProcess, worth_figure_processes
     from .studies.run import run_to_folder
 
     path = resolve(args.simulation, "study") if args.simulation else _default_study()
@@ -116,8 +116,8 @@ def cmd_run(args: argparse.Namespace) -> int:
             bar.n = min(round(t, 3), bar.total)
             bar.set_postfix_str(f"x = {x:.0f} m", refresh=True)
 
-        # the figures' process imports matplotlib on the other core while this one simulates
-        with FigureProcess() if cfg.output.files != "statistics" else nullcontext() as figures:
+        # the figures' processes import matplotlib on the other core while this one simulates
+        with FigureProcess() if worth_figure_processes(cfg) else nullcontext() as figures:
             summary = run_to_folder(cfg, out, progress, force=args.force, figures=figures)
     print(_run_table(summary))
     if cfg.output.files == "statistics":

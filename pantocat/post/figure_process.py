@@ -22,6 +22,19 @@ import sys
 from pathlib import Path
 
 
+# Below this estimated run time (solver/cost.py) the figures are drawn in-process: the processes'
+# imports (~0.6 s of a core each) then compete with a short run instead of hiding behind it
+# (measured, whole `pantocat run` from outside, median of 5: fast lumped run, estimate 3.3 s, 2.11 s
+# in-process against 2.31 s; multibody on the fast catenary, estimate 9.2 s, 4.64 s against 4.73 s).
+MIN_ESTIMATED_RUN_S = 5.0
+
+
+def worth_figure_processes(cfg) -> bool:
+    """Whether ``pantocat run`` of ``cfg`` draws its figures in second processes."""
+    from ..solver.cost import estimate_cost
+    return cfg.output.files != "statistics" and estimate_cost(cfg).run_time_s >= MIN_ESTIMATED_RUN_S
+
+
 class FigureProcess:
     """The second processes (``count``, one per figure drawn at once); ``submit`` hands them
     the job and returns what to wait on."""
@@ -122,8 +135,10 @@ def _warm_up(plt) -> None:
 
 
 def _serve() -> int:
+    os.nice(10)  # importing beside the run: the simulating process keeps its core (drawing comes after it)
     from . import plots  # noqa: F401  (matplotlib: the import this process exists for)
-    from . import lateral  # noqa: F401
+    from ..solver import result as _result  # noqa: F401  (what unpickling a planar run's result needs;
+    # post.lateral, for the 3D figures, imports the pantograph package: only when a job asks for it)
     _warm_up(plots.plt)
     data = sys.stdin.buffer.read()
     if not data:
