@@ -84,8 +84,14 @@ def test_l_frame_tip_load_deflections_against_beam_theory():
     body = frame({"P0": (0.0, 0.0), "P1": (a, 0.0), "P2": (a, b)}, [["P0", "P1"], ["P1", "P2"]], ["P0", "P2"])
     m = reduced_body.reduced_model(body)
     force = 50.0
-    dx = m.interface_static_displacement(held=0, loaded=1, force=np.array([force, 0.0, 0.0]))[0]
-    dy = m.interface_static_displacement(held=0, loaded=1, force=np.array([0.0, force, 0.0]))[1]
+    # the body's local frame is its chord (P0 -> P2, config/flexible.py): loads and deflections in
+    # the drawing's x and y turned into it and back
+    c, s = body.direction
+    rot = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])   # drawing -> local
+    def deflection(f_draw):
+        return rot.T @ m.interface_static_displacement(held=0, loaded=1, force=rot @ f_draw)
+    dx = deflection(np.array([force, 0.0, 0.0]))[0]
+    dy = deflection(np.array([0.0, force, 0.0]))[1]
     # beam theory with the members flexible up to the corner point; with a rigid junction sphere
     # (flexible only outside its radius) for comparison. The hollow corner itself is locally more
     # flexible than a beam joint (its wall ovalises under the corner moment), which beam theory has not:
