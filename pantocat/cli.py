@@ -3,6 +3,7 @@ export``. User errors exit with code 2."""
 from __future__ import annotations
 
 import argparse
+import gc
 import sys
 from contextlib import contextmanager, nullcontext
 import time
@@ -107,7 +108,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     out = Path(args.out or f"out/{path.stem}")
     print(f"{cfg.name}: {cfg.catenary.name}, {len(cfg.pantographs)} pantograph(s), {cfg.speed * 3.6:.0f} km/h, "
           f"{cfg.travel():.0f} m ({cfg.duration:.2f} s simulated), solver {cfg.solver.mode}", file=sys.stderr)
-    with _progress(0, "simulating") as bar:
+    # the figures' process imports matplotlib on the other core while this one simulates
+    # (forked before the progress bar starts its monitor thread)
+    with FigureProcess() if worth_figure_processes(cfg) else nullcontext() as figures, \
+            _progress(0, "simulating") as bar:
         bar.reset(total=round(cfg.duration, 3))
         bar.unit = "s"
         bar.bar_format = _SIMULATED
@@ -116,9 +120,7 @@ def cmd_run(args: argparse.Namespace) -> int:
             bar.n = min(round(t, 3), bar.total)
             bar.set_postfix_str(f"x = {x:.0f} m", refresh=True)
 
-        # the figures' processes import matplotlib on the other core while this one simulates
-        with FigureProcess() if worth_figure_processes(cfg) else nullcontext() as figures:
-            summary = run_to_folder(cfg, out, progress, force=args.force, figures=figures)
+        summary = run_to_folder(cfg, out, progress, force=args.force, figures=figures)
     print(_run_table(summary))
     if cfg.output.files == "statistics":
         print(f"wrote {out}/summary.json")
@@ -272,9 +274,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
     def progress(i: int, n: int, name: str) -> None:
         print(f"[{i + 1}/{n}] {name} ...", file=sys.stderr, flush=True)
 
+    out = Path(args.out)
+    if args.flexible:
+        return _bench_flexible(args, out, progress)
     result = benchmark(quick=args.quick, progress=progress, solvers=tuple(args.solver or DEFAULT_SOLVERS),
                        only=tuple(args.case) if args.case else None)
-    out = Path(args.out)
     write_json(out / "bench.json", result)
     print(f"{'case':<26} {'spans':>5} {'wall s':>8} {'dyn s':>8} {'sim s':>7} {'RTF':>6} {'RTF dyn':>8} "
           f"{'steps':>6} {'Newton/step':>11} {'peak MiB':>9}")
@@ -289,8 +293,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
         if "error" in c:
             print(f"process {name} failed: {c['error']}")
         else:
-            print(f"process {name}: {c['process_wall_s']:.2f} s for {c['simulated_s']:.2f} s simulated, "
-                  f"RTF {c['process_rtf']:.2f} (timed from outside)")
+            print(f"process {name}: median {c['process_wall_s']:.2f} s of {len(c['process_wall_all_s'])} for "
+                  f"{c['simulated_s']:.2f} s simulated, RTF {c['process_rtf']:.2f} (min {c['process_rtf_min']:.2f}; "
+                  f"timed from outside)")
     for solver, e in result["cost_exponent_5_to_20_spans"].items():
         print(f"{solver}: cost exponent 5 -> 20 spans (dynamics per simulated second): {e:.2f}")
     if result["cost_3d_over_planar"]:
@@ -511,6 +516,29 @@ def _study_commands(sub) -> None:
     hc.set_defaults(func=cmd_head_curve)
 
 
+def _bench_flexible(args: argparse.Namespace, out: Path, progress) -> int:
+    """Issue 12's cost figure alone: fully flexible against rigid, side by side (bench-flexible.json)."""
+    from .post.output import write_json
+    from .studies.benchmark import flexible_figure
+
+    progress(0, 1, "issue 12: fully flexible against rigid multibody pantograph, 3D")
+    result = flexible_figure(quick=args.quick)
+    write_json(out / "bench-flexible.json", result)
+    for kind, runs in result["runs"].items():
+        for r in runs:
+            if "error" in r:
+                print(f"{kind}: failed: {r['error']}")
+            else:
+                print(f"{kind:<9} dynamics {r['dynamics_s']:7.2f} s  CPU {r['cpu_s']:7.2f} s  "
+                      f"Newton/step {r['newton_per_step']:.2f}  mean {r['mean_force_N']:.2f} N  "
+                      f"load {r['load_average']:.1f}")
+    d = result["dynamics_ratio"]
+    print(f"flexible / rigid dynamics, best of each over {result['distance_m']:g} m: {d['value']:.2f}x "
+          f"(target <= {d['target']:g}x); CPU {result['cpu_ratio']:.2f}x")
+    print(f"wrote {out / 'bench-flexible.json'}")
+    return 0
+
+
 def _tool_commands(sub) -> None:
     """bench, frf, static-force, view: performance, pantograph analyses, the viewer."""
     b = sub.add_parser("bench", help="performance benchmark: real-time factor, scaling, memory")
@@ -521,6 +549,9 @@ def _tool_commands(sub) -> None:
                         "and fast_cosim also issue 14's figures (multibody pair, 100-case sweep)")
     b.add_argument("--case", action="append",
                    help="run only this case (repeatable), e.g. --case en50318_300kmh --case en50318_300kmh_3d")
+    b.add_argument("--flexible", action="store_true",
+                   help="only issue 12's cost figure: the fully flexible pantograph's run against the rigid "
+                        "multibody run, 3D, alternately twice each")
     b.set_defaults(func=cmd_bench)
 
     f = sub.add_parser("frf", help="dynamic impedance of a pantograph at its strips (0.5-20 Hz unless asked) "
@@ -602,5 +633,14 @@ def main(argv: list[str] | None = None) -> int:
         return 130
 
 
+def entry() -> None:
+    """The ``pantocat`` command: :func:`main`, then a quick exit. Every object left is frozen out
+    of the garbage collector first: the interpreter's teardown otherwise traverses all of numba's,
+    scipy's, pint's and matplotlib's objects (0.16-0.26 s of every run here, 0.03 s frozen)."""
+    rc = main()
+    gc.freeze()
+    sys.exit(rc)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()

@@ -283,7 +283,21 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
             raise ConfigError([Problem(file, "pantographs", f"pantograph '{pl.name}' starting at {pl.start:g} m "
                                        "would run off the line before the analysis section ends; give "
                                        "'distance' or start it earlier")])
+    _check_section_reached(cfg)
     return cfg
+
+
+def _check_section_reached(cfg: SimulationConfig) -> None:
+    """Every pantograph must pass through the analysis section, or the statistics have no sample
+    (found after the whole run before this check)."""
+    lo, hi = cfg.section()
+    for pl in cfg.pantographs:
+        end = pl.start + cfg.travel()
+        if end <= lo or pl.start >= hi:
+            key = "distance" if cfg.distance is not None else "pantographs"
+            raise ConfigError([Problem(cfg.file, key, f"pantograph '{pl.name}' runs from {pl.start:g} m to {end:g} m "
+                                       f"and never enters the analysis section ({lo:g} m to {hi:g} m); give a "
+                                       "longer 'distance', or an 'analysis: section' it passes through")])
 
 
 def load_simulation(path: str | Path) -> SimulationConfig:

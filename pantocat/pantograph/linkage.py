@@ -49,6 +49,10 @@ class Linkage:
             self.joints.append(ends)
         self.driven = self.index[model.actuation.body]
         self._last = np.column_stack([self.c0, np.zeros(len(self.names))])
+        # the joints as arrays (ends 0 and 1: body index, -1 the base, and local vector) for the
+        # vectorised residual and Jacobian: poses are solved ~500 times per multibody build
+        self._body_of = np.array([[e[0] for e in ends] for ends in self.joints], dtype=int).reshape(-1, 2)
+        self._local_of = np.array([[e[1] for e in ends] for ends in self.joints], dtype=float).reshape(-1, 2, 2)
 
     # -- positions ------------------------------------------------------------------------
     def body_point(self, q: np.ndarray, body: str, p_draw: np.ndarray) -> np.ndarray:
@@ -63,24 +67,33 @@ class Linkage:
             return local
         return q[i, :2] + _rot(q[i, 2]) @ local
 
+    def _joint_ends(self, q):
+        """Per joint and end: the end's position, and the derivatives of its x and y by its body's rotation."""
+        qe = np.vstack([q, np.zeros(3)])   # row -1: the base, at rest in the drawing pose
+        b, loc = self._body_of, self._local_of
+        c, s = np.cos(qe[b, 2]), np.sin(qe[b, 2])
+        lx, ly = loc[..., 0], loc[..., 1]
+        pos = qe[b, :2] + np.stack([c * lx - s * ly, s * lx + c * ly], axis=-1)
+        return pos, np.stack([-s * lx - c * ly, c * lx - s * ly], axis=-1)
+
     def _residual(self, q, phi):
-        r = [q[self.driven, 2] - phi]
-        for (i0, l0), (i1, l1) in self.joints:
-            r.extend(self._end(q, i0, l0) - self._end(q, i1, l1))
-        return np.array(r)
+        pos, _ = self._joint_ends(q)
+        return np.concatenate([[q[self.driven, 2] - phi], (pos[:, 0] - pos[:, 1]).ravel()])
 
     def _jacobian(self, q):
-        n = len(self.names)
-        jac = np.zeros((1 + 2 * len(self.joints), 3 * n))
+        n, nj = len(self.names), len(self.joints)
+        jac = np.zeros((1 + 2 * nj, 3 * n))
         jac[0, 3 * self.driven + 2] = 1.0
-        for k, ((i0, l0), (i1, l1)) in enumerate(self.joints):
-            row = 1 + 2 * k
-            for i, l, sign in ((i0, l0, 1.0), (i1, l1, -1.0)):
-                if i < 0:
-                    continue
-                c, s = np.cos(q[i, 2]), np.sin(q[i, 2])
-                jac[row:row + 2, 3 * i:3 * i + 2] += sign * np.eye(2)
-                jac[row:row + 2, 3 * i + 2] += sign * np.array([-s * l[0] - c * l[1], c * l[0] - s * l[1]])
+        _, drot = self._joint_ends(q)
+        rows = 1 + 2 * np.arange(nj)
+        for end, sign in ((0, 1.0), (1, -1.0)):
+            body = self._body_of[:, end]
+            on = body >= 0
+            r, col = rows[on], 3 * body[on]
+            np.add.at(jac, (r, col), sign)
+            np.add.at(jac, (r + 1, col + 1), sign)
+            np.add.at(jac, (r, col + 2), sign * drot[on, end, 0])
+            np.add.at(jac, (r + 1, col + 2), sign * drot[on, end, 1])
         return jac
 
     def pose(self, phi: float, guess: np.ndarray | None = None) -> Pose:
@@ -90,7 +103,10 @@ class Linkage:
             r = self._residual(q, phi)
             if np.max(np.abs(r)) < 1e-12:
                 break
-            dq = np.linalg.lstsq(self._jacobian(q), -r, rcond=None)[0]
+            jac = self._jacobian(q)
+            # square for a one-degree-of-freedom linkage (one input, two equations per pin): an
+            # LU solve, 5x cheaper than the least-squares one kept for redundant joint sets
+            dq = np.linalg.solve(jac, -r) if jac.shape[0] == jac.shape[1] else np.linalg.lstsq(jac, -r, rcond=None)[0]
             q += dq.reshape(q.shape)
         else:
             raise ValueError(f"linkage does not close at phi = {phi:.4f} rad (residual {np.max(np.abs(r)):.2e} m)")

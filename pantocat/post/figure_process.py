@@ -1,76 +1,71 @@
-"""A run's PNG figures drawn in a second Python process, so that importing matplotlib (0.5-1 s)
-and drawing run beside the simulation on the machine's other core instead of after it.
+"""A run's PNG figures drawn in a second process, so that importing matplotlib (0.3-0.5 s) runs
+beside the simulation on the machine's other core instead of after it, and the drawing beside the
+rest of the files.
 
-``pantocat run`` starts the process before it simulates (:class:`FigureProcess`); the process
-imports matplotlib and the plot code, then waits for one job on its stdin: the run's result (its
-pictures' frames left out), its summary and the figures' paths. The run waits for the figures
-before it writes the report (which embeds them) and ``summary.json``, so a folder is complete when
-the command returns, exactly as when the figures are drawn in-process. If the process fails for
-any reason the figures are drawn in-process, so a real error in the plot code is raised there.
+``pantocat run`` forks the process before it simulates (:class:`FigureProcess`): a fork, not a new
+interpreter, so it starts with pantocat and numpy already imported and costs a few milliseconds.
+It imports matplotlib and the plot code, draws a small warm-up figure, then waits for one job on
+its pipe: the run's result (its pictures' frames left out), its summary and the figures' paths.
+The run waits for the figures before it writes the report (which embeds them) and
+``summary.json``, so a folder is complete when the command returns, exactly as when the figures
+are drawn in-process. If the process fails for any reason the figures are drawn in-process, so a
+real error in the plot code is raised there. Where the platform cannot fork, they are drawn here.
 
 Studies do not use it: their warm workers import matplotlib once for all their cases.
-The job travels as a pickle between two processes of the same run; nothing user-written is
-unpickled (``python -m pantocat.post.figure_process`` reads only its parent's pipe).
 """
 from __future__ import annotations
 
 import dataclasses
+import multiprocessing as mp
 import os
-import pickle
-import subprocess
-import sys
 from pathlib import Path
 
 
-# Below this estimated run time (solver/cost.py) the figures are drawn in-process: the processes'
-# imports (~0.6 s of a core each) then compete with a short run instead of hiding behind it
-# (measured, whole `pantocat run` from outside, median of 5: fast lumped run, estimate 3.3 s, 2.11 s
-# in-process against 2.31 s; multibody on the fast catenary, estimate 9.2 s, 4.64 s against 4.73 s).
-MIN_ESTIMATED_RUN_S = 5.0
-
-
 def worth_figure_processes(cfg) -> bool:
-    """Whether ``pantocat run`` of ``cfg`` draws its figures in second processes."""
-    from ..solver.cost import estimate_cost
-    return cfg.output.files != "statistics" and estimate_cost(cfg).run_time_s >= MIN_ESTIMATED_RUN_S
+    """Whether ``pantocat run`` of ``cfg`` draws its figures in a second process: whenever it
+    writes them (the fork is cheap; measured in docs/performance.md)."""
+    return cfg.output.files != "statistics"
 
 
 class FigureProcess:
-    """The second processes (``count``, one per figure drawn at once); ``submit`` hands them
-    the job and returns what to wait on."""
+    """The second processes (``count``, each drawing its share of the figures: two draw a run's two
+    planar figures at once, measured faster than one on the lumped and the multibody fast runs);
+    ``submit`` hands them the job and returns what to wait on."""
 
     def __init__(self, count: int = 2) -> None:
-        self._procs: list[subprocess.Popen] = []
+        self._procs: list[tuple[mp.Process, object]] = []
+        if "fork" not in mp.get_all_start_methods():
+            return
+        ctx = mp.get_context("fork")
         for _ in range(count):
+            mine, theirs = ctx.Pipe()
+            proc = ctx.Process(target=_serve, args=(theirs,), daemon=True)
             try:
-                self._procs.append(subprocess.Popen(
-                    [sys.executable, "-m", "pantocat.post.figure_process"], stdin=subprocess.PIPE,
-                    stdout=subprocess.PIPE, stderr=subprocess.DEVNULL))
+                proc.start()
             except OSError:
                 break
+            theirs.close()
+            self._procs.append((proc, mine))
 
     def submit(self, names: list[str], result, summary: dict, out: Path) -> "_Pending":
         """Send the figures ``names`` into ``out``, shared out between the processes."""
         procs, self._procs = self._procs, []
         light = dataclasses.replace(result, drawing=None)  # the frames are not drawn here: not sent
         jobs = []
-        for i, proc in enumerate(procs):
+        for i, (proc, conn) in enumerate(procs):
             job = (list(names[i::len(procs)]), light, summary, str(out))
             try:
-                proc.stdin.write(pickle.dumps(job, protocol=pickle.HIGHEST_PROTOCOL) if job[0] else b"")
-                proc.stdin.close()
-            except OSError:
-                proc.kill()
-                proc.wait()
-                proc = None
-            jobs.append((proc, job))
-        return _Pending(jobs or [(None, (list(names), light, summary, str(out)))])
+                conn.send(job)
+            except (OSError, ValueError):
+                _stop(proc, conn)
+                proc = conn = None
+            jobs.append((proc, conn, job))
+        return _Pending(jobs or [(None, None, (list(names), light, summary, str(out)))])
 
     def close(self) -> None:
-        """Stop unused processes (a run that failed)."""
-        for proc in self._procs:
-            proc.kill()
-            proc.wait()
+        """Stop unused processes (a run that failed, or wrote statistics only)."""
+        for proc, conn in self._procs:
+            _stop(proc, conn)
         self._procs = []
 
     def __enter__(self) -> "FigureProcess":
@@ -80,20 +75,28 @@ class FigureProcess:
         self.close()
 
 
+def _stop(proc: mp.Process, conn) -> None:
+    conn.close()
+    proc.kill()
+    proc.join()
+
+
 class _Pending:
-    def __init__(self, jobs: list[tuple[subprocess.Popen | None, tuple]]) -> None:
+    def __init__(self, jobs: list[tuple]) -> None:
         self.jobs = jobs
 
     def wait(self) -> list[Path]:
         """The figures' paths, drawn by the processes, or here where one failed."""
         files = []
-        for proc, (names, result, summary, out) in self.jobs:
+        for proc, conn, (names, result, summary, out) in self.jobs:
             if proc is not None:
-                # EOF when the process has drawn them (it closes its end before its interpreter's
-                # teardown, 0.1-0.5 s, which is not waited for); communicate() would flush the closed stdin
-                stdout = proc.stdout.read()
-                proc.stdout.close()
-                if stdout.decode().split() == names:
+                try:
+                    drawn = conn.recv()
+                except (EOFError, OSError):
+                    drawn = None
+                conn.close()
+                proc.join()
+                if drawn == names:
                     files += [Path(out) / n for n in names]
                     continue
             files += draw_figures(names, result, summary, Path(out))
@@ -134,22 +137,18 @@ def _warm_up(plt) -> None:
     plt.close(fig)
 
 
-def _serve() -> int:
-    os.nice(10)  # importing beside the run: the simulating process keeps its core (drawing comes after it)
-    from . import plots  # noqa: F401  (matplotlib: the import this process exists for)
-    from ..solver import result as _result  # noqa: F401  (what unpickling a planar run's result needs;
-    # post.lateral, for the 3D figures, imports the pantograph package: only when a job asks for it)
+def _serve(conn) -> None:
+    """The forked process: import the plot code beside the run, then draw the job it is sent."""
+    os.nice(10)  # importing beside the run: the simulating process keeps its core
+    from . import plots
     _warm_up(plots.plt)
-    data = sys.stdin.buffer.read()
-    if not data:
-        return 0  # the run needed no figures
-    names, result, summary, out = pickle.loads(data)
-    draw_figures(names, result, summary, Path(out))
-    sys.stdout.write(" ".join(names) + "\n")
-    sys.stdout.flush()
-    os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # the parent reads EOF now
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(_serve())
+    try:
+        names, result, summary, out = conn.recv()
+    except EOFError:
+        return  # the run needed no figures
+    try:
+        draw_figures(names, result, summary, Path(out))
+        conn.send(names)
+    except Exception:  # noqa: BLE001  the run draws them again itself, and raises the real error there
+        pass
+    conn.close()

@@ -79,19 +79,29 @@ PROCESS_STUDIES = {"monolithic": "en50318-300kmh", "fast": "en50318-300kmh-fast"
                    "fast_cosim": "en50318-300kmh-multibody-fast"}  # fast_cosim: the multibody pantograph
 
 
-def time_process(study: str, statistics_only: bool = False) -> dict:
-    """Wall time of the whole ``pantocat run STUDY`` process, timed from outside: interpreter start,
-    imports, statics, dynamics, statistics, files (``statistics_only``: summary.json only)."""
+PROCESS_REPEATS = 5  # each whole process is timed this often: a shared machine's single timings spread by 2x
+
+
+def time_process(study: str, statistics_only: bool = False, repeats: int = PROCESS_REPEATS) -> dict:
+    """Wall time of the whole ``pantocat run STUDY`` process, timed from outside ``repeats`` times:
+    interpreter start, imports, statics, dynamics, statistics, files (``statistics_only``:
+    summary.json only). The median is the figure; min and max beside it."""
     cfg = load_simulation(KINDS["study"] / f"{study}.yaml")
-    with tempfile.TemporaryDirectory(prefix="pantocat-bench-") as tmp:
-        cmd = [sys.executable, "-m", "pantocat", "run", study, "--out", tmp] + (["--statistics-only"] if statistics_only else [])
-        run = _timed(cmd)
-        if "error" in run:
-            return {"study": study, **run}
-        mean = json.loads((Path(tmp) / "summary.json").read_text())["pantographs"][0]["stats"]["mean_N"]
-    return {"study": study, "statistics_only": statistics_only, "process_wall_s": run["wall_s"],
-            "process_cpu_s": run["cpu_s"], "load_average": run["load_average"], "simulated_s": cfg.duration,
-            "process_rtf": run["wall_s"] / cfg.duration, "mean_force_N": mean}
+    walls, cpus, loads = [], [], []
+    for _ in range(repeats):
+        with tempfile.TemporaryDirectory(prefix="pantocat-bench-") as tmp:
+            cmd = [sys.executable, "-m", "pantocat", "run", study, "--out", tmp] + (["--statistics-only"] if statistics_only else [])
+            run = _timed(cmd)
+            if "error" in run:
+                return {"study": study, **run}
+            mean = json.loads((Path(tmp) / "summary.json").read_text())["pantographs"][0]["stats"]["mean_N"]
+        walls.append(run["wall_s"])
+        cpus.append(run["cpu_s"])
+        loads.append(run["load_average"])
+    wall = float(np.median(walls))
+    return {"study": study, "statistics_only": statistics_only, "process_wall_s": wall, "process_wall_all_s": walls,
+            "process_cpu_s": float(np.median(cpus)), "load_average": max(loads), "simulated_s": cfg.duration,
+            "process_rtf": wall / cfg.duration, "process_rtf_min": min(walls) / cfg.duration, "mean_force_N": mean}
 
 
 def _timed(cmd: list[str]) -> dict:
@@ -224,6 +234,31 @@ def multibody_figure(quick: bool = False) -> dict:
         out["within_limits"] = all(abs(out["rel_diff"][k]) <= lim for k, lim in MULTIBODY_LIMITS.items())
         out["dynamics_speed_up"] = runs["monolithic"]["dynamics_s"] / runs["fast_cosim"]["dynamics_s"]
     return out
+
+
+# issue 12: the fully flexible pantograph against the rigid multibody one, same 3D line and files
+FLEXIBLE_STUDIES = {"rigid": "en50318-300kmh-multibody-3d", "flexible": "en50318-300kmh-multibody-flexible-full-3d"}
+FLEXIBLE_COST_LIMIT = 1.5
+
+
+def flexible_figure(quick: bool = False, repeats: int = 2) -> dict:
+    """Issue 12's cost figure: the dynamics of the fully flexible pantograph's run against the rigid
+    multibody run over the first 60 m of the EN line in 3D (10 m with ``quick``), each in its own
+    process, alternately ``repeats`` times (a neighbour's load shifts in minutes): the best of each."""
+    distance, section = (10.0, (12.0, 20.0)) if quick else (60.0, (20.0, 70.0))
+    runs: dict[str, list[dict]] = {k: [] for k in FLEXIBLE_STUDIES}
+    for _ in range(repeats):
+        for kind, study in FLEXIBLE_STUDIES.items():
+            cfg = load_simulation(KINDS["study"] / f"{study}.yaml")
+            cfg = replace(cfg, output=replace(cfg.output, solution_file=False), distance=distance,
+                          analysis=replace(cfg.analysis, section=section))
+            runs[kind].append(run_case(cfg))
+    best = {k: min((r.get("dynamics_s", np.inf) for r in rs), default=np.inf) for k, rs in runs.items()}
+    cpu = {k: min((r.get("cpu_s", np.inf) for r in rs), default=np.inf) for k, rs in runs.items()}
+    ratio = best["flexible"] / best["rigid"]
+    return {"runs": runs, "distance_m": distance, "best_dynamics_s": best, "best_cpu_s": cpu,
+            "dynamics_ratio": {"value": ratio, "target": FLEXIBLE_COST_LIMIT},
+            "cpu_ratio": cpu["flexible"] / cpu["rigid"]}
 
 
 SWEEP_BATCHES = (1, 4)  # issue 14: cases stepped together or not, measured alternately in one bench

@@ -41,6 +41,8 @@ def sim(tmp_path, **changes) -> str:
     ({"solver.mode": "cosim", "solver.wire_model": "tensioned_beam"},
      "solver.wire_model: mode 'cosim' integrates the ancf wires; use mode 'monolithic' or 'fast' or 'fast_cosim' for "
      "'tensioned_beam'"),
+    ({"distance": "60 m"}, "distance: pantograph 'pantograph' runs from 10 m to 70 m and never enters the analysis "
+     "section (240 m to 360 m)"),
     ({"solver.wire_model": "string"}, "solver.wire_model: got 'string'; allowed values: ancf, tensioned_beam"),
 ])
 def test_bad_simulation_input(tmp_path, changes, expected):
@@ -59,6 +61,7 @@ def test_bad_input_through_the_cli_exits_2_and_writes_nothing(tmp_path):
 def test_diverging_solver_says_when_where_and_what_to_try(tmp_path):
     # a contact 10^6 times too stiff for a 20 ms step: the implicit solver cannot follow it
     f = sim(tmp_path, **{"solver.time_step": "20 ms", "distance": "30 m", "speed": "60 km/h",
+                         "analysis.section": ["15 m", "35 m"],
                          "catenary": str(MODELS / "catenaries" / "tram-trolley-30m.yaml"),
                          "contact.stiffness": {"value": "5e10 N/m", "provenance": "assumed"}})
     r = run_cli("run", f, "--out", str(tmp_path / "o"), cwd=tmp_path)

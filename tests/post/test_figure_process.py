@@ -1,5 +1,5 @@
-"""The run's figures drawn in second processes (post/figure_process.py) are the figures drawn
-in-process, byte for byte, and a failed process falls back to drawing them here."""
+"""The run's figures drawn in a forked second process (post/figure_process.py) are the figures
+drawn in-process, byte for byte, and a failed process falls back to drawing them here."""
 import base64
 
 import pytest
@@ -34,16 +34,23 @@ def test_figures_from_the_second_processes_equal_those_drawn_in_process(inline, 
 def test_a_dead_figure_process_means_the_figures_are_drawn_here(inline, tmp_path):
     folder, result = inline
     with FigureProcess() as figures:
-        for proc in figures._procs:
+        for proc, _ in figures._procs:
             proc.kill()
-            proc.wait()
+            proc.join()
         write_result_folder(result, tmp_path, figures=figures)
     assert _pngs(tmp_path) == _pngs(folder)
 
 
 def test_an_unused_figure_process_is_stopped():
     figures = FigureProcess()
-    procs = list(figures._procs)
-    assert procs
+    procs = [p for p, _ in figures._procs]
+    assert procs and all(p.is_alive() for p in procs)
     figures.close()
-    assert all(p.poll() is not None for p in procs)
+    assert not any(p.is_alive() for p in procs)
+
+
+def test_two_figure_processes_share_the_figures(inline, tmp_path):
+    folder, result = inline
+    with FigureProcess(count=2) as figures:
+        write_result_folder(result, tmp_path, figures=figures)
+    assert _pngs(tmp_path) == _pngs(folder)

@@ -36,8 +36,9 @@ def test_the_whole_run_process_is_timed_from_outside():
     imports (more than the run's own dynamics), and only the summary files are written."""
     from pantocat.studies.benchmark import time_process
 
-    r = time_process("en50318-300kmh-fast", statistics_only=True)
+    r = time_process("en50318-300kmh-fast", statistics_only=True, repeats=2)
     assert "error" not in r, r
+    assert len(r["process_wall_all_s"]) == 2 and r["process_rtf_min"] <= r["process_rtf"]
     assert r["simulated_s"] == pytest.approx(4.32, rel=0.01)
     assert r["process_rtf"] == pytest.approx(r["process_wall_s"] / r["simulated_s"])
     assert r["process_wall_s"] > 0.5  # an interpreter, Exudyn and numba cannot start faster
@@ -68,3 +69,18 @@ def test_a_sweep_is_timed_from_outside_in_cases_per_hour():
     assert "error" not in r, r
     assert r["cases_per_hour"] == pytest.approx(3600.0 * 2 / r["wall_s"])
     assert 0 < r["cpu_s"] and r["wall_s"] > 1.0  # two whole EN runs and an interpreter
+
+
+@pytest.mark.extended
+def test_the_flexible_cost_figure_runs_both_pantographs_side_by_side():
+    """`pantocat bench --flexible` (quick): the fully flexible and the rigid multibody pantograph on
+    the same 3D stretch, each in its own process; the ratio is formed from this run's own timings.
+    (10 m from the start is the pantographs' settling transient: their forces are compared on the
+    whole line in tests/solver/test_multibody_flexible3d.py, not here.)"""
+    from pantocat.studies.benchmark import flexible_figure
+
+    r = flexible_figure(quick=True, repeats=1)
+    rigid, flexible = r["runs"]["rigid"][0], r["runs"]["flexible"][0]
+    assert "error" not in rigid and "error" not in flexible, r
+    assert r["dynamics_ratio"]["value"] == pytest.approx(flexible["dynamics_s"] / rigid["dynamics_s"])
+    assert flexible["steps"] == rigid["steps"] and r["distance_m"] == 10.0
