@@ -334,7 +334,14 @@ def cmd_frf(args: argparse.Namespace) -> int:
     from .studies.impedance import frf_command
 
     path = resolve(args.pantograph, "pantograph")
-    summary = frf_command(str(path), args.out, identify=not args.no_identify, frequencies=_frf_frequencies(args))
+    frequencies = _frf_frequencies(args)
+    with _progress(len(frequencies), "FRF", "frequency") as bar:
+        def progress(f: float) -> None:
+            bar.set_postfix_str(f"{f:.3g} Hz done", refresh=False)
+            bar.update()
+
+        summary = frf_command(str(path), args.out, identify=not args.no_identify, frequencies=frequencies,
+                              progress=progress)
     fit = summary.get("fit_error_percent")
     print(f"FRF of {path.name} written to {args.out}" + (f"; equivalent 3-mass fit error {fit:.2f} %" if fit is not None else ""))
     return 0

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable
 
 import exudyn as exu
 import exudyn.itemInterface as eii
@@ -158,11 +159,11 @@ def _restart(rig: _Rig) -> None:
 def frf_time_domain(model: PantographModel, frequencies_hz: np.ndarray | None = None, *,
                     amplitude: float = 0.002, head_height: float | None = None, speed: float = 0.0,
                     fit_periods: int = 3, steps_per_period: int = 50, max_step: float = 0.0025,
-                    settle_time: float = 1.0) -> FRFResult:
+                    settle_time: float = 1.0, progress: Callable[[float], None] | None = None) -> FRFResult:
     """FRF by time integration of any pantograph model, built by its own builder into a private
     Exudyn system, around its static working point, strips driven together. The builder's
     per-step hooks run (a multibody model's pressure loop and chamber air spring act, set-point
-    for ``speed``)."""
+    for ``speed``). ``progress(f)`` is called after each frequency ``f`` (Hz)."""
     f_list = np.asarray(DEFAULT_FREQUENCIES if frequencies_hz is None else frequencies_hz, float)
     if head_height is None:
         head_height = kind_of(model).nominal_height(model)
@@ -203,6 +204,8 @@ def frf_time_domain(model: PantographModel, frequencies_hz: np.ndarray | None = 
             d = rig.mbs.GetSensorStoredData(s)
             p_ph, _ = _harmonic_fit(d[sel, 0], d[sel, 2], drive["w"])
             resp[key][i] = p_ph / u_ph
+        if progress is not None:
+            progress(float(fi))
     return FRFResult(model.name, model.file, f_list, kdyn, resp, amplitude, residual)
 
 
@@ -221,7 +224,7 @@ def _frf_of_chain(model: LumpedPantograph, frequencies_hz: np.ndarray | None = N
     (a pneumatic one has no linear chain to write down)."""
     if model.head_suspension is not None:
         return frf_time_domain(model, frequencies_hz, **kwargs)
-    return frf_lumped(model, frequencies_hz)
+    return frf_lumped(model, frequencies_hz)  # analytic: instantaneous, no progress to show
 
 
 FRF_METHODS: dict[str, FRFMethod] = {

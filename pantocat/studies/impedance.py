@@ -13,12 +13,13 @@ from .identify import identify_three_mass, write_lumped_yaml
 
 
 def frf_command(pantograph_path: str, out_dir: str, identify: bool = True,
-                frequencies: np.ndarray | None = None) -> dict:
+                frequencies: np.ndarray | None = None, progress=None) -> dict:
     """``pantocat frf PANTOGRAPH.yaml --out DIR``: FRF files, and for a multibody model the
     identified equivalent 3-mass model (``equivalent-3mass.yaml``) with its fit error.
-    ``frequencies`` (Hz): where (default: ``frf.DEFAULT_FREQUENCIES``, 0.5-20 Hz)."""
+    ``frequencies`` (Hz): where (default: ``frf.DEFAULT_FREQUENCIES``, 0.5-20 Hz); ``progress(f)``
+    after each frequency of a time-domain FRF."""
     model = load_pantograph(pantograph_path)
-    result = frf(model, frequencies)
+    result = frf(model, frequencies, progress=progress)
     out = Path(out_dir)
     summary: dict = {"pantograph": model.name, "file": str(pantograph_path), "type": model.type,
                      "frequencies_Hz": [float(result.frequencies[0]), float(result.frequencies[-1])],

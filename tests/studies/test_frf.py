@@ -22,7 +22,9 @@ def test_lumped_limits():
 def test_time_domain_harness_matches_analytic(name):
     m = load_pantograph(PANTOS / f"{name}.yaml")
     f = np.array([0.5, 2.0, 6.0, 15.0])
-    td = frf_time_domain(m, f)
+    done = []
+    td = frf_time_domain(m, f, progress=done.append)
+    assert done == list(f)  # progress after each frequency, in order
     an = frf_lumped(m, f)
     ratio = td.dynamic_stiffness / an.dynamic_stiffness
     np.testing.assert_allclose(np.abs(ratio), 1.0, atol=0.02)
