@@ -63,6 +63,23 @@ def run_case(cfg: SimulationConfig) -> dict:
     return out
 
 
+# the fast solver's cases last seconds, so each runs 3 times and the quickest dynamics is kept:
+# single timings of one case spread by +-5 % here, enough to move the cost exponent by +-0.04
+CASE_REPEATS = {"fast": 3}
+
+
+def best_of(cfg: SimulationConfig, repeats: int) -> dict:
+    """The run (each in its own process) with the shortest dynamics of ``repeats``; all their
+    dynamics times beside it."""
+    runs = [run_case(cfg) for _ in range(repeats)]
+    ok = [r for r in runs if "error" not in r]
+    if not ok:
+        return runs[0]
+    best = dict(min(ok, key=lambda r: r["dynamics_s"]))
+    best["dynamics_all_s"] = [r["dynamics_s"] for r in ok]
+    return best
+
+
 def with_spans(cfg: SimulationConfig, spans: int) -> SimulationConfig:
     cat: CatenaryModel = cfg.catenary
     cat = replace(cat, span_lengths=(cat.span_lengths[0],) * spans,
@@ -176,7 +193,7 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
         key = f"{solver}/{name}"
         if progress:
             progress(i, len(jobs), key)
-        results[key] = run_case(cfg)
+        results[key] = best_of(cfg, 1 if quick else CASE_REPEATS.get(solver, 1))
         results[key].update(solver=solver, spans=len(cfg.catenary.span_lengths), pantographs=len(cfg.pantographs))
     processes = {}
     for solver in solvers:
