@@ -8,13 +8,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from .fields import Provenance, Reader, load_yaml_file
+from ..errors import ConfigError
+from .fields import Provenance, Reader
 from .multibody import read_multibody
+from .registry import KINDS
+from .variants import load_resolved
 from .pantograph_base import HornModel, PantographModel, StripModel, read_aerodynamic, read_horns, read_strips
 from .head_suspension import MechanicalHead, PneumaticHead, read_head_suspension
 
 __all__ = ["HornModel", "LumpedMass", "LumpedPantograph", "PantographModel", "StripModel", "PANTOGRAPH_READERS",
-           "load_pantograph", "read_pantograph"]
+           "load_pantograph", "pantograph_mapping", "read_pantograph"]
 
 
 @dataclass(frozen=True)
@@ -118,6 +121,16 @@ def read_pantograph(data: dict, file: str) -> PantographModel:
     return reader(data, file)
 
 
+def pantograph_mapping(path: str | Path) -> dict:
+    """The YAML mapping of a pantograph file as read: a variant merged with its bases."""
+    return load_resolved(path, KINDS["pantograph"]).data
+
+
 def load_pantograph(path: str | Path) -> PantographModel:
-    """Load and validate a pantograph model file of any supported type."""
-    return read_pantograph(dict(load_yaml_file(path)), str(path))
+    """Load and validate a pantograph model file of any supported type, a variant of another
+    (``variant_of:``, :mod:`pantocat.config.variants`) merged with its base first."""
+    resolved = load_resolved(path, KINDS["pantograph"])
+    try:
+        return read_pantograph(resolved.data, str(path))
+    except ConfigError as exc:
+        raise resolved.explain(exc) from None

@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from ..config.fields import Reader, load_yaml_file
+from ..config.pantograph import pantograph_mapping
 from ..config.registry import resolve
 from ..config.simulation import SimulationConfig, load_simulation
 from ..units import UnitError, parse_quantity
@@ -260,12 +261,12 @@ def _result(opt: Optimisation, evaluations: list[dict]) -> dict:
 
 
 def best_pantograph_yaml(opt: Optimisation, result: dict) -> str:
-    """The pantograph file of the best design: the base model's YAML with the varied values replaced
-    (provenance: the optimisation)."""
+    """The pantograph file of the best design: the base model's YAML (a variant merged with its
+    bases, so the file stands alone) with the varied values replaced (provenance: the optimisation)."""
     import yaml
 
     model = opt.base.pantographs[0].model
-    data = yaml.safe_load(Path(model.file).read_text(encoding="utf-8"))
+    data = pantograph_mapping(model.file)
     source = f"optimised by {Path(opt.file).name} ({result['optimisation']})"
     for path, value in result["best"]["parameters"].items():
         parts = path.split(".")
