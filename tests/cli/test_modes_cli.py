@@ -13,6 +13,7 @@ import pytest
 pytestmark = pytest.mark.extended
 import yaml
 
+from pantocat.config.pantograph import pantograph_mapping
 from tests.conftest import MODELS, ROOT
 from tests.pantograph import timoshenko
 
@@ -30,8 +31,7 @@ def run_modes(*args, cwd, cache):
 @pytest.fixture(scope="module")
 def one_flexible_rod(tmp_path_factory) -> tuple:
     """The flexible-rods file with only the lower rod flexible (one FE build for this module)."""
-    data = yaml.safe_load(FLEX_FILE.read_text(encoding="utf-8"))
-    rigid = yaml.safe_load(RIGID_FILE.read_text(encoding="utf-8"))
+    data, rigid = pantograph_mapping(FLEX_FILE), pantograph_mapping(RIGID_FILE)  # the variant merged
     data["bodies"][3] = rigid["bodies"][3]
     folder = tmp_path_factory.mktemp("modes")
     f = folder / "one-rod.yaml"

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import yaml
 
-from pantocat.config.pantograph import load_pantograph
+from pantocat.config.pantograph import load_pantograph, pantograph_mapping
 from pantocat.errors import ConfigError
 from tests.cli.test_cli_errors import run_cli
 from tests.conftest import MODELS, STUDIES
@@ -17,7 +17,7 @@ FLEX_FILE = MODELS / "pantographs" / "generic-highspeed-multibody-flexible-rods.
 
 @pytest.fixture(scope="module")
 def flex_data() -> dict:
-    return yaml.safe_load(FLEX_FILE.read_text(encoding="utf-8"))
+    return pantograph_mapping(FLEX_FILE)  # a variant: merged with its base
 
 
 def _problems(data, tmp_path) -> list[str]:
@@ -134,7 +134,7 @@ PARTIAL_FILE = MODELS / "pantographs" / "generic-highspeed-multibody-flexible-pa
 
 @pytest.fixture(scope="module")
 def full_data() -> dict:
-    return yaml.safe_load(FULL_FILE.read_text(encoding="utf-8"))
+    return pantograph_mapping(FULL_FILE)
 
 
 def test_partial_and_full_variants_load_with_frame_bodies_of_the_rigid_masses():

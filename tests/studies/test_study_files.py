@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 import yaml
 
+from pantocat.config.pantograph import pantograph_mapping
 from pantocat.config.simulation import SimulationConfig, load_simulation
 from pantocat.pantograph import mean_contact_force
 from pantocat.solver.registry import simulate
@@ -61,7 +62,7 @@ def _pantograph_bodies(study, placement) -> list:
     model = (study.parent / placement.get("model", "")).resolve() if isinstance(placement, dict) else None
     if model is None or not model.is_file():
         return []
-    return yaml.safe_load(model.read_text()).get("bodies", []) or []
+    return pantograph_mapping(model).get("bodies", []) or []   # a variant merged with its base
 
 
 @pytest.mark.parametrize("path", [_tiered(p) for p in sorted(STUDIES.glob("*.yaml"))], ids=lambda p: p.stem)

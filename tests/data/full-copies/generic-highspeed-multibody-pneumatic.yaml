@@ -1,0 +1,143 @@
+# generic-highspeed-multibody.yaml with a passive pneumatic head suspension under each strip (springs
+# 0.1 x the spring box, no clearance), for the head-suspension study (docs/head-suspension.md).
+# Generic single-arm high-speed pantograph, multibody (issue 5).
+# Not a real product: every value is representative and labelled `assumed`. The linkage
+# geometry was chosen by two small optimisations of the drawing (tie-rod end points so that the
+# head rises nearly vertically, 53 mm sideways drift over the working range; upper-rod end
+# points so that the bow stays level within -0.21/+0.14 deg), then rounded.
+# Points are in the drawing pose (any assembled pose of the linkage): x along the track, y up,
+# origin at the lower-arm pivot on the roof-level datum.
+name: Generic high-speed multibody pantograph, pneumatic head suspension
+type: multibody
+points:
+  A:  [0.0 m, 0.0 m]          # lower arm on the base frame
+  B:  [0.0223 m, -0.3317 m]   # lower (tie) rod on the base frame
+  K:  [1.6314 m, 0.7607 m]    # knee: lower arm / upper arm
+  C:  [1.7219 m, 0.6412 m]    # tie rod on the upper-arm extension behind the knee
+  D:  [1.6795 m, 0.8766 m]    # upper (levelling) rod on the lower arm, by the knee
+  H:  [-0.3523 m, 1.45 m]     # bow pivot on the upper arm
+  E:  [-0.1371 m, 1.6248 m]   # upper rod on the bow lever
+  SF: [-0.1023 m, 1.53 m]     # under the front strip (bow)
+  SR: [-0.6023 m, 1.53 m]     # under the rear strip (bow)
+base:
+  name: base
+  roof_height: {value: 3.9 m, provenance: assumed, source: "typical high-speed car: roof-level datum ~3.9 m above rail"}
+  excitation: {amplitude: 0 m, frequency: 0 Hz}   # vertical car-body motion at the base; off
+bodies:
+  - name: lower_arm
+    mass: {value: 14 kg, provenance: assumed, source: "typical single-arm HS pantograph lower arm, steel tube 1.8 m"}
+    inertia: {value: 3.8 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
+    centre_of_mass: [0.8157 m, 0.3804 m]
+  - name: upper_arm
+    mass: {value: 8 kg, provenance: assumed, source: "typical HS pantograph aluminium upper arm, 2.1 m"}
+    inertia: {value: 2.9 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
+    centre_of_mass: [0.6396 m, 1.1054 m]
+  - name: lower_rod
+    mass: {value: 2.5 kg, provenance: assumed, source: "typical tie rod, 2 m steel tube"}
+    inertia: {value: 0.8 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
+    centre_of_mass: [0.8721 m, 0.1548 m]
+  - name: upper_rod
+    mass: {value: 1.5 kg, provenance: assumed, source: "typical levelling rod, 2 m light tube"}
+    inertia: {value: 0.48 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
+    centre_of_mass: [0.7712 m, 1.2507 m]
+  - name: bow
+    mass: {value: 6 kg, provenance: assumed, source: "typical HS head frame with horns, strips excluded"}
+    inertia: {value: 1.4 kg*m**2, provenance: assumed, source: "1.7 m bow, m L^2/12"}
+    centre_of_mass: [-0.3523 m, 1.5 m]
+joints:
+  - {name: lower_arm_pivot, type: revolute, bodies: [base, lower_arm], point: A}
+  - {name: tie_rod_base, type: revolute, bodies: [base, lower_rod], point: B}
+  - {name: knee, type: revolute, bodies: [lower_arm, upper_arm], point: K}
+  - {name: tie_rod_upper, type: revolute, bodies: [upper_arm, lower_rod], point: C}
+  - {name: bow_pivot, type: revolute, bodies: [upper_arm, bow], point: H}
+  - name: upper_rod_lower
+    type: bushing
+    bodies: [lower_arm, upper_rod]
+    point: D
+    stiffness: {value: 2.0e6 N/m, provenance: assumed, source: "rubber-bushed rod eye, typical radial stiffness"}
+    damping: {value: 200 N*s/m, provenance: assumed, source: "rubber bushing loss, order of magnitude"}
+  - name: upper_rod_bow
+    type: bushing
+    bodies: [upper_rod, bow]
+    point: E
+    stiffness: {value: 2.0e6 N/m, provenance: assumed, source: "rubber-bushed rod eye, typical radial stiffness"}
+    damping: {value: 200 N*s/m, provenance: assumed, source: "rubber bushing loss, order of magnitude"}
+head:
+  body: bow
+  strips:
+    - name: front
+      base_point: SF
+      height: {value: 0.07 m, provenance: assumed, source: "spring-box height at mid stroke"}
+      mass: {value: 1.8 kg, provenance: assumed, source: "typical carbon strip with aluminium carrier"}
+      inertia: {value: 0.001 kg*m**2, provenance: assumed, source: "strip section ~0.07 m in the x-y plane"}
+      length: {value: 1.2 m, provenance: assumed, source: "working length up to the horns (their polylines start at z = +-0.6 m); high-speed strips 1.0-1.2 m"}   # 3D only
+      suspension:
+        type: pneumatic
+        piston_area: {value: 10 cm**2, provenance: assumed, source: "effective area of the order quoted for head air springs (10 cm2, reference notes)"}
+        rod_area: {value: 3 cm**2, provenance: assumed, source: "rod of 19.5 mm diameter"}
+        dead_volume_cap: {value: 400 cm**3, provenance: assumed, source: "chamber plus line volume"}
+        dead_volume_rod: {value: 400 cm**3, provenance: assumed, source: "as the cap side"}
+        polytropic_index: {value: 1.3, provenance: assumed, source: "between isothermal (1.0) and adiabatic (1.4)"}
+        supply_pressure: {value: 321.1 kPa, provenance: assumed, source: "p_s A_rod = 96.3 N: half the 157.3 N contact force at 300 km/h plus the strip weight"}
+        orifice: {value: 1.1e-8 m**3/(s*Pa), provenance: assumed, source: "chamber time constant V / (n p_s G) of about 0.1 s"}
+        valve_closing_pressure: {value: 5 kPa, provenance: assumed, source: "excess-flow valve closing pressure drop"}
+        valve_leakage: {value: 0.05, provenance: assumed, source: "conductance left with the valve closed"}
+        stiffness: {value: 350 N/m, provenance: assumed, source: "0.1 x the spring box's 3500 N/m (head-suspension study)"}
+        working_zone: {value: 0 mm, provenance: assumed, source: "no clearance"}
+        stroke: {value: 0.03 m, provenance: assumed, source: "as the spring box's +/-30 mm"}
+        stop_stiffness: {value: 1.0e5 N/m, provenance: assumed, source: "rubber stop, order of magnitude"}
+        friction_force: {value: 2 N, provenance: assumed, source: "piston and rod seals"}
+        friction_velocity: {value: 1 mm/s, provenance: assumed, source: "regularisation of the Coulomb friction"}
+        damping: {value: 10 N*s/m, provenance: assumed, source: "viscous shear in the piston clearance"}
+    - name: rear
+      base_point: SR
+      height: {value: 0.07 m, provenance: assumed, source: "spring-box height at mid stroke"}
+      mass: {value: 1.8 kg, provenance: assumed, source: "typical carbon strip with aluminium carrier"}
+      inertia: {value: 0.001 kg*m**2, provenance: assumed, source: "strip section ~0.07 m in the x-y plane"}
+      length: {value: 1.2 m, provenance: assumed, source: "working length up to the horns (their polylines start at z = +-0.6 m); high-speed strips 1.0-1.2 m"}   # 3D only
+      suspension:
+        type: pneumatic
+        piston_area: {value: 10 cm**2, provenance: assumed, source: "effective area of the order quoted for head air springs (10 cm2, reference notes)"}
+        rod_area: {value: 3 cm**2, provenance: assumed, source: "rod of 19.5 mm diameter"}
+        dead_volume_cap: {value: 400 cm**3, provenance: assumed, source: "chamber plus line volume"}
+        dead_volume_rod: {value: 400 cm**3, provenance: assumed, source: "as the cap side"}
+        polytropic_index: {value: 1.3, provenance: assumed, source: "between isothermal (1.0) and adiabatic (1.4)"}
+        supply_pressure: {value: 321.1 kPa, provenance: assumed, source: "p_s A_rod = 96.3 N: half the 157.3 N contact force at 300 km/h plus the strip weight"}
+        orifice: {value: 1.1e-8 m**3/(s*Pa), provenance: assumed, source: "chamber time constant V / (n p_s G) of about 0.1 s"}
+        valve_closing_pressure: {value: 5 kPa, provenance: assumed, source: "excess-flow valve closing pressure drop"}
+        valve_leakage: {value: 0.05, provenance: assumed, source: "conductance left with the valve closed"}
+        stiffness: {value: 350 N/m, provenance: assumed, source: "0.1 x the spring box's 3500 N/m (head-suspension study)"}
+        working_zone: {value: 0 mm, provenance: assumed, source: "no clearance"}
+        stroke: {value: 0.03 m, provenance: assumed, source: "as the spring box's +/-30 mm"}
+        stop_stiffness: {value: 1.0e5 N/m, provenance: assumed, source: "rubber stop, order of magnitude"}
+        friction_force: {value: 2 N, provenance: assumed, source: "piston and rod seals"}
+        friction_velocity: {value: 1 mm/s, provenance: assumed, source: "regularisation of the Coulomb friction"}
+        damping: {value: 10 N*s/m, provenance: assumed, source: "viscous shear in the piston clearance"}
+  horns:    # geometry only (drawing, later the 3D horn-guidance study): polylines [x, y, z lateral] on the bow
+    - [[-0.3523 m, 1.60 m, 0.60 m], [-0.3523 m, 1.57 m, 0.80 m], [-0.3523 m, 1.45 m, 0.95 m], [-0.3523 m, 1.30 m, 1.00 m]]
+    - [[-0.3523 m, 1.60 m, -0.60 m], [-0.3523 m, 1.57 m, -0.80 m], [-0.3523 m, 1.45 m, -0.95 m], [-0.3523 m, 1.30 m, -1.00 m]]
+actuation:
+  body: lower_arm
+  joint: lower_arm_pivot
+  piston_area: {value: 0.02 m**2, provenance: assumed, source: "raising cylinder / air bellows of ~160 mm effective diameter"}
+  nominal_pressure: {value: 3.5 bar, provenance: assumed, source: "typical pantograph supply after the pressure regulator"}
+  working_range: [1.0 m, 2.5 m]   # strip height above the roof datum over which the cam keeps the force flat
+  cam_degree: 6
+  base_damper:
+    raising: {value: 800 N*m*s/rad, provenance: assumed, source: "typical HS base damper, softer when raising"}
+    lowering: {value: 1600 N*m*s/rad, provenance: assumed, source: "typical HS base damper, harder when lowering"}
+static_uplift: {value: 70 N, provenance: assumed, source: "EN 50367 AC target Fm(v) = 0.00097 v^2 + 70 N: static part, as cam design value"}
+nominal_working_height: 1.4 m   # 5.3 m contact wire over a 3.9 m roof
+aerodynamic:
+  v2_coefficient: {value: 0.0125712 N*s**2/m**2, provenance: assumed, source: "chosen to give the EN 50367 AC target with a flat set-point"}
+control:
+  setpoint:      # the electronic card: pressure against train speed, interpolated
+    - {speed: 0 km/h, pressure: 3.5 bar}
+    - {speed: 200 km/h, pressure: 3.5 bar}
+    - {speed: 320 km/h, pressure: 3.4 bar}
+  pid: {kp: 1.5, ki: 6 1/s, kd: 0 s}
+  pneumatic:
+    time_constant: {value: 0.3 s, provenance: assumed, source: "valve + chamber first-order lag, typical pantograph pneumatics"}
+    dead_volume: {value: 2.0 L, provenance: assumed, source: "cylinder dead volume and piping"}
+    supply_pressure: {value: 6 bar, provenance: assumed, source: "vehicle auxiliary air after the reducer"}
+    polytropic_index: {value: 1.2, provenance: assumed, source: "between isothermal (slow) and adiabatic (fast) compression"}
