@@ -51,6 +51,16 @@ HeadSuspension = MechanicalHead   # the spring box; a strip may also ride on a P
 
 
 @dataclass(frozen=True)
+class StripBushing:
+    """Rubber elements between the head suspension and the strip: the suspension carries a carrier
+    (spring-box plunger and strip seat), the bushing joins the carrier to the strip along the slide."""
+
+    stiffness: float      # N/m, along the slide
+    damping: float        # N s/m
+    carrier_mass: float   # kg, moves with the suspension
+
+
+@dataclass(frozen=True)
 class StripBody:
     name: str
     base_point: str          # point on the bow under the strip
@@ -60,6 +70,12 @@ class StripBody:
     suspension: MechanicalHead | PneumaticHead
     length: float | None = None   # m, working length across the track (3D only; None: not given)
     crown: float = 0.0            # m, 3D profile: the strip ends lie this much below its centre
+    bushing: StripBushing | None = None   # None: the suspension acts on the strip itself
+
+    @property
+    def moving_mass(self) -> float:
+        """kg that the head suspension carries: the strip, and the carrier when there is a bushing."""
+        return self.mass if self.bushing is None else self.mass + self.bushing.carrier_mass
 
 
 @dataclass(frozen=True)
@@ -172,6 +188,16 @@ def _read_suspension(r: Reader | None) -> MechanicalHead | PneumaticHead:
     if r is None:
         return HeadSuspension(float("nan"), 0.0, 0.0, 0.0, 0.0)
     return read_head_suspension(r)
+
+
+def _read_bushing(r: Reader | None) -> StripBushing | None:
+    if r is None:
+        return None
+    bushing = StripBushing(r.parameter("stiffness", "N/m", positive=True),
+                           r.parameter("damping", "N*s/m", minimum=0.0),
+                           r.parameter("carrier_mass", "kg", positive=True))
+    r.finish()
+    return bushing
 
 
 def _read_base(r: Reader) -> tuple[str, float, BaseExcitation]:
@@ -299,7 +325,8 @@ def _read_head(r: Reader, file: str, body_names: list[str], need_point) -> tuple
             inertia=s.parameter("inertia", "kg*m**2", positive=True),
             suspension=_read_suspension(s.section("suspension")),
             length=s.parameter("length", "m", default=None, positive=True),
-            crown=s.parameter("crown", "m", default=0.0, minimum=0.0))
+            crown=s.parameter("crown", "m", default=0.0, minimum=0.0),
+            bushing=_read_bushing(s.section("bushing", required=False)))
         need_point(s, "base_point", sb.base_point)
         s.finish()
         strip_bodies.append(sb)

@@ -33,6 +33,7 @@ class BodyItems:
     obj: int
     nodes: list[int]          # every node it created, in order (initial coordinates follow it)
     marker: Callable[[np.ndarray, bool], int]   # (point in the drawing pose, with orientation?) -> marker
+    marker_turn: float = 0.0  # rad about z, rigid markers' frames from the body's frame (a flexible body's: its chord)
 
 
 def rigid_markers(mbs: exu.MainSystem, obj: int, c0: np.ndarray) -> Callable[[np.ndarray, bool], int]:
@@ -100,13 +101,18 @@ def coordinate_marker(mbs: exu.MainSystem, node: int, coordinate: int) -> int:
 
 
 def sliding_strip(mbs: exu.MainSystem, position: np.ndarray, rotation: float, initial: np.ndarray, mass: float,
-                  inertia: float, bow_marker: Callable[[], int], length: float | None = None) -> tuple[int, int]:
-    """A contact strip: a rigid body sliding along the bow's vertical axis (prismatic joint on the
-    rigid marker ``bow_marker()`` of the bow); returns (node, body). ``length`` (across the track)
-    is drawn by the 3D strip only."""
+                  inertia: float, bow_marker: Callable[[], int], length: float | None = None,
+                  graphics: list | None = None, seat_angle: float = 0.0) -> tuple[int, int]:
+    """A contact strip (or its carrier): a rigid body sliding along the bow's vertical axis
+    (prismatic joint on the rigid marker ``bow_marker()`` of the bow); returns (node, body).
+    ``length`` (across the track) is drawn by the 3D strip only; ``graphics`` replaces the strip's
+    drawing; ``seat_angle`` (the marker frame's turn, a flexible bow's) must be 0: a planar bow is rigid."""
+    if seat_angle != 0.0:
+        raise ValueError("a planar bow is rigid: its markers are not turned")
     node = mbs.AddNode(eii.NodeRigidBody2D(referenceCoordinates=[float(position[0]), float(position[1]), rotation],
                                            initialCoordinates=list(initial), initialVelocities=list(_AT_REST)))
-    drawing = [exu.graphics.Brick(centerPoint=[0.0, -0.01, 0.0], size=[0.06, 0.02, 0.05], color=exu.graphics.color.grey)]
+    drawing = graphics if graphics is not None else [
+        exu.graphics.Brick(centerPoint=[0.0, -0.01, 0.0], size=[0.06, 0.02, 0.05], color=exu.graphics.color.grey)]
     obj = mbs.AddObject(eii.ObjectRigidBody2D(nodeNumber=node, mass=mass, inertia=inertia,
                                               visualization=eii.VObjectRigidBody2D(graphicsData=drawing)))
     add_weight(mbs, obj)

@@ -98,9 +98,17 @@ def held_frame(mbs: exu.MainSystem, reference: np.ndarray, initial: np.ndarray, 
     return BodyItems(node, obj, [node], rigid_markers(mbs, obj, np.zeros(2)))
 
 
-def _joint(mbs: exu.MainSystem, markers: list[int], axes: list[int]) -> int:
-    return mbs.AddObject(eii.ObjectJointGeneric(markerNumbers=markers, constrainedAxes=axes,
+def _joint(mbs: exu.MainSystem, markers: list[int], axes: list[int], turn0: float = 0.0) -> int:
+    """``turn0`` (rad about z): the joint frame is marker 0's frame turned by it."""
+    extra = {} if turn0 == 0.0 else {"rotationMarker0": rotation_z(turn0).tolist()}
+    return mbs.AddObject(eii.ObjectJointGeneric(markerNumbers=markers, constrainedAxes=axes, **extra,
                                                 visualization=eii.VObjectJointGeneric(show=False)))
+
+
+def rotation_z(angle: float) -> np.ndarray:
+    """3x3 rotation about z (normal to the pantograph's plane), rad."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
 def revolute(mbs: exu.MainSystem, markers: list[int], tree: bool = True) -> int:
@@ -130,14 +138,18 @@ def strip_graphics(length: float | None) -> list:
 
 
 def sliding_strip(mbs: exu.MainSystem, position: np.ndarray, rotation: float, initial: np.ndarray, mass: float,
-                  inertia: float, bow_marker: Callable[[], int], length: float | None = None) -> tuple[int, int]:
-    """A contact strip: a rigid body sliding along the bow's local y axis (on the rigid marker
-    ``bow_marker()`` of the bow), ``length`` m across the track; returns (node, body)."""
+                  inertia: float, bow_marker: Callable[[], int], length: float | None = None,
+                  graphics: list | None = None, seat_angle: float = 0.0) -> tuple[int, int]:
+    """A contact strip (or its carrier): a rigid body sliding along the bow's local y axis (on the
+    rigid marker ``bow_marker()`` of the bow), ``length`` m across the track; returns (node, body).
+    ``graphics`` replaces the strip's drawing. ``seat_angle`` (rad): how far the marker's frame is
+    turned from the bow's frame (a flexible bow's marker carries its FE frame, the chord): the joint
+    frame is turned back by it, so the strip slides along the bow's y whatever the chord."""
     node = _node(mbs, [position[0], position[1], rotation], initial)
-    obj = _body(mbs, node, mass, inertia, strip_graphics(length))
+    obj = _body(mbs, node, mass, inertia, strip_graphics(length) if graphics is None else graphics)
     add_weight(mbs, obj)
     on_strip = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=obj, localPosition=[0.0, 0.0, 0.0]))
-    _joint(mbs, [bow_marker(), on_strip], _SLIDE_Y)
+    _joint(mbs, [bow_marker(), on_strip], _SLIDE_Y, -seat_angle)
     return node, obj
 
 

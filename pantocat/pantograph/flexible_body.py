@@ -29,6 +29,7 @@ from ..config.flexible import FlexibleBody
 from ..config.multibody import BodyModel, MultibodyPantograph
 from ..errors import PantocatError
 from .bodies2d import BodyItems
+from .bodies3d import rotation_z
 from .linkage import GRAVITY
 from .reduced_body import RIGID, ReducedModel, reduced_model
 
@@ -181,12 +182,6 @@ def strain_energy(mbs: exu.MainSystem, items: FlexibleItems) -> float:
 
 
 # -- a body of the 3D multibody pantograph ----------------------------------------------------
-def rotation_z(angle: float) -> np.ndarray:
-    """3x3 rotation about the global z axis (normal to the pantograph's plane), rad."""
-    c, s = np.cos(angle), np.sin(angle)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
 def _in_plane(p: np.ndarray | tuple) -> np.ndarray:
     """A drawing-pose point as 3D (x, y, z = 0 when only x, y are given)."""
     p = np.asarray(p, float)
@@ -252,7 +247,8 @@ def flexible_body(mbs: exu.MainSystem, body: BodyModel, position: np.ndarray, ro
         for node, n in ((items.node, RIGID_NODE_COORDINATES), (items.modal_node, model.basis.shape[1] - RIGID)):
             mbs.SetNodeParameter(node, "initialCoordinates", [float(v) for v in initial(n)])
     return FlexibleBodyItems(items.node, items.obj, list(items.nodes),
-                             _interface_marker(items, flex, body.name, start, rot_d), items=items, model=model)
+                             _interface_marker(items, flex, body.name, start, rot_d), frame_angle(flex),
+                             items=items, model=model)
 
 
 def rigid_twin(model: MultibodyPantograph) -> MultibodyPantograph:

@@ -147,7 +147,7 @@ class Linkage:
         """Torque (N m) on the actuated body that holds the linkage and strips against gravity."""
         d = self.rates(phi)
         masses = np.array([b.mass for b in self.model.bodies])
-        strip_m = np.array([s.mass for s in self.model.strip_bodies])
+        strip_m = np.array([s.moving_mass for s in self.model.strip_bodies])   # a carrier rises with its strip
         return GRAVITY * (masses @ d["bodies"] + strip_m @ d["strips"])
 
     def torque_for_contact_force(self, phi: float, force: float) -> float:

@@ -19,7 +19,7 @@ import exudyn.itemInterface as eii
 import numpy as np
 from exudyn.utilities import CreateSymbolicUserFunction
 
-from ..config.multibody import BodyModel, MultibodyPantograph, StripBody, refuse_flexible_in_2d
+from ..config.multibody import BodyModel, MultibodyPantograph, refuse_flexible_in_2d
 from ..errors import PantocatError, SolverError
 from ..exudyn_settings import quiet_settings
 from . import bodies2d, bodies3d, flexible_body
@@ -27,8 +27,8 @@ from .base import PantographHandles, StripHandles
 from .bodies2d import BodyItems
 from .cam import CamProfile, design_cam, static_contact_force
 from .control import PressureController
-from .head_suspension import add_head_suspension
-from .linkage import GRAVITY, Linkage
+from .linkage import Linkage
+from .strip_seat import StripItems, StripSeat, add_strip
 
 esym = exu.symbolic
 HUB_MASS, HUB_INERTIA = 0.01, 1e-4   # kg, kg m^2: numerical pivot hub of a flexible actuated arm (_pivot_hub)
@@ -84,6 +84,7 @@ class Built:
     bushings: list[int] = field(default_factory=list)       # CartesianSpringDamper per bushing joint
     suspensions: list[tuple[int, float]] = field(default_factory=list)  # (SpringDamper, preload N) per strip
     heads: list = field(default_factory=list)                           # head_suspension.HeadItems per strip
+    strips: list[StripItems] = field(default_factory=list)               # per strip: its bodies, suspension, bushing
 
 
 def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_height: float,
@@ -312,46 +313,28 @@ class _Assembly:
         return hub.node
 
     def strips(self) -> None:
-        """Strips: rigid bodies sliding on the bow's vertical axis, each on its own spring box."""
+        """Strips: rigid bodies sliding on the bow's vertical axis, each on its own head suspension,
+        directly or through a bushing and a carrier (pantograph/strip_seat.py)."""
         mbs, m, layout, out = self.mbs, self.m, self.layout, self.out
         head_i = [b.name for b in m.bodies].index(m.head_body)
         bow_rot = float(layout.pose_q[head_i, 2])
         rot = np.array([[np.cos(bow_rot), -np.sin(bow_rot)], [np.sin(bow_rot), np.cos(bow_rot)]])
         axis = rot @ np.array([0.0, 1.0])
+        share = layout.contact_force / len(m.strip_bodies)
         for s in m.strip_bodies:
             base_pt = self.link.body_point(layout.pose_q - np.r_[layout.shift, 0.0], m.head_body,
                                            self.pts[s.base_point]) + layout.shift
             along = (layout.head_height - base_pt[1]) / axis[1]
-            node, obj = self.b.sliding_strip(mbs, base_pt + along * axis, bow_rot, self.init(self.b.COORDINATES),
-                                             s.mass, s.inertia,
-                                             lambda s=s: self.marker(m.head_body, self.pts[s.base_point], rigid=True),
-                                             length=s.length)
-            out.nodes.append(node)
-            self._suspension(s, obj, along)
-            out.strip_nodes.append(node)
-            out.strip_markers.append(self.b.coordinate_marker(mbs, node, self.b.Y))
-
-    def _suspension(self, s: StripBody, strip_obj: int, along: float) -> None:
-        """The head suspension under one strip (spring box or pneumatic cylinder,
-        pantograph/head_suspension.py): it carries its share of the contact force and the strip weight."""
-        mbs, m = self.mbs, self.m
-        preload = self.layout.contact_force / len(m.strip_bodies) + s.mass * GRAVITY
-        con = {}
-
-        def relative(mbs_, con=con, along=float(along)):
-            """Stroke of the strip on its slide (deltaL) and its rate, from the connector's output."""
-            d = np.asarray(mbs_.GetObjectOutput(con["i"], exu.OutputVariableType.Displacement))
-            v = np.asarray(mbs_.GetObjectOutput(con["i"], exu.OutputVariableType.Velocity))
-            dist = float(np.linalg.norm(d))
-            return dist - along, float(d @ v) / dist
-
-        head = add_head_suspension(
-            mbs, s.suspension, (self.marker(m.head_body, self.pts[s.base_point]), self.b.centre_marker(mbs, strip_obj)),
-            relative=relative, static_force=preload, keep=self.keep, kind="spring", reference_length=float(along),
-            quasi_static=self.quasi_static)
-        con["i"] = head.connector
-        self.out.suspensions.append((head.connector, preload))
-        self.out.heads.append(head)
+            seat = StripSeat(base_pt, axis, along, bow_rot,
+                             lambda rigid, s=s: self.marker(m.head_body, self.pts[s.base_point], rigid),
+                             self.items[m.head_body].marker_turn)
+            strip = add_strip(mbs, self.b, s, seat, self.init, share, self.keep, self.quasi_static)
+            out.nodes.extend(strip.nodes)
+            out.strip_nodes.append(strip.node)
+            out.strip_markers.append(strip.marker)
+            out.suspensions.append((strip.head.connector, strip.head.static_force))
+            out.heads.append(strip.head)
+            out.strips.append(strip)
 
     def aerodynamic_load(self) -> None:
         """Aerodynamic uplift on the bow, at the centre of the strips."""
@@ -462,8 +445,10 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
         "piston_stroke": lambda mbs_: cam.stroke(arm_rotation(mbs_)),
         "lower_arm_rotation": arm_rotation,
     }
-    for s_model, head in zip(model.strips, built.heads):
-        signals[f"{s_model.name}_head_stroke_m"] = head.stroke
+    for s_model, strip in zip(model.strips, built.strips):
+        signals[f"{s_model.name}_head_stroke_m"] = strip.head.stroke
+        if strip.bushing_stroke is not None:
+            signals[f"{s_model.name}_bushing_stroke_m"] = strip.bushing_stroke
     start_state = dataclasses.asdict(controller)
 
     def reset_controller(mbs_: exu.MainSystem) -> None:

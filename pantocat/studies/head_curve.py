@@ -149,7 +149,7 @@ def head_of(model) -> tuple[MechanicalHead | PneumaticHead, float, str]:
                                 "head-curve)")
         return model.head_suspension, model.static_uplift / len(model.strips), model.strips[0].name
     s = model.strip_bodies[0]
-    return s.suspension, model.static_uplift / len(model.strip_bodies) + s.mass * 9.81, s.name
+    return s.suspension, model.static_uplift / len(model.strip_bodies) + s.moving_mass * 9.81, s.name
 
 
 def head_curve(model) -> tuple[dict, dict]:

@@ -66,3 +66,23 @@ def test_the_solver_takes_every_pantograph_kind_but_no_friction():
     assert [key for key, _ in problems] == ["mode"]
     with pytest.raises(Exception, match="friction"):
         simulate(replace(cfg, contact=ContactLaw(friction=0.2)))
+
+
+def test_a_pantograph_with_strip_bushings_runs_in_both_cosimulations_as_monolithic():
+    """Strips on bushings and carriers (issue 12): the co-simulations build the pantograph in their
+    own system, its node list grown by the carriers; on 30 m they follow the monolithic run (mean
+    and sigma 1 %, extremes 3 %; measured 0.05 %, 0.06-0.09 %, 0.4-0.7 %)."""
+    from pantocat.config.pantograph import load_pantograph
+    from tests.conftest import MODELS
+
+    model = load_pantograph(MODELS / "pantographs" / "generic-highspeed-multibody-bushings.yaml")
+    cfg = _short(load_simulation(STUDIES / "en50318-300kmh-multibody.yaml"), 30.0)
+    cfg = replace(cfg, pantographs=(replace(cfg.pantographs[0], model=model),))
+    mono = simulate(cfg)
+    for mode in ("cosim", "fast_cosim"):
+        run = simulate(replace(cfg, solver=with_mode(cfg.solver, mode)))
+        rel = _rel(run, mono)
+        print(f"\nbushings, {mode} vs monolithic: {rel}")
+        assert abs(rel["mean_N"]) < 0.01 and abs(rel["std_N"]) < 0.01
+        assert abs(rel["max_N"]) < 0.03 and abs(rel["min_N"]) < 0.03
+        assert {"front_bushing_stroke_m", "rear_bushing_stroke_m"} <= set(run.signals["multibody"])
