@@ -409,15 +409,8 @@ def _check_flexible_attachments(r: Reader, bodies: list[BodyModel], joints: list
         if b.flexible is None:
             continue
         attached = [(f"joints[{k}].point", j.point) for k, j in enumerate(joints) if b.name in j.bodies]
-        if b.name == head_body:
+        if b.name == head_body:   # any chord: the strips' slides are turned back to the bow's frame
             attached += [(f"head.strips[{k}].base_point", s.base_point) for k, s in enumerate(strip_bodies)]
-            if abs(b.flexible.direction[1]) > 1e-6:
-                # the strips slide along the head body's frame y (multibody._Assembly.strips), and a flexible
-                # body's frame is its chord, first interface to last (reduced_body.frame_columns)
-                r.error(f"bodies[{i}].flexible.interfaces",
-                        f"the head body '{b.name}' is flexible: its chord, from its first interface "
-                        f"'{b.flexible.interfaces[0]}' to its last '{b.flexible.interfaces[-1]}', must be level "
-                        f"(e.g. the two strip seats first and last)")
         for key, point in attached:
             if point not in b.flexible.interfaces:
                 r.error(key, f"attaches flexible body '{b.name}' at point '{point}', which is not one of its "

@@ -99,7 +99,9 @@ def held_frame(mbs: exu.MainSystem, reference: np.ndarray, initial: np.ndarray, 
 
 
 def _joint(mbs: exu.MainSystem, markers: list[int], axes: list[int], turn0: float = 0.0) -> int:
-    """``turn0`` (rad about z): the joint frame is marker 0's frame turned by it."""
+    """``turn0`` (rad about z): the joint frame is marker 0's frame turned by it. Exudyn 1.13 marks
+    ``rotationMarker0`` deprecated in favour of a marker's ``localHT``, which a flexible body's
+    ``MarkerSuperElementRigid`` does not have (a welded hub as in multibody._pivot_hub would be the way then)."""
     extra = {} if turn0 == 0.0 else {"rotationMarker0": rotation_z(turn0).tolist()}
     return mbs.AddObject(eii.ObjectJointGeneric(markerNumbers=markers, constrainedAxes=axes, **extra,
                                                 visualization=eii.VObjectJointGeneric(show=False)))

@@ -234,10 +234,13 @@ def test_bad_frame_input_exits_2_from_modes_and_writes_nothing(full_data, tmp_pa
     assert not (tmp_path / "o").exists() and not list((tmp_path / "cache").rglob("*.npz"))
 
 
-def test_a_flexible_head_body_needs_a_level_chord(full_data, tmp_path):
-    """The strips slide along the head body's frame y; a flexible body's frame is its chord."""
+def test_a_flexible_head_body_may_have_a_slanted_chord(full_data, tmp_path):
+    """The strips' slides are turned from the chord frame back to the bow's frame (the physics:
+    tests/pantograph/test_flexible_bow_chord.py), so any interface order is accepted."""
     data = copy.deepcopy(full_data)
     bow = next(b for b in data["bodies"] if b["name"] == "bow")
     bow["flexible"]["interfaces"] = ["H", "SF", "SR", "BC", "E"]
-    probs = _problems(data, tmp_path)
-    assert any("interfaces: the head body 'bow' is flexible: its chord" in p and "must be level" in p for p in probs), probs
+    f = tmp_path / "slanted.yaml"
+    f.write_text(yaml.safe_dump(data), encoding="utf-8")
+    model = load_pantograph(f)
+    assert abs(model.body("bow").flexible.direction[1]) > 0.5
