@@ -33,7 +33,11 @@ def _registry():
     # pint's cache holds the paths of the definition files it parsed: one cache per pint install
     # (another virtual environment's cache pointed at files that had been deleted with it)
     install = hashlib.sha256(f"{pint.__version__} {Path(pint.__file__).resolve()}".encode()).hexdigest()[:16]
-    ureg = pint.UnitRegistry(cache_folder=str(folder / "pint" / install) if folder else None)
+    try:
+        ureg = pint.UnitRegistry(cache_folder=str(folder / "pint" / install) if folder else None)
+    except Exception:  # noqa: BLE001  a cache only: pint writes it in place, so a process reading it
+        # while another writes it (two test workers) can find it cut short (EOFError seen)
+        ureg = pint.UnitRegistry(cache_folder=None)
     ureg.define("kmh = kilometer / hour")
     return ureg
 

@@ -65,12 +65,14 @@ def test_bad_strip_bushing_refused_with_file_and_key(tmp_path):
     """A strip bushing without a positive stiffness, or its carrier mass without a unit: exit 2, the
     file and key named, nothing written."""
     base = yaml.safe_load((MODELS / "pantographs" / "generic-highspeed-multibody-bushings.yaml").read_text())
-    for key, value, message in (("stiffness", "-5e4 N/m", "head.strips[1].bushing.stiffness.value: must be > 0"),
-                                ("carrier_mass", "0.4", "head.strips[1].bushing.carrier_mass.value: '0.4' needs a unit")):
+    for key, value, message in (("stiffness", "-5e4 N/m", "head.strips[rear].bushing.stiffness.value: must be > 0"),
+                                ("carrier_mass", "0.4", "head.strips[rear].bushing.carrier_mass.value: '0.4' needs a unit")):
         d = yaml.safe_load(yaml.safe_dump(base))
         d["head"]["strips"][1]["bushing"][key]["value"] = value
         f = tmp_path / "bad-bushing.yaml"
         f.write_text(yaml.safe_dump(d))
         r = run_cli("frf", str(f), "--out", str(tmp_path / "o"), cwd=tmp_path)
-        assert r.returncode == 2 and f"bad-bushing.yaml: {message}" in r.stderr, r.stderr
+        # the shipped file is a variant: its errors name the variant and its base, and list items by name
+        where = "bad-bushing.yaml (a variant of generic-highspeed-multibody.yaml): "
+        assert r.returncode == 2 and where + message in r.stderr, r.stderr
         assert "Traceback" not in r.stderr and not (tmp_path / "o").exists()

@@ -25,7 +25,8 @@ RIGID = PANTOS / "generic-highspeed-multibody.yaml"
 # the files as they were before they became variants (git show main:models/pantographs/<file>)
 FULL_COPIES = ROOT / "tests" / "data" / "full-copies"
 VARIANTS = ["generic-highspeed-multibody-flexible-rods.yaml", "generic-highspeed-multibody-flexible-partial.yaml",
-            "generic-highspeed-multibody-flexible-full.yaml", "generic-highspeed-multibody-pneumatic.yaml"]
+            "generic-highspeed-multibody-flexible-full.yaml", "generic-highspeed-multibody-pneumatic.yaml",
+            "generic-highspeed-multibody-bushings.yaml"]
 
 
 def _write(folder: Path, files: dict[str, dict]) -> None:

@@ -1,0 +1,129 @@
+# Generic high-speed single-arm pantograph, multibody, with bushings between the strips and their
+# spring boxes (issue 12). The same linkage, head and values as generic-highspeed-multibody.yaml
+# (its header explains the geometry); each strip rides on a carrier (spring-box plunger and strip
+# seat, 0.4 kg) through a rubber bushing:  bow --[spring box 3500 N/m]-- carrier --[bushing]-- strip.
+# Bushing values (assumed, docs/multibody-pantograph.md "Bushings between strips and head suspension"):
+# k_b = 5e4 N/m puts the 1.8 kg strip on the bushing (carrier held) at sqrt(k_b/m)/2pi = 26.5 Hz, above
+# the pantograph's modes below 20 Hz, and in series with the spring box it adds 1/k_b = 7 % to the
+# spring box's compliance (3500 N/m -> 3272 N/m); c_b = 100 N s/m is a loss factor w c_b / k_b = 0.33
+# at 26.5 Hz, a well-damped (filled) elastomer. Not a real product: every value is `assumed`.
+name: Generic high-speed single-arm pantograph with strip bushings (multibody)
+type: multibody
+points:
+  A:  [0.0 m, 0.0 m]          # lower arm on the base frame
+  B:  [0.0223 m, -0.3317 m]   # lower (tie) rod on the base frame
+  K:  [1.6314 m, 0.7607 m]    # knee: lower arm / upper arm
+  C:  [1.7219 m, 0.6412 m]    # tie rod on the upper-arm extension behind the knee
+  D:  [1.6795 m, 0.8766 m]    # upper (levelling) rod on the lower arm, by the knee
+  H:  [-0.3523 m, 1.45 m]     # bow pivot on the upper arm
+  E:  [-0.1371 m, 1.6248 m]   # upper rod on the bow lever
+  SF: [-0.1023 m, 1.53 m]     # under the front strip (bow)
+  SR: [-0.6023 m, 1.53 m]     # under the rear strip (bow)
+base:
+  name: base
+  roof_height: {value: 3.9 m, provenance: assumed, source: "typical high-speed car: roof-level datum ~3.9 m above rail"}
+  excitation: {amplitude: 0 m, frequency: 0 Hz}   # vertical car-body motion at the base; off
+bodies:
+  - name: lower_arm
+    mass: {value: 14 kg, provenance: assumed, source: "typical single-arm HS pantograph lower arm, steel tube 1.8 m"}
+    inertia: {value: 3.8 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
+    centre_of_mass: [0.8157 m, 0.3804 m]
+    width: 0.6 m   # across the track, 3D drawing only (a frame of two tubes)
+  - name: upper_arm
+    mass: {value: 8 kg, provenance: assumed, source: "typical HS pantograph aluminium upper arm, 2.1 m"}
+    inertia: {value: 2.9 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
+    centre_of_mass: [0.6396 m, 1.1054 m]
+    width: 0.4 m   # 3D drawing only
+  - name: lower_rod
+    mass: {value: 2.5 kg, provenance: assumed, source: "typical tie rod, 2 m steel tube"}
+    inertia: {value: 0.8 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
+    centre_of_mass: [0.8721 m, 0.1548 m]
+  - name: upper_rod
+    mass: {value: 1.5 kg, provenance: assumed, source: "typical levelling rod, 2 m light tube"}
+    inertia: {value: 0.48 kg*m**2, provenance: assumed, source: "slender bar m L^2/12"}
+    centre_of_mass: [0.7712 m, 1.2507 m]
+  - name: bow
+    mass: {value: 6 kg, provenance: assumed, source: "typical HS head frame with horns, strips excluded"}
+    inertia: {value: 1.4 kg*m**2, provenance: assumed, source: "1.7 m bow, m L^2/12"}
+    centre_of_mass: [-0.3523 m, 1.5 m]
+joints:
+  - {name: lower_arm_pivot, type: revolute, bodies: [base, lower_arm], point: A}
+  - {name: tie_rod_base, type: revolute, bodies: [base, lower_rod], point: B}
+  - {name: knee, type: revolute, bodies: [lower_arm, upper_arm], point: K}
+  - {name: tie_rod_upper, type: revolute, bodies: [upper_arm, lower_rod], point: C}
+  - {name: bow_pivot, type: revolute, bodies: [upper_arm, bow], point: H}
+  - name: upper_rod_lower
+    type: bushing
+    bodies: [lower_arm, upper_rod]
+    point: D
+    stiffness: {value: 2.0e6 N/m, provenance: assumed, source: "rubber-bushed rod eye, typical radial stiffness"}
+    damping: {value: 200 N*s/m, provenance: assumed, source: "rubber bushing loss, order of magnitude"}
+  - name: upper_rod_bow
+    type: bushing
+    bodies: [upper_rod, bow]
+    point: E
+    stiffness: {value: 2.0e6 N/m, provenance: assumed, source: "rubber-bushed rod eye, typical radial stiffness"}
+    damping: {value: 200 N*s/m, provenance: assumed, source: "rubber bushing loss, order of magnitude"}
+head:
+  body: bow
+  strips:
+    - name: front
+      base_point: SF
+      height: {value: 0.07 m, provenance: assumed, source: "spring-box height at mid stroke"}
+      mass: {value: 1.8 kg, provenance: assumed, source: "typical carbon strip with aluminium carrier"}
+      inertia: {value: 0.001 kg*m**2, provenance: assumed, source: "strip section ~0.07 m in the x-y plane"}
+      length: {value: 1.2 m, provenance: assumed, source: "working length up to the horns (their polylines start at z = +-0.6 m); high-speed strips 1.0-1.2 m"}   # 3D only
+      suspension:
+        stiffness: {value: 3500 N/m, provenance: assumed, source: "typical HS spring box, working zone"}
+        damping: {value: 25 N*s/m, provenance: assumed, source: "spring-box friction as viscous, order of magnitude"}
+        travel_up: {value: 0.03 m, provenance: assumed, source: "typical +/-30 mm strip stroke"}
+        travel_down: {value: 0.03 m, provenance: assumed, source: "typical +/-30 mm strip stroke"}
+        stop_stiffness: {value: 1.0e5 N/m, provenance: assumed, source: "rubber stop, order of magnitude"}
+      bushing:      # rubber elements between the spring-box plunger and the strip carrier
+        stiffness: {value: 5.0e4 N/m, provenance: assumed, source: "chosen: 1.8 kg strip on it at 26.5 Hz (above the pantograph's modes below 20 Hz), 7 % of the 3500 N/m spring box's compliance in series"}
+        damping: {value: 100 N*s/m, provenance: assumed, source: "loss factor w c / k = 0.33 at 26.5 Hz: a well-damped (filled) elastomer; natural rubber would be ~0.1"}
+        carrier_mass: {value: 0.4 kg, provenance: assumed, source: "spring-box plunger and strip seat moving with the suspension"}
+    - name: rear
+      base_point: SR
+      height: {value: 0.07 m, provenance: assumed, source: "spring-box height at mid stroke"}
+      mass: {value: 1.8 kg, provenance: assumed, source: "typical carbon strip with aluminium carrier"}
+      inertia: {value: 0.001 kg*m**2, provenance: assumed, source: "strip section ~0.07 m in the x-y plane"}
+      length: {value: 1.2 m, provenance: assumed, source: "working length up to the horns (their polylines start at z = +-0.6 m); high-speed strips 1.0-1.2 m"}   # 3D only
+      suspension:
+        stiffness: {value: 3500 N/m, provenance: assumed, source: "typical HS spring box, working zone"}
+        damping: {value: 25 N*s/m, provenance: assumed, source: "spring-box friction as viscous, order of magnitude"}
+        travel_up: {value: 0.03 m, provenance: assumed, source: "typical +/-30 mm strip stroke"}
+        travel_down: {value: 0.03 m, provenance: assumed, source: "typical +/-30 mm strip stroke"}
+        stop_stiffness: {value: 1.0e5 N/m, provenance: assumed, source: "rubber stop, order of magnitude"}
+      bushing:      # rubber elements between the spring-box plunger and the strip carrier
+        stiffness: {value: 5.0e4 N/m, provenance: assumed, source: "chosen: 1.8 kg strip on it at 26.5 Hz (above the pantograph's modes below 20 Hz), 7 % of the 3500 N/m spring box's compliance in series"}
+        damping: {value: 100 N*s/m, provenance: assumed, source: "loss factor w c / k = 0.33 at 26.5 Hz: a well-damped (filled) elastomer; natural rubber would be ~0.1"}
+        carrier_mass: {value: 0.4 kg, provenance: assumed, source: "spring-box plunger and strip seat moving with the suspension"}
+  horns:    # polylines [x, y, z lateral] on the bow: drawn in 2D and 3D; in 3D also contact geometry (bow 2.0 m across the tips, 0.30 m fall, taken straight)
+    - [[-0.3523 m, 1.60 m, 0.60 m], [-0.3523 m, 1.57 m, 0.80 m], [-0.3523 m, 1.45 m, 0.95 m], [-0.3523 m, 1.30 m, 1.00 m]]
+    - [[-0.3523 m, 1.60 m, -0.60 m], [-0.3523 m, 1.57 m, -0.80 m], [-0.3523 m, 1.45 m, -0.95 m], [-0.3523 m, 1.30 m, -1.00 m]]
+actuation:
+  body: lower_arm
+  joint: lower_arm_pivot
+  piston_area: {value: 0.02 m**2, provenance: assumed, source: "raising cylinder / air bellows of ~160 mm effective diameter"}
+  nominal_pressure: {value: 3.5 bar, provenance: assumed, source: "typical pantograph supply after the pressure regulator"}
+  working_range: [1.0 m, 2.5 m]   # strip height above the roof datum over which the cam keeps the force flat
+  cam_degree: 6
+  base_damper:
+    raising: {value: 800 N*m*s/rad, provenance: assumed, source: "typical HS base damper, softer when raising"}
+    lowering: {value: 1600 N*m*s/rad, provenance: assumed, source: "typical HS base damper, harder when lowering"}
+static_uplift: {value: 70 N, provenance: assumed, source: "EN 50367 AC target Fm(v) = 0.00097 v^2 + 70 N: static part, as cam design value"}
+nominal_working_height: 1.4 m   # 5.3 m contact wire over a 3.9 m roof
+aerodynamic:
+  v2_coefficient: {value: 0.0125712 N*s**2/m**2, provenance: assumed, source: "chosen to give the EN 50367 AC target with a flat set-point"}
+control:
+  setpoint:      # the electronic card: pressure against train speed, interpolated
+    - {speed: 0 km/h, pressure: 3.5 bar}
+    - {speed: 200 km/h, pressure: 3.5 bar}
+    - {speed: 320 km/h, pressure: 3.4 bar}
+  pid: {kp: 1.5, ki: 6 1/s, kd: 0 s}
+  pneumatic:
+    time_constant: {value: 0.3 s, provenance: assumed, source: "valve + chamber first-order lag, typical pantograph pneumatics"}
+    dead_volume: {value: 2.0 L, provenance: assumed, source: "cylinder dead volume and piping"}
+    supply_pressure: {value: 6 bar, provenance: assumed, source: "vehicle auxiliary air after the reducer"}
+    polytropic_index: {value: 1.2, provenance: assumed, source: "between isothermal (slow) and adiabatic (fast) compression"}
