@@ -145,8 +145,18 @@ class PantographStrip:
         self.strip_history: list[tuple[float, float, float]] = []
         self._sn, self._sref = strip.node, strip.reference_y
         self._sc = -1 if mb.GetNode(strip.node).get('numberOfODE2Coordinates', 0) == 1 else strip.coordinate
-        mb.AddLoad(eii.LoadCoordinate(markerNumber=strip.marker, load=0.0, loadUserFunction=self._on_strip,
-                                      visualization={}))
+        # the contact law as the force of a coordinate spring-damper to a ground coordinate (it was a
+        # coordinate load): Exudyn hands the law the strip's displacement and velocity, which the
+        # load's function had to ask for (two GetNodeOutput calls per evaluation). Measured on 100 m of
+        # the multibody fast run: the law is called 17.8 times per strip and step instead of 11.5 (a
+        # connector's function also enters Exudyn's Newton matrix; a load's does not), the dynamics
+        # take 10-14 % less, the statistics move by 2e-6 (lumped pantographs: unchanged)
+        ground = mb.AddNode(eii.NodePointGround(visualization=eii.VNodePointGround(show=False)))
+        on_ground = mb.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=ground, coordinate=0))
+        mb.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
+            markerNumbers=[on_ground, strip.marker], stiffness=0.0, damping=0.0,
+            springForceUserFunction=self._contact_law,
+            visualization=eii.VObjectConnectorCoordinateSpringDamper(show=False)))
 
     def x(self, t: float) -> float:
         return self.x0 + self.speed * t
@@ -163,8 +173,10 @@ class PantographStrip:
         yw, vw = self.interface.height(t)
         return contact_force(self.law, ys - yw, vs - vw), ys
 
-    def _on_strip(self, mb, t, load):
-        return -self.contact(mb, t)[0]
+    def _contact_law(self, mb, t, item, displacement, velocity, stiffness, damping, offset):
+        """The contact force on the strip (positive: pushing it down) at its displacement and velocity."""
+        yw, vw = self.interface.height(t)
+        return contact_force(self.law, self._sref + displacement - yw, velocity - vw)
 
     def record(self, mb: exu.MainSystem, t: float) -> None:
         """The coupling time t: the contact force and strip state there."""
