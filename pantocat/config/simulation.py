@@ -278,18 +278,18 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
     cfg = SimulationConfig(name=name, file=file, catenary=catenary, pantographs=tuple(placements), speed=speed,
                            distance=distance, contact=contact, solver=solver, analysis=analysis, output=output,
                            dimensions=dimensions, notes=notes, provenance=dict(r.provenance))
-    for pl in placements:
-        if pl.start + cfg.travel() > catenary.length:
-            raise ConfigError([Problem(file, "pantographs", f"pantograph '{pl.name}' starting at {pl.start:g} m "
-                                       "would run off the line before the analysis section ends; give "
-                                       "'distance' or start it earlier")])
-    _check_section_reached(cfg)
+    _check_travel(cfg)
     return cfg
 
 
-def _check_section_reached(cfg: SimulationConfig) -> None:
-    """Every pantograph must pass through the analysis section, or the statistics have no sample
-    (found after the whole run before this check)."""
+def _check_travel(cfg: SimulationConfig) -> None:
+    """Every pantograph stays on the line and passes through the analysis section (else its
+    statistics have no sample: found after the whole run before this check)."""
+    for pl in cfg.pantographs:
+        if pl.start + cfg.travel() > cfg.catenary.length:
+            raise ConfigError([Problem(cfg.file, "pantographs", f"pantograph '{pl.name}' starting at {pl.start:g} m "
+                                       "would run off the line before the analysis section ends; give "
+                                       "'distance' or start it earlier")])
     lo, hi = cfg.section()
     for pl in cfg.pantographs:
         end = pl.start + cfg.travel()

@@ -62,11 +62,6 @@ class Linkage:
         i = self.index[body]
         return q[i, :2] + _rot(q[i, 2]) @ (np.asarray(p_draw, float) - self.c0[i])
 
-    def _end(self, q, i, local):
-        if i < 0:
-            return local
-        return q[i, :2] + _rot(q[i, 2]) @ local
-
     def _joint_ends(self, q):
         """Per joint and end: the end's position, and the derivatives of its x and y by its body's rotation."""
         qe = np.vstack([q, np.zeros(3)])   # row -1: the base, at rest in the drawing pose

@@ -75,16 +75,31 @@ class Built:
     nodes: list[int] = field(default_factory=list)           # every node, in creation order
     body_nodes: dict[str, int] = field(default_factory=dict)
     bodies: dict[str, int] = field(default_factory=dict)
-    strip_nodes: list[int] = field(default_factory=list)
-    strip_markers: list[int] = field(default_factory=list)   # MarkerNodeCoordinate, vertical
     ground_coordinate: int = -1
     piston: int = -1
     aero_load: int = -1
     sensor_arm: int = -1
     bushings: list[int] = field(default_factory=list)       # CartesianSpringDamper per bushing joint
-    suspensions: list[tuple[int, float]] = field(default_factory=list)  # (SpringDamper, preload N) per strip
-    heads: list = field(default_factory=list)                           # head_suspension.HeadItems per strip
-    strips: list[StripItems] = field(default_factory=list)               # per strip: its bodies, suspension, bushing
+    strips: list[StripItems] = field(default_factory=list)  # per strip: its bodies, suspension, bushing
+
+    @property
+    def strip_nodes(self) -> list[int]:
+        return [s.node for s in self.strips]
+
+    @property
+    def strip_markers(self) -> list[int]:
+        """MarkerNodeCoordinate on each strip's vertical coordinate."""
+        return [s.marker for s in self.strips]
+
+    @property
+    def heads(self) -> list:
+        """head_suspension.HeadItems per strip."""
+        return [s.head for s in self.strips]
+
+    @property
+    def suspensions(self) -> list[tuple[int, float]]:
+        """(connector, preload N) of each strip's head suspension."""
+        return [(s.head.connector, s.head.static_force) for s in self.strips]
 
 
 def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_height: float,
@@ -330,10 +345,6 @@ class _Assembly:
                              self.items[m.head_body].marker_turn)
             strip = add_strip(mbs, self.b, s, seat, self.init, share, self.keep, self.quasi_static)
             out.nodes.extend(strip.nodes)
-            out.strip_nodes.append(strip.node)
-            out.strip_markers.append(strip.marker)
-            out.suspensions.append((strip.head.connector, strip.head.static_force))
-            out.heads.append(strip.head)
             out.strips.append(strip)
 
     def aerodynamic_load(self) -> None:

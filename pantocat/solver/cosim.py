@@ -170,13 +170,16 @@ class PantographStrip:
     def contact(self, mb: exu.MainSystem, t: float) -> tuple[float, float]:
         """(normal force N, strip height m) against the interface element at time t."""
         ys, vs = self.strip_state(mb)
+        return self._force(t, ys, vs), ys
+
+    def _force(self, t: float, ys: float, vs: float) -> float:
+        """Normal force (N) of a strip at height ys moving at vs against the interface element at t."""
         yw, vw = self.interface.height(t)
-        return contact_force(self.law, ys - yw, vs - vw), ys
+        return contact_force(self.law, ys - yw, vs - vw)
 
     def _contact_law(self, mb, t, item, displacement, velocity, stiffness, damping, offset):
         """The contact force on the strip (positive: pushing it down) at its displacement and velocity."""
-        yw, vw = self.interface.height(t)
-        return contact_force(self.law, self._sref + displacement - yw, velocity - vw)
+        return self._force(t, self._sref + displacement, velocity)
 
     def record(self, mb: exu.MainSystem, t: float) -> None:
         """The coupling time t: the contact force and strip state there."""

@@ -16,7 +16,7 @@ import pytest
 import yaml
 
 from pantocat.config.multibody import read_multibody
-from pantocat.config.variants import load_resolved
+from pantocat.config.pantograph import pantograph_mapping
 from pantocat.pantograph import build_pantograph
 from pantocat.pantograph.flexible_body import frame_angle
 from pantocat.pantograph.multibody import install_pre_step
@@ -35,7 +35,7 @@ SLANTED = ["E", "SR", "H", "BC", "SF"]
 
 def _flexible_bow(interfaces: list[str], tmp_path):
     data = yaml.safe_load(PLAIN.read_text())
-    partial = load_resolved(PARTIAL).data  # the partial file is a variant: its merged content
+    partial = pantograph_mapping(PARTIAL)  # the partial file is a variant: its merged content
     data["points"]["BC"] = partial["points"]["BC"]
     bow = copy.deepcopy(next(b for b in partial["bodies"] if b["name"] == "bow"))
     bow["flexible"]["interfaces"] = interfaces

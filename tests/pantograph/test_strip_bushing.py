@@ -11,8 +11,7 @@ import yaml
 from scipy.linalg import eigh
 
 from pantocat.config.multibody import StripBushing, read_multibody
-from pantocat.config.pantograph import load_pantograph
-from pantocat.config.variants import load_resolved
+from pantocat.config.pantograph import load_pantograph, pantograph_mapping
 from pantocat.exudyn_settings import quiet_settings
 from pantocat.pantograph import bodies2d, bodies3d
 from pantocat.pantograph.multibody import linkage_static_settings
@@ -131,7 +130,7 @@ def test_bushing_values_read_with_provenance(bushed):
     ("carrier_mass", "0 kg", "bushing.carrier_mass.value: must be > 0"),
 ])
 def test_bad_bushing_value_refused_with_file_and_key(key, value, message):
-    data = load_resolved(BUSHED).data  # the bushings file is a variant: its merged content
+    data = pantograph_mapping(BUSHED)  # the bushings file is a variant: its merged content
     bad = copy.deepcopy(data)
     bad["head"]["strips"][0]["bushing"][key]["value"] = value
     from pantocat.errors import ConfigError
