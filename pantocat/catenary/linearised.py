@@ -1,5 +1,8 @@
 """The tensioned-beam wire model for dynamics: each wire linearised about its static state as a
 tensioned Euler-Bernoulli beam, one ObjectGenericODE2 per wire with constant sparse M, D, K.
+A planar wire bends vertically; a 3D wire (``cable3d.SPATIAL``) vertically and laterally, the same
+beam in both planes (``transverse_fields``: the element says which fields it has). The whole line
+(droppers, supports, registration arms) linearised on these wires is ``linear_line``.
 
     M q'' + D q' + f_int(q_s) + K (q - q_s) = f_ext(q, q', t)
 
@@ -29,7 +32,8 @@ _CHUNK = 64  # elements per system that evaluates the ANCF internal force at the
 
 @dataclass
 class WireTangent:
-    """One wire's linear model about the state ``q_static`` (node coordinates, 4 per node)."""
+    """One wire's linear model about the state ``q_static`` (node coordinates, ``cable.per_node``
+    per node)."""
 
     mass: sparse.csr_matrix
     damping: sparse.csr_matrix
@@ -73,10 +77,15 @@ def axial_forces(mbs: exu.MainSystem, elements: list[int], lengths: np.ndarray) 
 
 
 def tensioned_beam_elements(xy: np.ndarray, props: dict[str, np.ndarray], axial: np.ndarray):
-    """(k_e, m_e, d_e) of a wire's tensioned-beam elements from its node positions ``xy`` (m, node x 2)
-    in the static state, the cable properties and the static axial force of each element."""
+    """(k_e, m_e, d_e) of a wire's tensioned-beam elements from its node positions ``xy`` (m, node x
+    2 or 3: along the track first, then the transverse directions) in the static state, the cable
+    properties and the static axial force of each element. Every transverse field (height, and the
+    lateral position of a 3D wire) is a beam under the same tension, so one set serves them all."""
     dx = np.diff(xy[:, 0])                                # horizontal extent of each element
-    H = axial * dx / np.hypot(dx, np.diff(xy[:, 1]))      # horizontal tension of each element
+    across = np.diff(xy[:, 1])
+    for column in range(2, xy.shape[1]):                  # hypot(dy, 0) == |dy|: planar bitwise
+        across = np.hypot(across, np.diff(xy[:, column]))
+    H = axial * dx / np.hypot(dx, across)                 # along-track component of each element's tension
     return beam_element_matrices(dx, props["length"], H, props["massPerLength"], props["bendingStiffness"],
                                  props["bendingDamping"])
 
@@ -122,36 +131,45 @@ def _static_internal_force(mbs: exu.MainSystem, nodes: list[int], elements: list
     return f, axial
 
 
+def transverse_fields(cable: PlanarCable) -> tuple[tuple[int, int], ...]:
+    """The fields of a cable node that bend as a tensioned beam: the vertical one (value, slope),
+    and the lateral one where the element has it (the 3D cable)."""
+    lateral = getattr(cable, "lateral", None)
+    return (cable.vertical,) if lateral is None else (cable.vertical, lateral)
+
+
 def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: np.ndarray,
                  cable: PlanarCable = PLANAR) -> WireTangent:
-    """The wire's vertical dynamics as a tensioned Euler-Bernoulli beam about the static state ``q``
-    (node coordinates of ``mbs``'s ANCF wire, ``cable.per_node`` per node, in node order).
+    """The wire's transverse dynamics as a tensioned Euler-Bernoulli beam about the static state
+    ``q`` (node coordinates of ``mbs``'s ANCF wire, ``cable.per_node`` per node, in node order).
 
-    Vertical (y, y') coordinates: stiffness H int w_x^2 dx + EI int w_xx^2 dx with H the horizontal
-    component of each element's static axial force, consistent mass rho A int w^2 ds, bending damping;
-    the along-track coordinates (x, x') are held at their static values by stiff ground springs: a
-    balance-weighted wire keeps its tension, and its horizontal motion does not enter the vertical
-    dynamics to first order. The static internal force of the ANCF elements at ``q`` is kept, so the
-    start state is an exact equilibrium of the linear model too.
+    Each transverse field (``transverse_fields``: the height, and the lateral position of a 3D
+    wire) gets stiffness H int w_x^2 dx + EI int w_xx^2 dx with H the along-track component of each
+    element's static axial force, consistent mass rho A int w^2 ds, bending damping; the fields are
+    uncoupled (their coupling through the wire's stretch is second order in the slopes). The
+    along-track coordinates (x, x') are held at their static values by stiff ground springs: a
+    balance-weighted wire keeps its tension, and its horizontal motion does not enter the
+    transverse dynamics to first order. The static internal force of the ANCF elements at ``q`` is
+    kept, so the start state is an exact equilibrium of the linear model too.
     """
     n, per = len(nodes), cable.per_node
     size = per * n
     props = element_properties(mbs, elements)
     f, axial = _static_internal_force(mbs, nodes, elements, q, props["length"], cable)
-    position = [cable.X, cable.Y]
+    position = list(cable.positions)
     xy = (np.array([mbs.GetNodeParameter(m, 'referenceCoordinates') for m in nodes])[:, position]
           + q.reshape(n, per)[:, position])
     k_e, m_e, d_e = tensioned_beam_elements(xy, props, axial)
     L, rho_a = props["length"], props["massPerLength"]
 
-    dofs = cable.element_dofs(n, cable.vertical)  # y0, y0', y1, y1'
-
-    rows = np.repeat(dofs, 4, axis=1).ravel()
-    cols = np.tile(dofs, (1, 4)).ravel()
+    fields = transverse_fields(cable)
+    dofs = [cable.element_dofs(n, field) for field in fields]  # (w0, w0', w1, w1') of each field
+    rows = np.concatenate([np.repeat(d, 4, axis=1).ravel() for d in dofs])
+    cols = np.concatenate([np.tile(d, (1, 4)).ravel() for d in dofs])
 
     def assemble(blocks: np.ndarray, diagonal: np.ndarray) -> sparse.csr_matrix:
         xs = np.flatnonzero(diagonal)
-        m = sparse.csr_matrix((np.concatenate([blocks.ravel(), diagonal[xs]]),
+        m = sparse.csr_matrix((np.concatenate([blocks.ravel()] * len(fields) + [diagonal[xs]]),
                                (np.concatenate([rows, xs]), np.concatenate([cols, xs]))), shape=(size, size))
         m.sum_duplicates()
         return m
