@@ -51,7 +51,7 @@ def spectrum(line, k: int):
     order = np.argsort(w)
     w, v = w[order], v[:, order]
     vertical = np.zeros(line.size, bool)
-    for wire in ("contact_wire", "messenger_wire"):
+    for wire in [w for w in ("contact_wire", "messenger_wire") if getattr(line, w) is not None]:
         for c in line.cable.vertical:
             vertical[line.dofs(wire, np.arange(len(getattr(line, wire).nodes)), c)] = True
     mv = line.mass @ v
@@ -112,3 +112,67 @@ def test_stagger_lowers_the_vertical_frequencies_by_the_along_track_share_of_the
     expected = np.sqrt(np.cos(np.arctan(0.4 / 60.0))) - 1
     print(f"\nstagger: vertical frequency change {diff.min():.3e} .. {diff.max():.3e} (H share: {expected:.3e})")
     assert np.all(np.abs(diff - expected) < 0.2 * abs(expected))
+
+
+# -- one tensioned wire ----------------------------------------------------------------------------
+T, EI, RHO_A, SPAN = 12e3, 195.0, 1.35, 30.0
+
+
+def straight_wire_3d(n_elements: int):
+    """A straight 3D ANCF wire at tension T (its reference strain), x = 0 .. SPAN."""
+    SC = exu.SystemContainer()
+    mbs = SC.AddSystem()
+    x = np.linspace(0.0, SPAN, n_elements + 1)
+    nodes = [SPATIAL.add_node(mbs, (a, 0.0, 0.0), (1.0, 0.0, 0.0)) for a in x]
+    props = dict(massPerLength=RHO_A, bendingStiffness=EI, axialStiffness=1.2e7, bendingDamping=0.0,
+                 axialDamping=0.0, referenceAxialStrain=-T / 1.2e7)
+    elements = [SPATIAL.add_element(mbs, [nodes[i], nodes[i + 1]], SPAN / n_elements, props)
+                for i in range(n_elements)]
+    mbs.Assemble()
+    return SC, mbs, nodes, elements
+
+
+def test_a_tensioned_3d_wire_bends_laterally_as_a_pinned_tensioned_beam():
+    """Lateral modes of the 3D wire model, pinned at both ends: wave speed sqrt(T / rho A) from the
+    lowest modes, and omega_n^2 = (n pi / L)^2 T / rho A + (n pi / L)^4 EI / rho A; the vertical
+    field has the same modes."""
+    SC, mbs, nodes, elements = straight_wire_3d(60)
+    n = len(nodes)
+    lin = wire_tangent(mbs, nodes, elements, np.zeros(SPATIAL.per_node * n), SPATIAL)
+    k = np.arange(1, 11) * np.pi / SPAN
+    exact = np.sqrt(k ** 2 * T / RHO_A + k ** 4 * EI / RHO_A) / (2 * np.pi)
+    f = {}
+    for name, (value, slope) in (("lateral", SPATIAL.lateral), ("vertical", SPATIAL.vertical)):
+        dofs = np.array([SPATIAL.index(i, c) for i in range(n) for c in (value, slope)])
+        free = dofs[(dofs != SPATIAL.index(0, value)) & (dofs != SPATIAL.index(n - 1, value))]
+        K = lin.stiffness.toarray()[np.ix_(free, free)]
+        M = lin.mass.toarray()[np.ix_(free, free)]
+        f[name] = np.sqrt(eigh(K, M, eigvals_only=True, subset_by_index=[0, 9])) / (2 * np.pi)
+    speed = 2 * SPAN * f["lateral"][:3] / np.arange(1, 4)
+    print("\nlateral wave speed", np.round(speed, 4), "sqrt(T/m)", round(np.sqrt(T / RHO_A), 4),
+          "\nlateral f_n / closed form", np.round(f["lateral"] / exact, 7))
+    np.testing.assert_allclose(speed[0], np.sqrt(T / RHO_A), rtol=2e-4)  # EI adds 0.9e-4 at n = 1
+    np.testing.assert_allclose(f["lateral"], exact, rtol=1e-4)
+    np.testing.assert_allclose(f["lateral"], f["vertical"], rtol=1e-12)
+    # the two fields are uncoupled
+    lateral = [SPATIAL.index(i, c) for i in range(n) for c in SPATIAL.lateral]
+    vertical = [SPATIAL.index(i, c) for i in range(n) for c in SPATIAL.vertical]
+    assert abs(lin.stiffness[lateral][:, vertical]).max() == 0.0
+
+
+def test_trolley_wire_between_registration_arms_has_the_span_string_frequency():
+    """The tram trolley line in 3D: its lowest lateral modes (one per span) lie between the 30 m
+    span's pinned tensioned beam (the lowest: the arms, 1e6 N/m, hold the wire nearly fixed
+    laterally) and its clamped one, f_pinned (1 + 2 / (kappa L)), kappa = sqrt(T / EI)."""
+    m = load_catenary(MODELS / "catenaries" / "tram-trolley-30m.yaml")
+    line = linear_line(find_static_equilibrium_3d(m))
+    f, share = spectrum(line, 24)
+    lateral = f[share < 0.5]
+    cw = m.contact_wire
+    k = np.pi / 30.0
+    exact = np.sqrt(k ** 2 * cw.tension / cw.mass_per_length + k ** 4 * cw.bending_stiffness / cw.mass_per_length) / (2 * np.pi)
+    print(f"\ntrolley: lateral modes {np.round(lateral[:8], 4)} Hz, pinned span {exact:.4f} Hz")
+    assert len(lateral) >= 8  # one per span
+    np.testing.assert_allclose(lateral[0], exact, rtol=1e-3)
+    clamped = exact * (1 + 2 / (30.0 * np.sqrt(cw.tension / cw.bending_stiffness)))
+    assert np.all((lateral[:8] > exact * (1 - 1e-3)) & (lateral[:8] < clamped))
