@@ -176,3 +176,67 @@ def test_trolley_wire_between_registration_arms_has_the_span_string_frequency():
     np.testing.assert_allclose(lateral[0], exact, rtol=1e-3)
     clamped = exact * (1 + 2 / (30.0 * np.sqrt(cw.tension / cw.bending_stiffness)))
     assert np.all((lateral[:8] > exact * (1 - 1e-3)) & (lateral[:8] < clamped))
+
+
+# -- point forces against the non-linear ANCF statics ----------------------------------------------
+def ancf_deflection(static, x: float, force) -> np.ndarray:
+    """Displacement (m, vertical and lateral) of the CW at x under a point force (N, vertical and
+    lateral) in the non-linear 3D ANCF statics; the static state is restored after."""
+    h, mbs = static.handles, static.mbs
+    e, s = h.contact_wire.element_at(x)
+
+    def here():
+        return np.array(mbs.GetObjectOutputBody(e, exu.OutputVariableType.Position, localPosition=[s, 0, 0],
+                                                configuration=exu.ConfigurationType.Current))[1:]
+    p0, q0 = here(), mbs.systemData.GetODE2Coordinates()
+    mbs.SetMarkerParameter(h.probe_markers[0], 'bodyNumber', e)
+    mbs.SetMarkerParameter(h.probe_markers[0], 'localPosition', [s, 0.0, 0.0])
+    mbs.SetLoadParameter(h.probe_loads[0], 'loadVector', [0.0, *map(float, force)])
+    try:
+        solve_static(mbs, static_settings(load_steps=2), f"point force at x = {x} m")
+        return here() - p0
+    finally:
+        mbs.SetLoadParameter(h.probe_loads[0], 'loadVector', [0.0, 0.0, 0.0])
+        mbs.systemData.SetODE2Coordinates(q0, configuration=exu.ConfigurationType.Current)
+
+
+def linear_deflection(line, x: float, force) -> np.ndarray:
+    """The same in the linear line (droppers taut: checked)."""
+    dq = splu(line.stiffness.tocsc()).solve(line.point_force(x, force))
+    assert np.min(line.droppers.stretch(line.q_static + dq)) > 0.0
+    return np.array([shape @ dq[dofs] for dofs, shape in (line.interpolation(x, f) for f in line.fields)])
+
+
+@pytest.mark.parametrize("x", [255.0, 270.0, 300.0])
+def test_lateral_and_vertical_point_forces_deflect_the_staggered_line_as_the_ancf_statics(staggered, x):
+    """100 N on the CW of the EN line with stagger, at a quarter span, mid-span and a support: the
+    lateral deflection under a lateral force (the registration arms, the wires' tension, the
+    droppers' pendulum stiffness) and the vertical one under a vertical force (the elasticity)
+    within 1 % of the non-linear statics (measured: 0.05-0.15 % and 0.25-0.6 %)."""
+    static, line = staggered
+    for direction in (0, 1):
+        force = np.eye(2)[direction] * 100.0
+        ancf, lin = ancf_deflection(static, x, force), linear_deflection(line, x, force)
+        print(f"\nx = {x} m, {('vertical', 'lateral')[direction]}: ANCF {ancf[direction] * 1e3:.4f} mm, "
+              f"linear {lin[direction] * 1e3:.4f} mm")
+        assert lin[direction] == pytest.approx(ancf[direction], rel=1e-2)
+
+
+def test_inclined_droppers_couple_height_and_lateral_position_as_the_ancf_statics():
+    """Messenger on the track centre, CW staggered: the droppers are inclined, and a lateral force
+    moves the CW vertically at first order. The part odd in the force of the ANCF response
+    ((F) - (-F)) / 2 (the first-order one; the even part is the pendulum's second-order rise) against
+    the linear line's, both ways round, within 2 % (measured 0.6 %)."""
+    static = find_static_equilibrium_3d(en_line(mw=ZERO))
+    line = linear_line(static)
+    x = 255.0  # quarter span: the CW 0.1 m off the centre line
+    for direction in (0, 1):
+        force = np.eye(2)[direction] * 100.0
+        odd = (ancf_deflection(static, x, force) - ancf_deflection(static, x, -force)) / 2
+        lin = linear_deflection(line, x, force)
+        cross = 1 - direction
+        print(f"\n{('vertical', 'lateral')[direction]} force: cross deflection ANCF {odd[cross] * 1e3:.4f} mm, "
+              f"linear {lin[cross] * 1e3:.4f} mm")
+        assert abs(odd[cross]) > 0.03 * abs(odd[direction])  # a coupling worth the name
+        assert lin[cross] == pytest.approx(odd[cross], rel=2e-2)
+        assert lin[direction] == pytest.approx(odd[direction], rel=1e-2)
