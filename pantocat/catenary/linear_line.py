@@ -38,7 +38,7 @@ from .builder import nodal_extras
 from .cable2d import PlanarCable, hermite
 from .geometry import LineGeometry
 from .handles import WireHandles
-from .linearised import (_static_internal_force, axial_forces, element_properties, tensioned_beam_elements,
+from .linearised import (axial_forces, element_properties, static_internal_force, tensioned_beam_elements,
                          transverse_fields)
 from .statics import StaticSolution
 
@@ -60,7 +60,11 @@ class LineDroppers:
 
     def stretch(self, q: np.ndarray) -> np.ndarray:
         """u (m) of every dropper at the coordinates ``q``."""
-        return np.sum(self.direction * (q[self.top] - q[self.bottom]), axis=1) - self.u0
+        return self.stretch_rate(q) - self.u0
+
+    def stretch_rate(self, v: np.ndarray) -> np.ndarray:
+        """u' (m/s) of every dropper at the velocities ``v`` (its damping force is c u')."""
+        return np.sum(self.direction * (v[self.top] - v[self.bottom]), axis=1)
 
 
 @dataclass
@@ -156,7 +160,7 @@ def _wire(parts: _Parts, static: StaticSolution, wire: WireHandles, offset: int,
     mine = offset + np.arange(P * n)
     lumped = np.where(np.isin(kept, cable.positions), 1.0, 0.0)
     parts.add("M", mine, mine, np.repeat(extras.mass, P) * np.tile(lumped, n))
-    f_int, _ = _static_internal_force(mbs, wire.nodes, wire.elements, q.ravel(), props["length"], cable)
+    f_int, _ = static_internal_force(mbs, wire.nodes, wire.elements, q.ravel(), props["length"], cable)
     columns = np.add.outer(cable.per_node * np.arange(n), np.array(kept)).ravel()  # kept, in the wire's vector
     parts.static_force[mine] += extras.force[columns] - f_int[columns]
     return q[:, list(kept)].ravel(), r0[:, list(kept)].ravel()

@@ -102,7 +102,7 @@ def beam_element_matrices(dx: np.ndarray, L: np.ndarray, H: np.ndarray, rho_a: n
     return k_e, m_e, c_b[:, None, None] * bend
 
 
-def _static_internal_force(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: np.ndarray,
+def static_internal_force(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: np.ndarray,
                            lengths: np.ndarray, cable: PlanarCable) -> tuple[np.ndarray, np.ndarray]:
     """(f_int at ``q`` on every node coordinate N, axial force of every element N) of the ANCF wire,
     evaluated piece by piece in small private systems (one big one would need the whole line)."""
@@ -155,7 +155,7 @@ def wire_tangent(mbs: exu.MainSystem, nodes: list[int], elements: list[int], q: 
     n, per = len(nodes), cable.per_node
     size = per * n
     props = element_properties(mbs, elements)
-    f, axial = _static_internal_force(mbs, nodes, elements, q, props["length"], cable)
+    f, axial = static_internal_force(mbs, nodes, elements, q, props["length"], cable)
     position = list(cable.positions)
     xy = (np.array([mbs.GetNodeParameter(m, 'referenceCoordinates') for m in nodes])[:, position]
           + q.reshape(n, per)[:, position])

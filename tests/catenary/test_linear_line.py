@@ -74,6 +74,31 @@ def test_static_state_is_an_equilibrium_of_the_linear_line(which, request):
     assert np.min(d.static_force) > 50.0
 
 
+def test_linear_line_pickles_without_its_exudyn_system(staggered):
+    """It holds no Exudyn object, so a cache can keep it."""
+    import pickle
+
+    line = staggered[1]
+    back = pickle.loads(pickle.dumps(line))
+    assert abs(back.stiffness - line.stiffness).max() == 0.0
+    np.testing.assert_array_equal(back.droppers.u0, line.droppers.u0)
+    assert back.dofs("contact_wire", 3, back.cable.Z) == line.dofs("contact_wire", 3, SPATIAL.Z)
+
+
+def test_a_dropper_pulled_apart_stretches_by_the_pull_along_its_direction(staggered):
+    """u of a dropper grows by n . (moved top - moved bottom): pulling the MW clamp up by 1 mm
+    stretches a (nearly vertical) dropper by ~1 mm; moving both clamps together leaves it."""
+    line = staggered[1]
+    d = line.droppers
+    q = line.q_static.copy()
+    q[d.top[0, 0]] += 1e-3
+    assert d.stretch(q)[0] - d.stretch(line.q_static)[0] == pytest.approx(1e-3 * d.direction[0, 0], rel=1e-12)
+    assert d.direction[0, 0] > 0.999
+    q[d.bottom[0, :]] += 1e-3
+    q[d.top[0, 1]] += 1e-3
+    assert d.stretch(q)[0] == pytest.approx(d.stretch(line.q_static)[0], abs=1e-15)
+
+
 def test_planar_line_is_the_fast_solvers_model(planar):
     """On the planar statics the line's M, D, K are the ones the fast solver assembles itself."""
     from pantocat.config.simulation import load_simulation
