@@ -9,6 +9,7 @@ import exudyn.itemInterface as eii
 import numpy as np
 import pytest
 from scipy.linalg import eigh
+from scipy import sparse
 from scipy.sparse.linalg import eigsh, splu
 
 from pantocat.catenary.cable3d import SPATIAL
@@ -265,3 +266,60 @@ def test_inclined_droppers_couple_height_and_lateral_position_as_the_ancf_static
         assert abs(odd[cross]) > 0.03 * abs(odd[direction])  # a coupling worth the name
         assert lin[cross] == pytest.approx(odd[cross], rel=2e-2)
         assert lin[direction] == pytest.approx(odd[direction], rel=1e-2)
+
+
+# -- against Exudyn's own tangent of the ANCF line -------------------------------------------------
+def ancf_tangent_spectrum(static, k: int):
+    """Lowest k eigenfrequencies (Hz) of Exudyn's tangent (stiffness Jacobian, mass matrix) of the
+    non-linear ANCF line at its static state, fixed anchors held, and each mode's share of kinetic
+    energy along the track, vertically and laterally."""
+    mbs = static.mbs
+    solver, settings = exu.MainSolverStatic(), static_settings()
+    solver.InitializeSolver(mbs, settings)
+    n = solver.GetODE2size()
+    solver.ComputeMassMatrix(mbs)
+    M = np.array(solver.GetSystemMassMatrix())[:n, :n]
+    solver.ComputeJacobianODE2RHS(mbs, scalarFactor_ODE2=-1, scalarFactor_ODE2_t=0, scalarFactor_ODE1=0)
+    K = np.array(solver.GetSystemJacobian())[:n, :n]
+    solver.FinalizeSolver(mbs, settings)
+    held = []
+    for i in range(mbs.systemData.NumberOfObjects()):
+        o = mbs.GetObject(i)
+        if o['objectType'] == 'ConnectorCoordinate':
+            marker = mbs.GetMarker(o['markerNumbers'][1])
+            held.append(mbs.GetNodeODE2Index(marker['nodeNumber']) + marker['coordinate'])
+    free = np.setdiff1d(np.arange(n), held)
+    Kf, Mf = (sparse.csc_matrix(A[np.ix_(free, free)]) for A in (0.5 * (K + K.T), M))
+    w, v = eigsh(Kf, k=k, M=Mf, sigma=0, which="LM")
+    order = np.argsort(w)
+    w, v = w[order], v[:, order]
+    direction = np.full(n, -1)
+    for wire in (static.handles.contact_wire, static.handles.messenger_wire):
+        for node in wire.nodes:
+            i = mbs.GetNodeODE2Index(node)
+            direction[i:i + 6] = [0, 1, 2, 0, 1, 2]  # x, y, z and their slopes
+    energy = v * (Mf @ v)
+    share = np.array([np.sum(energy[direction[free] == c], axis=0) for c in range(3)]) / np.sum(energy, axis=0)
+    return np.sqrt(w) / (2 * np.pi), share.T
+
+
+def test_lowest_modes_are_those_of_exudyns_tangent_of_the_ancf_line():
+    """Three staggered EN spans (1 m elements): the linear line's 30 lowest modes, vertical and
+    lateral, one by one against the modes of Exudyn's own linearisation of the non-linear ANCF line.
+    Lateral within 1e-4; vertical within 2e-3: the first vertical mode moves the wires along the
+    track too (0.9 % of its kinetic energy in the ANCF line), which the linear line holds."""
+    m = en_line()
+    m = replace(m, span_lengths=m.span_lengths[:3], dropper_positions=m.dropper_positions[:3],
+                presag_at_droppers=m.presag_at_droppers[:3],
+                lateral=LateralLayout(m.lateral.contact_wire[:4], m.lateral.contact_wire[:4], True))
+    static = find_static_equilibrium_3d(m, element_length=1.0)
+    f, share = spectrum(linear_line(static), 30)
+    f_ancf, share_ancf = ancf_tangent_spectrum(static, 30)
+    vertical = share > 0.5
+    np.testing.assert_array_equal(vertical, share_ancf[:, 1] > 0.5)  # the same kind of mode, one by one
+    assert 5 < np.count_nonzero(vertical) < 25
+    diff = f / f_ancf - 1
+    print("\nlateral: max |f / f_ANCF - 1|", np.max(np.abs(diff[~vertical])),
+          "\nvertical:", np.round(diff[vertical], 6))
+    assert np.max(np.abs(diff[~vertical])) < 1e-4
+    assert np.max(np.abs(diff[vertical])) < 2e-3
