@@ -93,7 +93,7 @@ class LinearLine:
     def fields(self) -> tuple[tuple[int, int], ...]:
         return transverse_fields(self.cable)
 
-    def dofs(self, wire: str, nodes, coordinate: int) -> np.ndarray:
+    def dofs(self, wire: str, nodes: int | np.ndarray, coordinate: int) -> np.ndarray:
         """Coordinates of node coordinate ``coordinate`` (e.g. ``cable.Y``) at these node indices."""
         return self.offset[wire] + len(self.kept) * np.asarray(nodes) + self.kept.index(coordinate)
 
@@ -103,13 +103,14 @@ class LinearLine:
         base = self.offset[wire] + len(self.kept) * element
         return base + np.array([value, slope, len(self.kept) + value, len(self.kept) + slope])
 
-    def interpolation(self, x: float, field: tuple[int, int], wire: str = "contact_wire"):
+    def interpolation(self, x: float, field: tuple[int, int],
+                      wire: str = "contact_wire") -> tuple[np.ndarray, np.ndarray]:
         """(coordinates, Hermite shape functions) of ``field`` at track position x: the field's
         value there is shape @ (reference + q)[coordinates]; a point force F on it adds F shape."""
         i, xi, length = getattr(self, wire).segment_at(x)
         return self.element_dofs(wire, i, field), np.array(hermite(xi, length)[0])
 
-    def point_force(self, x: float, force, wire: str = "contact_wire") -> np.ndarray:
+    def point_force(self, x: float, force: tuple[float, ...], wire: str = "contact_wire") -> np.ndarray:
         """Generalised force (N) of a point force at x, one component per field (vertical first)."""
         out = np.zeros(self.size)
         for field, f in zip(self.fields, force):

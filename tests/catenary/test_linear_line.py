@@ -294,10 +294,11 @@ def ancf_tangent_spectrum(static, k: int):
     order = np.argsort(w)
     w, v = w[order], v[:, order]
     direction = np.full(n, -1)
+    axes = (SPATIAL.along, SPATIAL.vertical, SPATIAL.lateral)  # each direction's value and slope
     for wire in (static.handles.contact_wire, static.handles.messenger_wire):
         for node in wire.nodes:
-            i = mbs.GetNodeODE2Index(node)
-            direction[i:i + 6] = [0, 1, 2, 0, 1, 2]  # x, y, z and their slopes
+            for axis, field in enumerate(axes):
+                direction[mbs.GetNodeODE2Index(node) + np.array(field)] = axis
     energy = v * (Mf @ v)
     share = np.array([np.sum(energy[direction[free] == c], axis=0) for c in range(3)]) / np.sum(energy, axis=0)
     return np.sqrt(w) / (2 * np.pi), share.T
