@@ -193,28 +193,28 @@ def _pair(parts: _Parts, which: str, top: np.ndarray, bottom: np.ndarray, blocks
                       sa * sb * blocks)
 
 
-def _droppers(parts: _Parts, static: StaticSolution, line: LinearLine) -> LineDroppers | None:
+def _position(static: StaticSolution, state: dict, node: int, at: list[int]) -> np.ndarray:
+    """Static position (m) of a wire node: its ``at`` coordinates, reference plus displacement."""
+    return np.asarray(static.mbs.GetNodeParameter(node, 'referenceCoordinates'))[at] + state[node][at]
+
+
+def _droppers(parts: _Parts, static: StaticSolution, line: LinearLine,
+              where: dict[int, tuple[str, int]]) -> LineDroppers | None:
     """Taut droppers along their static direction in the cross-section plane, with the pendulum
     stiffness across it; their static forces into F(q_s)."""
     h, mbs = static.handles, static.mbs
     if not h.droppers:
         return None
     values = [field[0] for field in line.fields]            # y (and z) of a node
-    index = {int(n): i for i, n in enumerate(line.contact_wire.nodes)}
-    index_mw = {int(n): i for i, n in enumerate(line.messenger_wire.nodes)}
-    top = np.array([line.dofs("messenger_wire", index_mw[int(d.mw_node)], c) for d in h.droppers for c in values])
-    bottom = np.array([line.dofs("contact_wire", index[int(d.cw_node)], c) for d in h.droppers for c in values])
-    top, bottom = top.reshape(len(h.droppers), -1), bottom.reshape(len(h.droppers), -1)
+    top = np.array([[line.dofs(*where[int(d.mw_node)], c) for c in values] for d in h.droppers])
+    bottom = np.array([[line.dofs(*where[int(d.cw_node)], c) for c in values] for d in h.droppers])
     position = line.reference + line.q_static
-
     d = position[top] - position[bottom]
     length = np.linalg.norm(d, axis=1)
     n = d / length[:, None]
     state, at = static.node_state(), list(line.cable.positions)
-    full = np.array([np.linalg.norm(np.asarray(mbs.GetNodeParameter(x.mw_node, 'referenceCoordinates'))[at]
-                                    + state[x.mw_node][at] - np.asarray(mbs.GetNodeParameter(
-                                        x.cw_node, 'referenceCoordinates'))[at] - state[x.cw_node][at])
-                     for x in h.droppers])  # the 3D (2D) length, along-track tilt included
+    full = np.array([np.linalg.norm(_position(static, state, x.mw_node, at) - _position(static, state, x.cw_node, at))
+                     for x in h.droppers])  # along-track tilt included
     # the ANCF dropper force's cross-section part (its along-track tilt left out, as in the planar model)
     force = static.dropper_forces() * length / full
     k = np.array([mbs.GetObject(x.connector)["stiffness"] for x in h.droppers], dtype=float)
@@ -248,7 +248,7 @@ def linear_line(static: StaticSolution) -> LinearLine:
                       None, np.concatenate(q_s), np.concatenate(reference), None)
     where = {int(node): (w.name, i) for w in wires for i, node in enumerate(w.nodes)}
     _ground_springs(parts, static, where, line.dofs)
-    line.droppers = _droppers(parts, static, line)
+    line.droppers = _droppers(parts, static, line, where)
     line.mass, line.damping, line.stiffness = (parts.matrix(x) for x in ("M", "D", "K"))
     line.force = line.stiffness @ line.q_static + parts.static_force
     return line
