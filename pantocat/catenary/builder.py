@@ -1,4 +1,10 @@
-"""Build a catenary into an Exudyn system: ANCF cable wires, slack droppers, supports.
+"""Build a catenary into an Exudyn system: ANCF cable wires, slack droppers, supports; in 3D also
+the wires' stagger and the lateral holds at the supports (registration arms, messenger clamps).
+
+One builder for every cable element: it asks the element (``cable2d.PLANAR``, ``cable3d.SPATIAL``)
+for the node layout, the chord lengths and whether the wire has a lateral field; the vertical items
+(tensioning, vertical supports with their preloads, dropper law, gravity and lumped masses) act on
+the same x and y coordinates of either node.
 
 Everything that a later run needs (a re-targetable probe load for elasticity, the node and
 element indices for the contact) is created here, before ``Assemble``: Exudyn throws a static
@@ -12,13 +18,15 @@ import numpy as np
 from exudyn.utilities import CreateSymbolicUserFunction
 
 from ..config.catenary import CatenaryModel, SupportModel, WireModel
-from .cable2d import PLANAR
+from .cable2d import PLANAR, PlanarCable
 from .form_finding import FormFinding
 from .geometry import LineGeometry
-from .handles import CatenaryHandles, DropperHandles, SupportHandles, WireHandles
+from .handles import CatenaryHandles, DropperHandles, LateralHold, SupportHandles, WireHandles
+from .lateral import DEFAULT_LATERAL_STIFFNESS, draw_poles, lateral_layout
 from .linearised import WireTangent, add_linear_wire
 
 esym = exu.symbolic
+_HIDDEN = {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
 
 
 def dropper_law(mbs, symbolic: bool, keep: list):
@@ -36,26 +44,28 @@ def _tension_only(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, forc
     return esym.IfThenElse(deltaL > 0, stiffness * deltaL + damping * deltaL_t, esym.Real(0))
 
 
-def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: float,
-                profile: np.ndarray | None, with_elements: bool = True) -> WireHandles:
-    """Nodes are placed on ``height + profile`` (the expected static shape), with element lengths
-    equal to the chords, so the wire starts at tension T with droppers vertical: a straight
-    reference would shorten the sagging messenger by ~2 cm per span and tilt the droppers."""
+def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: float, profile: np.ndarray | None,
+                cable: PlanarCable = PLANAR, z: np.ndarray | None = None, with_elements: bool = True) -> WireHandles:
+    """Nodes are placed on ``height + profile`` (the expected static shape; laterally on ``z`` where
+    the cable has a lateral field), with element lengths equal to the chords, so the wire starts at
+    tension T with droppers vertical: a straight reference would shorten the sagging messenger by
+    ~2 cm per span and tilt the droppers."""
     y = height + (np.zeros_like(node_x) if profile is None else np.asarray(profile, dtype=float))
-    dx, dy = np.gradient(node_x), np.gradient(y)
-    norm = np.hypot(dx, dy)
-    cable = PLANAR
-    nodes = [cable.add_node(mbs, (x, yy), (tx, ty)) for x, yy, tx, ty in zip(node_x, y, dx / norm, dy / norm)]
+    z = None if cable.lateral is None else np.asarray(z if z is not None else np.zeros_like(node_x), dtype=float)
+    positions, tangents = cable.reference_nodes(node_x, y, z)
+    nodes = [cable.add_node(mbs, p, t) for p, t in zip(positions, tangents)]
+    handles = WireHandles(name, nodes, [], node_x, height, y, cable, z)
     if not with_elements:  # the tensioned-beam wire: its GenericODE2 comes with the extras
-        return WireHandles(name, nodes, [], node_x, height, y, cable)
+        return handles
     properties = dict(massPerLength=wire.mass_per_length, bendingStiffness=wire.bending_stiffness,
                       axialStiffness=wire.axial_stiffness, bendingDamping=wire.bending_damping,
                       axialDamping=wire.axial_damping,
                       # unstretched length shorter: the wire starts at tension T
                       referenceAxialStrain=-wire.tension / wire.axial_stiffness)
-    elements = [cable.add_element(mbs, [nodes[i], nodes[i + 1]], np.hypot(node_x[i + 1] - node_x[i], y[i + 1] - y[i]),
-                                  properties) for i in range(len(node_x) - 1)]
-    return WireHandles(name, nodes, elements, node_x, height, y, cable)
+    handles.elements.extend(cable.add_element(mbs, [nodes[i], nodes[i + 1]], length, properties,
+                                              cable.wire_visualization)
+                            for i, length in enumerate(handles.chords()))
+    return handles
 
 
 def coordinate_marker(mbs, node: int, coordinate: int) -> int:
@@ -149,16 +159,31 @@ def nodal_extras(model: CatenaryModel, geo: LineGeometry, form: FormFinding, cw:
 
 
 def add_supports(mbs, support: SupportModel, wire: WireHandles, geo: LineGeometry, preloads: np.ndarray,
-              ground_marker: int) -> list[SupportHandles]:
+                 ground_marker: int) -> list[SupportHandles]:
     out = []
     for x, inode, f0 in zip(geo.support_x, geo.support_nodes, preloads):
         node = wire.nodes[inode]
         m = coordinate_marker(mbs, node, wire.cable.Y)
         spring = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
             markerNumbers=[ground_marker, m], stiffness=support.stiffness, damping=support.damping,
-            visualization={'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
+            visualization=_HIDDEN))
         load = mbs.AddLoad(eii.LoadCoordinate(markerNumber=m, load=float(f0)))
         out.append(SupportHandles(float(x), node, spring, load))
+    return out
+
+
+def add_lateral_holds(mbs, wire: WireHandles, geo: LineGeometry, stiffness: float | None, damping: float,
+                      ground_marker: int) -> list[LateralHold]:
+    """A lateral spring on the wire's z at every support (the registration arms, the messenger's clamps)."""
+    k = stiffness if stiffness is not None else DEFAULT_LATERAL_STIFFNESS
+    out = []
+    for x, inode in zip(geo.support_x, geo.support_nodes):
+        node = wire.nodes[inode]
+        m = coordinate_marker(mbs, node, wire.cable.Z)
+        # force k q_z: the wire's reference z is the stagger, so the spring is unstressed there
+        spring = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
+            markerNumbers=[ground_marker, m], stiffness=float(k), damping=float(damping), visualization=_HIDDEN))
+        out.append(LateralHold(float(x), node, spring, float(wire.reference_z[inode])))
     return out
 
 
@@ -174,7 +199,7 @@ def add_droppers(mbs, model: CatenaryModel, geo: LineGeometry, form: FormFinding
         c = mbs.AddObject(eii.ObjectConnectorSpringDamper(
             markerNumbers=[m_top, m_bot], referenceLength=float(length), stiffness=float(k),
             damping=d.damping, springForceUserFunction=dropper_law(mbs, symbolic, keep),
-            visualization=visualization or {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}))
+            visualization=visualization or _HIDDEN))
         out.append(DropperHandles(float(x), int(span), c, cw.nodes[inode], mw.nodes[inode]))
     return out
 
@@ -182,32 +207,41 @@ def add_droppers(mbs, model: CatenaryModel, geo: LineGeometry, form: FormFinding
 def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry, form: FormFinding,
                    cw_profile: np.ndarray | None = None, mw_profile: np.ndarray | None = None,
                    symbolic_droppers: bool = True, n_probes: int = 1,
-                   tangents: dict[str, WireTangent] | None = None) -> CatenaryHandles:
+                   tangents: dict[str, WireTangent] | None = None, cable: PlanarCable = PLANAR) -> CatenaryHandles:
     """Add the catenary to ``mbs`` (not assembled); wires are laid on the given profiles (m, from support level).
 
-    ``tangents`` (wire name -> :class:`WireTangent`) builds the linearised wire model instead of ANCF
-    cable elements; such a catenary has no elements, so it takes no probes."""
+    ``cable``: the wires' element (:data:`~pantocat.catenary.cable2d.PLANAR`, or
+    :data:`~pantocat.catenary.cable3d.SPATIAL`: then the wires lie on their stagger and registration
+    arms and messenger clamps hold them laterally; ``form.dropper_lengths`` are then the inclined
+    lengths, :func:`~pantocat.catenary.lateral.inclined_form`). ``tangents`` (wire name ->
+    :class:`WireTangent`) builds the linearised wire model instead of cable elements; such a
+    catenary has no elements, so it takes no probes."""
     tangents = tangents or {}
     mbs.AddObject(eii.ObjectGround())
     gnode = mbs.AddNode(eii.NodePointGround())
     gmarker = coordinate_marker(mbs, gnode, 0)
     mid_node = int(geo.support_nodes[len(geo.support_nodes) // 2])
+    lateral = cable.lateral is not None
 
-    cw = _build_wire(mbs, "contact_wire", model.contact_wire, geo.node_x, 0.0, cw_profile,
-                     "contact_wire" not in tangents)
+    cw = _build_wire(mbs, "contact_wire", model.contact_wire, geo.node_x, 0.0, cw_profile, cable,
+                     lateral_layout(model, geo, "contact_wire") if lateral else None, "contact_wire" not in tangents)
     add_tensioning(mbs, model.contact_wire, cw, gmarker, cw.nodes[mid_node])
     steady = add_supports(mbs, model.steady_arms, cw, geo, form.steady_arm_preloads, gmarker)
+    sa = model.steady_arms
+    arms = add_lateral_holds(mbs, cw, geo, sa.lateral_stiffness, sa.damping, gmarker) if lateral else []
 
-    mw = None
-    msup: list[SupportHandles] = []
-    droppers: list[DropperHandles] = []
-    keep: list = []
+    mw, msup, mholds, droppers, keep = None, [], [], [], []
     if model.has_messenger:
         mw = _build_wire(mbs, "messenger_wire", model.messenger_wire, geo.node_x, model.encumbrance, mw_profile,
+                         cable, lateral_layout(model, geo, "messenger_wire") if lateral else None,
                          "messenger_wire" not in tangents)
         add_tensioning(mbs, model.messenger_wire, mw, gmarker, mw.nodes[mid_node])
-        msup = add_supports(mbs, model.messenger_supports, mw, geo, form.messenger_support_preloads, gmarker)
-        droppers = add_droppers(mbs, model, geo, form, cw, mw, keep, symbolic_droppers)
+        ms = model.messenger_supports
+        msup = add_supports(mbs, ms, mw, geo, form.messenger_support_preloads, gmarker)
+        mholds = add_lateral_holds(mbs, mw, geo, ms.lateral_stiffness, ms.damping, gmarker) if lateral else []
+        droppers = add_droppers(mbs, model, geo, form, cw, mw, keep, symbolic_droppers, cable.dropper_visualization)
+    if lateral:
+        draw_poles(mbs, model, geo)
 
     cw_extras, mw_extras = nodal_extras(model, geo, form, cw, mw)
     if mw_extras is not None:
@@ -217,7 +251,8 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
     probe_markers = [mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=cw.elements[0], localPosition=[0.0, 0.0, 0.0]))
                      for _ in range(n_probes)]
     probe_loads = [mbs.AddLoad(eii.LoadForceVector(markerNumber=m, loadVector=[0.0, 0.0, 0.0])) for m in probe_markers]
-    return CatenaryHandles(model, geo, cw, mw, droppers, steady, msup, probe_markers, probe_loads, gmarker, keep)
+    return CatenaryHandles(model, geo, cw, mw, droppers, steady, msup, probe_markers, probe_loads, gmarker, keep,
+                           registration_arms=arms, messenger_holds=mholds)
 
 
 def _tension_only_python(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):

@@ -43,9 +43,16 @@ class PlanarCable:
     X_S: int = 2      # slope of x along the cable
     Y_S: int = 3      # slope of y
 
+    dimensions: int = 2   # of the space the wire moves in
+
     @property
     def per_node(self) -> int:
         return len(self.coordinates)
+
+    @property
+    def lateral(self) -> tuple[int, int] | None:
+        """The lateral field's coordinates of a node (None: the wire has no lateral motion)."""
+        return None
 
     @property
     def vertical(self) -> tuple[int, int]:
@@ -71,6 +78,27 @@ class PlanarCable:
         wire's coordinate vector (``per_node`` coordinates per node, in node order)."""
         local = np.array([field[0], field[1], self.per_node + field[0], self.per_node + field[1]])
         return self.per_node * np.arange(n_nodes - 1)[:, None] + local[None, :]
+
+    def reference_nodes(self, node_x: np.ndarray, y: np.ndarray, z: np.ndarray | None = None):
+        """(positions, unit tangents), each (node, 2), of a wire laid through (x, y) at its nodes:
+        the tangent from the central differences (``z`` is ignored: a planar wire has none)."""
+        dx, dy = np.gradient(node_x), np.gradient(y)
+        norm = np.hypot(dx, dy)
+        return np.column_stack([node_x, y]), np.column_stack([dx / norm, dy / norm])
+
+    def chord(self, dx, dy, dz=None):
+        """Length (m) of the chord with components (dx, dy): floats or arrays."""
+        return np.hypot(dx, dy)
+
+    @property
+    def wire_visualization(self) -> dict | None:
+        """How the viewer draws a wire's elements (None: Exudyn's default; the planar run is
+        viewed through its picture files)."""
+        return None
+
+    @property
+    def dropper_visualization(self) -> dict:
+        return {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
 
     def index(self, node: int | np.ndarray, coordinate: int):
         """Index of a node's coordinate in a wire's coordinate vector."""

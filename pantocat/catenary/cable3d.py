@@ -1,5 +1,5 @@
-"""The 3D ANCF cable element (``ObjectANCFCable`` on ``NodePointSlope1`` nodes): its node layout
-and the wire handles that know the lateral position.
+"""The 3D ANCF cable element (``ObjectANCFCable`` on ``NodePointSlope1`` nodes): its node layout,
+and the cable element of each dimension (:func:`cable_element`).
 
 A node carries six coordinates, position then slope: ``[x, y, z, x', y', z']`` (' = d/ds along the
 reference arc). The cable has no torsion. Position along an element is the cubic Hermite
@@ -15,8 +15,7 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
-from .cable2d import PlanarCable, hermite
-from .handles import WireHandles
+from .cable2d import PLANAR, PlanarCable, hermite
 
 _HIDDEN_NODE = {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
 
@@ -35,6 +34,7 @@ class SpatialCable(PlanarCable):
     X_S: int = 3
     Y_S: int = 4
     Z_S: int = 5
+    dimensions: int = 3
 
     @property
     def positions(self) -> tuple[int, ...]:
@@ -44,6 +44,25 @@ class SpatialCable(PlanarCable):
     def lateral(self) -> tuple[int, int]:
         """The lateral field's coordinates of a node: value and slope."""
         return self.Z, self.Z_S
+
+    def reference_nodes(self, node_x: np.ndarray, y: np.ndarray, z: np.ndarray | None = None):
+        """(positions, unit tangents), each (node, 3), of a wire laid through (x, y, z)."""
+        z = np.zeros_like(node_x) if z is None else np.asarray(z, dtype=float)
+        t = np.column_stack([np.gradient(node_x), np.gradient(y), np.gradient(z)])
+        t /= np.linalg.norm(t, axis=1)[:, None]
+        return np.column_stack([node_x, y, z]), t
+
+    def chord(self, dx, dy, dz=None):
+        dz = 0.0 if dz is None else dz
+        return np.sqrt(dx * dx + dy ** 2 + dz ** 2)
+
+    @property
+    def wire_visualization(self) -> dict | None:
+        return {'show': True, 'radius': 0.02, 'color': [-1.0] * 4}  # the viewer shows the 3D line
+
+    @property
+    def dropper_visualization(self) -> dict:
+        return {'show': True, 'drawSize': 0.01, 'color': [0.3, 0.3, 0.3, 1.0]}
 
     def add_node(self, mbs: exu.MainSystem, position, slope, initial: list[float] | None = None) -> int:
         return mbs.AddNode(eii.NodePointSlope1(referenceCoordinates=[*map(float, position), *map(float, slope)],
@@ -61,37 +80,21 @@ class SpatialCable(PlanarCable):
 
 
 SPATIAL = SpatialCable()
+CABLES = {PLANAR.dimensions: PLANAR, SPATIAL.dimensions: SPATIAL}
 COORDINATES = SPATIAL.per_node   # per node
 X, Y, Z = SPATIAL.X, SPATIAL.Y, SPATIAL.Z   # position coordinates
 SLOPE = SPATIAL.X_S              # offset of the slope coordinates: x' = 3, y' = 4, z' = 5
 
-__all__ = ["COORDINATES", "SLOPE", "SPATIAL", "SpatialCable", "WireHandles3D", "X", "Y", "Z", "coordinate_of",
-           "hermite"]
+__all__ = ["CABLES", "COORDINATES", "SLOPE", "SPATIAL", "SpatialCable", "X", "Y", "Z", "cable_element",
+           "coordinate_of", "hermite"]
+
+
+def cable_element(dimensions: int) -> PlanarCable:
+    """The cable element of a ``dimensions``-D line (2: :data:`PLANAR`, 3: :data:`SPATIAL`)."""
+    return CABLES[dimensions]
 
 
 def coordinate_of(shape: int, direction: int) -> tuple[int, int]:
     """(node 0 or 1 of the element, node coordinate) that Hermite shape ``shape`` (0-3) multiplies
     for ``direction`` (X, Y or Z)."""
     return shape // 2, direction + (SLOPE if shape % 2 else 0)
-
-
-@dataclass
-class WireHandles3D(WireHandles):
-    """A 3D wire: also the lateral position of every node in the reference configuration."""
-
-    reference_z: np.ndarray = None  # m
-    cable: SpatialCable = SPATIAL
-
-    def segment_at(self, x: float) -> tuple[int, float, float]:
-        """(element index, xi in [0, 1], element length m) of the element that holds x; the length
-        is the 3D chord of the reference shape."""
-        i = int(np.searchsorted(self.node_x, x, side="right") - 1)
-        i = min(max(i, 0), len(self.node_x) - 2)
-        dx = self.node_x[i + 1] - self.node_x[i]
-        chord = float(np.sqrt(dx * dx + (self.reference_y[i + 1] - self.reference_y[i]) ** 2
-                              + (self.reference_z[i + 1] - self.reference_z[i]) ** 2))
-        return i, float((x - self.node_x[i]) / dx), chord
-
-    def chords(self) -> np.ndarray:
-        """Reference length of every element (m)."""
-        return np.sqrt(np.diff(self.node_x) ** 2 + np.diff(self.reference_y) ** 2 + np.diff(self.reference_z) ** 2)

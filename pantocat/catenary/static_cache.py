@@ -1,7 +1,7 @@
 """The static state of a catenary, cached on disk by a hash of what the static solve depends on.
 
 The form-finding (``statics.find_static_equilibrium``: several Exudyn static solves of the ANCF
-line) is the same for every run of a study on one line. Its outcome is small: the form (dropper
+line, planar or 3D) is the same for every run of a study on one line. Its outcome is small: the form (dropper
 lengths and forces, support preloads) and the ODE2 coordinates of the solved system. A cache hit
 rebuilds the same Exudyn system from the same geometry and the cached form (the same items, so the
 same coordinate order), then writes the cached coordinates back as its initial and current state:
@@ -10,7 +10,7 @@ pantographs' point loads, runs on it), and reproduces it bit for bit. The last t
 process are kept in memory too, so a warm worker of a sweep does not even rebuild them.
 
 Key: SHA-256 of the catenary model record (provenance left out: it changes no number), the element
-length, the form-finding tolerance and iteration limit, the versions of this layout, pantocat and
+length, the dimensions (the cable element), the form-finding tolerance and iteration limit, the versions of this layout, pantocat and
 Exudyn. Files: ``<key>.npz`` (arrays) and ``<key>.json`` (key material and the array digest), each
 written atomically; a file that does not load or whose digest does not match is solved again and
 rewritten, never trusted. Folder: ``$PANTOCAT_CACHE`` (default ``~/.cache/pantocat``);
@@ -31,14 +31,12 @@ import numpy as np
 from ..cache import cache_folder
 from ..config.catenary import CatenaryModel
 from .builder import build_catenary
-from .form_finding import initial_form
-from .geometry import line_geometry
-from .statics import (HEIGHT_TOLERANCE, StaticSolution, hold_point_profile, messenger_profile,
-                      find_static_equilibrium)
+from .cable3d import cable_element
+from .statics import HEIGHT_TOLERANCE, StaticSolution, design_start, find_static_equilibrium
 
 _LIVE: dict[tuple[str, int], StaticSolution] = {}  # this process's last solutions: a warm worker reuses them
 _LIVE_SIZE = 2
-LAYOUT_VERSION = 1  # bump when what is stored or how the system is rebuilt changes
+LAYOUT_VERSION = 2  # bump when what is stored or how the system is rebuilt changes
 _FORM_ARRAYS = ("dropper_lengths", "dropper_stiffness", "dropper_mass", "dropper_forces", "steady_arm_preloads",
                 "messenger_support_preloads", "messenger_height_at_droppers")
 
@@ -55,11 +53,11 @@ def _record(obj):
 
 
 def static_key(model: CatenaryModel, element_length: float | None, max_iterations: int = 12,
-               tolerance: float = HEIGHT_TOLERANCE) -> tuple[str, dict]:
+               tolerance: float = HEIGHT_TOLERANCE, dimensions: int = 2) -> tuple[str, dict]:
     """(hex digest, the key material) of a static solve."""
     from .. import __version__
 
-    material = {"model": _record(model), "element_length": _record(element_length),
+    material = {"model": _record(model), "element_length": _record(element_length), "dimensions": dimensions,
                 "max_iterations": max_iterations, "tolerance": repr(float(tolerance)),
                 "layout": LAYOUT_VERSION, "pantocat": __version__, "exudyn": exu.__version__}
     text = json.dumps(material, sort_keys=True)
@@ -113,18 +111,15 @@ def _load(folder: Path, key: str) -> dict[str, np.ndarray] | None:
     return arrays
 
 
-def _rebuild(model: CatenaryModel, element_length: float | None, n_probes: int,
+def _rebuild(model: CatenaryModel, element_length: float | None, n_probes: int, dimensions: int,
              arrays: dict[str, np.ndarray]) -> StaticSolution | None:
     """The live static solution from cached arrays, as find_static_equilibrium builds it."""
-    geo = line_geometry(model, element_length)
-    start = initial_form(model, geo)  # the wires' reference profiles come from the first estimate
-    cw = model.contact_wire
-    cw_dy = hold_point_profile(geo, cw.mass_per_length * model.gravity, cw.tension)
-    mw_dy = messenger_profile(model, geo, start) if model.has_messenger else None
+    # the wires' reference profiles come from the first estimate, as in the solve
+    geo, start, cw_dy, mw_dy = design_start(model, element_length)
     form = start.with_changes(**{name: arrays[name] for name in _FORM_ARRAYS})
     SC = exu.SystemContainer()
     mbs = SC.AddSystem()
-    handles = build_catenary(mbs, model, geo, form, cw_dy, mw_dy, n_probes=n_probes)
+    handles = build_catenary(mbs, model, geo, form, cw_dy, mw_dy, n_probes=n_probes, cable=cable_element(dimensions))
     mbs.Assemble()
     q = arrays["ode2"]
     if len(q) != mbs.systemData.ODE2Size():
@@ -135,20 +130,20 @@ def _rebuild(model: CatenaryModel, element_length: float | None, n_probes: int,
 
 
 def cached_static_equilibrium(model: CatenaryModel, element_length: float | None = None,
-                              n_probes: int = 4) -> StaticSolution:
-    """``find_static_equilibrium(model, element_length, n_probes=n_probes)``, solved once per
-    model and mesh and then read from the cache folder."""
+                              n_probes: int = 4, dimensions: int = 2) -> StaticSolution:
+    """``find_static_equilibrium(model, element_length, n_probes=n_probes, dimensions=dimensions)``,
+    solved once per model, mesh and dimension and then read from the cache folder."""
     folder = cache_folder()
     if folder is None:
-        return find_static_equilibrium(model, element_length, n_probes=n_probes)
-    key, material = static_key(model, element_length)
+        return find_static_equilibrium(model, element_length, n_probes=n_probes, dimensions=dimensions)
+    key, material = static_key(model, element_length, dimensions=dimensions)
     live = _LIVE.get((key, n_probes))
     if live is not None:  # solvers leave a static solution as they found it (registry.simulate)
         return live
     arrays = _load(folder, key)
-    sol = _rebuild(model, element_length, n_probes, arrays) if arrays is not None else None
+    sol = _rebuild(model, element_length, n_probes, dimensions, arrays) if arrays is not None else None
     if sol is None:
-        sol = find_static_equilibrium(model, element_length, n_probes=n_probes)
+        sol = find_static_equilibrium(model, element_length, n_probes=n_probes, dimensions=dimensions)
         try:
             _store(folder, key, material, sol)
         except OSError:  # a read-only or full disk costs the next run a solve, not this one its result

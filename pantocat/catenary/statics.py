@@ -1,4 +1,10 @@
-"""Static equilibrium of a catenary in Exudyn: form-finding corrections and elasticity."""
+"""Static equilibrium of a catenary in Exudyn: form-finding corrections and elasticity, for the
+planar line and the 3D one alike (the cable element of ``dimensions`` decides).
+
+In 3D the form-finding is the planar one (the same first estimate and the same dropper corrections
+until the CW sits at its design height at every dropper) plus the lateral equilibrium, in which the
+registration arms carry the pull-off force of the zig-zag (closed form:
+:func:`~pantocat.catenary.lateral.pull_off_closed_form`)."""
 from __future__ import annotations
 
 from contextlib import contextmanager
@@ -12,9 +18,11 @@ from ..config.catenary import CatenaryModel
 from ..errors import SolverError
 from ..exudyn_settings import quiet_settings
 from .builder import build_catenary
+from .cable3d import cable_element
 from .handles import CatenaryHandles, WireHandles
 from .form_finding import FormFinding, initial_form, string_sag_under_point_loads
 from .geometry import LineGeometry, line_geometry
+from .lateral import inclined_form, pull_off_closed_form
 
 HEIGHT_TOLERANCE = 1e-4  # m: form-finding stops when every dropper point is this close
 
@@ -81,6 +89,10 @@ class StaticSolution:
     cw_profile: np.ndarray          # reference shapes the wires were laid on: a dynamic model
     mw_profile: np.ndarray | None   # must be built on the same ones to reuse this state
 
+    @property
+    def dimensions(self) -> int:
+        return self.handles.dimensions
+
     # -- state access ---------------------------------------------------------------------
     def _y_index(self, wire: WireHandles) -> np.ndarray:
         return np.array([self.mbs.GetNodeODE2Index(n) + wire.cable.Y for n in wire.nodes])
@@ -102,6 +114,27 @@ class StaticSolution:
         wire = getattr(self.handles, which)
         q = self.mbs.systemData.GetODE2Coordinates()
         return np.asarray(q)[self._y_index(wire)] + wire.reference_y - wire.height
+
+    def wire_z(self, which: str = "contact_wire") -> np.ndarray:
+        """Lateral position (m) of every node of a wire (zero on a wire without a lateral field)."""
+        wire = getattr(self.handles, which)
+        if wire.cable.lateral is None:
+            return np.zeros(len(wire.nodes))
+        q = np.asarray(self.mbs.systemData.GetODE2Coordinates())
+        return q[[self.mbs.GetNodeODE2Index(n) + wire.cable.Z for n in wire.nodes]] + wire.reference_z
+
+    def pull_off_forces(self, which: str = "registration_arms") -> np.ndarray:
+        """Lateral force (N) each hold exerts on its wire (+: towards +z), per support (none in 2D)."""
+        return np.array([-float(np.ravel(self.mbs.GetObjectOutput(h.spring, exu.OutputVariableType.Force))[0])
+                         for h in getattr(self.handles, which)])
+
+    def dropper_inclination_deg(self) -> np.ndarray:
+        geo = self.geometry
+        if not len(geo.dropper_x):
+            return np.zeros(0)
+        dz = self.wire_z("messenger_wire")[geo.dropper_nodes] - self.wire_z("contact_wire")[geo.dropper_nodes]
+        dy = (self.wire_dy("messenger_wire") - self.wire_dy("contact_wire"))[geo.dropper_nodes] + self.model.encumbrance
+        return np.degrees(np.arctan2(dz, dy))
 
     def cw_height_at_droppers(self) -> np.ndarray:
         return self.wire_dy("contact_wire")[self.geometry.dropper_nodes]
@@ -171,16 +204,24 @@ def design_start(model: CatenaryModel, element_length: float | None = None):
 
 def find_static_equilibrium(model: CatenaryModel, element_length: float | None = None,
                             max_iterations: int = 12, tolerance: float = HEIGHT_TOLERANCE,
-                            n_probes: int = 4) -> StaticSolution:
-    """Form-finding: dropper lengths and support preloads that put the CW at its design heights."""
+                            n_probes: int = 4, dimensions: int = 2) -> StaticSolution:
+    """Form-finding: dropper lengths and support preloads that put the CW at its design heights
+    (``dimensions: 3``: with the wires on their stagger, the droppers inclined where they are offset)."""
     geo, form, cw_dy, mw_dy = design_start(model, element_length)
+    cable = cable_element(dimensions)
+    if cable.lateral is not None:  # the planar design's dropper lengths, made inclined
+        form = inclined_form(model, geo, form)
 
     SC = exu.SystemContainer()
     mbs = SC.AddSystem()
-    handles = build_catenary(mbs, model, geo, form, cw_dy, mw_dy, n_probes=n_probes)
+    handles = build_catenary(mbs, model, geo, form, cw_dy, mw_dy, n_probes=n_probes, cable=cable)
     mbs.Assemble()
     sol = StaticSolution(model, geo, form, SC, mbs, handles, 0, cw_dy, mw_dy)
-    return form_find(sol, f"catenary '{model.name}'", max_iterations, tolerance)
+    if cable.lateral is None:
+        return form_find(sol, f"catenary '{model.name}'", max_iterations, tolerance)
+    # an inclined dropper changes the height by cos(angle) of its length
+    return form_find(sol, f"3D catenary '{model.name}'", max_iterations, tolerance,
+                     dropper_gain=lambda s: np.cos(np.radians(s.dropper_inclination_deg())))
 
 
 def form_find(sol: StaticSolution, name: str, max_iterations: int = 12, tolerance: float = HEIGHT_TOLERANCE,
@@ -216,3 +257,36 @@ def form_find(sol: StaticSolution, name: str, max_iterations: int = 12, toleranc
         sol.commit_state()
     sol.form = form.with_changes(dropper_forces=sol.dropper_forces()) if model.has_messenger else form
     return sol
+
+
+def lateral_static_dict(sol: StaticSolution) -> dict:
+    """The lateral part of ``static.json`` (empty for a planar line): wire positions at the supports
+    against their stagger, the registration-arm pull-off forces against the closed form T·Δθ,
+    messenger holds, droppers."""
+    model, geo = sol.model, sol.geometry
+    if sol.dimensions == 2:
+        return {}
+    xs, zs = np.asarray(model.support_x), np.asarray(model.lateral.contact_wire)
+    T = model.contact_wire.tension
+    closed = [pull_off_closed_form(T, zs[i - 1] if i else zs[i], zs[i], zs[i + 1] if i + 1 < len(zs) else zs[i],
+                                   xs[i] - xs[i - 1] if i else 1.0, xs[i + 1] - xs[i] if i + 1 < len(zs) else 1.0)
+              for i in range(len(zs))]
+    z_cw = sol.wire_z("contact_wire")[geo.support_nodes]
+    out = {
+        "dimensions": 3,
+        "cw_stagger_m": zs,
+        "cw_lateral_at_supports_m": z_cw,
+        "max_cw_lateral_error_mm": float(np.max(np.abs(z_cw - zs)) * 1e3),
+        "registration_arm_pull_off_N": sol.pull_off_forces("registration_arms"),
+        "registration_arm_pull_off_closed_form_N": closed,
+        "pull_off_closed_form": "T (sin θ_left - sin θ_right), θ: plan-view angle of each span (≈ T·Δθ)",
+    }
+    if model.has_messenger:
+        out.update({
+            "mw_stagger_m": model.lateral.messenger_wire,
+            "mw_lateral_at_supports_m": sol.wire_z("messenger_wire")[geo.support_nodes],
+            "messenger_hold_lateral_force_N": sol.pull_off_forces("messenger_holds"),
+            "dropper_inclination_deg": [list(sol.dropper_inclination_deg()[geo.dropper_span == j])
+                                        for j in range(len(model.span_lengths))],
+        })
+    return out

@@ -13,11 +13,28 @@ WIRE_MODELS = ("ancf", "tensioned_beam")
 
 
 @dataclass(frozen=True)
+class SolverCost:
+    """What a run of this solver costs, as measured (docs/performance.md, a shared 2-core machine;
+    the constants err on the high side): read by ``pantocat.solver.cost`` before a run."""
+
+    # coordinates per wire node, by dimensions: an ANCF cable node has 4 (planar) or 6 (3D); the
+    # fast catenary keeps the vertical field only (value and slope: 2)
+    coordinates_per_node: dict[int, int]
+    base_MiB: float                     # memory of the process before the model
+    bytes_per_coordinate: float         # memory per coordinate of the model
+    s_per_coordinate_step: float        # run time per coordinate and time step
+    s_per_pantograph_step: float = 0.0  # an Exudyn pantograph in a system of its own, per step
+    # the fast catenary's memory: one S^-1 column per dropper (counted as if all went slack) and 6 per strip
+    influence_columns: bool = False
+
+
+@dataclass(frozen=True)
 class SolverSpec:
     name: str
     module: str                                   # implementation: pantocat.solver.<name>
     summary: str
-    module_3d: str | None = None                  # its implementation for ``dimensions: 3`` (None: planar only)
+    cost: SolverCost
+    dimensions: tuple[int, ...] = (2,)            # the dimensions it has a model for (2: planar, 3: 3D)
     pantograph_types: tuple[str, ...] | None = None   # None: every pantograph kind
     friction: bool = True                         # can it carry contact friction (along-track motion)?
     head_suspensions: bool = True                 # does it build a lumped model's head suspensions?
@@ -52,7 +69,14 @@ class SolverSpec:
 
     def implementation(self, dimensions: int) -> str | None:
         """The module that runs this solver in ``dimensions`` (None: it has no such model)."""
-        return self.module if dimensions == 2 else self.module_3d
+        return self.module if dimensions in self.dimensions else None
+
+    def dimension_problem(self, dimensions: int) -> str | None:
+        """Why this solver cannot run a ``dimensions``-D model (None: it can)."""
+        if dimensions in self.dimensions:
+            return None
+        with_it = " or ".join(f"the {s.name} solver" for s in SOLVERS.values() if dimensions in s.dimensions)
+        return f"mode '{self.name}' has no {dimensions}D model (dimensions: {dimensions} runs with {with_it or 'none'})"
 
     def settings_wire_model(self, wire_model: str) -> str:
         """The wire model a run with this solver uses when the settings name ``wire_model``."""
@@ -70,19 +94,22 @@ SOLVERS: dict[str, SolverSpec] = {
     "monolithic": SolverSpec(
         "monolithic", "pantocat.solver.monolithic",
         "Exudyn, catenary, pantographs and contacts in one system; ANCF or tensioned-beam wires, any pantograph",
-        module_3d="pantocat.solver.monolithic3d"),
+        SolverCost({2: 4, 3: 6}, 160.0, 5.0e3, 2.0e-6), dimensions=(2, 3)),
     "cosim": SolverSpec(
         "cosim", "pantocat.solver.cosim",
         "FE-MB co-simulation: catenary and pantographs in two Exudyn systems (docs/cosimulation.md)",
+        SolverCost({2: 4}, 170.0, 5.5e3, 2.5e-6, s_per_pantograph_step=6e-4),
         wire_models=("ancf",), own_pantograph_system=True),
     "fast": SolverSpec(
         "fast", "pantocat.solver.fast",
         "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",
+        SolverCost({2: 2}, 150.0, 5.0e3, 1.5e-7, influence_columns=True),
         pantograph_types=("lumped",), friction=False, head_suspensions=False, wire_models=("tensioned_beam",),
         default_wire_model="tensioned_beam", solution_file=False),
     "fast_cosim": SolverSpec(
         "fast_cosim", "pantocat.solver.fast_cosim",
         "any pantograph (Exudyn, its own system) co-simulated with the fast solver's linearised catenary",
+        SolverCost({2: 2}, 160.0, 5.0e3, 3.0e-7, s_per_pantograph_step=6e-4, influence_columns=True),
         friction=False, wire_models=("tensioned_beam",), default_wire_model="tensioned_beam", solution_file=False,
         own_pantograph_system=True),
 }

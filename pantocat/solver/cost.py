@@ -2,11 +2,12 @@
 and the refusal of a run that would not fit in this machine's memory or would run for days.
 
 The estimate is a model of the solvers' measured costs (docs/performance.md), not a promise:
-coordinates from the line length and element length (ANCF: 4 per node and wire; the fast
-catenary: 2), memory as a base plus bytes per coordinate plus the recorded series (plus, for the
-fast solvers, one S^-1 column per dropper that goes slack, counted as if all did), run time as a
-cost per coordinate and step. The constants were measured on a shared 2-core machine and err on
-the high side.
+coordinates from the line length and element length (per node and wire as the solver and the
+dimensions say: a planar ANCF node 4, a 3D one 6, the fast catenary's 2), memory as a base plus
+bytes per coordinate plus the recorded series (plus, for the fast solvers, one S^-1 column per
+dropper that goes slack, counted as if all did), run time as a cost per coordinate and step. The
+constants are each solver's :class:`~pantocat.config.solvers.SolverCost` in
+:data:`~pantocat.config.solvers.SOLVERS`.
 """
 from __future__ import annotations
 
@@ -15,19 +16,11 @@ import os
 from dataclasses import dataclass
 
 from ..config.simulation import SimulationConfig
+from ..config.solvers import SOLVERS
 from ..errors import ConfigError, Problem
 
 MAX_RUN_TIME_S = 24 * 3600.0  # a run estimated beyond a day is refused (--force runs it)
 MEMORY_SHARE = 0.8            # of the memory available now
-
-# per solver: (coordinates per node and wire, base MiB, bytes per coordinate, s per coordinate and step)
-_COSTS = {
-    "monolithic": (4, 160.0, 5.0e3, 2.0e-6),
-    "cosim": (4, 170.0, 5.5e3, 2.5e-6),
-    "fast": (2, 150.0, 5.0e3, 1.5e-7),
-    "fast_cosim": (2, 160.0, 5.0e3, 3.0e-7),
-}
-_PER_STEP_PANTOGRAPH_S = {"fast_cosim": 6e-4, "cosim": 6e-4}  # the Exudyn pantograph side, per pantograph
 
 
 @dataclass(frozen=True)
@@ -46,7 +39,12 @@ def estimate_cost(cfg: SimulationConfig) -> CostEstimate:
     """Coordinates, peak memory and run time of ``cfg`` (without building anything)."""
     cat = cfg.catenary
     h = cfg.solver.element_length or cat.element_length
-    per_node, base, per_coordinate, per_step = _COSTS.get(cfg.solver.mode, _COSTS["monolithic"])
+    spec = SOLVERS[cfg.solver.mode]
+    cost = spec.cost
+    if cfg.dimensions not in cost.coordinates_per_node:
+        raise ConfigError([Problem(cfg.file, "solver.mode", spec.dimension_problem(cfg.dimensions)
+                                   or f"mode '{spec.name}' has no cost model in {cfg.dimensions}D")])
+    per_node = cost.coordinates_per_node[cfg.dimensions]
     nodes = math.ceil(cat.length / h) + 1
     if 0.0 < cat.support_grading < h:  # elements graded from support_grading up to h on both sides of a support
         nodes += 2 * math.ceil(math.log2(h / cat.support_grading)) * (len(cat.span_lengths) + 1)
@@ -55,11 +53,11 @@ def estimate_cost(cfg: SimulationConfig) -> CostEstimate:
     steps = max(1, round(cfg.duration / cfg.solver.time_step))
     strips = sum(len(p.model.strips) for p in cfg.pantographs)
     recorded = steps * (2 * strips + len(cat.span_lengths) + 2) * 8.0
-    memory = base * 2**20 + coordinates * per_coordinate + recorded
-    if cfg.solver.mode in ("fast", "fast_cosim") and cat.has_messenger:
+    memory = cost.base_MiB * 2**20 + coordinates * cost.bytes_per_coordinate + recorded
+    if cost.influence_columns and cat.has_messenger:
         droppers = sum(len(d) for d in cat.dropper_positions)
         memory += droppers * coordinates * 8.0 + strips * 6 * coordinates * 8.0
-    run_time = steps * (coordinates * per_step + len(cfg.pantographs) * _PER_STEP_PANTOGRAPH_S.get(cfg.solver.mode, 0.0))
+    run_time = steps * (coordinates * cost.s_per_coordinate_step + len(cfg.pantographs) * cost.s_per_pantograph_step)
     return CostEstimate(int(coordinates), memory / 2**20, run_time, int(steps))
 
 

@@ -1,5 +1,12 @@
 """Monolithic solver: catenary, pantographs and contacts in one Exudyn system, implicit
-generalized-alpha (or Newmark) time integration at a fixed step."""
+generalized-alpha (or Newmark) time integration at a fixed step; planar or 3D (``dimensions: 3``).
+
+One assembly for both dimensions: the catenary is built with the cable element of the run's
+dimensions (:func:`pantocat.catenary.cable3d.cable_element`; in 3D the wires on their stagger, held
+laterally by the registration arms), the pantographs with the bodies module of the dimensions
+(lumped chains, or the multibody linkage of planar or 3D bodies), and every strip gets the one
+moving contact (:class:`pantocat.contact.moving_contact.MovingContact`): on a 3D line with the
+strip's real width and horns (:mod:`pantocat.pantograph.head3d`), on a planar one flat."""
 from __future__ import annotations
 
 import time as _time
@@ -10,12 +17,14 @@ import exudyn.itemInterface as eii
 import numpy as np
 
 from ..catenary.builder import build_catenary
+from ..catenary.cable3d import cable_element
 from ..catenary.handles import CatenaryHandles
 from ..catenary.statics import StaticSolution
-from ..config.simulation import SimulationConfig, SolverSettings
-from ..contact.moving_contact import MovingContact
+from ..config.simulation import PantographPlacement, SimulationConfig, SolverSettings
+from ..contact.moving_contact import FLAT, MovingContact
 from ..exudyn_settings import quiet_settings
 from ..pantograph import PantographHandles, StripHandles, build_pantograph
+from ..pantograph.head3d import HeadProfile, head_graphics
 from .result import RunResult, StripSeries
 from .drawing import describe_system, unloaded_heights
 from .scaffold import RunScaffold, SignalRecorder
@@ -56,23 +65,35 @@ def set_initial_state(mbs: exu.MainSystem, catenary: CatenaryHandles, static: St
 
 
 @dataclass
+class StripSeries3D(StripSeries):
+    """A strip's record in 3D: also where on the strip the wire ran and what the head did there."""
+
+    lateral: np.ndarray = None        # m, contact position on the strip from the centre line (+ right)
+    zone: np.ndarray = None           # 0 strip, 1 horn, 2 off the bow (pantograph/head3d.py)
+    lateral_force: np.ndarray = None  # N, lateral force on the wire (horns)
+    head: HeadProfile = None
+
+
+@dataclass
 class Strip:
     """One contact strip on the line and what is recorded of it."""
 
     pantograph: PantographHandles
     strip: StripHandles
     contact: MovingContact
-    forces: list = field(default_factory=list)
-    heights: list = field(default_factory=list)
+    rows: list = field(default_factory=list)
 
     def record(self, mbs: exu.MainSystem) -> None:
-        f, _, _, ys = self.contact.state(mbs)
-        self.forces.append(f)
-        self.heights.append(ys)
+        s = self.contact.state(mbs)
+        self.rows.append((s.vertical, s.strip_y, s.u, s.zone, s.lateral))
 
     def series(self) -> StripSeries:
-        return StripSeries(self.pantograph.name, self.strip.name, self.strip.x_offset, np.array(self.forces),
-                           np.array(self.heights))
+        rows = np.array(self.rows, dtype=float).reshape(-1, 5)
+        args = (self.pantograph.name, self.strip.name, self.strip.x_offset, rows[:, 0], rows[:, 1])
+        if self.contact.wire.cable.lateral is None:
+            return StripSeries(*args)
+        return StripSeries3D(*args, lateral=rows[:, 2], zone=rows[:, 3].astype(int), lateral_force=rows[:, 4],
+                             head=self.contact.head)
 
 
 @dataclass
@@ -83,13 +104,64 @@ class MonolithicSystem:
     mbs: exu.MainSystem
     catenary: CatenaryHandles
     pantographs: list[PantographHandles]
-    strips: list[Strip]                # anything with record(mbs) and series() (the 3D strips too)
+    strips: list[Strip]
     sensors: list[int]                 # uplift of the CW at each support
     static_support_dy: np.ndarray      # m, the uplift reference
     keep: list                         # symbolic user functions: must outlive the system
     t_static: float                    # s
     t_build: float                     # s
     static: StaticSolution
+
+
+def _head_profiles(p: PantographPlacement, cat: CatenaryHandles) -> list[HeadProfile]:
+    """The surface of each strip across the track: its width, crown and horns on a line with a
+    lateral field; flat on a planar one."""
+    if cat.contact_wire.cable.lateral is None:
+        return [FLAT] * len(p.model.strips)
+    return [HeadProfile.of(s, p.model.horn_profile) for s in p.model.strips]
+
+
+def _touch_height(p: PantographPlacement, static: StaticSolution, profiles: list[HeadProfile]) -> float:
+    """How far the head surface lies below the strip's centre where the wire runs at the start (a
+    crowned strip touches below its centre: the head is raised by this)."""
+    if all(pr is FLAT for pr in profiles):
+        return 0.0
+    z_cw = static.wire_z("contact_wire")
+    u0 = [float(np.interp(p.start + s.x_offset, static.geometry.node_x, z_cw)) - p.lateral.at(0.0)
+          for s in p.model.strips]
+    return float(np.mean([pr.surface(u)[0] for pr, u in zip(profiles, u0)]))
+
+
+def _draw_head(mbs: exu.MainSystem, ph, profiles: list[HeadProfile]) -> None:
+    """Show the strips and horns in Exudyn's viewer on the head's mass (a lumped head moves
+    vertically only, so the viewer draws it at its start position, as in the planar model)."""
+    head_node = ph.strips[0].node
+    for i in reversed(range(mbs.systemData.NumberOfObjects())):  # the pantograph was added last
+        o = mbs.GetObject(i)
+        if o.get('objectType') == 'Mass1D' and int(o.get('nodeNumber', -1)) == int(head_node):
+            mbs.SetObjectParameter(i, 'VgraphicsData', [g for s, pr in zip(ph.strips, profiles)
+                                                        for g in head_graphics(pr, s.x_offset)])
+            mbs.SetObjectParameter(i, 'Vshow', True)
+            return
+
+
+def _add_pantographs(mbs: exu.MainSystem, cfg: SimulationConfig, cat: CatenaryHandles, start,
+                     keep: list) -> tuple[list[PantographHandles], list[Strip]]:
+    """Every pantograph at its static start, and one moving contact per strip."""
+    pantos, strips = [], []
+    for p, head in zip(cfg.pantographs, start.head_heights):
+        profiles = _head_profiles(p, cat)
+        head -= _touch_height(p, start.static, profiles)
+        ph = build_pantograph(mbs, p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=head, keep=keep,
+                              rail_level=-cfg.catenary.contact_wire_height, dimensions=cat.dimensions)
+        pantos.append(ph)
+        if p.model.type == "lumped" and profiles[0] is not FLAT:  # a multibody head draws its own strips
+            _draw_head(mbs, ph, profiles)
+        for sh, prof in zip(ph.strips, profiles):
+            pos = (lambda x0: lambda t: x0 + cfg.speed * t)(p.start + sh.x_offset)
+            mc = MovingContact(mbs, cfg.contact, cat.contact_wire, sh, pos, f"{p.name}/{sh.name}", prof, p.lateral)
+            strips.append(Strip(ph, sh, mc))
+    return pantos, strips
 
 
 def build_monolithic(cfg: SimulationConfig, static: StaticSolution | None = None) -> MonolithicSystem:
@@ -104,19 +176,10 @@ def build_monolithic(cfg: SimulationConfig, static: StaticSolution | None = None
     # about the loaded start state: an exact equilibrium of the linear wires from the first step
     tangents = static_tangents(static, state) if cfg.solver.wire_model == "tensioned_beam" else None
     cat = build_catenary(mbs, cfg.catenary, static.geometry, static.form, static.cw_profile, static.mw_profile,
-                         n_probes=0, tangents=tangents)
+                         n_probes=0, tangents=tangents, cable=cable_element(cfg.dimensions))
     set_initial_state(mbs, cat, static, state)
     keep = list(cat.keep_alive)
-    pantos, strips = [], []
-    for p, head in zip(cfg.pantographs, start.head_heights):
-        ph = build_pantograph(mbs, p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=head, keep=keep,
-                              rail_level=-cfg.catenary.contact_wire_height)
-        pantos.append(ph)
-        for sh in ph.strips:
-            x0 = p.start + sh.x_offset
-            pos = (lambda x0: lambda t: x0 + cfg.speed * t)(x0)
-            mc = MovingContact(mbs, cfg.contact, cat.contact_wire, sh, pos, f"{p.name}/{sh.name}")
-            strips.append(Strip(ph, sh, mc))
+    pantos, strips = _add_pantographs(mbs, cfg, cat, start, keep)
 
     # uplift sensors on the CW at the supports (C++ side, stored every step)
     sensors = [mbs.AddSensor(eii.SensorNode(nodeNumber=arm.node, storeInternal=True, writeToFile=False,
@@ -176,11 +239,12 @@ def _support_uplift(m: MonolithicSystem, t: np.ndarray) -> np.ndarray:
 
 def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None) -> RunResult:
     """Run one simulation in one Exudyn system."""
-    return run_system(cfg, scaffold, build_monolithic(cfg, static))
+    info = {"dimensions": 3} if cfg.dimensions == 3 else None
+    return run_system(cfg, scaffold, build_monolithic(cfg, static), info=info)
 
 
 def run_system(cfg: SimulationConfig, scaffold: RunScaffold, m: MonolithicSystem, info: dict | None = None) -> RunResult:
-    """Step a built system to the end of the run (the planar and the 3D solver alike)."""
+    """Step a built system to the end of the run."""
     signals = SignalRecorder(m.pantographs)
     stepping = _Stepping(m, scaffold, signals)
     m.mbs.SetPreStepUserFunction(stepping)

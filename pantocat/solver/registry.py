@@ -28,9 +28,9 @@ def check(cfg: SimulationConfig) -> None:
     changed in Python after loading: the reader already reports these for files)."""
     spec = spec_of(cfg)
     problems = spec.problems(cfg.pantographs, cfg.contact, cfg.solver.wire_model)
-    if spec.implementation(cfg.dimensions) is None:
-        problems.append(("mode", f"mode '{spec.name}' has no {cfg.dimensions}D model (dimensions: 3 runs with "
-                                 "the monolithic solver)"))
+    dimension = spec.dimension_problem(cfg.dimensions)
+    if dimension is not None:
+        problems.append(("mode", dimension))
     if problems:
         raise ConfigError([Problem(cfg.file, f"solver.{key}", message) for key, message in problems])
 

@@ -25,11 +25,13 @@ class StaticStart:
 
 
 def static_start(cfg: SimulationConfig, static: StaticSolution | None = None) -> StaticStart:
-    """Static equilibrium, then the catenary under each pantograph's mean force at its start."""
+    """Static equilibrium (of the line in the run's dimensions, from the cache), then the catenary
+    under each pantograph's mean force at its start (vertical point loads, in 2D and 3D alike)."""
     t0 = _time.perf_counter()
     n_strips = sum(len(p.model.strips) for p in cfg.pantographs)
     if static is None:
-        static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=max(n_strips, 1))
+        static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=max(n_strips, 1),
+                                           dimensions=cfg.dimensions)
     wall = _time.perf_counter() - t0
     unloaded_cw = static.wire_dy("contact_wire")
 

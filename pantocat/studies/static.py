@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..catenary.statics import StaticSolution, find_static_equilibrium
+from ..catenary.statics import StaticSolution, find_static_equilibrium, lateral_static_dict
 from ..config.catenary import CatenaryModel
 
 
@@ -51,7 +51,7 @@ class StaticReport:
             "elasticity_mm_per_N": [{"x_m": float(x), "value": float(v * 1e3)}
                                     for x, v in zip(self.elasticity_x, self.elasticity)],
             "elasticity_nonuniformity": self.nonuniformity,
-            **_lateral(sol),
+            **lateral_static_dict(sol),
         }
 
 
@@ -63,22 +63,11 @@ def elasticity_points(model: CatenaryModel, span: int) -> np.ndarray:
     return np.sort(np.r_[pts, mids])
 
 
-def _lateral(sol: StaticSolution) -> dict:
-    from ..catenary.statics3d import StaticSolution3D, lateral_static_dict
-
-    return lateral_static_dict(sol) if isinstance(sol, StaticSolution3D) else {}
-
-
 def static_analysis(model: CatenaryModel, probe_force: float = 100.0, span: int | None = None,
                     element_length: float | None = None, progress=None, dimensions: int = 2) -> StaticReport:
     """Form-find the catenary and sample its elasticity along one span (default: the central one);
-    ``dimensions=3``: the 3D line (stagger, registration arms, ``catenary/statics3d.py``)."""
-    if dimensions == 3:
-        from ..catenary.statics3d import find_static_equilibrium_3d
-
-        sol = find_static_equilibrium_3d(model, element_length)
-    else:
-        sol = find_static_equilibrium(model, element_length)
+    ``dimensions=3``: the 3D line (stagger, registration arms, ``catenary/lateral.py``)."""
+    sol = find_static_equilibrium(model, element_length, dimensions=dimensions)
     span = len(model.span_lengths) // 2 if span is None else span
     xs = elasticity_points(model, span)
     values = []

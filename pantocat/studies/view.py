@@ -9,7 +9,6 @@ from exudyn.utilities import LoadSolutionFile
 from ..config.simulation import SimulationConfig
 from ..errors import PantocatError
 from ..solver.monolithic import build_monolithic
-from ..solver.monolithic3d import build_monolithic_3d
 
 
 def load_for_viewer(cfg: SimulationConfig, solution_file: str | Path):
@@ -19,10 +18,8 @@ def load_for_viewer(cfg: SimulationConfig, solution_file: str | Path):
         raise PantocatError(f"{path}: solution file not found (Exudyn runs write DIR/solution.sol; the fast solver, "
                             "mode: fast, writes none)")
     # the tensioned-beam wires have nothing to draw; the ANCF model has the same nodes and coordinates
-    if cfg.dimensions == 3:  # the 3D line: wires, droppers, arms; strips and horns on the head
-        m = build_monolithic_3d(cfg)
-    else:
-        m = build_monolithic(cfg.with_changes(solver=replace(cfg.solver, wire_model="ancf")))
+    # (in 3D: the wires, droppers and arms; strips and horns on the head)
+    m = build_monolithic(cfg.with_changes(solver=replace(cfg.solver, wire_model="ancf")))
     m.mbs.Assemble()
     solution = LoadSolutionFile(str(path), verbose=False)
     n_model, n_file = m.mbs.systemData.ODE2Size(), int(solution["columnsExported"][0])
