@@ -96,7 +96,7 @@ class CatenaryModel:
     element_length: float                        # m, target FE element length
     support_grading: float                       # m, first element next to a support (0: none)
     gravity: float = 9.81
-    lateral: LateralLayout | None = None         # 3D only (catenary/builder3d.py); ignored in 2D
+    lateral: LateralLayout | None = None         # 3D only (catenary/lateral.py); ignored in 2D
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     @property

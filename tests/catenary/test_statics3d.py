@@ -6,11 +6,16 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pantocat.catenary.statics import find_static_equilibrium
-from pantocat.catenary.statics3d import find_static_equilibrium_3d, lateral_static_dict, pull_off_closed_form
+from pantocat.catenary import static_cache
+from pantocat.catenary.lateral import pull_off_closed_form
+from pantocat.catenary.statics import find_static_equilibrium, lateral_static_dict
 from pantocat.config.catenary import LateralLayout, load_catenary
 from tests.cli.test_cli_errors import run_cli
 from tests.conftest import MODELS
+
+
+def find_static_equilibrium_3d(model):
+    return find_static_equilibrium(model, dimensions=3)
 
 
 def en_line(spans: int = 4, cw=None, mw=None):
@@ -79,3 +84,28 @@ def test_static_command_in_3d_writes_the_pull_off_forces(tmp_path):
     d = json.loads((out / "static.json").read_text())
     assert d["dimensions"] == 3 and len(d["registration_arm_pull_off_N"]) == len(d["cw_stagger_m"])
     assert "arm pull-off" in r.stdout
+
+
+def test_the_3d_static_state_comes_from_the_cache_on_the_second_call(tmp_path, monkeypatch):
+    monkeypatch.setenv("PANTOCAT_CACHE", str(tmp_path))
+    m = en_line(3)
+    solves = []
+    solve = static_cache.find_static_equilibrium
+    monkeypatch.setattr(static_cache, "find_static_equilibrium", lambda *a, **k: solves.append(k) or solve(*a, **k))
+    static_cache._LIVE.clear()
+    try:
+        first = static_cache.cached_static_equilibrium(m, n_probes=1, dimensions=3)
+        static_cache._LIVE.clear()  # as a new process: from the file
+        second = static_cache.cached_static_equilibrium(m, n_probes=1, dimensions=3)
+        assert [k["dimensions"] for k in solves] == [3]
+        assert second.system is not first.system and second.dimensions == 3
+        q1, q2 = (np.asarray(s.mbs.systemData.GetODE2Coordinates()) for s in (first, second))
+        assert len(q1) == 6 * (len(first.handles.contact_wire.nodes) + len(first.handles.messenger_wire.nodes))
+        assert np.array_equal(q1, q2)
+        assert np.array_equal(second.wire_z(), first.wire_z())
+        assert np.array_equal(second.pull_off_forces(), first.pull_off_forces())
+        assert np.abs(second.pull_off_forces()).max() > 100.0  # the zig-zag's, not an unloaded line's
+        planar = static_cache.cached_static_equilibrium(m, n_probes=1)
+        assert planar.dimensions == 2 and len(solves) == 2  # the planar line is another key
+    finally:
+        static_cache._LIVE.clear()

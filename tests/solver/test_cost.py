@@ -4,7 +4,10 @@ from dataclasses import replace
 
 import pytest
 
+from pantocat.catenary.cable3d import cable_element
+from pantocat.catenary.static_cache import cached_static_equilibrium
 from pantocat.config.simulation import load_simulation, with_mode
+from pantocat.config.solvers import SOLVERS
 from pantocat.errors import ConfigError
 from pantocat.solver.cost import check_cost, estimate_cost
 from tests.conftest import STUDIES
@@ -31,3 +34,36 @@ def test_cost_grows_linearly_with_the_line_and_the_refusal_names_the_key():
     absurd = replace(cfg, solver=replace(cfg.solver, element_length=1e-4))
     with pytest.raises(ConfigError, match=r"solver\.element_length.*coordinates.*--force"):
         check_cost(absurd)
+
+
+def test_a_3d_run_counts_six_coordinates_per_cable_node():
+    """The 3D ANCF cable node has six coordinates (x, y, z and their slopes): the estimate of a 3D
+    run against the ODE2 size of the 3D line it builds, and against the planar estimate."""
+    cfg = load_simulation(STUDIES / "en50318-300kmh-3d.yaml")
+    cat, n = cfg.catenary, 3
+    lateral = replace(cat.lateral, contact_wire=cat.lateral.contact_wire[:n + 1],
+                      messenger_wire=cat.lateral.messenger_wire[:n + 1])
+    cat = replace(cat, span_lengths=cat.span_lengths[:n], dropper_positions=cat.dropper_positions[:n],
+                  presag_at_droppers=cat.presag_at_droppers[:n], lateral=lateral)
+    cfg = replace(cfg, catenary=cat)
+    est3, est2 = estimate_cost(cfg), estimate_cost(replace(cfg, dimensions=2))
+    pantograph_part = 6 * len(cfg.pantographs)
+    assert (est3.coordinates - pantograph_part) / (est2.coordinates - pantograph_part) == pytest.approx(6 / 4)
+    built = cached_static_equilibrium(cat, cfg.solver.element_length, n_probes=1, dimensions=3)
+    assert est3.coordinates - pantograph_part == pytest.approx(built.mbs.systemData.ODE2Size(), rel=0.03)
+    assert est3.run_time_s > est2.run_time_s
+
+
+def test_every_solver_costs_its_dimensions_and_the_cable_elements_agree():
+    """The cost table's coordinates per node of an ANCF solver are the cable elements' own."""
+    for spec in SOLVERS.values():
+        assert set(spec.dimensions) <= set(spec.cost.coordinates_per_node), spec.name
+    for name in ("monolithic", "cosim"):
+        per_node = SOLVERS[name].cost.coordinates_per_node
+        assert all(per_node[d] == cable_element(d).per_node for d in per_node), name
+
+
+def test_a_solver_without_a_3d_model_is_refused_by_name():
+    cfg = load_simulation(STUDIES / "en50318-300kmh-fast.yaml")
+    with pytest.raises(ConfigError, match=r"mode 'fast' has no 3D model \(dimensions: 3 runs with the monolithic"):
+        estimate_cost(replace(cfg, dimensions=3))
