@@ -4,8 +4,8 @@ and the cable element of each dimension (:func:`cable_element`).
 A node carries six coordinates, position then slope: ``[x, y, z, x', y', z']`` (' = d/ds along the
 reference arc). The cable has no torsion. Position along an element is the cubic Hermite
 interpolation of the two nodes (the same shape functions as the planar cable,
-:func:`pantocat.catenary.wire_point.hermite`), shape ``k`` acting on node ``k // 2``, on the
-position (k even) or the slope (k odd) coordinate of each direction.
+:func:`pantocat.catenary.cable2d.hermite`), shape ``k`` acting on node ``k // 2``, on the
+position (k even) or the slope (k odd) coordinate of each direction (``shape_coordinates``).
 """
 from __future__ import annotations
 
@@ -81,20 +81,10 @@ class SpatialCable(PlanarCable):
 
 SPATIAL = SpatialCable()
 CABLES = {PLANAR.dimensions: PLANAR, SPATIAL.dimensions: SPATIAL}
-COORDINATES = SPATIAL.per_node   # per node
-X, Y, Z = SPATIAL.X, SPATIAL.Y, SPATIAL.Z   # position coordinates
-SLOPE = SPATIAL.X_S              # offset of the slope coordinates: x' = 3, y' = 4, z' = 5
 
-__all__ = ["CABLES", "COORDINATES", "SLOPE", "SPATIAL", "SpatialCable", "X", "Y", "Z", "cable_element",
-           "coordinate_of", "hermite"]
+__all__ = ["CABLES", "SPATIAL", "SpatialCable", "cable_element", "hermite"]
 
 
 def cable_element(dimensions: int) -> PlanarCable:
     """The cable element of a ``dimensions``-D line (2: :data:`PLANAR`, 3: :data:`SPATIAL`)."""
     return CABLES[dimensions]
-
-
-def coordinate_of(shape: int, direction: int) -> tuple[int, int]:
-    """(node 0 or 1 of the element, node coordinate) that Hermite shape ``shape`` (0-3) multiplies
-    for ``direction`` (X, Y or Z)."""
-    return shape // 2, direction + (SLOPE if shape % 2 else 0)
