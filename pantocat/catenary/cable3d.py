@@ -15,7 +15,7 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
-from .cable2d import PLANAR, PlanarCable, hermite
+from .cable2d import PLANAR, PlanarCable
 
 _HIDDEN_NODE = {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
 
@@ -82,7 +82,7 @@ class SpatialCable(PlanarCable):
 SPATIAL = SpatialCable()
 CABLES = {PLANAR.dimensions: PLANAR, SPATIAL.dimensions: SPATIAL}
 
-__all__ = ["CABLES", "SPATIAL", "SpatialCable", "cable_element", "hermite"]
+__all__ = ["CABLES", "SPATIAL", "SpatialCable", "cable_element"]
 
 
 def cable_element(dimensions: int) -> PlanarCable:
