@@ -29,6 +29,8 @@ def static_start(cfg: SimulationConfig, static: StaticSolution | None = None) ->
     under each pantograph's mean force at its start (vertical point loads, in 2D and 3D alike)."""
     t0 = _time.perf_counter()
     n_strips = sum(len(p.model.strips) for p in cfg.pantographs)
+    if static is not None and static.dimensions != cfg.dimensions:
+        raise ValueError(f"a {static.dimensions}D static state given for a {cfg.dimensions}D run of '{cfg.file}'")
     if static is None:
         static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=max(n_strips, 1),
                                            dimensions=cfg.dimensions)
