@@ -9,16 +9,18 @@ import tempfile
 import time
 from pathlib import Path
 
-os.environ["PANTOCAT_CACHE"] = tempfile.mkdtemp(prefix="pc-assembly-time-")
+os.environ["PANTOCAT_CACHE"] = tempfile.mkdtemp(prefix="pantocat-static-time-")
 from pantocat.catenary import static_cache  # noqa: E402  (after the cache folder is set)
 from pantocat.config.simulation import load_simulation  # noqa: E402
 cfg = load_simulation(Path(__file__).resolve().parent.parent / "studies" / "en50318-300kmh-3d.yaml")
 n = max(sum(len(p.model.strips) for p in cfg.pantographs), 1)
 
-def timed(dims):
+
+def timed(dims: int) -> float:
     t0 = time.perf_counter()
     static_cache.cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=n, dimensions=dims)
     return time.perf_counter() - t0
+
 
 for dims in (3, 2):
     static_cache._LIVE.clear()
