@@ -76,7 +76,7 @@ SOLVERS: dict[str, SolverSpec] = {
         "FE-MB co-simulation: catenary and pantographs in two Exudyn systems (docs/cosimulation.md)",
         wire_models=("ancf",), own_pantograph_system=True),
     "fast": SolverSpec(
-        "fast", "pantocat.solver.fast",
+        "fast", "pantocat.solver.fast.case",
         "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",
         pantograph_types=("lumped",), friction=False, head_suspensions=False, wire_models=("tensioned_beam",),
         default_wire_model="tensioned_beam", solution_file=False),

@@ -18,6 +18,7 @@ import exudyn.itemInterface as eii
 from ..catenary.handles import WireHandles
 from ..catenary.wire_point import WirePoint
 from ..config.simulation import ContactLaw
+from ..laws import penalty_contact
 from ..pantograph.base import StripHandles
 
 _Q = exu.OutputVariableType.Coordinates
@@ -26,10 +27,7 @@ _QT = exu.OutputVariableType.Coordinates_t
 
 def contact_force(law: ContactLaw, gap: float, gap_rate: float) -> float:
     """Normal force (N, >= 0) for an interpenetration ``gap`` (m, > 0 in contact) and its rate."""
-    if gap <= 0.0:
-        return 0.0
-    f = law.stiffness * (gap if law.exponent == 1.0 else gap ** law.exponent) + law.damping * gap_rate
-    return f if f > 0.0 else 0.0
+    return penalty_contact(law.stiffness, law.exponent, law.damping, gap, gap_rate)[0]
 
 
 def static_penetration(law: ContactLaw, force: float) -> float:

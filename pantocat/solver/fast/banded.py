@@ -1,0 +1,205 @@
+"""The banded linear algebra of the fast solver's compiled step (numba): the Newton matrix's solves
+and the K q* + D v* products.
+
+- S = U^T U by its banded Cholesky factor (LAPACK ``dpbtrf``, upper) written as U = diag(d) (I + V),
+  V strictly upper: ``rows[kd + j, m] = V[j, j + m]`` (kd zero rows on top, so the forward pass
+  reads V's columns without a negative index), ``inv2[j] = 1 / d_j^2``. A solve is two recurrences
+  of one fused multiply-add each per unknown (``factor_rows``); with kd = 8 (the two-wire lines;
+  smaller bands are padded to it) the last kd values are kept in registers, since the recurrences
+  are latency-bound, not flop-bound;
+- K and D (symmetric) by the diagonals of their upper triangles, ``G[m, 8 + i] = K[i, i + m]``,
+  ``G[9 + m, 8 + i] = D[i, i + m]`` (``half_band``, half-bandwidth <= 8: 9 diagonals each instead of
+  a full band's 17, so the step reads half the bytes, which is its cost once the bands leave the L2
+  cache on long lines), multiplied with q*, v* held in arrays padded by 8 zeros at each end (``qp``,
+  ``vp``; q*, v* are views into them): all 34 terms of a row in one expression, which LLVM
+  vectorises across rows (``sym_products8``). Wider bands: full bands by rows, one dot product per
+  row (``band_rows``, ``band_products``).
+"""
+from __future__ import annotations
+
+from collections import namedtuple
+
+import numpy as np
+from numba import njit
+
+# the Newton matrix's factor and K, D as the step reads them: ``rows``, ``inv2`` (``factor_rows``),
+# and either ``half_band``'s G in ``k_band`` with ``d_band`` empty, or full bands by rows of K and D
+Band = namedtuple("Band", "rows inv2 k_band d_band")
+
+KD_FIXED = 8  # the band the register-window solve is written for (two wires: 8)
+
+
+def factor_rows(ab: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(rows, inv2) of a LAPACK upper banded Cholesky factor ``ab`` (``dpbtrf``, lower=0); bands
+    narrower than ``KD_FIXED`` are padded to it with zeros (same arithmetic on zeros: same result)."""
+    kd, N = ab.shape[0] - 1, ab.shape[1]
+    w = max(kd, KD_FIXED)
+    d = ab[kd].copy()
+    rows = np.zeros((N + w, w + 1))
+    rows[w:, 0] = 1.0
+    for m in range(1, kd + 1):
+        rows[w:w + N - m, m] = ab[kd - m, m:] / d[:N - m]
+    return rows, 1.0 / (d * d)
+
+
+def band_rows(A, kd: int) -> np.ndarray:
+    """B[i, kd + m] = A[i, i + m], |m| <= kd, of a sparse matrix (rows padded with zeros)."""
+    P = A.tocoo()
+    B = np.zeros((A.shape[0], 2 * kd + 1))
+    np.add.at(B, (P.row, kd + P.col - P.row), P.data)
+    return B
+
+@njit(cache=True)
+def _solve8(rows, inv2, b):
+    """band_solve for kd = 8: the last 8 values of each recurrence in registers."""
+    N = inv2.shape[0]
+    z1 = z2 = z3 = z4 = z5 = z6 = z7 = z8 = 0.0
+    for j in range(N):  # (I + V^T) z = b; y = z / d^2
+        r = j + 8
+        s = b[j] - (rows[r - 8, 8] * z8 + rows[r - 7, 7] * z7 + rows[r - 6, 6] * z6 + rows[r - 5, 5] * z5
+                    + rows[r - 4, 4] * z4 + rows[r - 3, 3] * z3 + rows[r - 2, 2] * z2)
+        s -= rows[r - 1, 1] * z1  # the newest value last: one multiply-add on the recurrence
+        z8, z7, z6, z5, z4, z3, z2, z1 = z7, z6, z5, z4, z3, z2, z1, s
+        b[j] = s * inv2[j]
+    z1 = z2 = z3 = z4 = z5 = z6 = z7 = z8 = 0.0
+    for i in range(N - 1, -1, -1):  # (I + V) x = y
+        r = i + 8
+        s = b[i] - (rows[r, 8] * z8 + rows[r, 7] * z7 + rows[r, 6] * z6 + rows[r, 5] * z5 + rows[r, 4] * z4
+                    + rows[r, 3] * z3 + rows[r, 2] * z2)
+        s -= rows[r, 1] * z1
+        z8, z7, z6, z5, z4, z3, z2, z1 = z7, z6, z5, z4, z3, z2, z1, s
+        b[i] = s
+
+
+@njit(cache=True)
+def _solve_any(rows, inv2, b):
+    """band_solve for any kd (the newest value last in each sum, as in _solve8)."""
+    N, kd = inv2.shape[0], rows.shape[1] - 1
+    for j in range(N):
+        s = b[j]
+        for m in range(min(kd, j), 0, -1):
+            s -= rows[kd + j - m, m] * b[j - m]
+        b[j] = s
+    for j in range(N):
+        b[j] *= inv2[j]
+    for i in range(N - 1, -1, -1):
+        s = b[i]
+        for m in range(min(kd, N - 1 - i), 0, -1):
+            s -= rows[kd + i, m] * b[i + m]
+        b[i] = s
+
+
+@njit(cache=True)
+def band_solve(rows, inv2, b):
+    """Overwrite b with S^-1 b (the factor as ``factor_rows`` writes it)."""
+    if rows.shape[1] == KD_FIXED + 1:
+        _solve8(rows, inv2, b)
+    else:
+        _solve_any(rows, inv2, b)
+
+
+TINY = 1e-40  # a column's entries below this fraction of its largest are left out (far below round-off)
+
+
+@njit(cache=True)
+def column_solve(rows, inv2, b, j0, j1):
+    """Overwrite b, zero except on [j0, j1], with S^-1 b where that is not negligible, and return
+    the window (lo, hi) outside which b stays zero. S^-1 decays fast away from the right-hand side
+    (S is mass-dominated: below 1e-30 of its peak within ~120 coordinates on the EN line), so a column costs a few
+    hundred rows of the recurrences instead of the whole line. Each pass stops after kd consecutive
+    negligible values, past the right-hand side: the recurrence continues from those alone."""
+    N, kd = inv2.shape[0], rows.shape[1] - 1
+    big, quiet, hi = 0.0, 0, N
+    for j in range(j0, N):  # (I + V^T) z = b from the first nonzero on
+        s = b[j]
+        for m in range(min(kd, j - j0), 0, -1):
+            s -= rows[kd + j - m, m] * b[j - m]
+        b[j] = s
+        big = max(big, abs(s))
+        quiet = quiet + 1 if abs(s) <= TINY * big else 0
+        if quiet >= kd and j > j1:
+            hi = j + 1
+            break
+    for j in range(j0, hi):
+        b[j] *= inv2[j]
+    big, quiet, lo = 0.0, 0, 0
+    for i in range(hi - 1, -1, -1):  # (I + V) x = y from the last nonzero down
+        s = b[i]
+        for m in range(min(kd, hi - 1 - i), 0, -1):
+            s -= rows[kd + i, m] * b[i + m]
+        b[i] = s
+        big = max(big, abs(s))
+        quiet = quiet + 1 if abs(s) <= TINY * big else 0
+        if quiet >= kd and i < j0:
+            lo = i
+            break
+    return lo, hi
+
+
+@njit(cache=True, fastmath=True)
+def band_products(BK, BD, qp, vp, y):
+    """y += K q + D v, K and D as ``band_rows`` writes them, q and v padded by kd zeros each side
+    (fastmath: the row's dot product is summed in any order)."""
+    N, w = BK.shape
+    for i in range(N):
+        s = 0.0
+        for t in range(w):
+            s += BK[i, t] * qp[i + t] + BD[i, t] * vp[i + t]
+        y[i] += s
+
+
+def half_band(K, D) -> np.ndarray:
+    """G[m, 8 + i] = K[i, i + m], G[9 + m, 8 + i] = D[i, i + m], m = 0..8, of symmetric K, D of
+    half-bandwidth <= 8 (upper triangles; K and D equal their transposes to round-off, and S's
+    factor is built from the same upper triangles); 8 zero columns in front, so that the lower
+    triangle's G[m, 8 + i - m] reads 0 above the first row."""
+    N = K.shape[0]
+    G = np.zeros((2 * (KD_FIXED + 1), N + KD_FIXED))
+    for base, A in ((0, K), (KD_FIXED + 1, D)):
+        P = A.tocoo()
+        up = P.col >= P.row
+        m = P.col[up] - P.row[up]
+        if m.size and m.max() > KD_FIXED:
+            raise ValueError(f"half_band: half-bandwidth {m.max()} > {KD_FIXED}")
+        np.add.at(G, (base + m, KD_FIXED + P.row[up]), P.data[up])
+    return G
+
+
+@njit(cache=True, fastmath=True)
+def _sym_rows(G, qp, vp, y, i0, i1):
+    """Rows i0 .. i1 - 1 of sym_products8."""
+    # through uint32: LLVM then knows every index below is >= 0, so it emits no negative-index
+    # wraparound select and vectorises the loop (it cannot tell from i0 >= 0 alone)
+    for i in range(np.int64(np.uint32(i0)), np.int64(np.uint32(i1))):
+        r = i + 8
+        y[i] += (G[0, r] * qp[r] + G[1, r] * qp[r + 1] + G[2, r] * qp[r + 2] + G[3, r] * qp[r + 3]
+                 + G[4, r] * qp[r + 4] + G[5, r] * qp[r + 5] + G[6, r] * qp[r + 6] + G[7, r] * qp[r + 7]
+                 + G[8, r] * qp[r + 8]
+                 + G[1, r - 1] * qp[r - 1] + G[2, r - 2] * qp[r - 2] + G[3, r - 3] * qp[r - 3]
+                 + G[4, r - 4] * qp[r - 4] + G[5, r - 5] * qp[r - 5] + G[6, r - 6] * qp[r - 6]
+                 + G[7, r - 7] * qp[r - 7] + G[8, r - 8] * qp[r - 8]
+                 + G[9, r] * vp[r] + G[10, r] * vp[r + 1] + G[11, r] * vp[r + 2] + G[12, r] * vp[r + 3]
+                 + G[13, r] * vp[r + 4] + G[14, r] * vp[r + 5] + G[15, r] * vp[r + 6] + G[16, r] * vp[r + 7]
+                 + G[17, r] * vp[r + 8]
+                 + G[10, r - 1] * vp[r - 1] + G[11, r - 2] * vp[r - 2] + G[12, r - 3] * vp[r - 3]
+                 + G[13, r - 4] * vp[r - 4] + G[14, r - 5] * vp[r - 5] + G[15, r - 6] * vp[r - 6]
+                 + G[16, r - 7] * vp[r - 7] + G[17, r - 8] * vp[r - 8])
+
+
+@njit(cache=True)
+def sym_products8(G, qp, vp, y):
+    """y += K q + D v from ``half_band``'s G, q and v padded by 8 zeros each side: row i's 17 terms
+    of each matrix, the lower triangle's read from the upper one's diagonals (G[m, r - m]); one
+    expression per row, vectorised across rows (fastmath: summed in any order)."""
+    _sym_rows(G, qp, vp, y, 0, y.shape[0])
+
+
+@njit(cache=True)
+def products(band, qp, vp, y):
+    """y += K q + D v with the band's storage: ``half_band`` (d_band empty) or full rows."""
+    if band.d_band.shape[0] == 0:
+        sym_products8(band.k_band, qp, vp, y)
+    else:
+        band_products(band.k_band, band.d_band, qp, vp, y)
+
+

@@ -1,0 +1,123 @@
+"""The fast solver's case driver (``solver: {mode: fast}``; ``run`` is what the solver registry
+calls): the model of one simulation, its strips, the integrator at the start state, the compiled
+steps a progress period (or an output write period) per call, and the ``RunResult``."""
+from __future__ import annotations
+
+import time as _time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...catenary.statics import StaticSolution
+from ...config.simulation import SimulationConfig
+from ..drawing import describe_linear
+from ..result import RunResult, StripSeries
+from ..scaffold import RunScaffold, divergence_error
+from . import records, step
+from .catenary import FastCatenary, cached_fast_catenary
+from .integrator import Integrator, start
+from .model import LinearModel
+
+
+@dataclass(frozen=True)
+class StripOnWire:
+    """A strip on the contact wire: its coordinate in the model (-1: moved from outside, as the
+    co-simulation's Exudyn pantographs are), its reference height (m), where it starts (m)."""
+
+    dof: int
+    reference: float
+    x0: float
+
+
+def prepared_kernel(cfg: SimulationConfig, model: LinearModel, strips: list[StripOnWire]
+                    ) -> tuple[Integrator, records.Kernel]:
+    """The integrator and the compiled step's records at the start state."""
+    integ = Integrator(cfg, model)
+    k = records.kernel(integ, model, strips)
+    start(k, model)
+    return integ, k
+
+
+def load_kernel(k: records.Kernel) -> None:
+    """The step's machine code loaded (numba's on-disk cache; compiled on the first run after an
+    install): a call of no steps, so that the dynamics' time is the steps' alone."""
+    step.run_steps(1, 0, k, records.records(0, len(k.strips.dof), len(k.uplift_dofs)))
+
+
+def failure(status: int) -> str:
+    """Why the compiled step stopped."""
+    return "Newton did not converge in 12 iterations" if status == step.NEWTON_FAILED else \
+        "the solution is no longer finite"
+
+
+class _Frames:
+    """The drawn coordinates every output write period, for pictures (the fast solver writes no
+    Exudyn solution file)."""
+
+    def __init__(self, cfg: SimulationConfig, drawn: np.ndarray, q0: np.ndarray):
+        self.every = max(1, int(round(cfg.output.write_period / cfg.solver.time_step)))
+        self.drawn = drawn
+        self.t, self.q = [0.0], [q0[drawn]]
+
+    def add(self, t: float, q: np.ndarray) -> None:
+        self.t.append(t)
+        self.q.append(q[self.drawn])
+
+    def record(self) -> dict:
+        return {"time": np.array(self.t), "coordinates": np.array(self.q)}
+
+
+def step_all(integ: Integrator, k: records.Kernel, steps: int, scaffold: RunScaffold,
+             frames: _Frames | None = None) -> records.Records:
+    """Every step in the compiled kernel, a progress period (or an output write period, when frames
+    are drawn) per call; raises the divergence report if a step fails."""
+    rec = records.records(steps, len(k.strips.dof), len(k.uplift_dofs))
+    chunk = frames.every if frames is not None else max(scaffold.every, 50)
+    done = 0
+    while done < steps:
+        n = min(chunk, steps - done)
+        part = records.Records(rec.force[done:done + n], rec.height[done:done + n], rec.uplift[done:done + n])
+        status, ok, solves = step.run_steps(done + 1, n, k, part)
+        integ.iterations += solves
+        if status != step.OK:
+            raise divergence_error(integ.cfg, (done + ok + 1) * integ.h, failure(status))
+        done += n
+        if frames is not None and done % frames.every == 0:
+            frames.add(done * integ.h, k.state.q)
+        scaffold.report(done - done % scaffold.every, done * integ.h)
+    return rec
+
+
+def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | FastCatenary | None = None
+        ) -> RunResult:
+    """Run one simulation with the fast solver (no Exudyn solution file: with ``output:
+    solution_file`` on, the node heights are recorded every write period for pictures instead)."""
+    t0 = _time.perf_counter()
+    model = LinearModel(cfg, cached_fast_catenary(cfg) if static is None else static)
+    t1 = _time.perf_counter()
+    strips, series = [], []
+    for p, idx, strip_ref in model.pantographs:
+        for s in p.model.strips:
+            strips.append(StripOnWire(idx[0], strip_ref, p.start + s.x_offset))
+            series.append((p.name, s))
+    integ, k = prepared_kernel(cfg, model, strips)
+    t2 = _time.perf_counter()
+    load_kernel(k)
+    wall = {"static": t1 - t0, "build": t2 - t1, "kernel_load": _time.perf_counter() - t2}
+    q = k.state.q
+    first = (k.contacts.force.copy(), [s.reference + q[s.dof] for s in strips], q[model.uplift_dofs])
+    steps = int(round(cfg.duration / cfg.solver.time_step))
+    pictures = cfg.output.solution_file and cfg.output.files != "statistics"
+    drawing, drawn = describe_linear(cfg, model) if pictures else (None, None)
+    frames = _Frames(cfg, drawn, q) if drawing else None
+    t0 = _time.perf_counter()
+    rec = step_all(integ, k, steps, scaffold, frames)
+    wall["dynamics"] = _time.perf_counter() - t0
+    if drawing:
+        drawing["frames"] = frames.record()
+    forces, heights, uplift = (np.vstack([a, b]) for a, b in zip(first, rec))
+    up = uplift + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
+    out = [StripSeries(name, s.name, s.x_offset, forces[:, j], heights[:, j]) for j, (name, s) in enumerate(series)]
+    return scaffold.result(np.arange(steps + 1) * cfg.solver.time_step, out, up, wall, steps, integ.iterations, {},
+                           {"coordinates": model.size, "bandwidth": integ.lu.bandwidth, "kernel": "compiled"},
+                           drawing=drawing)

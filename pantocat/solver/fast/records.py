@@ -1,0 +1,119 @@
+"""The compiled step's data as named records (``collections.namedtuple``: numba compiles their
+attribute access to the same loads as a positional tuple's), and how they are built from the
+model and the integrator. Arrays are shared with the caller: the kernel steps them in place.
+"""
+from __future__ import annotations
+
+from collections import namedtuple
+
+import numpy as np
+from scipy import sparse
+
+from .banded import KD_FIXED, Band, band_rows, factor_rows, half_band
+
+# the integrator's coefficients (h, generalized-alpha's alpha_m, alpha_f, beta, gamma; the update's
+# ca = (1 - af)/(1 - am), beta' = bq, gamma' = gv), the Newton tolerance (N) and the contact law
+Params = namedtuple("Params", "h am af beta gamma ca bq gv tol k e c")
+# q, v, a (algorithmic), acc at t_n; q*, v*, a* of the step (q*, v*: views into qp, vp, padded for
+# the band products)
+State = namedtuple("State", "q v a acc qs vs a_star qp vp")
+# per strip: its coordinate (any, where w0 = 0), start position x0 (m), speed (m/s), reference
+# height, weight w0 (1: a coordinate of the model, 0: moved from outside) and that outside
+# (height, velocity)
+Strips = namedtuple("Strips", "dof x0 speed reference w0 ext")
+# the contact wire: node x, element chords, each element's (y0, y0', y1, y1') coordinates and
+# their reference values
+Wire = namedtuple("Wire", "node_x chord dofs reference")
+# per contact: its five coordinates, their S^-1 columns, its element (-1: none yet), weights w,
+# the reference part of the gap, each column's window, force F (N), tangent kappa, the row of
+# ``columns`` holding each coordinate's column
+Contacts = namedtuple("Contacts", "dofs columns element weights wire_reference window force kappa slot")
+Droppers = namedtuple("Droppers", "top bottom k c u0")         # u = q_top - q_bottom - u0
+# per dropper: slack now, its column known, S^-1 (e_top - e_bottom), that column's window
+DropperState = namedtuple("DropperState", "slack known column window")
+Stops = namedtuple("Stops", "i j k limit side")                # j = -1: ground
+Work = namedtuple("Work", "f f_new xt x c")
+Records = namedtuple("Records", "force height uplift")         # per step: (steps, strips/supports)
+Kernel = namedtuple("Kernel", "params state band f0 strips wire contacts droppers dropper_state stops "
+                              "uplift_dofs work")
+
+_ints = lambda a: np.asarray(a, dtype=np.int64)  # noqa: E731
+
+
+def params(integ, law) -> Params:
+    return Params(integ.h, integ.am, integ.af, integ.beta, integ.gamma, integ.ca, integ.bq, integ.gv,
+                  integ.tol, law.stiffness, law.exponent, law.damping)
+
+
+def kernel(integ, model, strips: list) -> Kernel:
+    """The records of ``integ`` (``integrator.Integrator``) on ``model`` with these strips
+    (``StripOnWire``), the state zero."""
+    N = model.size
+    kd = _bandwidth(model.K + model.D)
+    if kd <= KD_FIXED:  # symmetric half bands (banded.sym_products8), padded to 8
+        kd = KD_FIXED
+        band = Band(*factor_rows(integ.lu.factor), half_band(model.K, model.D), np.zeros((0, 0)))
+    else:
+        band = Band(*factor_rows(integ.lu.factor), band_rows(model.K, kd), band_rows(model.D, kd))
+    qp, vp = np.zeros(N + 2 * kd), np.zeros(N + 2 * kd)  # q*, v* padded for the band products
+    state = State(np.zeros(N), np.zeros(N), np.zeros(N), np.zeros(N), qp[kd:kd + N], vp[kd:kd + N], np.zeros(N),
+                  qp, vp)  # at rest: integrator.start sets it
+    st, wire, cs = _contacts(integ, model, strips)
+    dr, ds = _droppers(model)
+    return Kernel(params(integ, integ.cfg.contact), state, band, np.ascontiguousarray(model.f, dtype=float), st, wire,
+                  cs, dr, ds, _stops(model), _ints(model.uplift_dofs), Work(*(np.zeros(N) for _ in range(5))))
+
+
+def _contacts(integ, model, strips: list) -> tuple[Strips, Wire, Contacts]:
+    n_c, N = len(strips), model.size
+    cw = model.cw
+    n_el = len(cw.node_x) - 1
+    elem = np.array([model.cw_dofs(e) for e in range(n_el)], dtype=np.int64)
+    chord = np.array([cw.segment_at(0.5 * (cw.node_x[e] + cw.node_x[e + 1]))[2] for e in range(n_el)])
+    wire = Wire(np.asarray(cw.node_x, dtype=float), chord, elem, np.ascontiguousarray(model.reference[elem]))
+    dof = np.array([s.dof for s in strips], dtype=np.int64)
+    external = np.array([s.dof < 0 for s in strips], dtype=bool)
+    dof[external] = 0  # any coordinate: its weight is 0
+    st = Strips(dof, np.array([s.x0 for s in strips], dtype=float), float(integ.cfg.speed),
+                np.array([0.0 if s.dof < 0 else s.reference for s in strips]), np.where(external, 0.0, 1.0),
+                np.zeros((n_c, 2)))
+    dofs = np.zeros((n_c, 5), dtype=np.int64)
+    dofs[:, 0] = dof
+    cols = np.zeros((n_c, 5, N))
+    win = np.zeros((n_c, 5, 2), dtype=np.int64)  # per row of cols: where it is not zero
+    for c, j in enumerate(dof):
+        if not external[c]:
+            cols[c, 0] = integ.column(int(j))
+            nz = np.flatnonzero(cols[c, 0])
+            win[c, 0] = (nz[0], nz[-1] + 1) if nz.size else (0, 0)
+    slot = np.tile(np.arange(5, dtype=np.int64), (n_c, 1))  # row of cols holding each coordinate's column
+    cs = Contacts(dofs, cols, np.full(n_c, -1, dtype=np.int64), np.zeros((n_c, 5)), np.zeros(n_c), win,
+                  np.zeros(n_c), np.zeros(n_c), slot)
+    return st, wire, cs
+
+
+def _droppers(model) -> tuple[Droppers, DropperState]:
+    d = model.droppers
+    if d is None:
+        dr = Droppers(_ints([]), _ints([]), np.zeros(0), np.zeros(0), np.zeros(0))
+    else:
+        dr = Droppers(_ints(d.i), _ints(d.j), *(np.asarray(a, dtype=float) for a in (d.k, d.c, d.u0)))
+    n_d = len(dr.top)
+    return dr, DropperState(np.zeros(n_d, dtype=np.bool_), np.zeros(n_d, dtype=np.bool_), np.zeros((n_d, model.size)),
+                            np.zeros((n_d, 2), dtype=np.int64))
+
+
+def _stops(model) -> Stops:
+    if model.stops is None:
+        return Stops(_ints([]), _ints([]), np.zeros(0), np.zeros(0), np.zeros(0))
+    i, j, k, limit, side = model.stops
+    return Stops(_ints(i), _ints(j), *(np.asarray(a, dtype=float) for a in (k, limit, side)))
+
+
+def records(steps: int, n_strips: int, n_supports: int) -> Records:
+    return Records(np.empty((steps, n_strips)), np.empty((steps, n_strips)), np.empty((steps, n_supports)))
+
+
+def _bandwidth(A: sparse.spmatrix) -> int:
+    P = sparse.coo_matrix(A)
+    return int(np.max(np.abs(P.col - P.row))) if P.nnz else 0
