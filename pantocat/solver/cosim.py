@@ -8,7 +8,7 @@ redone). The coupling runs between FE steps, in the FE solver's pre-step functio
 with automatic step size (at most ``mb_max_step``, default h/4), integrated over each FE interval
 [t_n, t_n+1] as its own ``SolveSteps`` window, so its steps land on every FE step time. A
 pantograph with joints (the multibody linkage) goes to implicit generalized-alpha at fixed
-sub-steps instead: see :func:`pantograph_solver`.
+sub-steps instead: see ``coupling.pantograph_solver``.
 
 Coupling (Gauss-Seidel, FE first), per FE step n:
 
@@ -37,7 +37,7 @@ at the edge of contact loss, 32 % off the monolithic run (docs/cosimulation.md).
 from __future__ import annotations
 
 import time as _time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import exudyn as exu
 import exudyn.itemInterface as eii
@@ -46,148 +46,23 @@ import numpy as np
 from ..catenary.builder import build_catenary
 from ..catenary.handles import CatenaryHandles, WireHandles
 from ..catenary.statics import StaticSolution
-from ..config.simulation import ContactLaw, SimulationConfig, SolverSettings
+from ..config.simulation import ContactLaw, SimulationConfig
 from ..contact.moving_contact import contact_force
-from ..exudyn_settings import quiet_settings
 from ..pantograph import PantographHandles, StripHandles, build_pantograph, own_system_dimensions
+from .coupling import PantographSide, PantographStrip, extrapolate_motion
 from .monolithic import dynamic_settings, set_initial_state
 from .result import RunResult, StripSeries
 from .drawing import describe_system, unloaded_heights
-from .scaffold import RunScaffold, SignalRecorder
+from .scaffold import RunScaffold
 from .start import StaticStart, static_start
 
 _POS = exu.OutputVariableType.Position
 _VEL = exu.OutputVariableType.Velocity
 _SLOPE = exu.OutputVariableType.Director1
-_Q = exu.OutputVariableType.Coordinates
-_QT = exu.OutputVariableType.Coordinates_t
 # how the FE step sees the contact: "strip" evaluates the contact law in the FE Newton loop against
 # the strip's predicted motion; "force" loads the wire with the force extrapolated from the last two
 # coupling times (2 F_n - F_n-1); "lagged" with the last one, F_n
 COUPLINGS = ("strip", "force", "lagged")
-
-
-class InterfaceElement:
-    """The piece of contact wire under one strip, as the MB side sees it: its height is
-    prescribed, interpolated in time between the FE states at the ends of the current window.
-
-    ``y`` is the wire height under the moving strip, y_w(x(t), t); its time derivative is the
-    material velocity plus the convective term V * dy_w/dx (83 m/s times a slope of a few
-    permille is larger than the wire's own velocity, so Hermite needs it). The contact damping
-    acts on the material velocity, as in the monolithic solver; that one is interpolated linearly.
-    """
-
-    def __init__(self, interpolation: str):
-        self.hermite = interpolation == "hermite"
-        self.t0 = self.t1 = 0.0
-        self.y0 = self.y1 = self.d0 = self.d1 = self.v0 = self.v1 = 0.0
-
-    def start(self, t: float, y: float, dydt: float, v: float) -> None:
-        self.t0 = self.t1 = t
-        self.y0 = self.y1 = y
-        self.d0 = self.d1 = dydt
-        self.v0 = self.v1 = v
-
-    def advance(self, t1: float, y1: float, dydt1: float, v1: float) -> None:
-        """Next window: [previous end, t1]."""
-        self.t0, self.y0, self.d0, self.v0 = self.t1, self.y1, self.d1, self.v1
-        self.t1, self.y1, self.d1, self.v1 = t1, y1, dydt1, v1
-
-    def height(self, t: float) -> tuple[float, float]:
-        """Wire height (m) and material vertical velocity (m/s) at t in the window."""
-        h = self.t1 - self.t0
-        if h <= 0.0:
-            return self.y1, self.v1
-        s = min(max((t - self.t0) / h, 0.0), 1.0)
-        v = self.v0 + s * (self.v1 - self.v0)
-        if not self.hermite:
-            return self.y0 + s * (self.y1 - self.y0), v
-        # the cable's Hermite shape functions (catenary/cable2d.hermite) on time, written out in the
-        # order the co-simulation was validated with: hermite() itself moves the trailing minimum
-        # by 3e-9 relative (round-off at the edge of contact loss)
-        s2, s3 = s * s, s * s * s
-        y = ((2 * s3 - 3 * s2 + 1) * self.y0 + (s3 - 2 * s2 + s) * h * self.d0
-             + (-2 * s3 + 3 * s2) * self.y1 + (s3 - s2) * h * self.d1)
-        return y, v
-
-
-def extrapolate_motion(history: list[tuple[float, float, float]], t: float) -> tuple[float, float]:
-    """(position, velocity) at t beyond the last of ``history`` = [(t, y, v), ...]: the cubic Hermite
-    through the last two states, extrapolated (exact for a cubic motion, O(h^4) for a smooth one;
-    O(h^3) over a step where the contact force has a kink); linear from a single state."""
-    t1, y1, v1 = history[-1]
-    if len(history) == 1:
-        return y1 + v1 * (t - t1), v1
-    t0, y0, v0 = history[-2]
-    h = t1 - t0
-    s = (t - t0) / h
-    s2, s3 = s * s, s * s * s  # the Hermite basis as in InterfaceElement.height
-    y = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * h * v0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * h * v1
-    v = (6 * s2 - 6 * s) * (y0 - y1) / h + (3 * s2 - 4 * s + 1) * v0 + (3 * s2 - 2 * s) * v1
-    return y, v
-
-
-class PantographStrip:
-    """One contact strip on the MB side: its interface element, the contact force on the strip
-    against it, the strip's recent states (to predict its motion over the coming FE step)."""
-
-    def __init__(self, mb: exu.MainSystem, law: ContactLaw, pantograph: PantographHandles, strip: StripHandles,
-                 x0: float, speed: float, interpolation: str):
-        self.law, self.pantograph, self.strip = law, pantograph, strip
-        self.x0, self.speed = x0, speed
-        self.interface = InterfaceElement(interpolation)
-        self.force = 0.0            # N, contact force at the last coupling time
-        self.previous = None        # N, the one before (for the force predictor)
-        self.forces: list[float] = []
-        self.heights: list[float] = []
-        # strip (t, y, v) at the last two coupling times, for the "strip" coupling's prediction of
-        # the strip over the coming FE step (its error enters the wire's load times k_c)
-        self.strip_history: list[tuple[float, float, float]] = []
-        self._sn, self._sref = strip.node, strip.reference_y
-        self._sc = -1 if mb.GetNode(strip.node).get('numberOfODE2Coordinates', 0) == 1 else strip.coordinate
-        # the contact law as the force of a coordinate spring-damper to a ground coordinate (it was a
-        # coordinate load): Exudyn hands the law the strip's displacement and velocity, which the
-        # load's function had to ask for (two GetNodeOutput calls per evaluation). Measured on 100 m of
-        # the multibody fast run: the law is called 17.8 times per strip and step instead of 11.5 (a
-        # connector's function also enters Exudyn's Newton matrix; a load's does not), the dynamics
-        # take 10-14 % less, the statistics move by 2e-6 (lumped pantographs: unchanged)
-        ground = mb.AddNode(eii.NodePointGround(visualization=eii.VNodePointGround(show=False)))
-        on_ground = mb.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=ground, coordinate=0))
-        mb.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
-            markerNumbers=[on_ground, strip.marker], stiffness=0.0, damping=0.0,
-            springForceUserFunction=self._contact_law,
-            visualization=eii.VObjectConnectorCoordinateSpringDamper(show=False)))
-
-    def x(self, t: float) -> float:
-        return self.x0 + self.speed * t
-
-    def strip_state(self, mb: exu.MainSystem) -> tuple[float, float]:
-        q, v = mb.GetNodeOutput(self._sn, _Q), mb.GetNodeOutput(self._sn, _QT)
-        if self._sc >= 0:  # a node with one coordinate returns a float
-            q, v = q[self._sc], v[self._sc]
-        return self._sref + q, v
-
-    def contact(self, mb: exu.MainSystem, t: float) -> tuple[float, float]:
-        """(normal force N, strip height m) against the interface element at time t."""
-        ys, vs = self.strip_state(mb)
-        return self._force(t, ys, vs), ys
-
-    def _force(self, t: float, ys: float, vs: float) -> float:
-        """Normal force (N) of a strip at height ys moving at vs against the interface element at t."""
-        yw, vw = self.interface.height(t)
-        return contact_force(self.law, ys - yw, vs - vw)
-
-    def _contact_law(self, mb, t, item, displacement, velocity, stiffness, damping, offset):
-        """The contact force on the strip (positive: pushing it down) at its displacement and velocity."""
-        return self._force(t, self._sref + displacement, velocity)
-
-    def record(self, mb: exu.MainSystem, t: float) -> None:
-        """The coupling time t: the contact force and strip state there."""
-        f, ys = self.contact(mb, t)
-        self.previous, self.force = self.force, f
-        self.strip_history = self.strip_history[-1:] + [(t, *self.strip_state(mb))]
-        self.forces.append(f)
-        self.heights.append(ys)
 
 
 class CoupledStrip(PantographStrip):
@@ -252,41 +127,6 @@ class CoupledStrip(PantographStrip):
         return y, v + self.speed * r1[1] / r1[0], v
 
 
-def mb_settings(solver: SolverSettings, end_time: float) -> exu.SimulationSettings:
-    """Explicit DOPRI5 with automatic step size, at most ``mb_max_step``."""
-    h = solver.time_step
-    ss = quiet_settings()
-    ti = ss.timeIntegration
-    ti.startTime, ti.endTime = 0.0, end_time
-    # the solver's largest step is fixed at initialisation as endTime / numberOfSteps
-    ti.numberOfSteps = max(1, int(np.ceil(end_time / mb_max_step(solver) - 1e-9)))
-    ti.solverType = exu.DynamicSolverType.DOPRI5
-    ti.automaticStepSize = True
-    ti.relativeTolerance = solver.mb_tolerance
-    ti.absoluteTolerance = solver.mb_tolerance
-    ti.initialStepSize = mb_max_step(solver)
-    ti.minimumStepSize = 1e-9
-    ss.solution.sensors.writePeriod = h
-    return ss
-
-
-def pantograph_solver(mb: exu.MainSystem, solver: SolverSettings, end_time: float):
-    """(solver, settings, name) for the MB side. Explicit DOPRI5 unless the system has joints:
-    Exudyn's explicit solvers cannot integrate algebraic constraints (only coordinate constraints
-    to ground are eliminated), so a linkage pantograph is integrated by implicit generalized-alpha
-    at a fixed sub-step ``mb_max_step`` instead, still window by window."""
-    if mb.systemData.AEsize() == 0:
-        return exu.MainSolverExplicit(), mb_settings(solver, end_time), "DOPRI5"
-    sub = replace(solver, time_step=mb_max_step(solver))
-    ss = dynamic_settings(sub, end_time)
-    ss.linearSolver.solverType = exu.LinearSolverType.EXUdense  # a few dozen coordinates
-    return exu.MainSolverImplicitSecondOrder(), ss, "generalized-alpha"
-
-
-def mb_max_step(solver: SolverSettings) -> float:
-    return solver.mb_max_step if solver.mb_max_step is not None else solver.time_step / 4
-
-
 @dataclass
 class CosimSystems:
     """The two Exudyn systems of a co-simulation and the strips that couple them."""
@@ -349,22 +189,11 @@ class _Coupler:
     def __init__(self, c: CosimSystems, cfg: SimulationConfig, scaffold: RunScaffold):
         self.c, self.cfg, self.scaffold = c, cfg, scaffold
         self.h = cfg.solver.time_step
-        self.mb_steps = 0
-        c.mb.SetPreStepUserFunction(self._count_mb_step)
-        self.mb_solver, self.ss_mb, self.mb_method = pantograph_solver(c.mb, cfg.solver, cfg.duration)
-        self.mb_solver.InitializeSolver(c.mb, self.ss_mb)
-        self.hooks = [hk for ph in c.pantographs for hk in ph.pre_step]
-        self.signals = SignalRecorder(c.pantographs)
+        self.mb = PantographSide(c.mb, c.pantographs, c.strips, cfg.solver, cfg.duration)
         self.support_nodes = [sa.node for sa in c.catenary.steady_arms]
         self.times: list[float] = []
         self.uplift: list[np.ndarray] = []
-        self.why, self.t_mb, self.t = "", 0.0, 0.0
-        # action vs reaction at the coupling times: the FE step's load at its end vs the MB side's force
-        self.mismatch = {"sq": 0.0, "n": 0, "max": 0.0}
-
-    def _count_mb_step(self, mb_, t):
-        self.mb_steps += 1
-        return True
+        self.why, self.t = "", 0.0
 
     def start(self) -> None:
         for st in self.c.strips:
@@ -372,44 +201,28 @@ class _Coupler:
         self.record(0.0)
 
     def record(self, t: float) -> None:
-        mb, fe = self.c.mb, self.c.fe
         self.times.append(t)
-        for st in self.c.strips:
-            st.record(mb, t)
-        self.signals.record(mb)
-        self.uplift.append(np.array([fe.GetNodeOutput(n, exu.OutputVariableType.Displacement)[1]
+        self.mb.record(t)
+        self._record_uplift()
+
+    def _record_uplift(self) -> None:
+        self.uplift.append(np.array([self.c.fe.GetNodeOutput(n, exu.OutputVariableType.Displacement)[1]
                                      for n in self.support_nodes]))
 
     def mb_window(self, t_end: float) -> bool:
         """Steps 2-4 for the FE step that just ended at t_end (the FE state is at t_end)."""
-        fe, mb, h = self.c.fe, self.c.mb, self.h
-        t_start = self.times[-1]
         applied = []
         for st in self.c.strips:
-            y, dydt, v = st.wire_under_strip(fe, t_end)
+            y, dydt, v = st.wire_under_strip(self.c.fe, t_end)
             st.interface.advance(t_end, y, dydt, v)
             applied.append(st.wire_load_at_step_end(t_end, y, v))
-        for hk in self.hooks:
-            hk(mb, t_end)
-        c0 = _time.perf_counter()
-        self.mb_solver.it.startTime, self.mb_solver.it.endTime = t_start, t_end
-        self.mb_solver.it.numberOfSteps = max(1, int(np.ceil((t_end - t_start) / mb_max_step(self.cfg.solver) - 1e-9)))
-        ok = self.mb_solver.SolveSteps(mb, self.ss_mb)
-        self.t_mb += _time.perf_counter() - c0
-        if not ok or abs(mb.systemData.GetTime() - t_end) > 1e-6 * h:
-            self.why = f"the pantograph side ({self.mb_method}) failed: step size collapsed or no convergence"
+        self.why = self.mb.window(self.times[-1], t_end, applied)
+        if self.why.startswith("the pantograph side"):
             return False
-        self.record(t_end)
+        self.times.append(t_end)
+        self._record_uplift()
         self.t = t_end
-        for st, f in zip(self.c.strips, applied):
-            d = abs(st.force - f)
-            self.mismatch["sq"] += d * d
-            self.mismatch["n"] += 1
-            self.mismatch["max"] = max(self.mismatch["max"], d)
-        if not all(np.isfinite(st.force) for st in self.c.strips):
-            self.why = "the contact force is not finite"
-            return False
-        return True
+        return not self.why
 
     def fe_pre_step(self, fe_, t_next):
         # called before each FE step with t_next = its END time; the FE state is the previous
@@ -423,11 +236,7 @@ class _Coupler:
         return True
 
     def info(self, fe_solver, coupling: str) -> dict:
-        m = self.mismatch
-        return {"mb_wall_time_s": self.t_mb, "mb_steps": self.mb_steps, "mb_max_step_s": mb_max_step(self.cfg.solver),
-                "mb_method": self.mb_method, "fe_jacobians": int(fe_solver.it.newtonJacobiCount),
-                "interpolation": self.cfg.solver.interpolation, "coupling": coupling,
-                "force_mismatch_rms_N": float(np.sqrt(m["sq"] / max(m["n"], 1))), "force_mismatch_max_N": m["max"]}
+        return {**self.mb.info(), "fe_jacobians": int(fe_solver.it.newtonJacobiCount), "coupling": coupling}
 
 
 def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None,
@@ -452,7 +261,7 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
         if outcome["ok"] and not coupler.why:
             outcome["ok"] = coupler.mb_window(c.fe.systemData.GetTime())  # the last FE step's MB window
     t_dyn = _time.perf_counter() - loop_start
-    coupler.mb_solver.FinalizeSolver(c.mb, coupler.ss_mb)
+    coupler.mb.finish()
     h = cfg.solver.time_step
     if not outcome["ok"] or coupler.why or abs(coupler.times[-1] - cfg.duration) > 0.5 * h:
         raise scaffold.diverged(coupler.t, coupler.why or outcome["why"] or "Newton did not converge on the catenary side")
@@ -464,4 +273,4 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
                           np.array(st.heights)) for st in c.strips]
     return scaffold.result(t, series, up, {"static": c.start.wall_time, "build": c.t_build, "dynamics": t_dyn},
                            int(fe_solver.it.currentStepIndex), int(fe_solver.it.newtonStepsCount),
-                           coupler.signals.arrays(), coupler.info(fe_solver, coupling), drawing=drawing)
+                           coupler.mb.signals.arrays(), coupler.info(fe_solver, coupling), drawing=drawing)

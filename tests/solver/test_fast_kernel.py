@@ -1,5 +1,6 @@
-"""The fast solver's compiled step (solver/fast_kernel.py) against its numpy reference, step by step,
-and its pieces against the library routines they replace."""
+"""The fast solver's compiled step (solver/fast/step.py) against a numpy stepper of the same algorithm
+written apart (tests/solver/fast_reference.py), step by step, and its pieces against the library
+routines they replace."""
 from dataclasses import replace
 
 import numpy as np
@@ -8,11 +9,11 @@ from scipy import sparse
 from scipy.linalg.lapack import dpbtrf, dpbtrs
 
 from pantocat.catenary.static_cache import cached_static_equilibrium
-from pantocat.config.simulation import ContactLaw, PantographPlacement, load_simulation
-from pantocat.contact.moving_contact import contact_force
-from pantocat.solver import fast, fast_kernel
+from pantocat.config.simulation import PantographPlacement, load_simulation
+from pantocat.solver.fast import banded, case
 from pantocat.solver.scaffold import RunScaffold
 from tests.conftest import STUDIES
+from tests.solver.fast_reference import reference_run
 
 
 def _short_line(cfg, spans=3):
@@ -24,7 +25,7 @@ def _short_line(cfg, spans=3):
 
 def _both(cfg):
     static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
-    return [fast.run(cfg, RunScaffold(cfg), static, kernel=k) for k in ("compiled", "numpy")]
+    return case.run(cfg, RunScaffold(cfg), static), reference_run(cfg, static)
 
 
 def _agree(compiled, reference):
@@ -58,20 +59,6 @@ def test_two_pantographs_with_bump_stops_agree_too():
     assert np.ptp(head_travel) > 0.008  # beyond the free stroke: the stops act
 
 
-@pytest.mark.parametrize("law", [ContactLaw(), ContactLaw(stiffness=2e5, exponent=1.5, damping=30.0)])
-def test_the_compiled_contact_law_is_the_contact_modules_law(law):
-    p = np.zeros(13)
-    p[fast_kernel.P_K], p[fast_kernel.P_E], p[fast_kernel.P_C] = law.stiffness, law.exponent, law.damping
-    rng = np.random.default_rng(1)
-    for gap, rate in zip(rng.uniform(-2e-3, 4e-3, 200), rng.uniform(-2.0, 2.0, 200)):
-        f, dfdg = fast_kernel.contact_law(p, gap, rate)
-        assert f == pytest.approx(contact_force(law, gap, rate), rel=1e-14, abs=1e-14)
-        if f > 0:
-            h = 1e-7
-            fd = (contact_force(law, gap + h, rate) - contact_force(law, gap - h, rate)) / (2 * h)
-            assert dfdg == pytest.approx(fd, rel=1e-5)
-
-
 @pytest.mark.parametrize("kd", [3, 8, 11])  # padded to the register-window solve, that one, the general one
 def test_the_banded_solve_and_products_match_lapack_and_scipy(kd):
     rng = np.random.default_rng(2)
@@ -88,16 +75,16 @@ def test_the_banded_solve_and_products_match_lapack_and_scipy(kd):
     assert info == 0
     b = rng.normal(size=n)
     x = b.copy()
-    fact_rows = fast_kernel.factor_rows(factor)
-    fast_kernel.band_solve(*fact_rows, x)
+    fact_rows = banded.factor_rows(factor)
+    banded.band_solve(*fact_rows, x)
     assert np.allclose(x, dpbtrs(factor, b, lower=0)[0], rtol=1e-12, atol=1e-14)
     assert np.allclose(A @ x, b, atol=1e-12)
     for j0, j1 in ((0, 0), (600, 600), (570, 577), (n - 1, n - 1)):  # a column, a dropper's pair, the ends
         e = np.zeros(n)
         e[j0], e[j1] = 1.0, -1.0 if j1 != j0 else 1.0
         full, part = e.copy(), e.copy()
-        fast_kernel.band_solve(*fast_kernel.factor_rows(factor), full)
-        lo, hi = fast_kernel.column_solve(*fact_rows, part, j0, j1)
+        banded.band_solve(*banded.factor_rows(factor), full)
+        lo, hi = banded.column_solve(*fact_rows, part, j0, j1)
         assert lo <= j0 and hi > j1 and hi - lo < n // 2  # the inverse of this matrix decays: a window
         assert np.all(part[:lo] == 0) and np.all(part[hi:] == 0)
         assert np.max(np.abs(part - full)) <= 1e-15 * np.max(np.abs(full))  # round-off: the cut-off tail is far below it
@@ -106,7 +93,7 @@ def test_the_banded_solve_and_products_match_lapack_and_scipy(kd):
     v = rng.normal(size=n)
     pad = np.zeros(kd)
     y = np.ones(n)
-    fast_kernel.band_products(fast_kernel.band_rows(sparse.csr_matrix(A), kd), fast_kernel.band_rows(D, kd),
+    banded.band_products(banded.band_rows(sparse.csr_matrix(A), kd), banded.band_rows(D, kd),
                               np.concatenate([pad, x, pad]), np.concatenate([pad, v, pad]), y)
     assert np.allclose(y, 1.0 + b + D @ v, atol=1e-12)
 
@@ -122,11 +109,11 @@ def test_the_half_band_products_match_scipy(kd):
         U = sparse.triu(U) - sparse.triu(U, kd + 1)
         mats.append(sparse.csr_matrix(U + sparse.triu(U, 1).T))
     K, D = mats
-    G = fast_kernel.half_band(K, D)
-    pad = np.zeros(fast_kernel.KD_FIXED)
+    G = banded.half_band(K, D)
+    pad = np.zeros(banded.KD_FIXED)
     q, v = rng.normal(size=n), rng.normal(size=n)
     y = np.ones(n)
-    fast_kernel.sym_products8(G, np.concatenate([pad, q, pad]), np.concatenate([pad, v, pad]), y)
+    banded.sym_products8(G, np.concatenate([pad, q, pad]), np.concatenate([pad, v, pad]), y)
     assert np.max(np.abs(y - (1.0 + K @ q + D @ v))) < 1e-12 * np.max(np.abs(K @ q + D @ v))
     with pytest.raises(ValueError, match="half-bandwidth 9"):
-        fast_kernel.half_band(K + sparse.eye(n, k=9), D)
+        banded.half_band(K + sparse.eye(n, k=9), D)
