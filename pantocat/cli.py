@@ -179,16 +179,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     from .config.registry import resolve
     from .post.output import save_figure
-    from .errors import ConfigError, Problem
     from .studies.sweep import load_sweep, run_sweep, sweep_figure, sweep_table
 
     sweep = load_sweep(resolve(args.study, "study"))
-    if args.batch is not None:
-        from .studies.sweep import MAX_BATCH
-
-        if not 1 <= args.batch <= MAX_BATCH:
-            raise ConfigError([Problem("command line", "--batch", f"expected 1 to {MAX_BATCH} cases, got {args.batch}")])
-        sweep = replace(sweep, batch=args.batch)
     if args.statistics_only:
         sweep = replace(sweep, cases_=tuple(replace(c, config=replace(c.config, output=replace(c.config.output, files="statistics")))
                                             for c in sweep.cases_))
@@ -324,9 +317,6 @@ def _print_issue14(figures: dict) -> None:
         sw = figures["sweep"]
         print(f"issue 14: sweep of {sw['cases']} cases on {sw['workers']} workers: {sw['wall_s']:.1f} s "
               f"({sw['cpu_s']:.1f} s CPU), {sw['cases_per_hour']:.0f} cases per hour")
-    for b, runs in figures.get("sweep_batches", {}).get("runs", {}).items():
-        times = ", ".join(f"{r['wall_s']:.1f} s ({r['cpu_s']:.1f} s CPU)" for r in runs if "wall_s" in r)
-        print(f"issue 14: sweep --batch {b}: {times}")
 
 
 def cmd_frf(args: argparse.Namespace) -> int:
@@ -506,9 +496,6 @@ def _study_commands(sub) -> None:
     sw.add_argument("--out", default=None, help="output folder (default: out/<study name>)")
     _engine_options(sw)
     sw.add_argument("--statistics-only", action="store_true", help="per case summary.json only (no time series, plots)")
-    sw.add_argument("--batch", type=int, default=None, metavar="N",
-                    help="step up to N fast-solver cases with the same iteration matrix together (default: the "
-                         "study's 'batch', else 1)")
     sw.set_defaults(func=cmd_sweep)
 
     o = sub.add_parser("optimise", help="design optimisation (differential evolution) of parameters by path")

@@ -1,12 +1,10 @@
-"""Side-by-side measurements of docs/performance.md, "Speed for every study": the compiled and the
-numpy step of the fast solver in one process; cases stepped together (``fast_batch``: per-case
-step cost for k = 1, 2, 4, 8 cases of different speeds, CPU and wall, alternating); the pieces of one compiled step (CPU time, each
-repeated inside numba); the multibody pantograph on the fast catenary against the monolithic ANCF
-run; the fast solver's cost from 5 to 50 spans and its memory with four pantographs (each case in
-its own process). Prints one JSON line per result.
+"""Side-by-side measurements of docs/performance.md, "Speed for every study": the fast solver's
+compiled step; the pieces of one compiled step (CPU time, each repeated inside numba); the
+multibody pantograph on the fast catenary against the monolithic ANCF run; the fast solver's cost
+from 5 to 50 spans and its memory with four pantographs (each case in its own process). Prints one
+JSON line per result.
 
-    python docs/scripts/speed_measurements.py [step] [profile] [multibody] [scaling] [kernel_scaling] [batch]
-        [--spans N] [--quick]
+    python docs/scripts/speed_measurements.py [step] [profile] [multibody] [scaling] [kernel_scaling] [--quick]
 """
 import json
 import sys
@@ -20,8 +18,10 @@ from pantocat.catenary.static_cache import cached_static_equilibrium
 from pantocat.config.registry import resolve
 from pantocat.config.simulation import PantographPlacement, load_simulation
 from pantocat.post.compare import statistics_table
-from pantocat.solver import fast
-from pantocat.solver import fast_kernel as fk
+from pantocat.solver.fast import banded, case, elements, records
+from pantocat.solver.fast import step as fk
+from pantocat.solver.fast.catenary import cached_fast_catenary
+from pantocat.solver.fast.model import LinearModel
 from pantocat.solver.registry import simulate
 from pantocat.solver.scaffold import RunScaffold
 from pantocat.studies.benchmark import run_case, with_spans
@@ -37,68 +37,66 @@ def step(quick: bool) -> None:
     cfg = shorten(cfg) if quick else cfg
     static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1)
     for rep in range(2):
-        for kernel in ("compiled", "numpy"):
-            r = fast.run(cfg, RunScaffold(cfg), static, kernel=kernel)
-            show(f"step_ms_{kernel}_{rep}", 1e3 * r.wall_time["dynamics"] / r.steps)
+        r = case.run(cfg, RunScaffold(cfg), static)
+        show(f"step_ms_compiled_{rep}", 1e3 * r.wall_time["dynamics"] / r.steps)
 
 
 @njit
 def _repeat(n, which, k, c, b, t):
     """Piece ``which`` of the step, n times (the state is the run's at its end)."""
-    p, vec, band, ct, cw, cs, dr, ds, st, work = k
+    band, s = k.band, k.state
     for _ in range(n):
         if which == 0:
-            fk.place(t, ct, cw, cs, band[0], band[1])
+            elements.place(t, k.strips, k.wire, k.contacts, band.rows, band.inv2)
         elif which == 1:
-            fk.predict(p, vec, band, c[1], c[0])
+            fk.predict_vectors(k.params, s, k.f0, c[0])
+            banded.products(band, s.qp, s.vp, c[0])
         elif which == 2:
-            fk.products(band, vec[7], vec[8], c[3])
+            banded.products(band, s.qp, s.vp, c[3])
         elif which == 3:
-            fk.band_solve(band[0], band[1], b)
+            banded.band_solve(band.rows, band.inv2, b)
         elif which == 4:
             b[:] = 0.0
             b[2000] = 1.0
-            fk.column_solve(band[0], band[1], b, 2000, 2000)
+            banded.column_solve(band.rows, band.inv2, b, 2000, 2000)
         elif which == 5:
-            vec[3][:] = c[2]
-            fk.newton(p, vec, band, c[0], ct, cs, dr, ds, st, work)
+            s.acc[:] = c[2]
+            fk.newton(k, c[0])
+
+
+def _case(cfg):
+    """The model, its strips and the kernel of a case at its start state."""
+    model = LinearModel(cfg, cached_fast_catenary(cfg))
+    strips = [case.StripOnWire(idx[0], ref, pl.start + s.x_offset) for pl, idx, ref in model.pantographs
+              for s in pl.model.strips]
+    return model, strips, case.prepared_kernel(cfg, model, strips)[1]
 
 
 def profile(quick: bool) -> None:
     """CPU microseconds of each piece of one compiled step on the EN line, and the whole step."""
     cfg = load_simulation(resolve("en50318-300kmh-fast", "study"))
     cfg = shorten(cfg) if quick else cfg
-    cat = fast.cached_fast_catenary(cfg)
-    model = fast.LinearModel(cfg, cat)
-    contacts = [fast.Contact(model, cfg.contact, idx[0], ref, pl.start + s.x_offset, cfg.speed)
-                for pl, idx, ref in model.pantographs for s in pl.model.strips]
-    integ = fast.Integrator(cfg, model, contacts)
-    integ.start()
-    k = fast.KernelData(integ, model, contacts)
+    model, strips, k = _case(cfg)
     steps = int(round(cfg.duration / cfg.solver.time_step))
-    rec = tuple(np.empty((steps, n)) for n in (len(contacts), len(contacts), len(k.up_dofs)))
+    rec = records.records(steps, len(strips), len(k.uplift_dofs))
     c0 = time.process_time()
-    solves = fk.run_steps(1, steps, k.p, k.vec, k.band, k.f0, k.ct, k.cw, k.cs, k.dr, k.ds, k.st, k.up_dofs,
-                          k.work, rec)[2]
+    solves = fk.run_steps(1, steps, k, rec)[2]
     whole = (time.process_time() - c0) / steps  # includes loading the cached kernel
+    k2 = _case(cfg)[2]
     c0 = time.process_time()
-    k2 = fast.KernelData(integ, model, contacts)
-    fk.run_steps(1, steps, k2.p, k2.vec, k2.band, k2.f0, k2.ct, k2.cw, k2.cs, k2.dr, k2.ds, k2.st, k2.up_dofs,
-                 k2.work, rec)
+    fk.run_steps(1, steps, k2, rec)
     whole = min(whole, (time.process_time() - c0) / steps)
-    args = (k.p, k.vec, k.band, k.ct, k.cw, k.cs, k.dr, k.ds, k.st, k.work)
-    c = (np.zeros(model.size), k.f0, k.vec[3].copy(), np.zeros(model.size))
-    fk.predict(k.p, k.vec, k.band, k.f0, c[0])
-    out = {"coordinates": model.size, "half_bandwidth": int(k.band[0].shape[1] - 1),
+    c = (np.zeros(model.size), k.f0, k.state.acc.copy(), np.zeros(model.size))
+    out = {"coordinates": model.size, "half_bandwidth": int(k.band.rows.shape[1] - 1),
            "back_substitutions_per_step": solves / steps,
            "whole_step_us_cpu": 1e6 * whole}
     n = 200 if quick else 3000
     for which, name in enumerate(("place", "predict_with_products", "band_products", "band_solve",
                                   "column_solve", "newton")):
         b = np.random.default_rng(0).random(model.size)
-        _repeat(1, which, args, c, b, steps * cfg.solver.time_step)
+        _repeat(1, which, k, c, b, steps * cfg.solver.time_step)
         c0 = time.process_time()
-        _repeat(n, which, args, c, b, steps * cfg.solver.time_step)
+        _repeat(n, which, k, c, b, steps * cfg.solver.time_step)
         out[f"{name}_us_cpu"] = 1e6 * (time.process_time() - c0) / n
     show("step_profile", out)
 
@@ -115,68 +113,16 @@ def multibody(quick: bool) -> None:
                                   "fast_cosim_mb_side": b.info["mb_wall_time_s"]})
 
 
-def _kernels(cfgs):
-    from pantocat.solver import fast_batch
-
-    setups = [fast.prepare_case(c, RunScaffold(c), None) for c in cfgs]
-    return setups, [fast.KernelData(su.integrator, su.model, su.contacts) for su in setups], fast_batch
-
-
-def _alone(cfgs) -> tuple[float, float]:
-    """CPU and wall seconds of every case's steps, one case after the other (fast.run's kernel)."""
-    setups, kernels, _ = _kernels(cfgs)
-    cpu = wall = 0.0
-    for su, k in zip(setups, kernels):
-        rec = tuple(np.empty((su.steps, n)) for n in (len(su.contacts), len(su.contacts), len(k.up_dofs)))
-        args = (k.p, k.vec, k.band, k.f0, k.ct, k.cw, k.cs, k.dr, k.ds, k.st, k.up_dofs, k.work, rec)
-        fk.run_steps(1, 0, *args)
-        c0, t0 = time.process_time(), time.perf_counter()
-        status = fk.run_steps(1, su.steps, *args)[0]
-        cpu, wall = cpu + time.process_time() - c0, wall + time.perf_counter() - t0
-        assert status == fk.OK
-    return cpu, wall
-
-
-def _together(cfgs) -> tuple[float, float]:
-    """CPU and wall seconds of the same steps with all the cases stepped together."""
-    setups, kernels, fb = _kernels(cfgs)
-    shared, List = fb.shared_arrays(kernels)
-    cases = List()
-    for su, k in zip(setups, kernels):
-        rec = tuple(np.empty((su.steps, n)) for n in (len(su.contacts), len(su.contacts), len(k.up_dofs)))
-        cases.append((k.p, k.vec, k.f0, k.ct, k.cw, k.cs, k.dr, k.ds, k.st, k.up_dofs, k.work, rec))
-    last = np.array([su.steps for su in setups], dtype=np.int64)
-    status, done, solves = (np.zeros(len(cfgs), np.int64) for _ in range(3))
-    fk.run_batch_steps(1, 0, kernels[0].band, cases, last, status, done, solves, shared)
+def _alone(cfg) -> tuple[float, float]:
+    """CPU and wall seconds of a case's steps in the compiled kernel (no build, no Python per step)."""
+    model, strips, k = _case(cfg)
+    steps = int(round(cfg.duration / cfg.solver.time_step))
+    rec = records.records(steps, len(strips), len(k.uplift_dofs))
+    fk.run_steps(1, 0, k, rec)
     c0, t0 = time.process_time(), time.perf_counter()
-    fk.run_batch_steps(1, int(last.max()), kernels[0].band, cases, last, status, done, solves, shared)
-    assert np.all(status == fk.OK) and np.all(done == last)
+    status = fk.run_steps(1, steps, k, rec)[0]
+    assert status == fk.OK
     return time.process_time() - c0, time.perf_counter() - t0
-
-
-def batch(quick: bool) -> None:
-    """Per-case cost of a step with k = 1, 2, 4, 8 cases (speeds 250-320 km/h) stepped together
-    against the same cases one after the other, inside numba (no build, no Python per step),
-    alternately, best of 3, CPU and wall."""
-    import os
-
-    base = load_simulation(resolve("en50318-300kmh-fast", "study"))
-    spans = int(sys.argv[sys.argv.index("--spans") + 1]) if "--spans" in sys.argv else 0
-    if spans:
-        base = replace(with_spans(base, spans), distance=250.0)
-    base = shorten(base) if quick else base
-    for k in (1, 2, 4, 8):
-        cfgs = [replace(base, speed=v / 3.6, distance=base.travel()) for v in np.linspace(250.0, 320.0, k)]
-        steps = sum(int(round(c.duration / c.solver.time_step)) for c in cfgs)
-        best = {}
-        for _ in range(3):
-            for name, fn in (("alone", _alone), ("together", _together)):
-                cpu, wall = fn(cfgs)
-                best[name + "_cpu"] = min(best.get(name + "_cpu", 1e9), cpu)
-                best[name + "_wall"] = min(best.get(name + "_wall", 1e9), wall)
-        show(f"batch_{k}", {"cases": k, "steps": steps, "coordinates": fast.LinearModel(base, fast.cached_fast_catenary(base)).size,
-                            **{f"{n}_us_per_case_step": 1e6 * v / steps for n, v in best.items()},
-                            "load_average": os.getloadavg()[0]})
 
 
 def kernel_scaling(quick: bool) -> None:
@@ -189,7 +135,7 @@ def kernel_scaling(quick: bool) -> None:
     spans, travel = ((5, 10), 30.0) if quick else ((5, 10, 20, 50), 250.0)
     out = {"load_average": os.getloadavg()[0]}
     for name, cfg in [(f"spans_{n}", replace(with_spans(base, n), distance=travel)) for n in spans] + [("en50318", base)]:
-        runs = [_alone([cfg]) for _ in range(3)]
+        runs = [_alone(cfg) for _ in range(3)]
         steps = int(round(cfg.duration / cfg.solver.time_step))
         out[name] = {"cpu_us": 1e6 * min(c for c, _ in runs) / steps, "wall_us": 1e6 * min(w for _, w in runs) / steps}
     for kind in ("cpu_us", "wall_us"):
@@ -218,5 +164,5 @@ if __name__ == "__main__":
     quick = quick_requested()
     chosen = [a for a in sys.argv[1:] if not a.startswith("--") and not a.isdigit()] or ["step", "profile", "multibody", "scaling"]
     for name in chosen:
-        {"step": step, "profile": profile, "multibody": multibody, "scaling": scaling, "batch": batch,
+        {"step": step, "profile": profile, "multibody": multibody, "scaling": scaling,
          "kernel_scaling": kernel_scaling}[name](quick)

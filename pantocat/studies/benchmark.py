@@ -278,35 +278,19 @@ def flexible_figure(quick: bool = False, repeats: int = 2) -> dict:
             "cpu_ratio": cpu["flexible"] / cpu["rigid"]}
 
 
-SWEEP_BATCHES = (1, 4)  # issue 14: cases stepped together or not, measured alternately in one bench
-
-
-def time_sweep(cases: int = 100, workers: int = 2, study: str = "en50318-300kmh-fast", batch: int = 1) -> dict:
+def time_sweep(cases: int = 100, workers: int = 2, study: str = "en50318-300kmh-fast") -> dict:
     """``pantocat sweep`` of ``cases`` speeds (200-330 km/h) of a study on ``workers`` warm Dask
-    workers, statistics only, ``--batch`` cases stepped together, timed from outside: cases per hour."""
+    workers, statistics only, timed from outside: cases per hour."""
     speeds = ", ".join(f"{v:.4f} km/h" for v in np.linspace(200.0, 330.0, cases))
     with tempfile.TemporaryDirectory(prefix="pantocat-bench-sweep-") as tmp:
         sweep = Path(tmp) / "sweep.yaml"
         sweep.write_text(f"name: bench sweep\nsimulation: {KINDS['study'] / (study + '.yaml')}\n"
                          f"sweep:\n  speed: [{speeds}]\n", encoding="utf-8")
         run = _timed([sys.executable, "-m", "pantocat", "sweep", str(sweep), "--workers", str(workers),
-                      "--statistics-only", "--batch", str(batch), "--out", str(Path(tmp) / "out")])
+                      "--statistics-only", "--out", str(Path(tmp) / "out")])
     if "error" in run:
-        return {"cases": cases, "workers": workers, "batch": batch, **run}
-    return {"cases": cases, "workers": workers, "batch": batch, "study": study, **run,
-            "cases_per_hour": 3600.0 * cases / run["wall_s"]}
-
-
-def batched_sweeps(repeats: int = 2, cases: int = 100) -> dict:
-    """The 100-case sweep with each of SWEEP_BATCHES, alternately (the neighbours' load shifts in
-    minutes), ``repeats`` times each: the best cases per hour of each and their ratio."""
-    runs: dict[int, list[dict]] = {b: [] for b in SWEEP_BATCHES}
-    for _ in range(repeats):
-        for b in SWEEP_BATCHES:
-            runs[b].append(time_sweep(cases, batch=b))
-    best = {b: max((r.get("cases_per_hour", 0.0) for r in rs), default=0.0) for b, rs in runs.items()}
-    return {"runs": {str(b): rs for b, rs in runs.items()}, "best_cases_per_hour": {str(b): v for b, v in best.items()},
-            "batched_over_unbatched": best[SWEEP_BATCHES[-1]] / best[1] if best[1] else float("nan")}
+        return {"cases": cases, "workers": workers, **run}
+    return {"cases": cases, "workers": workers, "study": study, **run, "cases_per_hour": 3600.0 * cases / run["wall_s"]}
 
 
 def issue_figures(results: dict, processes: dict, quick: bool, progress=None,
@@ -339,9 +323,7 @@ def issue_figures(results: dict, processes: dict, quick: bool, progress=None,
     if extras and not quick and "process_wall_s" in single:
         if progress:
             progress(0, 1, "issue 14: 100-case sweep on 2 workers")
-        out["sweep_batches"] = batched_sweeps()
-        sweep = out["sweep_batches"]["runs"]["1"][0]
-        out["sweep"] = sweep
+        out["sweep"] = sweep = time_sweep()
         if "cases_per_hour" in sweep:
             per_process = 3600.0 / single["process_wall_s"]
             out["sweep_vs_one_process_per_case"] = {"value": sweep["cases_per_hour"] / per_process, "target": 3.0,

@@ -28,37 +28,6 @@ class SchedulerError(PantocatError):
     """The Dask scheduler could not be reached (exit 2)."""
 
 
-def run_cases(cfgs: list, folders: list[str]) -> list[tuple[dict, bool]]:
-    """What a worker runs for a batch: its cases stepped together where they can be."""
-    os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
-    os.environ.setdefault("MPLBACKEND", "Agg")
-    from .run import run_batch_to_folders
-
-    return run_batch_to_folders(list(zip(cfgs, folders)))
-
-
-def batches(cfgs: Sequence[Any], todo: list[int], size: int) -> list[list[int]]:
-    """The cases ``todo`` (indices into cfgs) in groups of at most ``size`` whose iteration
-    matrix can be shared (``fast_batch.batch_key``), in the order of their first case; the others
-    alone."""
-    if size <= 1:
-        return [[i] for i in todo]
-    from ..solver.fast_batch import batch_key
-
-    groups: dict = {}
-    out: list[list[int]] = []
-    for i in todo:
-        key = batch_key(cfgs[i])
-        if key is None:
-            out.append([i])
-            continue
-        if key not in groups or len(out[groups[key]]) >= size:
-            groups[key] = len(out)
-            out.append([])
-        out[groups[key]].append(i)
-    return out
-
-
 def run_case(cfg, folder: str) -> tuple[dict, bool]:
     """What a worker runs: one simulation into ``folder`` (or its finished result)."""
     os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
@@ -119,12 +88,10 @@ class Engine:
 
 def map_cases(cases: Sequence[tuple[Any, Path]], engine: Engine | None = None,
               progress: Callable[[int, float, float], None] | None = None,
-              on_done: Callable[[int, dict, bool], None] | None = None, batch: int = 1) -> list[tuple[dict, bool]]:
+              on_done: Callable[[int, dict, bool], None] | None = None) -> list[tuple[dict, bool]]:
     """(summary, resumed) per case, in order. Without an engine: in this process, one after the
-    other (``progress(i, t, x)`` within each); with one: on its cluster (one bar over cases).
-    ``batch`` > 1: fast-solver cases that share their iteration matrix run in groups of up to that
-    many, stepped together (``run.run_batch_to_folders``), a group per task."""
-    from .run import cached_summary, run_batch_to_folders, run_or_resume
+    other (``progress(i, t, x)`` within each); with one: on its cluster (one bar over cases)."""
+    from .run import cached_summary, run_or_resume
 
     results: list = [None] * len(cases)
     todo = []
@@ -136,8 +103,6 @@ def map_cases(cases: Sequence[tuple[Any, Path]], engine: Engine | None = None,
                 on_done(i, cached, True)
         else:
             todo.append(i)
-    if batch > 1:
-        return _map_batches(cases, engine, progress, on_done, batches([c for c, _ in cases], todo, batch), results)
     if engine is None:
         for i in todo:
             cb = (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None
@@ -155,29 +120,6 @@ def map_cases(cases: Sequence[tuple[Any, Path]], engine: Engine | None = None,
         engine.map(run_case, [(cases[i][0], str(cases[i][1])) for i in todo], done)
     return results
 
-
-def _map_batches(cases, engine, progress, on_done, groups: list[list[int]], results: list) -> list:
-    """map_cases with the cases to run in ``groups``, each group's results written when it ends."""
-    from .run import run_batch_to_folders
-
-    def finished(group: list[int], res: list) -> None:
-        for i, r in zip(group, res):
-            results[i] = r
-            if on_done is not None:
-                on_done(i, *r)
-
-    if engine is None:
-        for group in groups:
-            cb = (lambda g: (lambda k, t, x: progress(g[k], t, x)))(group) if progress else None
-            finished(group, run_batch_to_folders([cases[i] for i in group], cb))
-        return results
-    with _bar(len(cases), len(cases) - sum(map(len, groups))) as bar:
-        def done(k: int, res) -> None:
-            finished(groups[k], res)
-            bar.update(len(groups[k]))
-
-        engine.map(run_cases, [([cases[i][0] for i in g], [str(cases[i][1]) for i in g]) for g in groups], done)
-    return results
 
 
 def _bar(total: int, initial: int):

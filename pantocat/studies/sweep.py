@@ -18,9 +18,6 @@ cases run in this process or on a Dask cluster (:mod:`pantocat.studies.engine`).
     # or, the first form (speed only):
     sweep:
       speed: [200 km/h, 250 km/h, 300 km/h]
-    batch: 4                       # optional: fast-solver cases stepped together, up to 4 at a time
-                                   # (solver/fast_batch.py; default 1, the measured best here:
-                                   # docs/performance.md); `pantocat sweep --batch N` overrides
 """
 from __future__ import annotations
 
@@ -36,8 +33,6 @@ from ..errors import ConfigError, Problem
 from .parameters import apply_all, case_name, check_speeds
 
 PARAMETERS = {"speed": "m/s"}  # what the first (``sweep:``) form can vary, with its SI unit
-DEFAULT_BATCH = 1  # measured: stepping cases together did not pay on the 2-vCPU machine (docs/performance.md)
-MAX_BATCH = 64
 
 
 @dataclass(frozen=True)
@@ -54,7 +49,6 @@ class Sweep:
     cases_: tuple[Case, ...]
     parameter: str = ""             # the first form: the one parameter varied
     values: tuple[float, ...] = field(default=())
-    batch: int = 1                  # fast-solver cases stepped together (engine.map_cases)
 
     @property
     def cases(self) -> tuple[SimulationConfig, ...]:
@@ -121,10 +115,6 @@ def load_sweep(path: str | Path) -> Sweep:
         raw_cases = _read_cases(r)
     for k in ("sweep", "grid", "cases"):
         r.has(k)  # known keys: only one of them may be given (checked above)
-    batch = r.data.get("batch", DEFAULT_BATCH) if r.has("batch") else DEFAULT_BATCH
-    if isinstance(batch, bool) or not isinstance(batch, int) or not 1 <= batch <= MAX_BATCH:
-        r.error("batch", f"expected a whole number of cases from 1 to {MAX_BATCH}, got {batch!r}")
-        batch = DEFAULT_BATCH
     r.finish()
     r.raise_if_problems()
     base = load_simulation(resolve(sim_name, "study", path, str(path), "simulation"))
@@ -137,7 +127,7 @@ def load_sweep(path: str | Path) -> Sweep:
                                        f"wire's wave speed {c_wave * 3.6:.0f} km/h: no steady contact is possible")])
         cases = tuple(Case(f"{parameter}-{v * 3.6:.0f}kmh", {parameter: f"{v * 3.6:g} km/h"}, base.with_changes(speed=v))
                       for v in values)
-        return Sweep(name, str(path), cases, parameter, tuple(values), batch)
+        return Sweep(name, str(path), cases, parameter, tuple(values))
     cases, problems = [], []
     for cname, params, key in raw_cases:
         try:
@@ -148,7 +138,7 @@ def load_sweep(path: str | Path) -> Sweep:
             problems.extend(exc.problems)
     if problems:
         raise ConfigError(problems)
-    return Sweep(name, str(path), tuple(cases), batch=batch)
+    return Sweep(name, str(path), tuple(cases))
 
 
 def case_folder(out: str | Path, sweep: Sweep, i: int) -> Path:
@@ -163,8 +153,7 @@ def run_sweep(sweep: Sweep, out: str | Path, progress: Callable[[int, float, flo
     from ..post.output import write_json
     from .engine import map_cases
 
-    results = map_cases([(c.config, case_folder(out, sweep, i)) for i, c in enumerate(sweep.cases_)], engine, progress,
-                        batch=sweep.batch)
+    results = map_cases([(c.config, case_folder(out, sweep, i)) for i, c in enumerate(sweep.cases_)], engine, progress)
     rows = []
     for i, (case, (summary, resumed)) in enumerate(zip(sweep.cases_, results)):
         rows.append({"name": case.name, "parameters": case.parameters, "folder": case_folder(out, sweep, i).name,

@@ -48,7 +48,7 @@ def test_cosim_measurements_script_writes_its_json_and_figure(tmp_path):
 def test_speed_measurements_script_prints_its_results(tmp_path):
     out = run_script("speed_measurements.py", cwd=tmp_path)
     results = {k: v for line in out.splitlines() if line.startswith("{") for k, v in json.loads(line).items()}
-    assert {"step_ms_compiled_0", "step_ms_numpy_0", "multibody_fast_vs_ancf", "cost_exponent"} <= set(results)
+    assert {"step_ms_compiled_0", "multibody_fast_vs_ancf", "cost_exponent"} <= set(results)
     assert abs(results["multibody_fast_vs_ancf"]["mean_N"]["rel_diff"]) < 0.02
     assert results["spans_10_four_pantographs"]["peak_memory_MiB"] < 2048
 
