@@ -48,20 +48,25 @@ def generalized_alpha(spectral_radius: float) -> tuple[float, float, float, floa
     return am, af, 0.25 * (gamma + 0.5) ** 2, gamma
 
 
-def alpha_predict(q: float, v: float, a: float, acc: float, h: float, am: float, af: float, beta: float,
-                  gamma: float) -> tuple[float, float, float]:
-    """The generalized-alpha predictor of one coordinate: (q*, v*, a*) from its state at t_n (q, v,
-    the algorithmic acceleration a, the acceleration acc), so that at t_n+1, with x the acceleration
-    there, ``alpha_correct`` gives q = q* + beta' x, v = v* + gamma' x, a = a* + (1 - af)/(1 - am) x
-    (beta' = h^2 beta (1 - af)/(1 - am), gamma' = h gamma (1 - af)/(1 - am))."""
-    a_star = acc * (af / (1 - am)) - (am / (1 - am)) * a
-    q_star = a * (h * h * (0.5 - beta)) + q + h * v + (h * h * beta) * a_star
-    v_star = a * (h * (1 - gamma)) + v + (h * gamma) * a_star
-    return q_star, v_star, a_star
-
-
-def alpha_correct(q_star: float, v_star: float, a_star: float, x: float, h: float, am: float, af: float,
-                  beta: float, gamma: float) -> tuple[float, float, float]:
-    """The state (q, v, a) at t_n+1 from the predictor's (q*, v*, a*) and the acceleration x there."""
+def alpha_coefficients(h: float, am: float, af: float, beta: float, gamma: float) -> tuple[float, ...]:
+    """The constants of generalized-alpha's update for step h (s): (s_acc, s_a, c1, c2, h1g, hg)
+    of the predictor and (ca, bq, gv) of the corrector, so that with x the acceleration at t_n+1,
+    q = q* + bq x, v = v* + gv x, a = a* + ca x (bq = beta', gv = gamma' of the Newton matrix
+    M + gamma' D + beta' K)."""
     ca = (1 - af) / (1 - am)
-    return q_star + (h * h * beta * ca) * x, v_star + (h * gamma * ca) * x, a_star + ca * x
+    return (af / (1 - am), am / (1 - am), h * h * (0.5 - beta), h * h * beta, h * (1 - gamma), h * gamma,
+            ca, h * h * beta * ca, h * gamma * ca)
+
+
+def alpha_predict(q: float, v: float, a: float, acc: float, h: float, s_acc: float, s_a: float, c1: float,
+                  c2: float, h1g: float, hg: float) -> tuple[float, float, float]:
+    """The generalized-alpha predictor of one coordinate: (q*, v*, a*) from its state at t_n (q, v,
+    the algorithmic acceleration a, the acceleration acc) with ``alpha_coefficients``' constants."""
+    a_star = acc * s_acc - s_a * a
+    return a * c1 + q + h * v + c2 * a_star, a * h1g + v + hg * a_star, a_star
+
+
+def alpha_correct(q_star: float, v_star: float, a_star: float, x: float, ca: float, bq: float,
+                  gv: float) -> tuple[float, float, float]:
+    """The state (q, v, a) at t_n+1 from the predictor's (q*, v*, a*) and the acceleration x there."""
+    return q_star + bq * x, v_star + gv * x, a_star + ca * x

@@ -77,8 +77,11 @@ def test_numba_compiles_each_law_to_the_same_numbers(name):
         args = tuple(rng.uniform(-1.0, 1.0, n))
         if name == "bump_stop":
             args = args[:3] + (float(np.sign(args[3]) or 1.0),)
-        if name.startswith("alpha"):  # h, am, af, beta, gamma of a real scheme
-            args = args[:4] + (1e-3,) + laws.generalized_alpha(abs(args[0]))
+        coefficients = laws.alpha_coefficients(1e-3, *laws.generalized_alpha(abs(args[0])))  # a real scheme's
+        if name == "alpha_predict":
+            args = args[:4] + (1e-3,) + coefficients[:6]
+        if name == "alpha_correct":
+            args = args[:4] + coefficients[6:]
         assert compiled(*args) == fn(*args)
 
 
@@ -94,12 +97,39 @@ def test_the_generalized_alpha_update_is_second_order_on_an_oscillator(rho):
     for h in steps:
         q, v, acc = 1.0, 0.0, -w * w
         a = acc
-        ca = (1 - af) / (1 - am)
+        co = laws.alpha_coefficients(h, am, af, beta, gamma)
         for _ in range(int(round(end / h))):
-            qs, vs, ast = laws.alpha_predict(q, v, a, acc, h, am, af, beta, gamma)
-            x = -w * w * qs / (1.0 + w * w * h * h * beta * ca)  # x + w^2 (q* + beta' x) = 0
-            q, v, a = laws.alpha_correct(qs, vs, ast, x, h, am, af, beta, gamma)
+            qs, vs, ast = laws.alpha_predict(q, v, a, acc, h, *co[:6])
+            x = -w * w * qs / (1.0 + w * w * co[7])  # x + w^2 (q* + beta' x) = 0
+            q, v, a = laws.alpha_correct(qs, vs, ast, x, *co[6:])
             acc = x
         errors.append(abs(q - np.cos(w * end)))
     rate = np.polyfit(np.log(steps), np.log(errors), 1)[0]
     assert rate == pytest.approx(2.0, abs=0.15), (rate, errors)
+
+
+def test_the_compiled_steps_update_loops_are_the_generalized_alpha_update():
+    """The compiled step writes alpha_predict / alpha_correct out in its vectorised loops (calling
+    them there measured slower): the same numbers to the bit, coordinate by coordinate."""
+    from pantocat.solver.fast import records, step
+
+    n, h = 257, 1e-3
+    co = laws.alpha_coefficients(h, *laws.generalized_alpha(0.5))
+    p = records.Params(h, *co, 1e-6, 5e4, 1.0, 0.0)
+    q, v, a, acc = (rng.normal(size=n) for _ in range(4))
+    s = records.State(q.copy(), v.copy(), a.copy(), acc.copy(), np.zeros(n), np.zeros(n), np.zeros(n),
+                      np.zeros(n), np.zeros(n))
+    f0, c = rng.normal(size=n), np.zeros(n)
+    step.predict_vectors(p, s, f0, c)
+    want = [laws.alpha_predict(*z, h, *co[:6]) for z in zip(q, v, a, acc)]
+    assert np.array_equal(np.array(want), np.column_stack([s.qs, s.vs, s.a_star])) and np.array_equal(c, -f0)
+    x = rng.normal(size=n)
+    s.acc[:] = x
+    fused = records.State(*(arr.copy() for arr in s))
+    assert step._update(p, s)
+    want = [laws.alpha_correct(*z, *co[6:]) for z in zip(fused.qs, fused.vs, fused.a_star, x)]
+    assert np.array_equal(np.array(want), np.column_stack([s.q, s.v, s.a]))
+    assert step._update_predict(p, fused, f0, c)  # the fused pass: the update, then the next predictor
+    again = records.State(*(arr.copy() for arr in s))
+    step.predict_vectors(p, again, f0, c)
+    assert all(np.array_equal(getattr(fused, f), getattr(again, f)) for f in ("q", "v", "a", "qs", "vs", "a_star"))

@@ -9,7 +9,7 @@ import pytest
 from pantocat.catenary import static_cache
 from pantocat.config.simulation import load_simulation
 from pantocat.post.summary import summarize
-from pantocat.solver import fast
+from pantocat.solver.fast import catenary as fast_catenary
 from pantocat.solver.registry import simulate
 from tests.conftest import STUDIES
 
@@ -34,7 +34,7 @@ def _no_live_solutions():
 
 def _forget():
     static_cache._LIVE.clear()
-    fast._LIVE_FAST.clear()
+    fast_catenary._LIVE_FAST.clear()
 
 
 def _run(cfg):

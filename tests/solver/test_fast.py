@@ -62,18 +62,24 @@ def test_newton_with_the_low_rank_tangent_needs_about_one_solve_per_step(linear)
     assert linear.newton_iterations / linear.steps < 1.2
 
 
-def test_linear_solver_error_falls_with_the_time_step(case):
-    """Convergence in time against h/16. Slack droppers and contact make the problem non-smooth,
-    so the observed order is about one (measured 0.4 then 1.0), not the integrator's two; the
-    statistics converge much faster (sigma moves 0.1 % from 1 to 0.5 ms)."""
+def test_linear_solver_converges_at_second_order_in_the_time_step(case):
+    """Generalized-alpha is second order; the non-smooth events (slack droppers, the strip crossing
+    elements, C1 there) are finitely many over the run, so they keep that order. The error of the
+    contact force sample by sample against h/64, at h/2, h/4, h/8: fitted order 2 (measured 1.96:
+    2.20, 0.60, 0.146 N RMS). The tolerance 0.2 takes the reference's own error (1/64 of the
+    finest's: +2 % there, -0.01 on the rate) and the pre-asymptotic h/2 point; a first-order error
+    (a load a step late, a wrong predictor) fits 1. (The 20 Hz filtered force, interpolated between
+    grids by force_difference_rms, converges at about first order: 5.2, 2.9, 1.4 N.)"""
     cfg, static = case
     cfg = replace(cfg, distance=40.0)
     h = cfg.solver.time_step
-    runs = {k: simulate(fast(cfg, time_step=h / k), static=static) for k in (1, 2, 4, 16)}
-    e = [force_difference_rms(runs[k], runs[16]) for k in (1, 2, 4)]
-    print(f"\nRMS error of the 20 Hz force against h/16: h {e[0]:.3f} N, h/2 {e[1]:.3f} N, h/4 {e[2]:.3f} N")
-    assert e[0] > e[1] > e[2]
-    assert e[2] < 0.5 * e[0]
+    runs = {k: simulate(fast(cfg, time_step=h / k), static=static) for k in (2, 4, 8, 64)}
+    steps = [h / k for k in (2, 4, 8)]
+    err = [float(np.sqrt(np.mean((runs[k].strips[0].force - runs[64].strips[0].force[::64 // k]) ** 2)))
+           for k in (2, 4, 8)]
+    rate = np.polyfit(np.log(steps), np.log(err), 1)[0]
+    print(f"\nRMS error of the contact force against h/64: {', '.join(f'{e:.4f}' for e in err)} N; fitted order {rate:.2f}")
+    assert rate == pytest.approx(2.0, abs=0.2)
 
 
 def test_linear_solver_keeps_the_static_state_at_rest(case):

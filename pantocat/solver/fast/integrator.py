@@ -50,9 +50,9 @@ class Integrator:
     def __init__(self, cfg: SimulationConfig, model: LinearModel):
         self.cfg, self.model = cfg, model
         h = self.h = cfg.solver.time_step
-        am, af, beta, gamma = self.am, self.af, self.beta, self.gamma = parameters(cfg)
-        self.ca = (1 - af) / (1 - am)
-        self.bq, self.gv = h * h * beta * self.ca, h * gamma * self.ca
+        self.am, self.af, self.beta, self.gamma = parameters(cfg)
+        self.coefficients = laws.alpha_coefficients(h, self.am, self.af, self.beta, self.gamma)
+        self.ca, self.bq, self.gv = self.coefficients[-3:]
         self.lu = BandedCholesky(model.M + self.gv * model.D + self.bq * model.K)
         scale = max(max(mean_contact_force(p.model, cfg.speed) for p in cfg.pantographs), 1.0)
         self.tol = cfg.solver.newton_tolerance * scale

@@ -11,9 +11,9 @@ from scipy import sparse
 
 from .banded import KD_FIXED, Band, band_rows, factor_rows, half_band
 
-# the integrator's coefficients (h, generalized-alpha's alpha_m, alpha_f, beta, gamma; the update's
-# ca = (1 - af)/(1 - am), beta' = bq, gamma' = gv), the Newton tolerance (N) and the contact law
-Params = namedtuple("Params", "h am af beta gamma ca bq gv tol k e c")
+# the time step, generalized-alpha's update constants (laws.alpha_coefficients), the Newton
+# tolerance (N) and the contact law
+Params = namedtuple("Params", "h s_acc s_a c1 c2 h1g hg ca bq gv tol k e c")
 # q, v, a (algorithmic), acc at t_n; q*, v*, a* of the step (q*, v*: views into qp, vp, padded for
 # the band products)
 State = namedtuple("State", "q v a acc qs vs a_star qp vp")
@@ -41,8 +41,7 @@ _ints = lambda a: np.asarray(a, dtype=np.int64)  # noqa: E731
 
 
 def params(integ, law) -> Params:
-    return Params(integ.h, integ.am, integ.af, integ.beta, integ.gamma, integ.ca, integ.bq, integ.gv,
-                  integ.tol, law.stiffness, law.exponent, law.damping)
+    return Params(integ.h, *integ.coefficients, integ.tol, law.stiffness, law.exponent, law.damping)
 
 
 def kernel(integ, model, strips: list) -> Kernel:

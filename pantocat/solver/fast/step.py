@@ -1,7 +1,8 @@
 """The fast solver's time step in compiled code (numba): predictor, non-linear forces, low-rank
 (Woodbury) Newton correction and the banded back-substitution, for many steps per call.
 
-Per step t_n -> t_n+1 (generalized-alpha, ``pantocat.laws.alpha_predict`` / ``alpha_correct``): the
+Per step t_n -> t_n+1 (generalized-alpha: ``pantocat.laws.alpha_predict`` / ``alpha_correct``, with
+the constants of ``laws.alpha_coefficients`` in ``Params``): the
 strips are placed at t_n+1 (``elements.place``), q*, v*, a* predicted from t_n, and Newton solves
 S x + K q* + D v* - f - f_nl(x) = 0 for the accelerations x at t_n+1, S = M + gamma' D + beta' K
 factorised once; the tangent of the contacts and slack droppers enters as a low-rank correction
@@ -14,15 +15,12 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ... import laws
 from .banded import band_solve, products
 from .elements import nonlinear, place, term_at, term_axpy, terms
 
 OK, NEWTON_FAILED, NOT_FINITE = 0, 1, 2
 MAX_NEWTON = 12
 
-_alpha_predict = njit(cache=True)(laws.alpha_predict)
-_alpha_correct = njit(cache=True)(laws.alpha_correct)
 
 
 @njit(cache=True)
@@ -88,11 +86,16 @@ def low_rank_correction(x, xt, idx, val, kd, src, cs, ds):
 
 @njit(cache=True)
 def predict_vectors(p, s, f0, c):
-    """q*, v*, a* from t_n (one branch-free pass); c = -f, the products to come."""
-    h, am, af, beta, gamma = p.h, p.am, p.af, p.beta, p.gamma
+    """q*, v*, a* from t_n (one branch-free pass); c = -f, the products to come. ``laws.alpha_predict``
+    written out: calling it here measured 1.3-1.6x slower, the loop no longer vectorised
+    (tests/test_laws.py binds the two)."""
+    h, s_acc, s_a, c1, c2, h1g, hg = p.h, p.s_acc, p.s_a, p.c1, p.c2, p.h1g, p.hg
     q, v, a, acc, qs, vs, a_star = s.q, s.v, s.a, s.acc, s.qs, s.vs, s.a_star
     for i in range(q.shape[0]):
-        qs[i], vs[i], a_star[i] = _alpha_predict(q[i], v[i], a[i], acc[i], h, am, af, beta, gamma)
+        ast = acc[i] * s_acc - s_a * a[i]
+        a_star[i] = ast
+        qs[i] = a[i] * c1 + q[i] + h * v[i] + c2 * ast
+        vs[i] = a[i] * h1g + v[i] + hg * ast
         c[i] = -f0[i]
 
 
@@ -173,11 +176,15 @@ def _finite(acc):
 
 @njit(cache=True)
 def _update(p, s):
-    """The state at t_n+1 from its accelerations; False if they are no longer finite."""
-    h, am, af, beta, gamma = p.h, p.am, p.af, p.beta, p.gamma
+    """The state at t_n+1 from its accelerations (``laws.alpha_correct`` written out, as in
+    predict_vectors); False if they are no longer finite."""
+    ca, bq, gv = p.ca, p.bq, p.gv
     q, v, a, acc, qs, vs, a_star = s.q, s.v, s.a, s.acc, s.qs, s.vs, s.a_star
     for i in range(q.shape[0]):
-        q[i], v[i], a[i] = _alpha_correct(qs[i], vs[i], a_star[i], acc[i], h, am, af, beta, gamma)
+        x = acc[i]
+        a[i] = a_star[i] + ca * x
+        q[i] = qs[i] + bq * x
+        v[i] = vs[i] + gv * x
     return _finite(acc)
 
 
@@ -185,13 +192,19 @@ def _update(p, s):
 def _update_predict(p, s, f0, c):
     """_update, then predict_vectors for the next step, in one pass: the state just written is
     not read back from memory (the same operations in the same order: the same result to the bit)."""
-    h, am, af, beta, gamma = p.h, p.am, p.af, p.beta, p.gamma
+    h, s_acc, s_a, c1, c2, h1g, hg = p.h, p.s_acc, p.s_a, p.c1, p.c2, p.h1g, p.hg
+    ca, bq, gv = p.ca, p.bq, p.gv
     q, v, a, acc, qs, vs, a_star = s.q, s.v, s.a, s.acc, s.qs, s.vs, s.a_star
     for i in range(q.shape[0]):
         x = acc[i]
-        qi, vi, ai = _alpha_correct(qs[i], vs[i], a_star[i], x, h, am, af, beta, gamma)
+        ai = a_star[i] + ca * x
+        qi = qs[i] + bq * x
+        vi = vs[i] + gv * x
         a[i], q[i], v[i] = ai, qi, vi
-        qs[i], vs[i], a_star[i] = _alpha_predict(qi, vi, ai, x, h, am, af, beta, gamma)
+        ast = x * s_acc - s_a * ai
+        a_star[i] = ast
+        qs[i] = ai * c1 + qi + h * vi + c2 * ast
+        vs[i] = ai * h1g + vi + hg * ast
         c[i] = -f0[i]
     return _finite(acc)
 
