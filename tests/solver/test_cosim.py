@@ -10,7 +10,7 @@ from pantocat.config.simulation import load_simulation
 from pantocat.errors import SolverError
 from pantocat.post.compare import force_difference_rms, statistics_table
 from pantocat.solver import cosim as cosim_solver
-from pantocat.solver.cosim import InterfaceElement, extrapolate_motion
+from pantocat.solver.coupling import InterfaceElement, extrapolate_motion
 from pantocat.solver.registry import simulate
 from pantocat.solver.scaffold import RunScaffold
 from pantocat.studies.run import run_to_folder
@@ -136,14 +136,32 @@ def short_cosim_1ms(short55, static55):
     return simulate(with_solver(short55, mode="cosim"), static=static55)
 
 
-def test_cosim_error_falls_when_the_fe_step_is_halved(short55, static55, short_cosim_1ms):
-    h = short55.solver.time_step
-    reference = simulate(with_solver(short55, time_step=h / 4), static=static55)
-    half = simulate(with_solver(short55, mode="cosim", time_step=h / 2), static=static55)
-    e_h, e_h2 = force_difference_rms(short_cosim_1ms, reference), force_difference_rms(half, reference)
-    print(f"\nRMS of the 20 Hz filtered force difference to monolithic at h/4: h {e_h:.3f} N, h/2 {e_h2:.3f} N, "
-          f"observed order {np.log2(e_h / e_h2):.2f}")
-    assert e_h2 < e_h
+@pytest.fixture(scope="module")
+def coupled_and_monolithic(static55):
+    """Co-simulation and monolithic runs over 20 m at h, h/2, h/4: {(mode, k): result}."""
+    cfg = replace(no_files(load_simulation(MONO_FILE)), distance=20.0)
+    h = cfg.solver.time_step
+    return {(mode, k): simulate(with_solver(cfg, mode=mode, time_step=h / k), static=static55)
+            for mode in ("cosim", "monolithic") for k in (1, 2, 4)}
+
+
+def test_the_coupling_error_falls_at_second_order_in_the_fe_step(coupled_and_monolithic):
+    """The co-simulation's own error, against the monolithic run at the same step h, sample by
+    sample: its sources are the strip's motion predicted over the FE step (cubic Hermite, O(h^4) a
+    step where smooth, O(h^3) over the few steps with a kink of the contact force) and the
+    pantograph integrated by DOPRI5 instead of the monolithic run's second-order generalized-alpha,
+    so it falls at order 2: fitted over h, h/2, h/4 (measured 2.05: 0.062, 0.017, 0.0036 N RMS,
+    100x below the integrator's own error). Tolerance 0.3: the pairwise orders are 1.9 and 2.2 (a
+    kink's step moves); a coupling a step late (the "lagged" scheme) is first order."""
+    runs = coupled_and_monolithic
+    h = runs["cosim", 1].config.solver.time_step
+    err = [float(np.sqrt(np.mean(np.concatenate([(a.force - b.force) ** 2 for a, b in
+                                                 zip(runs["cosim", k].strips, runs["monolithic", k].strips)]))))
+           for k in (1, 2, 4)]
+    rate = np.polyfit(np.log([h, h / 2, h / 4]), np.log(err), 1)[0]
+    print(f"\ncoupling error (cosim vs monolithic at the same step): {', '.join(f'{e:.4f}' for e in err)} N; "
+          f"fitted order {rate:.2f}")
+    assert rate == pytest.approx(2.0, abs=0.3)
 
 
 @pytest.fixture(scope="module")
