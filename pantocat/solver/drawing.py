@@ -93,7 +93,7 @@ def unloaded_heights(static) -> dict[str, np.ndarray]:
 
 
 def describe_linear(cfg: SimulationConfig, model) -> tuple[dict, np.ndarray]:
-    """The drawing description of the fast solver's model (solver/fast.py ``LinearModel``) and the
+    """The drawing description of the fast solver's model (``solver/fast/model.py::LinearModel``) and the
     model coordinates to record per frame, in the order of the description's columns: the height
     coordinate of every wire node (kind ``height2d``: x stays at the reference), then every mass.
     The unloaded static heights are the model's static state (the same numbers as the Exudyn
