@@ -36,6 +36,7 @@ import exudyn.itemInterface as eii
 from exudyn.utilities import CreateSymbolicUserFunction
 
 from ..config.head_suspension import MechanicalHead, PneumaticHead
+from ..laws import bump_stop
 
 ATMOSPHERE = 101_325.0   # Pa
 P_SCALE = 1e5            # Pa per state unit (bar)
@@ -49,16 +50,9 @@ Relative = Callable[[exu.MainSystem], tuple[float, float]]   # mbs -> (q1 - q0, 
 def spring_and_stop_force(h: PneumaticHead, u: float) -> float:
     """Upward force (N) of the two unpreloaded springs and the hard stop at stroke u (m)."""
     half = 0.5 * h.working_zone
-    f = 0.0
-    if u > half:
-        f -= h.stiffness * (u - half)
-    elif u < -half:
-        f += h.stiffness * (-half - u)
-    if u > h.stroke:
-        f -= h.stop_stiffness * (u - h.stroke)
-    elif u < -h.stroke:
-        f += h.stop_stiffness * (-h.stroke - u)
-    return f
+    # the springs outside the working zone and the hard stop are bump stops (tension-positive)
+    f = 0.0 - bump_stop(h.stiffness, u, half, 1.0) - bump_stop(h.stiffness, u, -half, -1.0)
+    return f - bump_stop(h.stop_stiffness, u, h.stroke, 1.0) - bump_stop(h.stop_stiffness, u, -h.stroke, -1.0)
 
 
 def volumes(h: PneumaticHead, u: float) -> tuple[float, float]:
@@ -181,9 +175,8 @@ def add_head_suspension(mbs: exu.MainSystem, model: MechanicalHead | PneumaticHe
         def force_m(mbs_):
             u, u_t = relative(mbs_)
             f = static_force - h.stiffness * u - h.damping * u_t
-            f -= h.stop_stiffness * max(u - h.travel_up, 0.0)
-            f += h.stop_stiffness * max(-h.travel_down - u, 0.0)
-            return f
+            f -= bump_stop(h.stop_stiffness, u, h.travel_up, 1.0)
+            return f - bump_stop(h.stop_stiffness, u, -h.travel_down, -1.0)
 
         return HeadItems(con, 0.0, static_force, lambda mbs_: relative(mbs_)[0], force_m)
     return _add_pneumatic(mbs, model, markers, relative, static_force, keep, kind, reference_length, quasi_static)

@@ -152,7 +152,8 @@ def test_the_coupling_error_falls_at_second_order_in_the_fe_step(coupled_and_mon
     pantograph integrated by DOPRI5 instead of the monolithic run's second-order generalized-alpha,
     so it falls at order 2: fitted over h, h/2, h/4 (measured 2.05: 0.062, 0.017, 0.0036 N RMS,
     100x below the integrator's own error). Tolerance 0.3: the pairwise orders are 1.9 and 2.2 (a
-    kink's step moves); a coupling a step late (the "lagged" scheme) is first order."""
+    kink's step moves); a coupling a step late (the "lagged" scheme) measured 0.92 and 0.99
+    (docs/cosimulation.md)."""
     runs = coupled_and_monolithic
     h = runs["cosim", 1].config.solver.time_step
     err = [float(np.sqrt(np.mean(np.concatenate([(a.force - b.force) ** 2 for a, b in
