@@ -101,7 +101,7 @@ SOLVERS: dict[str, SolverSpec] = {
         SolverCost({2: 4}, 170.0, 5.5e3, 2.5e-6, s_per_pantograph_step=6e-4),
         wire_models=("ancf",), own_pantograph_system=True),
     "fast": SolverSpec(
-        "fast", "pantocat.solver.fast",
+        "fast", "pantocat.solver.fast.case",
         "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",
         SolverCost({2: 2}, 150.0, 5.0e3, 1.5e-7, influence_columns=True),
         pantograph_types=("lumped",), friction=False, head_suspensions=False, wire_models=("tensioned_beam",),
