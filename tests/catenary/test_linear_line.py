@@ -16,7 +16,6 @@ from pantocat.catenary.cable3d import SPATIAL
 from pantocat.catenary.linear_line import linear_line
 from pantocat.catenary.linearised import wire_tangent
 from pantocat.catenary.statics import find_static_equilibrium, solve_static, static_settings
-from pantocat.catenary.statics3d import find_static_equilibrium_3d
 from pantocat.config.catenary import LateralLayout, load_catenary
 from tests.conftest import MODELS
 
@@ -41,7 +40,7 @@ def planar():
 
 @pytest.fixture(scope="module")
 def staggered():
-    static = find_static_equilibrium_3d(en_line())
+    static = find_static_equilibrium(en_line(), dimensions=3)
     return static, linear_line(static)
 
 
@@ -103,7 +102,7 @@ def test_a_dropper_pulled_apart_stretches_by_the_pull_along_its_direction(stagge
 def test_planar_line_is_the_fast_solvers_model(planar):
     """On the planar statics the line's M, D, K are the ones the fast solver assembles itself."""
     from pantocat.config.simulation import load_simulation
-    from pantocat.solver.fast import LinearModel
+    from pantocat.solver.fast.model import LinearModel
     from tests.conftest import STUDIES
 
     static, line = planar
@@ -118,7 +117,7 @@ def test_planar_line_is_the_fast_solvers_model(planar):
 def test_zero_stagger_3d_line_has_the_planar_vertical_spectrum(planar):
     """Without stagger the 3D line's vertical modes are the planar line's (first 30, 1e-6) and its
     other modes are purely lateral."""
-    static3 = find_static_equilibrium_3d(en_line(ZERO))
+    static3 = find_static_equilibrium(en_line(ZERO), dimensions=3)
     f2, _ = spectrum(planar[1], 30)
     f3, share = spectrum(linear_line(static3), 90)
     assert np.all((share > 1 - 1e-9) | (share < 1e-9))  # uncoupled
@@ -191,7 +190,7 @@ def test_trolley_wire_between_registration_arms_has_the_span_string_frequency():
     span's pinned tensioned beam (the lowest: the arms, 1e6 N/m, hold the wire nearly fixed
     laterally) and its clamped one, f_pinned (1 + 2 / (kappa L)), kappa = sqrt(T / EI)."""
     m = load_catenary(MODELS / "catenaries" / "tram-trolley-30m.yaml")
-    line = linear_line(find_static_equilibrium_3d(m))
+    line = linear_line(find_static_equilibrium(m, dimensions=3))
     f, share = spectrum(line, 24)
     lateral = f[share < 0.5]
     cw = m.contact_wire
@@ -253,7 +252,7 @@ def test_inclined_droppers_couple_height_and_lateral_position_as_the_ancf_static
     moves the CW vertically at first order. The part odd in the force of the ANCF response
     ((F) - (-F)) / 2 (the first-order one; the even part is the pendulum's second-order rise) against
     the linear line's, both ways round, within 2 % (measured 0.6 %)."""
-    static = find_static_equilibrium_3d(en_line(mw=ZERO))
+    static = find_static_equilibrium(en_line(mw=ZERO), dimensions=3)
     line = linear_line(static)
     x = 255.0  # quarter span: the CW 0.1 m off the centre line
     for direction in (0, 1):
@@ -313,7 +312,7 @@ def test_lowest_modes_are_those_of_exudyns_tangent_of_the_ancf_line():
     m = replace(m, span_lengths=m.span_lengths[:3], dropper_positions=m.dropper_positions[:3],
                 presag_at_droppers=m.presag_at_droppers[:3],
                 lateral=LateralLayout(m.lateral.contact_wire[:4], m.lateral.contact_wire[:4], True))
-    static = find_static_equilibrium_3d(m, element_length=1.0)
+    static = find_static_equilibrium(m, element_length=1.0, dimensions=3)
     f, share = spectrum(linear_line(static), 30)
     f_ancf, share_ancf = ancf_tangent_spectrum(static, 30)
     vertical = share > 0.5
