@@ -1,5 +1,5 @@
 """Command line: ``pantocat static|run|validate|sweep|optimise|head-curve|bench|frf|static-force|modes|view|render|
-export``. User errors exit with code 2."""
+export``. User errors exit with code 2, a full disk with code 3."""
 from __future__ import annotations
 
 import argparse
@@ -10,7 +10,7 @@ import time
 from pathlib import Path
 
 from .config.solvers import SOLVERS  # names only: no solver is imported before a command runs
-from .errors import PantocatError
+from .errors import DiskFullError, PantocatError
 
 
 def _progress(total: int, desc: str, unit: str = "it"):
@@ -632,6 +632,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return args.func(args)
+    except DiskFullError as exc:  # a result that did not fit: exit 3, nothing half-written
+        print(f"pantocat: error: {exc}", file=sys.stderr)
+        return 3
     except PantocatError as exc:
         print(f"pantocat: error: {exc}", file=sys.stderr)
         return 2

@@ -1,30 +1,64 @@
-"""Writing results atomically: a reader never sees a half-written file."""
+"""Writing results atomically: a reader never sees a half-written file. A write that finds its
+file system full (ENOSPC, or a quota: EDQUOT) removes its temporary file and raises
+:class:`~pantocat.errors.DiskFullError` naming the file (the CLI's exit code 3)."""
 from __future__ import annotations
 
+import errno
 import json
 import os
+import shutil
 import tempfile
 from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
 
+from ..errors import DiskFullError
 
-def _atomic(path: Path, write: Callable[[Path], None]) -> Path:
+FULL = (errno.ENOSPC, errno.EDQUOT)
+
+
+def _atomic(path: Path, write: Callable[[Path], None], size: float | None = None) -> Path:
+    """``write`` fills a temporary ``.part`` file beside ``path``, which is then renamed to it.
+    ``size``: bytes it will take, if known (named when the disk is full)."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
-    os.close(fd)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600 files; results are for everyone to read
+    tmp = None
     try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
+        os.close(fd)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600 files; results are for everyone to read
         write(Path(tmp))
         os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+    except BaseException as exc:
+        written = _size_of(tmp)
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+        if isinstance(exc, OSError) and exc.errno in FULL:
+            raise DiskFullError(str(path), size or written or None, free_bytes(path.parent)) from None
         raise
     return path
+
+
+def _size_of(file: str | None) -> int:
+    try:
+        return os.path.getsize(file) if file else 0
+    except OSError:
+        return 0
+
+
+def free_bytes(folder: str | Path) -> int:
+    """Free bytes (for this user) on the file system that holds ``folder`` (or its nearest
+    existing parent: a folder not made yet)."""
+    p = Path(folder).absolute()
+    while not p.exists() and p != p.parent:
+        p = p.parent
+    try:
+        return shutil.disk_usage(p).free
+    except OSError:
+        return 0
 
 
 def plain(obj: Any) -> Any:
@@ -47,18 +81,19 @@ def plain(obj: Any) -> Any:
 
 def write_json(path: str | Path, data: Any) -> Path:
     text = json.dumps(plain(data), indent=2)
-    return _atomic(Path(path), lambda p: p.write_text(text + "\n", encoding="utf-8"))
+    return _atomic(Path(path), lambda p: p.write_text(text + "\n", encoding="utf-8"), len(text) + 1)
 
 
 def write_text(path: str | Path, text: str) -> Path:
-    return _atomic(Path(path), lambda p: p.write_text(text, encoding="utf-8"))
+    return _atomic(Path(path), lambda p: p.write_text(text, encoding="utf-8"), len(text.encode()))
 
 
 def write_csv(path: str | Path, columns: dict[str, np.ndarray], precision: int = 6) -> Path:
     names = list(columns)
     data = np.column_stack([np.asarray(columns[n], dtype=float) for n in names])
     return _atomic(Path(path), lambda p: np.savetxt(p, data, delimiter=",", header=",".join(names),
-                                                    comments="", fmt=f"%.{precision}g"))
+                                                    comments="", fmt=f"%.{precision}g"),
+                   data.size * (precision + 7))  # a value, its sign, exponent and comma
 
 
 def save_figure(fig, path: str | Path, dpi: int = 120) -> Path:

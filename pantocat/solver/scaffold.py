@@ -16,6 +16,7 @@ import numpy as np
 from ..config.simulation import PantographPlacement, SimulationConfig
 from ..errors import SolverError
 from ..pantograph.base import PantographHandles
+from . import solution_file
 from .result import RunResult, StripSeries
 
 PROGRESS_PERIOD = 0.02  # s of simulated time between progress reports
@@ -69,6 +70,7 @@ class RunScaffold:
         self._progress = progress
         self.solution_file = Path(solution_file) if solution_file is not None else None
         self._tmp: Path | None = None
+        self.disk_full: list[dict] = []  # files that did not fit: {file, needed_bytes}
 
     def report(self, step: int, t: float) -> None:
         """Progress after step number ``step`` (time t): every :data:`PROGRESS_PERIOD` of simulated time."""
@@ -89,8 +91,20 @@ class RunScaffold:
         ss.solution.file.writeInitialValues = True
 
     def keep_solution(self) -> None:
-        if self._tmp is not None:
+        """Rename the finished solution file, if Exudyn wrote it to the end; else (a full disk:
+        Exudyn does not say) remove it and note it in ``disk_full``: the run's other results are
+        still written, and the run ends with the message (exit code 3)."""
+        if self._tmp is None:
+            return
+        state = solution_file.inspect(self._tmp)
+        cfg = self.cfg
+        if state.whole:  # its end mark written: Exudyn wrote it to the end
             self._tmp.replace(self.solution_file)
+            return
+        self._tmp.unlink(missing_ok=True)
+        self._tmp = None
+        self.disk_full.append({"file": str(self.solution_file),
+                               "needed_bytes": state.bytes_for(cfg.duration, cfg.output.write_period)})
 
     def drop_solution(self) -> None:
         if self._tmp is not None:
@@ -120,6 +134,8 @@ class RunScaffold:
         cfg = self.cfg
         positions = {p.name: p.start + cfg.speed * time for p in cfg.pantographs}
         solution = str(self.solution_file) if self._tmp is not None else None
+        if self.disk_full:
+            info = {**(info or {}), "disk_full": list(self.disk_full)}
         return RunResult(config=cfg, time=time, positions=positions, strips=strips,
                          support_x=np.array(cfg.catenary.support_x), support_uplift=support_uplift,
                          wall_time=wall_time, steps=steps, newton_iterations=newton_iterations,

@@ -7,6 +7,8 @@ from pathlib import Path
 from typing import Callable
 
 from ..config.simulation import SimulationConfig
+from ..errors import DiskFullError, byte_size
+from ..post.disk import check_disk, run_bytes
 from ..post.geometry import FRAMES, GEOMETRY, write_drawing
 from ..post.output import plain, write_json
 from ..post.figure_process import FigureProcess, figure_names
@@ -51,6 +53,8 @@ def cached_summary(cfg: SimulationConfig, out: str | Path) -> dict | None:
         resolved = json.loads((out / "resolved_config.json").read_text())
     except (OSError, ValueError):
         return None
+    if "incomplete" in summary:  # the disk filled while its files were written: run it again
+        return None
     same = json.loads(json.dumps(plain(resolved_configuration(cfg)))) == resolved
     return summary if same else None
 
@@ -66,6 +70,8 @@ def run_to_folder(cfg: SimulationConfig, out: str | Path,
     solution = out / "solution.sol" if cfg.output.solution_file and not statistics_only else None
     if not force:
         check_cost(cfg)  # refused before anything is written
+        check_disk([(cfg, out)])
+    remove_parts(out)
     if solution is not None:
         out.mkdir(parents=True, exist_ok=True)
     result = simulate(cfg, progress, solution, force=force)
@@ -81,10 +87,29 @@ def write_result_folder(result: RunResult, out: str | Path, cfg: SimulationConfi
     resumed study compares. ``figures``: a process that draws the PNGs while this one writes the rest."""
     out = Path(out)
     summary = summarize(result)
+    cut = result.info.get("disk_full", [])  # the solution file did not fit (Exudyn wrote it cut)
+    if cut:
+        summary["incomplete"] = _incomplete(cut)  # summary.json says so: a study runs it again
+    try:
+        _write_files(result, out, summary, cfg, figures)
+    except DiskFullError as exc:
+        _statistics_after_full_disk(out, summary, cut + [{"file": exc.file, "needed_bytes": exc.needed_bytes}])
+        raise _run_disk_error(exc, result, cfg) from None
+    if cut:
+        raise _run_disk_error(DiskFullError(cut[0]["file"], cut[0]["needed_bytes"]), result, cfg)
+    return summary
+
+
+def _incomplete(failed: list[dict]) -> dict:
+    return {"reason": "no space left on the device", "files_not_written": [f["file"] for f in failed]}
+
+
+def _write_files(result: RunResult, out: Path, summary: dict, cfg: SimulationConfig | None,
+                 figures: FigureProcess | None) -> None:
     write_json(out / "resolved_config.json", resolved_configuration(cfg or result.config))
     if result.config.output.files == "statistics":
         write_json(out / "summary.json", summary)  # written last: its presence means complete
-        return summary
+        return
     pending = figures.submit(figure_names(result), result, summary, out) if figures is not None else None
     if result.drawing is not None:
         write_drawing(result.drawing, out)  # what `pantocat render` and `export` read
@@ -92,7 +117,35 @@ def write_result_folder(result: RunResult, out: str | Path, cfg: SimulationConfi
         for stale in (GEOMETRY, FRAMES):
             (out / stale).unlink(missing_ok=True)
     write_run_outputs(result, out, summary, pending)
-    return summary
+
+
+def _statistics_after_full_disk(out: Path, summary: dict, failed: list[dict]) -> None:
+    """summary.json marked ``incomplete`` (a study runs the case again), if it still fits."""
+    summary["incomplete"] = _incomplete(failed)
+    try:
+        write_json(out / "summary.json", summary)
+    except DiskFullError:
+        pass  # the message says so
+
+
+def _run_disk_error(exc: DiskFullError, result: RunResult, cfg: SimulationConfig | None) -> DiskFullError:
+    """The failed write's error with what the whole run needs and what was kept."""
+    out = Path(exc.file).parent
+    kept = "the statistics are in summary.json (marked incomplete)" if (out / "summary.json").is_file() else \
+        "not even summary.json fitted"
+    return DiskFullError(exc.file, exc.needed_bytes, exc.free_bytes,
+                         f"the run's files need ~{byte_size(run_bytes(cfg or result.config))} in all; {kept}. "
+                         "Free space and run again, or write less (outputs: {files: statistics})")
+
+
+def remove_parts(out: str | Path) -> None:
+    """Temporary ``.part`` files left in a run folder by a killed writer (they are never results)."""
+    folder = Path(out)
+    if folder.is_dir():
+        for part in folder.glob(".*.part"):
+            part.unlink(missing_ok=True)
+        for part in folder.glob("*.sol.part"):
+            part.unlink(missing_ok=True)
 
 
 def run_or_resume(cfg: SimulationConfig, out: str | Path,
@@ -127,6 +180,7 @@ def run_batch_to_folders(cases: list[tuple[SimulationConfig, str | Path]],
         else:
             registry.check(cfg)
             check_cost(cfg)  # refused before anything is written
+            check_disk([(cfg, folder)])
             together.append(i)
     if together:
         scaffolds = [RunScaffold(cases[i][0], (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None)
