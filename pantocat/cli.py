@@ -204,6 +204,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     _study_report(out, "sweep", ["sweep", args.study])
     print(sweep_table(result))
     print(f"wrote {out / 'sweep.json'}, {out / 'sweep.png'}, {out / 'report.html'} and one result folder per case")
+    return 0
 
 
 def _study_report(out: Path, kind: str, argv: list[str]) -> None:

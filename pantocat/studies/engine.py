@@ -16,10 +16,11 @@ from __future__ import annotations
 import logging
 import os
 import sys
+from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Iterator, Sequence
 
-from ..errors import PantocatError
+from ..errors import DiskFullError, PantocatError
 
 CONNECT_TIMEOUT_S = 5
 
@@ -57,15 +58,6 @@ def batches(cfgs: Sequence[Any], todo: list[int], size: int) -> list[list[int]]:
             out.append([])
         out[groups[key]].append(i)
     return out
-
-
-def run_case(cfg, folder: str) -> tuple[dict, bool]:
-    """What a worker runs: one simulation into ``folder`` (or its finished result)."""
-    os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
-    os.environ.setdefault("MPLBACKEND", "Agg")
-    from .run import run_or_resume
-
-    return run_or_resume(cfg, folder)
 
 
 class Engine:
@@ -109,11 +101,15 @@ class Engine:
 
         futures = {self.client.submit(fn, *item, retries=1, pure=False): i for i, item in enumerate(items)}
         out: list = [None] * len(items)
-        for fut in as_completed(futures):
-            i = futures[fut]
-            out[i] = fut.result()
-            if on_done is not None:
-                on_done(i, out[i])
+        try:
+            for fut in as_completed(futures):
+                i = futures[fut]
+                out[i] = fut.result()
+                if on_done is not None:
+                    on_done(i, out[i])
+        except BaseException:
+            self.client.cancel([f for f in futures if not f.done()])  # no new case starts
+            raise
         return out
 
 
@@ -123,41 +119,62 @@ def map_cases(cases: Sequence[tuple[Any, Path]], engine: Engine | None = None,
     """(summary, resumed) per case, in order. Without an engine: in this process, one after the
     other (``progress(i, t, x)`` within each); with one: on its cluster (one bar over cases).
     ``batch`` > 1: fast-solver cases that share their iteration matrix run in groups of up to that
-    many, stepped together (``run.run_batch_to_folders``), a group per task."""
-    from .run import cached_summary, run_batch_to_folders, run_or_resume
+    many, stepped together (``run.run_batch_to_folders``), a group per task.
+
+    Before the first case: the files of the cases to run are checked against the free space
+    (``post.disk.check_disk``), then the folder's study lock is taken (``studies.lock``: a second
+    study on the same folder is refused) and the finished cases are looked up again under it, so
+    no case another study finished meanwhile is run twice. A case whose files do not fit stops
+    the study (:func:`_stopped_by_full_disk`)."""
+    from ..post.disk import check_disk
+    from .lock import study_lock
 
     results: list = [None] * len(cases)
-    todo = []
-    for i, (cfg, folder) in enumerate(cases):
-        cached = cached_summary(cfg, folder)
-        if cached is not None:
-            results[i] = (cached, True)
-            if on_done is not None:
-                on_done(i, cached, True)
-        else:
-            todo.append(i)
-    if batch > 1:
-        return _map_batches(cases, engine, progress, on_done, batches([c for c, _ in cases], todo, batch), results)
-    if engine is None:
-        for i in todo:
-            cb = (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None
-            results[i] = run_or_resume(cases[i][0], cases[i][1], cb)
-            if on_done is not None:
-                on_done(i, *results[i])
+    todo = _finished(cases, range(len(cases)), results, on_done)
+    if not todo:
         return results
-    with _bar(len(cases), len(cases) - len(todo)) as bar:
-        def done(k: int, res) -> None:
-            results[todo[k]] = res
-            bar.update(1)
-            if on_done is not None:
-                on_done(todo[k], *res)
-
-        engine.map(run_case, [(cases[i][0], str(cases[i][1])) for i in todo], done)
+    check_disk([cases[i] for i in todo])
+    with study_lock(Path(cases[todo[0]][1]).parent), _stopped_by_full_disk(cases, results):
+        todo = _finished(cases, todo, results, on_done)
+        _map_groups(cases, engine, progress, on_done, batches([c for c, _ in cases], todo, batch), results)
     return results
 
 
-def _map_batches(cases, engine, progress, on_done, groups: list[list[int]], results: list) -> list:
-    """map_cases with the cases to run in ``groups``, each group's results written when it ends."""
+def _finished(cases: Sequence[tuple[Any, Path]], which, results: list, on_done) -> list[int]:
+    """Read back the finished cases among ``which`` into ``results``; the others' indices."""
+    from .run import cached_summary
+
+    todo = []
+    for i in which:
+        cached = cached_summary(*cases[i])
+        if cached is None:
+            todo.append(i)
+            continue
+        results[i] = (cached, True)
+        if on_done is not None:
+            on_done(i, cached, True)
+    return todo
+
+
+@contextmanager
+def _stopped_by_full_disk(cases: Sequence[tuple[Any, Path]], results: list) -> Iterator[None]:
+    """A case whose files did not fit stops the study (no new case starts; its folder is left
+    marked incomplete, or without summary.json): the error says which case, how many finished,
+    and that the same command resumes once space is freed."""
+    try:
+        yield
+    except DiskFullError as exc:
+        done = sum(r is not None for r in results)
+        failed = Path(exc.file).parent.name
+        raise DiskFullError(exc.file, exc.needed_bytes, exc.free_bytes,
+                            f"{exc.detail + '; ' if exc.detail else ''}case {failed} failed and the study stopped "
+                            f"with {done} of {len(cases)} cases finished. Free space and run the same command "
+                            "again: it resumes with the cases not finished") from None
+
+
+def _map_groups(cases, engine, progress, on_done, groups: list[list[int]], results: list) -> list:
+    """Run the cases in ``groups`` (one group: one task, its cases stepped together where they
+    can be), each group's results recorded when it ends."""
     from .run import run_batch_to_folders
 
     def finished(group: list[int], res: list) -> None:
