@@ -12,6 +12,7 @@ from ..config.catenary import CatenaryModel
 from ..errors import SolverError
 from ..exudyn_settings import quiet_settings
 from .builder import build_catenary
+from .dropper_lengths import refuse_non_positive
 from .handles import CatenaryHandles, WireHandles
 from .form_finding import FormFinding, initial_form, string_sag_under_point_loads
 from .geometry import LineGeometry, line_geometry
@@ -163,6 +164,8 @@ def design_start(model: CatenaryModel, element_length: float | None = None):
     the design, shared by the planar and the 3D line."""
     geo = line_geometry(model, element_length)
     form = initial_form(model, geo)
+    if model.has_messenger:
+        refuse_non_positive(model, geo.dropper_x, form.dropper_lengths, "hung from the design heights")
     cw = model.contact_wire
     cw_dy = hold_point_profile(geo, cw.mass_per_length * model.gravity, cw.tension)
     mw_dy = messenger_profile(model, geo, form) if model.has_messenger else None
@@ -210,6 +213,7 @@ def form_find(sol: StaticSolution, name: str, max_iterations: int = 12, toleranc
         # exact hold forces of the CW, so supports follow once the droppers are right.
         step = e_drop if dropper_gain is None else e_drop * dropper_gain(sol)
         form = form.with_changes(dropper_lengths=form.dropper_lengths + step)
+        refuse_non_positive(model, geo.dropper_x, form.dropper_lengths, f"in form-finding (correction {it + 1})")
         for dh, length in zip(sol.handles.droppers, form.dropper_lengths):
             mbs.SetObjectParameter(dh.connector, 'referenceLength', float(length))
         solve_static(mbs, static_settings(load_steps=1), f"{name} (form-finding {it + 1})")

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from .fields import PROVENANCE_LABELS, Provenance, Reader, load_yaml_file
+from .plausibility import check_stagger, check_system_height
 
 CATENARY_TYPES = ("simple", "trolley")
 TENSIONING = ("balance_weight", "fixed_anchor")
@@ -213,7 +214,7 @@ def _read_droppers(r: Reader, file: str, kind: str, span_lengths: list[float]):
     for i, (pos, length) in enumerate(zip(dropper_positions, span_lengths)):
         if list(pos) != sorted(pos) or len(set(pos)) != len(pos):
             d.error(where, f"span {i + 1}: dropper positions must be strictly increasing")
-        for x in pos:
+        for x in pos if length > 0 else ():  # a span of no length is reported once, under spans
             if not 0.0 < x < length:
                 d.error(where, f"span {i + 1}: dropper at {x:g} m lies outside its span (0, {length:g}) m")
     return dropper_positions, dm
@@ -281,6 +282,8 @@ def read_catenary(data: dict, file: str) -> CatenaryModel:
     element_length, grading = _read_mesh(r)
     gravity = r.quantity("gravity", "m/s**2", default=9.81, minimum=0.0)
     lateral = read_stagger(r, stagger_raw, len(span_lengths) + 1, kind == "simple")
+    check_stagger(r, stagger_raw, lateral)
+    check_system_height(r, span_lengths, encumbrance, cw, mw, dropper_positions, presag)
     r.finish()
 
     r.raise_if_problems()

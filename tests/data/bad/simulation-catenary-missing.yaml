@@ -1,0 +1,19 @@
+# problem: a catenary file that does not exist
+# expect: catenary
+# command: run
+name: bad
+catenary: no-such-line.yaml
+pantographs:
+- name: pantograph
+  model: ../../../models/pantographs/en50318-2mass.yaml
+  start: 10 m
+speed: 300 km/h
+contact:
+  stiffness:
+    value: 50 kN/m
+    provenance: assumed
+    source: x
+solver:
+  time_step: 1 ms
+analysis:
+  filter: 20 Hz

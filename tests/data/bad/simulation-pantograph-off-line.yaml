@@ -1,0 +1,19 @@
+# problem: a pantograph starting beyond the line's end
+# expect: pantographs[0].start
+# command: run
+name: bad
+catenary: ../../../models/catenaries/en50318-2002.yaml
+pantographs:
+- name: pantograph
+  model: ../../../models/pantographs/en50318-2mass.yaml
+  start: 700 m
+speed: 300 km/h
+contact:
+  stiffness:
+    value: 50 kN/m
+    provenance: assumed
+    source: x
+solver:
+  time_step: 1 ms
+analysis:
+  filter: 20 Hz

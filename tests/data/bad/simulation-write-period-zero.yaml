@@ -1,0 +1,21 @@
+# problem: a solution file written every 0 s
+# expect: outputs.write_period
+# command: run
+name: bad
+catenary: ../../../models/catenaries/en50318-2002.yaml
+pantographs:
+- name: pantograph
+  model: ../../../models/pantographs/en50318-2mass.yaml
+  start: 10 m
+speed: 300 km/h
+contact:
+  stiffness:
+    value: 50 kN/m
+    provenance: assumed
+    source: x
+solver:
+  time_step: 1 ms
+analysis:
+  filter: 20 Hz
+outputs:
+  write_period: 0 s
