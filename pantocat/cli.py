@@ -395,7 +395,7 @@ def cmd_modes(args: argparse.Namespace) -> int:
     from .studies.modes import modes_command
 
     path = resolve(args.pantograph, "pantograph")
-    summary = modes_command(str(path), args.out)
+    summary = modes_command(str(path), args.out, force=args.force)
     for b in summary["bodies"]:
         cached = "from the cache" if b["from_cache"] else f"built in {b['build_time_s']:.0f} s"
         print(f"{b['name']}: {b['tetrahedra']} tetrahedra, {b['mass_kg']:.3f} kg ({cached}); bending free-free "
@@ -582,6 +582,8 @@ def _tool_commands(sub) -> None:
     md = sub.add_parser("modes", help="reduced models of a pantograph's flexible bodies: their frequencies, mode shapes")
     md.add_argument("pantograph", help="multibody pantograph YAML file with flexible bodies, or shipped name")
     md.add_argument("--out", default="out/modes", help="output folder (default: out/modes)")
+    md.add_argument("--force", action="store_true",
+                    help="build meshes even if the estimate says they would take hours or too much memory")
     md.set_defaults(func=cmd_modes)
 
     w = sub.add_parser("view", help="play a run's solution.sol in Exudyn's viewer (needs a display)")

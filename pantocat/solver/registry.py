@@ -14,7 +14,8 @@ from ..catenary.statics import StaticSolution
 from ..config.simulation import SimulationConfig
 from ..config.solvers import SOLVERS, SolverSpec
 from ..errors import ConfigError, Problem
-from .cost import check_cost
+from ..pantograph.build_cost import check_bodies
+from .cost import available_memory_MiB, check_cost
 from .result import RunResult
 from .scaffold import RunScaffold
 
@@ -45,6 +46,8 @@ def simulate(cfg: SimulationConfig, progress: Callable[[float, float], None] | N
     check(cfg)
     if not force:
         check_cost(cfg)
+        for p in cfg.pantographs:  # the flexible bodies' meshes, before Netgen runs
+            check_bodies(p.model, available_memory_MiB())
     spec = spec_of(cfg)
     module = importlib.import_module(spec.implementation(cfg.dimensions))
     scaffold = RunScaffold(cfg, progress, solution_file if spec.solution_file else None)

@@ -25,9 +25,11 @@ from ..config.pantograph import load_pantograph
 from ..errors import ConfigError, Problem
 from ..exudyn_settings import quiet_settings
 from ..pantograph import build_pantograph, kind_of
+from ..pantograph.build_cost import check_bodies
 from ..pantograph.flexible_body import rigid_twin
 from ..pantograph.reduced_body import RIGID, ReducedModel, reduced_model
 from ..post.output import save_figure, write_json
+from ..solver.cost import available_memory_MiB
 
 SHOWN_MODES = 10       # frequencies listed per body and case
 PLOTTED_MODES = 3      # distinct mode shapes drawn per body (a round tube's two planes drawn once)
@@ -112,9 +114,12 @@ def mode_shapes_figure(models: list[tuple[str, ReducedModel]]):
 
 
 def modes_command(pantograph_path: str, out_dir: str,
-                  progress: Callable[[str], None] | None = None) -> dict:
-    """Reduced models of every flexible body (built once, then cached), ``modes.json`` and the figure."""
+                  progress: Callable[[str], None] | None = None, force: bool = False) -> dict:
+    """Reduced models of every flexible body (built once, then cached), ``modes.json`` and the figure.
+    ``force``: build meshes the cost estimate refuses (``pantograph.build_cost``)."""
     model = _check_model(load_pantograph(pantograph_path), str(pantograph_path))
+    if not force:
+        check_bodies(model, available_memory_MiB())
     say = progress or (lambda text: print(text, file=sys.stderr, flush=True))
     bodies, built = [], []
     for b in model.bodies:

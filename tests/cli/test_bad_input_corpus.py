@@ -38,6 +38,8 @@ def header(path: Path) -> dict[str, str]:
 
 
 FILES = sorted(BAD.glob("*.yaml"))
+# the file (a variant says whose), then the key or a key under it (``spans.length.value``, ``joints[knee].bodies[1]``)
+KEY = r"{file}(?: \(a variant of [^)]*\))?: {key}[.:\[]"
 
 
 def test_the_corpus_covers_every_kind_of_file_and_is_large_enough():
@@ -61,7 +63,7 @@ def test_a_broken_file_is_refused_naming_file_and_key(path, tmp_path, capsys):
     err = capsys.readouterr().err
     named = h.get("names", path.name)
     assert rc == 2, err
-    assert re.search(rf"{re.escape(named)}: {re.escape(h['expect'])}[.:]", err), err  # the key, or a key under it
+    assert re.search(KEY.format(file=re.escape(named), key=re.escape(h["expect"])), err), err
     assert "Traceback" not in err and err.count("pantocat: error:") == 1
     assert not out.exists()
     assert took < TIME_LIMIT_S, f"{took:.1f} s"

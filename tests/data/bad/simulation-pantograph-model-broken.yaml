@@ -1,6 +1,7 @@
 # problem: a simulation whose pantograph file has a negative mass
 # expect: masses[head].mass
 # command: run
+# names: pantograph-rigid-mass-negative.yaml
 name: bad
 catenary: ../../../models/catenaries/en50318-2002.yaml
 pantographs:

@@ -1,5 +1,5 @@
 # problem: a parameter path that does not exist
-# expect: grid[0].path
+# expect: grid.pantograph.masses.bow.mass
 # command: sweep
 name: bad
 simulation: ../../../studies/en50318-300kmh-fast.yaml

@@ -1,5 +1,5 @@
 # problem: a mass without unit
-# expect: grid[0].values
+# expect: grid.pantograph.masses.head.mass
 # command: sweep
 name: bad
 simulation: ../../../studies/en50318-300kmh-fast.yaml
