@@ -86,7 +86,10 @@ class Engine:
 
     def __exit__(self, *exc) -> None:
         if self.client is not None:
-            self.client.close()
+            try:
+                self.client.close(timeout=CONNECT_TIMEOUT_S)
+            except Exception:  # noqa: BLE001  a lost scheduler: the client has nothing to close
+                pass
         if self.cluster is not None:
             self.cluster.close()
 
@@ -96,21 +99,37 @@ class Engine:
 
     def map(self, fn: Callable, items: Sequence[tuple], on_done: Callable[[int, Any], None] | None = None) -> list:
         """``fn(*item)`` for every item on the cluster; results in input order; ``on_done(i, result)``
-        on the client as each finishes."""
+        on the client as each finishes. A task's error stops the map (no new task starts); a lost
+        scheduler is a :class:`SchedulerError` saying how many finished and that a rerun resumes."""
+        from concurrent.futures import CancelledError
+
         from dask.distributed import as_completed
+        from distributed.comm.core import CommClosedError
 
         futures = {self.client.submit(fn, *item, retries=1, pure=False): i for i, item in enumerate(items)}
         out: list = [None] * len(items)
+        done = 0
         try:
             for fut in as_completed(futures):
                 i = futures[fut]
                 out[i] = fut.result()
+                done += 1
                 if on_done is not None:
                     on_done(i, out[i])
+        except (CommClosedError, CancelledError) as exc:
+            raise SchedulerError(f"lost the Dask scheduler {self.scheduler or '(local cluster)'} "
+                                 f"({type(exc).__name__}) after {done} of {len(items)} tasks finished; start it "
+                                 "again and run the same command: it resumes with the cases not finished") from None
         except BaseException:
-            self.client.cancel([f for f in futures if not f.done()])  # no new case starts
+            self._cancel([f for f in futures if not f.done()])  # no new case starts
             raise
         return out
+
+    def _cancel(self, futures: list) -> None:
+        try:
+            self.client.cancel(futures)
+        except Exception:  # noqa: BLE001  the scheduler may be gone too: nothing left to cancel
+            pass
 
 
 def map_cases(cases: Sequence[tuple[Any, Path]], engine: Engine | None = None,
