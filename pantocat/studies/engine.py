@@ -23,6 +23,7 @@ from typing import Any, Callable, Iterator, Sequence
 from ..errors import DiskFullError, PantocatError
 
 CONNECT_TIMEOUT_S = 5
+QUIET_LOGGERS = ("distributed.client", "distributed.core", "distributed.comm", "distributed.batched", "distributed.utils")
 
 
 class SchedulerError(PantocatError):
@@ -73,6 +74,8 @@ class Engine:
         from dask.distributed import Client, LocalCluster
 
         if self.scheduler:
+            for name in QUIET_LOGGERS:  # a lost scheduler is reported once, by map(), not by Dask's tracebacks
+                logging.getLogger(name).setLevel(logging.CRITICAL)
             try:
                 self.client = Client(self.scheduler, timeout=CONNECT_TIMEOUT_S)
             except (OSError, TimeoutError, ValueError) as exc:
