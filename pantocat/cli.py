@@ -150,6 +150,7 @@ def _run_table(s: dict) -> str:
                          f"{lat['off_strip_pct']:.1f} % of the time")
             if "warning" in lat:
                 lines.append(f"  WARNING: {lat['warning']}")
+    lines += [f"  WARNING ({w['code']}, {w['where']}): {w['message']}" for w in s.get("warnings", [])]
     return "\n".join(lines)
 
 

@@ -9,6 +9,7 @@ from ..solver.result import RunResult
 from .lateral import lateral_block, lateral_columns
 from .output import write_csv, write_json
 from .statistics import ForceStatistics, force_statistics, lowpass, max_uplift_at_supports
+from .warnings import run_warnings
 from ..pantograph import mean_contact_force
 
 QUANTITIES = ("mean_N", "std_N", "stat_max_N", "stat_min_N", "max_N", "min_N", "contact_loss_pct", "uplift_max_mm")
@@ -66,6 +67,7 @@ def summarize(result: RunResult) -> dict:
         "filter_hz": cfg.analysis.filter_hz,
         "uplift_max_mm": uplift * 1e3,
         "pantographs": panto,
+        "warnings": run_warnings(result),  # doubts about the results: [{code, message, where}]
     }
 
 
