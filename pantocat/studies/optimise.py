@@ -205,6 +205,9 @@ def objective_value(opt: Optimisation, summary: dict, design: dict[str, float]) 
 def optimise(opt: Optimisation, out: str | Path, engine=None, log=None) -> dict:
     """Differential evolution over the box, ``opt.budget`` simulations at most (population x
     generations); returns (and writes) ``optimisation.json``."""
+    from .study_cost import check_study
+
+    check_study([opt.base], opt.budget, engine.workers if engine is not None else 1, out, opt.file, "budget")
     from scipy.optimize import differential_evolution
     from scipy.stats import qmc
 
