@@ -36,7 +36,10 @@ def run_cases(cfgs: list, folders: list[str]) -> list[tuple[dict, bool]]:
     os.environ.setdefault("MPLBACKEND", "Agg")
     from .run import run_batch_to_folders
 
-    return run_batch_to_folders(list(zip(cfgs, folders)))
+    try:
+        return run_batch_to_folders(list(zip(cfgs, folders)))
+    except DiskFullError as exc:  # returned, not raised: Dask would retry the task on the same full disk
+        return exc
 
 
 def batches(cfgs: Sequence[Any], todo: list[int], size: int) -> list[list[int]]:
@@ -212,6 +215,8 @@ def _map_groups(cases, engine, progress, on_done, groups: list[list[int]], resul
         return results
     with _bar(len(cases), len(cases) - sum(map(len, groups))) as bar:
         def done(k: int, res) -> None:
+            if isinstance(res, DiskFullError):
+                raise res
             finished(groups[k], res)
             bar.update(len(groups[k]))
 

@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 
 from ..config.pantograph import load_pantograph
-from .frf import FRF_METHODS, frf, frf_lumped, write_frf
+from .frf import DEFAULT_FREQUENCIES, FRF_METHODS, frf, frf_lumped, write_frf
+from .frf_cost import check_frf
 from .identify import identify_three_mass, write_lumped_yaml
 
 
@@ -19,6 +20,7 @@ def frf_command(pantograph_path: str, out_dir: str, identify: bool = True,
     ``frequencies`` (Hz): where (default: ``frf.DEFAULT_FREQUENCIES``, 0.5-20 Hz); ``progress(f)``
     after each frequency of a time-domain FRF."""
     model = load_pantograph(pantograph_path)
+    check_frf(model, DEFAULT_FREQUENCIES if frequencies is None else frequencies)  # before the rig is built
     result = frf(model, frequencies, progress=progress)
     out = Path(out_dir)
     summary: dict = {"pantograph": model.name, "file": str(pantograph_path), "type": model.type,

@@ -1,9 +1,10 @@
 """The bad-input corpus (tests/data/bad/): one broken catenary, pantograph (rigid, pneumatic,
 multibody, flexible), simulation, sweep or optimisation file per problem. Each file's header says
-what is wrong (``# problem:``), the key the message must name (``# expect:``, as the message
-prints it: ``masses[head].mass``; the message may name a key under it, ``spans.length.value``), the command that reads it (``# command:``) and, where the
-problem sits in another file than the one given, that file (``# names:``). Every one is refused
-with exit code 2, one message naming file and key, no traceback, nothing written, in 10 s.
+what is wrong (``# problem:``), the key the message must name (``# expect:``, as the message prints
+it, e.g. ``masses[head].mass``; the message may name a key under it, ``spans.length.value``), the
+command that reads it (``# command:``) and, where the problem sits in another file than the one
+given, that file (``# names:``). Every one is refused with exit code 2, one message naming file
+and key, no traceback, nothing written, in 10 s.
 
 They run in this process (``pantocat.cli.main``), so the corpus costs seconds; one runs through a
 subprocess as a user would."""

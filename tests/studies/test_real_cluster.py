@@ -39,6 +39,16 @@ def _logged(cfg, out, *a, **k):
     line("end")
     return summary
 run.run_to_folder = _logged
+_full = os.environ.get("FULL_DISK_CASE")  # this case's summary.json meets a full disk
+if _full:
+    import errno, pantocat.post.output as output
+    def _no_space(p):
+        raise OSError(errno.ENOSPC, "No space left on device")
+    def _write_json(path, data, _real_write=run.write_json):
+        if os.path.basename(os.path.dirname(str(path))) == _full and str(path).endswith("summary.json"):
+            return output.atomic_path(path, _no_space)
+        return _real_write(path, data)
+    run.write_json = _write_json
 '''
 
 pytestmark = pytest.mark.skipif(not DASK.exists(), reason="the dask command is not installed beside this Python")
@@ -188,6 +198,24 @@ def test_a_scheduler_restarted_mid_study_stops_it_clearly_and_the_rerun_resumes(
     assert all(after[k] == v for k, v in before.items())  # finished cases were not run again
     cases = json.loads((out / "sweep.json").read_text())["cases"]
     assert sum(c["resumed"] for c in cases) == len(before)
+    _all_once(cluster, out)
+
+
+def test_a_case_that_meets_a_full_disk_on_a_worker_stops_the_study_and_the_rerun_resumes(cluster):
+    cluster.scheduler()
+    cluster.worker()
+    out = cluster.tmp / "out"
+    env = {**cluster.env, "FULL_DISK_CASE": "02-mass=7kg", "CASE_DELAY": "1"}
+    stopped = subprocess.run(_sweep(cluster, out, "--scheduler", cluster.address), cwd=cluster.tmp, env=env,
+                             capture_output=True, text=True, timeout=300)
+    assert stopped.returncode == 3, stopped.stderr[-3000:]
+    assert "case 02-mass=7kg failed and the study stopped" in stopped.stderr and "Traceback" not in stopped.stderr
+    starts, ends = cluster.runs()
+    assert starts["02-mass=7kg"] == 1 and "02-mass=7kg" not in ends  # not retried on the same full disk
+    assert len(starts) < CASES and not (out / "02-mass=7kg" / "summary.json").exists()
+    rerun = subprocess.run(_sweep(cluster, out, "--scheduler", cluster.address), cwd=cluster.tmp, env=cluster.env,
+                           capture_output=True, text=True, timeout=300)
+    assert rerun.returncode == 0, rerun.stderr[-3000:]
     _all_once(cluster, out)
 
 
