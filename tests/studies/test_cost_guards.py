@@ -1,0 +1,50 @@
+"""The cost guards of the expensive builds: a flexible body's mesh (tetrahedra estimated before
+Netgen runs), a time-domain FRF (its time steps), an optimisation (budget × per-case estimate)."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pantocat.config.pantograph import load_pantograph
+from pantocat.errors import ConfigError
+from pantocat.pantograph.build_cost import MAX_TETS, check_bodies, estimate_mesh
+from pantocat.studies.frf import DEFAULT_FREQUENCIES
+from pantocat.studies.frf_cost import check_frf, frf_steps
+from tests.conftest import MODELS
+
+# tetrahedra Netgen made of the shipped bodies (docs/flexible-bodies.md, `pantocat modes`)
+MEASURED = {("full", "lower_arm"): 7910, ("full", "upper_arm"): 9003, ("full", "lower_rod"): 21246,
+            ("full", "upper_rod"): 23325, ("full", "bow"): 4610, ("rods", "lower_rod"): 21980,
+            ("rods", "upper_rod"): 26224}
+
+
+def _bodies(variant: str) -> dict:
+    model = load_pantograph(MODELS / "pantographs" / f"generic-highspeed-multibody-flexible-{variant}.yaml")
+    return {b.name: b.flexible for b in model.bodies if b.flexible is not None}
+
+
+def test_the_tetrahedra_estimate_is_within_a_factor_of_two_of_what_netgen_made():
+    for (variant, name), measured in MEASURED.items():
+        est = estimate_mesh(_bodies(variant)[name]).tetrahedra
+        assert 0.5 < est / measured < 2.0, (variant, name, est, measured)
+
+
+def test_an_absurd_mesh_size_is_refused_in_seconds_naming_the_body_and_key():
+    model = load_pantograph(MODELS.parent / "tests" / "data" / "bad" / "pantograph-flexible-mesh-size-absurd.yaml")
+    with pytest.raises(ConfigError) as err:
+        check_bodies(model, cached=lambda flex: False)
+    text = str(err.value)
+    assert "bodies[upper_arm].flexible.mesh_size" in text and "tetrahedra" in text and "--force" in text
+    shipped = load_pantograph(MODELS / "pantographs" / "generic-highspeed-multibody-flexible-full.yaml")
+    assert all(e.tetrahedra < MAX_TETS for e in check_bodies(shipped, cached=lambda flex: False))
+
+
+def test_the_frf_steps_follow_the_rigs_schedule():
+    # 2 Hz: ramp 0.5 s + settle 1 s + 3 periods of 0.5 s = 3 s at min(0.5 s / 50, 2.5 ms) = 2.5 ms
+    assert frf_steps(np.array([2.0])) == 1200
+    rigid = load_pantograph(MODELS / "pantographs" / "generic-highspeed-multibody.yaml")
+    assert check_frf(rigid, DEFAULT_FREQUENCIES) < 3600
+    with pytest.raises(ConfigError) as err:
+        check_frf(rigid, np.geomspace(1e-4, 20, 400))
+    assert "--min-frequency" in str(err.value)
+    assert check_frf(load_pantograph(MODELS / "pantographs" / "en50318-2mass.yaml"), np.geomspace(1e-4, 20, 400)) == 0
