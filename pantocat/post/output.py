@@ -7,6 +7,7 @@ import errno
 import json
 import os
 import shutil
+import sys
 import tempfile
 from pathlib import Path
 from typing import Any, Callable
@@ -58,7 +59,7 @@ def free_bytes(folder: str | Path) -> int:
     try:
         return shutil.disk_usage(p).free
     except OSError:
-        return 0
+        return sys.maxsize  # unknown: nothing is refused for want of space
 
 
 def plain(obj: Any) -> Any:

@@ -203,16 +203,20 @@ def test_a_scheduler_restarted_mid_study_stops_it_clearly_and_the_rerun_resumes(
 
 def test_a_case_that_meets_a_full_disk_on_a_worker_stops_the_study_and_the_rerun_resumes(cluster):
     cluster.scheduler()
-    cluster.worker()
+    normal = dict(cluster.env)
+    cluster.env.update({"FULL_DISK_CASE": "02-mass=7kg", "CASE_DELAY": "1"})  # the worker's disk is full
+    full = cluster.worker()
     out = cluster.tmp / "out"
-    env = {**cluster.env, "FULL_DISK_CASE": "02-mass=7kg", "CASE_DELAY": "1"}
-    stopped = subprocess.run(_sweep(cluster, out, "--scheduler", cluster.address), cwd=cluster.tmp, env=env,
+    stopped = subprocess.run(_sweep(cluster, out, "--scheduler", cluster.address), cwd=cluster.tmp, env=cluster.env,
                              capture_output=True, text=True, timeout=300)
     assert stopped.returncode == 3, stopped.stderr[-3000:]
     assert "case 02-mass=7kg failed and the study stopped" in stopped.stderr and "Traceback" not in stopped.stderr
     starts, ends = cluster.runs()
     assert starts["02-mass=7kg"] == 1 and "02-mass=7kg" not in ends  # not retried on the same full disk
     assert len(starts) < CASES and not (out / "02-mass=7kg" / "summary.json").exists()
+    cluster.kill(full)
+    cluster.env = normal  # space freed
+    cluster.worker()
     rerun = subprocess.run(_sweep(cluster, out, "--scheduler", cluster.address), cwd=cluster.tmp, env=cluster.env,
                            capture_output=True, text=True, timeout=300)
     assert rerun.returncode == 0, rerun.stderr[-3000:]
