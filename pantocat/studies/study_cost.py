@@ -17,10 +17,10 @@ MAX_STUDY_TIME_S = 7 * 24 * 3600.0  # a study estimated beyond a week is refused
 
 
 def check_study(cases: Sequence[SimulationConfig], count: int, workers: int, out: str | Path, file: str,
-                key: str) -> float:
+                key: str, disk: bool = True) -> float:
     """Refuse ``count`` cases like ``cases`` (a sample: the mean is taken) on ``workers`` workers
-    that would run beyond a week or not fit on the disk of ``out``; returns the estimated seconds.
-    ``key``: what the study file changes to run fewer cases (``budget``, ``grid``)."""
+    that would run beyond a week or (``disk``) not fit on the disk of ``out``; returns the estimated
+    seconds. ``key``: what the study file changes to run fewer cases (``budget``, ``grid``)."""
     if not cases or count <= 0:
         return 0.0
     per_case = sum(estimate_cost(c).run_time_s for c in cases) / len(cases)
@@ -30,6 +30,8 @@ def check_study(cases: Sequence[SimulationConfig], count: int, workers: int, out
                                               f"take ~{_hours(total)}: more than a week. Run fewer cases ({key}), "
                                               "cheaper ones (solver.mode 'fast', a longer solver.time_step) or on "
                                               "more workers (--scheduler)")])
+    if not disk:
+        return total
     need = sum(run_bytes(c) for c in cases) / len(cases) * count
     free = free_bytes(out)
     if need + RESERVE_BYTES > free:

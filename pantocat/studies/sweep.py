@@ -55,6 +55,7 @@ class Sweep:
     parameter: str = ""             # the first form: the one parameter varied
     values: tuple[float, ...] = field(default=())
     batch: int = 1                  # fast-solver cases stepped together (engine.map_cases)
+    form: str = "cases"             # the study file's key that lists the cases: sweep, grid or cases
 
     @property
     def cases(self) -> tuple[SimulationConfig, ...]:
@@ -137,7 +138,7 @@ def load_sweep(path: str | Path) -> Sweep:
                                        f"wire's wave speed {c_wave * 3.6:.0f} km/h: no steady contact is possible")])
         cases = tuple(Case(f"{parameter}-{v * 3.6:.0f}kmh", {parameter: f"{v * 3.6:g} km/h"}, base.with_changes(speed=v))
                       for v in values)
-        return Sweep(name, str(path), cases, parameter, tuple(values), batch)
+        return Sweep(name, str(path), cases, parameter, tuple(values), batch, form="sweep")
     cases, problems = [], []
     for cname, params, key in raw_cases:
         try:
@@ -148,7 +149,7 @@ def load_sweep(path: str | Path) -> Sweep:
             problems.extend(exc.problems)
     if problems:
         raise ConfigError(problems)
-    return Sweep(name, str(path), tuple(cases), batch=batch)
+    return Sweep(name, str(path), tuple(cases), batch=batch, form=forms[0])
 
 
 def case_folder(out: str | Path, sweep: Sweep, i: int) -> Path:
@@ -162,7 +163,11 @@ def run_sweep(sweep: Sweep, out: str | Path, progress: Callable[[int, float, flo
     Writes and returns ``sweep.json``: ``cases: [{name, parameters, pantographs: [{name, stats}]}]``."""
     from ..post.output import write_json
     from .engine import map_cases
+    from .run import cached_summary
+    from .study_cost import check_study
 
+    todo = [c.config for i, c in enumerate(sweep.cases_) if cached_summary(c.config, case_folder(out, sweep, i)) is None]
+    check_study(todo, len(todo), engine.workers if engine is not None else 1, out, sweep.file, sweep.form, disk=False)
     results = map_cases([(c.config, case_folder(out, sweep, i)) for i, c in enumerate(sweep.cases_)], engine, progress,
                         batch=sweep.batch)
     rows = []

@@ -48,3 +48,18 @@ def test_the_frf_steps_follow_the_rigs_schedule():
         check_frf(rigid, np.geomspace(1e-4, 20, 400))
     assert "--min-frequency" in str(err.value)
     assert check_frf(load_pantograph(MODELS / "pantographs" / "en50318-2mass.yaml"), np.geomspace(1e-4, 20, 400)) == 0
+
+
+def test_a_study_of_weeks_is_refused_naming_the_key_that_lists_its_cases(tmp_path):
+    from pantocat.config.simulation import load_simulation
+    from pantocat.solver.cost import estimate_cost
+    from pantocat.studies.study_cost import MAX_STUDY_TIME_S, check_study
+    from tests.conftest import STUDIES
+
+    cfg = load_simulation(STUDIES / "en50318-300kmh.yaml")
+    weeks = int(2 * MAX_STUDY_TIME_S / estimate_cost(cfg).run_time_s)
+    assert check_study([cfg], 10, 1, tmp_path, "study.yaml", "grid") < MAX_STUDY_TIME_S
+    with pytest.raises(ConfigError) as err:
+        check_study([cfg], weeks, 1, tmp_path, "study.yaml", "grid", disk=False)
+    assert "study.yaml: grid:" in str(err.value) and "more than a week" in str(err.value)
+    assert check_study([cfg], weeks, 4, tmp_path, "study.yaml", "grid", disk=False) < MAX_STUDY_TIME_S  # 4 workers
