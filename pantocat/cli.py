@@ -1,5 +1,5 @@
 """Command line: ``pantocat static|run|validate|sweep|optimise|head-curve|bench|frf|static-force|modes|view|render|
-export``. User errors exit with code 2."""
+export``. User errors exit with code 2, a full disk with code 3."""
 from __future__ import annotations
 
 import argparse
@@ -10,7 +10,7 @@ import time
 from pathlib import Path
 
 from .config.solvers import SOLVERS  # names only: no solver is imported before a command runs
-from .errors import PantocatError
+from .errors import DiskFullError, PantocatError
 
 
 def _progress(total: int, desc: str, unit: str = "it"):
@@ -150,6 +150,7 @@ def _run_table(s: dict) -> str:
                          f"{lat['off_strip_pct']:.1f} % of the time")
             if "warning" in lat:
                 lines.append(f"  WARNING: {lat['warning']}")
+    lines += [f"  WARNING ({w['code']}, {w['where']}): {w['message']}" for w in s.get("warnings", [])]
     return "\n".join(lines)
 
 
@@ -197,6 +198,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     _study_report(out, "sweep", ["sweep", args.study])
     print(sweep_table(result))
     print(f"wrote {out / 'sweep.json'}, {out / 'sweep.png'}, {out / 'report.html'} and one result folder per case")
+    return 0
 
 
 def _study_report(out: Path, kind: str, argv: list[str]) -> None:
@@ -384,7 +386,7 @@ def cmd_modes(args: argparse.Namespace) -> int:
     from .studies.modes import modes_command
 
     path = resolve(args.pantograph, "pantograph")
-    summary = modes_command(str(path), args.out)
+    summary = modes_command(str(path), args.out, force=args.force)
     for b in summary["bodies"]:
         cached = "from the cache" if b["from_cache"] else f"built in {b['build_time_s']:.0f} s"
         print(f"{b['name']}: {b['tetrahedra']} tetrahedra, {b['mass_kg']:.3f} kg ({cached}); bending free-free "
@@ -568,6 +570,8 @@ def _tool_commands(sub) -> None:
     md = sub.add_parser("modes", help="reduced models of a pantograph's flexible bodies: their frequencies, mode shapes")
     md.add_argument("pantograph", help="multibody pantograph YAML file with flexible bodies, or shipped name")
     md.add_argument("--out", default="out/modes", help="output folder (default: out/modes)")
+    md.add_argument("--force", action="store_true",
+                    help="build meshes even if the estimate says they would take hours or too much memory")
     md.set_defaults(func=cmd_modes)
 
     w = sub.add_parser("view", help="play a run's solution.sol in Exudyn's viewer (needs a display)")
@@ -619,6 +623,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return args.func(args)
+    except DiskFullError as exc:  # a result that did not fit: exit 3, nothing half-written
+        print(f"pantocat: error: {exc}", file=sys.stderr)
+        return 3
     except PantocatError as exc:
         print(f"pantocat: error: {exc}", file=sys.stderr)
         return 2
