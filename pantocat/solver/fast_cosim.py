@@ -50,7 +50,7 @@ class _Sides:
         self.model = model = LinearModel(cfg, static, chains=False)
         strips = [StripOnWire(-1, 0.0, p.start + s.x_offset) for p, _, _ in model.pantographs for s in p.model.strips]
         self.integrator, self.k = prepared_kernel(cfg, model, strips)
-        load_kernel(self.k)  # the compiled code loaded here, not in the steps
+        self.run_steps = load_kernel(self.k)  # the compiled code loaded here, not in the steps
         self.SC = exu.SystemContainer()
         self.mb = self.SC.AddSystem()
         self.keep: list = []
@@ -105,7 +105,7 @@ class _Coupler:
         t, k = n * h, s.k
         for c, st in enumerate(s.strips):
             k.strips.ext[c] = extrapolate_motion(st.strip_history, t)
-        status, _, solves = step.run_steps(n, 1, k, self.rec)
+        status, _, solves = s.run_steps(n, 1, k, self.rec)
         self.solves += solves
         if status != step.OK:
             return f"{failure(status)} on the catenary side"

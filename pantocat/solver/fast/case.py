@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import time as _time
 from dataclasses import dataclass
+from typing import Callable
 
+import numba
 import numpy as np
 
 from ...catenary.statics import StaticSolution
@@ -38,10 +40,15 @@ def prepared_kernel(cfg: SimulationConfig, model: LinearModel, strips: list[Stri
     return integ, k
 
 
-def load_kernel(k: records.Kernel) -> None:
-    """The step's machine code loaded (numba's on-disk cache; compiled on the first run after an
-    install): a call of no steps, so that the dynamics' time is the steps' alone."""
-    step.run_steps(1, 0, k, records.records(0, len(k.strips.dof), len(k.uplift_dofs)))
+def load_kernel(k: records.Kernel) -> Callable:
+    """``step.run_steps`` for these records, its machine code loaded (numba's on-disk cache; compiled
+    on the first run after an install) by a call of no steps, so that the dynamics' time is the
+    steps' alone. Returned as the compiled function itself: numba's per-call type dispatch costs
+    ~40 us more on named records than on plain tuples (measured 65-85 against 25-41 us), every
+    call, and the co-simulation calls once per step."""
+    rec = records.records(0, len(k.strips.dof), len(k.uplift_dofs))
+    step.run_steps(1, 0, k, rec)
+    return step.run_steps.get_overload(tuple(numba.typeof(a) for a in (1, 0, k, rec)))
 
 
 def failure(status: int) -> str:
@@ -67,17 +74,17 @@ class _Frames:
         return {"time": np.array(self.t), "coordinates": np.array(self.q)}
 
 
-def step_all(integ: Integrator, k: records.Kernel, steps: int, scaffold: RunScaffold,
+def step_all(integ: Integrator, k: records.Kernel, run_steps: Callable, steps: int, scaffold: RunScaffold,
              frames: _Frames | None = None) -> records.Records:
-    """Every step in the compiled kernel, a progress period (or an output write period, when frames
-    are drawn) per call; raises the divergence report if a step fails."""
+    """Every step in the compiled kernel (``run_steps``: ``load_kernel``'s), a progress period (or an
+    output write period, when frames are drawn) per call; raises the divergence report if a step fails."""
     rec = records.records(steps, len(k.strips.dof), len(k.uplift_dofs))
     chunk = frames.every if frames is not None else max(scaffold.every, 50)
     done = 0
     while done < steps:
         n = min(chunk, steps - done)
         part = records.Records(rec.force[done:done + n], rec.height[done:done + n], rec.uplift[done:done + n])
-        status, ok, solves = step.run_steps(done + 1, n, k, part)
+        status, ok, solves = run_steps(done + 1, n, k, part)
         integ.iterations += solves
         if status != step.OK:
             raise divergence_error(integ.cfg, (done + ok + 1) * integ.h, failure(status))
@@ -102,7 +109,7 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | F
             series.append((p.name, s))
     integ, k = prepared_kernel(cfg, model, strips)
     t2 = _time.perf_counter()
-    load_kernel(k)
+    run_steps = load_kernel(k)
     wall = {"static": t1 - t0, "build": t2 - t1, "kernel_load": _time.perf_counter() - t2}
     q = k.state.q
     first = (k.contacts.force.copy(), [s.reference + q[s.dof] for s in strips], q[model.uplift_dofs])
@@ -111,7 +118,7 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | F
     drawing, drawn = describe_linear(cfg, model) if pictures else (None, None)
     frames = _Frames(cfg, drawn, q) if drawing else None
     t0 = _time.perf_counter()
-    rec = step_all(integ, k, steps, scaffold, frames)
+    rec = step_all(integ, k, run_steps, steps, scaffold, frames)
     wall["dynamics"] = _time.perf_counter() - t0
     if drawing:
         drawing["frames"] = frames.record()
