@@ -217,7 +217,7 @@ class _Coupler:
             st.interface.advance(t_end, y, dydt, v)
             applied.append(st.wire_load_at_step_end(t_end, y, v))
         self.why = self.mb.window(self.times[-1], t_end, applied)
-        if self.why.startswith("the pantograph side"):
+        if self.mb.t != t_end:  # the window did not get there: nothing recorded
             return False
         self.times.append(t_end)
         self._record_uplift()

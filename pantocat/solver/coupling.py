@@ -221,7 +221,7 @@ class PantographSide:
         self.hooks = [hk for ph in pantographs for hk in ph.pre_step]
         self.signals = SignalRecorder(pantographs)
         self.mismatch = Mismatch()
-        self.wall_time = 0.0
+        self.wall_time, self.t = 0.0, float("nan")
 
     def _count_step(self, mb_, t):
         self.steps += 1
@@ -229,6 +229,7 @@ class PantographSide:
 
     def record(self, t: float) -> None:
         """The coupling time t: each strip's contact force and state there, the signals."""
+        self.t = t  # the last coupling time recorded
         for st in self.strips:
             st.record(self.mb, t)
         self.signals.record(self.mb)
