@@ -12,6 +12,8 @@ state away when a system is assembled again.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
@@ -19,6 +21,7 @@ from exudyn.utilities import CreateSymbolicUserFunction
 
 from ..config.catenary import CatenaryModel, SupportModel, WireModel
 from .cable2d import PLANAR, PlanarCable
+from .defects import WireSections, kinks, lateral_with_errors, point_masses, steady_arm_stiffness, wire_sections
 from .form_finding import FormFinding
 from .geometry import LineGeometry
 from .handles import CatenaryHandles, DropperHandles, LateralHold, SupportHandles, WireHandles
@@ -45,7 +48,8 @@ def _tension_only(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, forc
 
 
 def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: float, profile: np.ndarray | None,
-                cable: PlanarCable = PLANAR, z: np.ndarray | None = None, with_elements: bool = True) -> WireHandles:
+                cable: PlanarCable = PLANAR, z: np.ndarray | None = None, with_elements: bool = True,
+                sections: WireSections | None = None) -> WireHandles:
     """Nodes are placed on ``height + profile`` (the expected static shape; laterally on ``z`` where
     the cable has a lateral field), with element lengths equal to the chords, so the wire starts at
     tension T with droppers vertical: a straight reference would shorten the sagging messenger by
@@ -62,10 +66,23 @@ def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: flo
                       axialDamping=wire.axial_damping,
                       # unstretched length shorter: the wire starts at tension T
                       referenceAxialStrain=-wire.tension / wire.axial_stiffness)
-    handles.elements.extend(cable.add_element(mbs, [nodes[i], nodes[i + 1]], length, properties,
+    changed = sections.changed() if sections is not None else np.zeros(len(nodes) - 1, dtype=bool)
+    handles.elements.extend(cable.add_element(mbs, [nodes[i], nodes[i + 1]], length,
+                                              _section(wire, properties, sections, i) if changed[i] else properties,
                                               cable.wire_visualization)
                             for i, length in enumerate(handles.chords()))
     return handles
+
+
+def _section(wire: WireModel, properties: dict, sections: WireSections, i: int) -> dict:
+    """One element's properties with its defects (wear, a clamp's bending stiffness); the reference
+    strain follows EA so that the element still starts at the balance weight's tension."""
+    ea = wire.axial_stiffness * sections.axial[i]
+    return dict(properties, massPerLength=wire.mass_per_length * sections.mass[i],
+                bendingStiffness=wire.bending_stiffness * sections.bending[i] + sections.added_bending[i],
+                axialStiffness=ea, axialDamping=wire.axial_damping * sections.axial[i],
+                bendingDamping=wire.bending_damping * sections.bending[i],
+                referenceAxialStrain=-wire.tension / ea)
 
 
 def coordinate_marker(mbs, node: int, coordinate: int) -> int:
@@ -91,14 +108,14 @@ class _NodalExtras:
     consistent nodal load, constant because the ANCF mass matrix is; lumped masses are small
     GenericODE2 objects on their node (mass on the position coordinates only)."""
 
-    def __init__(self, wire: WireHandles, wire_model: WireModel, gravity: float):
+    def __init__(self, wire: WireHandles, wire_model: WireModel, gravity: float, mass_factor: np.ndarray | None = None):
         self.wire = wire
         c = self.cable = wire.cable
         n = len(wire.nodes)
         self.force = np.zeros(c.per_node * n)
         self.mass = np.zeros(n)
-        w = wire_model.mass_per_length * gravity
         for i, L in enumerate(wire.chords()):
+            w = wire_model.mass_per_length * gravity * (1.0 if mass_factor is None else mass_factor[i])
             # cubic Hermite shape functions: y forces wL/2, y-slope moments -/+ wL^2/12
             self.force[c.index(i, c.Y)] -= w * L / 2
             self.force[c.index(i, c.Y_S)] -= w * L ** 2 / 12
@@ -143,9 +160,18 @@ def nodal_extras(model: CatenaryModel, geo: LineGeometry, form: FormFinding, cw:
                  mw: WireHandles | None) -> tuple[_NodalExtras, _NodalExtras | None]:
     """Gravity and lumped masses (support masses, dropper clamps and half the dropper) per wire."""
     g = model.gravity
-    cw_extras = _NodalExtras(cw, model.contact_wire, g)
+    sections = wire_sections(model, geo) if model.defects else None
+    cw_extras = _NodalExtras(cw, model.contact_wire, g, None if sections is None else sections.mass)
     for inode in geo.support_nodes:
         cw_extras.add_mass(int(inode), model.steady_arms.mass)
+    for inode, mass in point_masses(model, geo):
+        cw_extras.add_mass(inode, mass)
+    for element, angle in kinks(model, geo):
+        # a kink θ is an unstressed curvature θ/L over its element: the end moments ∓EI θ/L on the slopes
+        ei = model.contact_wire.bending_stiffness * sections.bending[element] + sections.added_bending[element]
+        moment = ei * angle / cw.chords()[element]
+        cw_extras.force[cw.cable.index(element, cw.cable.Y_S)] -= moment
+        cw_extras.force[cw.cable.index(element + 1, cw.cable.Y_S)] += moment
     if mw is None:
         return cw_extras, None
     mw_extras = _NodalExtras(mw, model.messenger_wire, g)
@@ -159,13 +185,16 @@ def nodal_extras(model: CatenaryModel, geo: LineGeometry, form: FormFinding, cw:
 
 
 def add_supports(mbs, support: SupportModel, wire: WireHandles, geo: LineGeometry, preloads: np.ndarray,
-                 ground_marker: int) -> list[SupportHandles]:
+                 ground_marker: int, stiffness: np.ndarray | None = None) -> list[SupportHandles]:
+    """A vertical spring with its preload at every support (``stiffness``: per support, else the model's)."""
     out = []
-    for x, inode, f0 in zip(geo.support_x, geo.support_nodes, preloads):
+    ks = np.full(len(preloads), support.stiffness) if stiffness is None else stiffness
+    for x, inode, f0, k in zip(geo.support_x, geo.support_nodes, preloads, ks):
         node = wire.nodes[inode]
         m = coordinate_marker(mbs, node, wire.cable.Y)
         spring = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
-            markerNumbers=[ground_marker, m], stiffness=support.stiffness, damping=support.damping,
+            markerNumbers=[ground_marker, m], stiffness=float(k) if stiffness is not None else support.stiffness,
+            damping=support.damping,
             visualization=_HIDDEN))
         load = mbs.AddLoad(eii.LoadCoordinate(markerNumber=m, load=float(f0)))
         out.append(SupportHandles(float(x), node, spring, load))
@@ -222,11 +251,14 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
     gmarker = coordinate_marker(mbs, gnode, 0)
     mid_node = int(geo.support_nodes[len(geo.support_nodes) // 2])
     lateral = cable.lateral is not None
+    installed = replace(model, lateral=lateral_with_errors(model)) if model.defects else model
 
     cw = _build_wire(mbs, "contact_wire", model.contact_wire, geo.node_x, 0.0, cw_profile, cable,
-                     lateral_layout(model, geo, "contact_wire") if lateral else None, "contact_wire" not in tangents)
+                     lateral_layout(installed, geo, "contact_wire") if lateral else None, "contact_wire" not in tangents,
+                     wire_sections(model, geo) if model.defects else None)
     add_tensioning(mbs, model.contact_wire, cw, gmarker, cw.nodes[mid_node])
-    steady = add_supports(mbs, model.steady_arms, cw, geo, form.steady_arm_preloads, gmarker)
+    steady = add_supports(mbs, model.steady_arms, cw, geo, form.steady_arm_preloads, gmarker,
+                          steady_arm_stiffness(model) if model.defects else None)
     sa = model.steady_arms
     arms = add_lateral_holds(mbs, cw, geo, sa.lateral_stiffness, sa.damping, gmarker) if lateral else []
 

@@ -30,6 +30,20 @@ class LineGeometry:
         return np.diff(self.node_x)
 
 
+def defect_breaks(model: CatenaryModel) -> list[float]:
+    """Where a defect needs a node: a point mass and the ends of its added bending stiffness, the
+    ends of a worn range, a kink (none on a line without defects: its mesh is the design's)."""
+    out: list[float] = []
+    for d in model.defects:
+        if d.type in ("point_mass", "height_step"):
+            out.append(d.position)
+        if d.type == "point_mass" and d.length > 0:
+            out.extend((d.position - d.length / 2, d.position + d.length / 2))
+        if d.type == "wear":
+            out.extend((d.position, d.end))
+    return out
+
+
 def line_geometry(model: CatenaryModel, element_length: float | None = None,
                   support_grading: float | None = None) -> LineGeometry:
     """Mesh the line: break points at supports and droppers, each gap cut into equal elements
@@ -57,6 +71,7 @@ def line_geometry(model: CatenaryModel, element_length: float | None = None,
             dspan.append(j)
             dh.append(-s)
     breaks.append(supports[-1])
+    breaks.extend(defect_breaks(model))
     for xs in supports:
         breaks.extend(xs + d for d in grading)
         breaks.extend(xs - d for d in grading)

@@ -19,6 +19,7 @@ from ..errors import SolverError
 from ..exudyn_settings import quiet_settings
 from .builder import build_catenary
 from .cable3d import cable_element
+from .defects import defect_form, healthy
 from .handles import CatenaryHandles, WireHandles
 from .form_finding import FormFinding, initial_form, string_sag_under_point_loads
 from .geometry import LineGeometry, line_geometry
@@ -88,6 +89,7 @@ class StaticSolution:
     iterations: int
     cw_profile: np.ndarray          # reference shapes the wires were laid on: a dynamic model
     mw_profile: np.ndarray | None   # must be built on the same ones to reuse this state
+    healthy_cw_dy: np.ndarray | None = None  # CW height per node of the line without its defects
 
     @property
     def dimensions(self) -> int:
@@ -207,21 +209,49 @@ def find_static_equilibrium(model: CatenaryModel, element_length: float | None =
                             n_probes: int = 4, dimensions: int = 2) -> StaticSolution:
     """Form-finding: dropper lengths and support preloads that put the CW at its design heights
     (``dimensions: 3``: with the wires on their stagger, the droppers inclined where they are offset)."""
-    geo, form, cw_dy, mw_dy = design_start(model, element_length)
+    geo, form, cw_dy, mw_dy = design_start(model, element_length)  # the mesh has the defects' nodes
     cable = cable_element(dimensions)
     if cable.lateral is not None:  # the planar design's dropper lengths, made inclined
         form = inclined_form(model, geo, form)
 
+    design = healthy(model)  # the line is form-found as designed; its defects came later
     SC = exu.SystemContainer()
     mbs = SC.AddSystem()
-    handles = build_catenary(mbs, model, geo, form, cw_dy, mw_dy, n_probes=n_probes, cable=cable)
+    handles = build_catenary(mbs, design, geo, form, cw_dy, mw_dy, n_probes=n_probes, cable=cable)
     mbs.Assemble()
-    sol = StaticSolution(model, geo, form, SC, mbs, handles, 0, cw_dy, mw_dy)
+    sol = StaticSolution(design, geo, form, SC, mbs, handles, 0, cw_dy, mw_dy)
     if cable.lateral is None:
-        return form_find(sol, f"catenary '{model.name}'", max_iterations, tolerance)
-    # an inclined dropper changes the height by cos(angle) of its length
-    return form_find(sol, f"3D catenary '{model.name}'", max_iterations, tolerance,
-                     dropper_gain=lambda s: np.cos(np.radians(s.dropper_inclination_deg())))
+        sol = form_find(sol, f"catenary '{model.name}'", max_iterations, tolerance)
+    else:  # an inclined dropper changes the height by cos(angle) of its length
+        sol = form_find(sol, f"3D catenary '{model.name}'", max_iterations, tolerance,
+                        dropper_gain=lambda s: np.cos(np.radians(s.dropper_inclination_deg())))
+    return with_defects(sol, model, n_probes) if model.defects else sol
+
+
+def with_defects(design: StaticSolution, model: CatenaryModel, n_probes: int) -> StaticSolution:
+    """The static state of the line with its defects: the form-found design's system built again
+    with them (``catenary/defects.py``) and solved from the design's state."""
+    form = defect_form(model, design.form)
+    SC = exu.SystemContainer()
+    mbs = SC.AddSystem()
+    handles = build_catenary(mbs, model, design.geometry, form, design.cw_profile, design.mw_profile,
+                             n_probes=n_probes, cable=design.handles.contact_wire.cable)
+    mbs.Assemble()
+    q = design.mbs.systemData.GetODE2Coordinates()
+    for configuration in (exu.ConfigurationType.Initial, exu.ConfigurationType.Current):
+        mbs.systemData.SetODE2Coordinates(q, configuration=configuration)
+    sol = StaticSolution(model, design.geometry, form, SC, mbs, handles, design.iterations, design.cw_profile,
+                         design.mw_profile, healthy_cw_dy=design.wire_dy("contact_wire"))
+    what = f"catenary '{model.name}' with its defects"
+    try:
+        solve_static(mbs, static_settings(load_steps=1), what)
+    except SolverError:  # a broken dropper drops the wire by centimetres: in steps
+        mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Current)
+        solve_static(mbs, static_settings(load_steps=5), what)
+    sol.commit_state()
+    if model.has_messenger:
+        sol.form = form.with_changes(dropper_forces=sol.dropper_forces())
+    return sol
 
 
 def form_find(sol: StaticSolution, name: str, max_iterations: int = 12, tolerance: float = HEIGHT_TOLERANCE,

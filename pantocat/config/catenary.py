@@ -9,6 +9,8 @@ import numpy as np
 from .fields import PROVENANCE_LABELS, Provenance, Reader, load_yaml_file
 
 CATENARY_TYPES = ("simple", "trolley")
+DEFECT_TYPES = ("dropper_length", "dropper_missing", "point_mass", "wear", "steady_arm", "stagger_error",
+                "height_step")
 TENSIONING = ("balance_weight", "fixed_anchor")
 
 
@@ -78,6 +80,27 @@ class LateralLayout:
 
 
 @dataclass(frozen=True)
+class Defect:
+    """One defect of a real line (``catenary/defects.py`` applies it to the form-found design).
+    Indices are 1-based as in the files: ``span``, ``dropper`` (within its span), ``support``."""
+
+    type: str                      # one of DEFECT_TYPES
+    position: float = 0.0          # m along the line (point_mass, height_step; wear: range start)
+    end: float = 0.0               # m, wear: range end
+    span: int = 0                  # dropper_length, dropper_missing
+    dropper: int = 0
+    support: int = 0               # steady_arm, stagger_error
+    error: float = 0.0             # m: dropper length error (+ longer), arm height error (+ higher),
+    #                                stagger error (+ towards +z)
+    mass: float = 0.0              # kg, point_mass
+    bending_stiffness: float = 0.0  # N m^2, point_mass: added over ``length`` centred on the mass
+    length: float = 0.0            # m
+    remaining_section: float = 1.0  # wear: worn / nominal cross-section
+    stiffness: float | None = None  # N/m, steady_arm: its vertical stiffness (None: the line's)
+    angle: float = 0.0             # rad, height_step: the kink (+: the wire turns upwards)
+
+
+@dataclass(frozen=True)
 class CatenaryModel:
     name: str
     file: str
@@ -97,6 +120,7 @@ class CatenaryModel:
     support_grading: float                       # m, first element next to a support (0: none)
     gravity: float = 9.81
     lateral: LateralLayout | None = None         # 3D only (catenary/lateral.py); ignored in 2D
+    defects: tuple[Defect, ...] = ()             # the real line's deviations from the design
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     @property
@@ -281,6 +305,7 @@ def read_catenary(data: dict, file: str) -> CatenaryModel:
     element_length, grading = _read_mesh(r)
     gravity = r.quantity("gravity", "m/s**2", default=9.81, minimum=0.0)
     lateral = read_stagger(r, stagger_raw, len(span_lengths) + 1, kind == "simple")
+    defects = read_defects(r, span_lengths, dropper_positions)
     r.finish()
 
     r.raise_if_problems()
@@ -291,7 +316,8 @@ def read_catenary(data: dict, file: str) -> CatenaryModel:
         stagger=max((abs(z) for z in lateral.contact_wire), default=0.0), lateral=lateral,
         contact_wire_height=cw_height,
         contact_wire=cw, messenger_wire=mw, droppers=dm, messenger_supports=msup, steady_arms=sarm,
-        element_length=element_length, support_grading=grading, gravity=gravity, provenance=dict(r.provenance))
+        element_length=element_length, support_grading=grading, gravity=gravity, defects=defects,
+        provenance=dict(r.provenance))
 
 
 def _stagger_of(r: Reader, key: str, raw, n_supports: int) -> tuple[float, ...] | None:
@@ -348,6 +374,79 @@ def read_stagger(r: Reader, raw, n_supports: int, has_messenger: bool) -> Latera
     s.finish()
     cw = cw or zero
     return LateralLayout(cw, (mw or cw) if has_messenger else None, True)
+
+
+def _on_line(d: Reader, key: str, length: float) -> float:
+    x = d.quantity(key, "m")
+    if np.isfinite(x) and not 0.0 < x < length:
+        d.error(key, f"{x:g} m lies outside the line (0, {length:g}) m")
+    return x
+
+
+def _dropper_index(d: Reader, dropper_positions) -> tuple[int, int]:
+    span = d.integer("span", minimum=1)
+    dropper = d.integer("dropper", minimum=1)
+    if 1 <= span <= len(dropper_positions):
+        n = len(dropper_positions[span - 1])
+        if dropper > n:
+            d.error("dropper", f"span {span} has {n} droppers (numbered from 1), got {dropper}")
+    elif span >= 1:
+        d.error("span", f"the line has {len(dropper_positions)} spans (numbered from 1), got {span}")
+    return span, dropper
+
+
+def _support_index(d: Reader, n_supports: int) -> int:
+    support = d.integer("support", minimum=1)
+    if support > n_supports:
+        d.error("support", f"the line has {n_supports} supports (numbered from 1), got {support}")
+    return support
+
+
+def _read_defect(d: Reader, kind: str, length: float, dropper_positions) -> Defect:
+    """One entry of ``defects``: its keys depend on its type (docs/defects.md)."""
+    if kind in ("dropper_length", "dropper_missing"):
+        if not any(dropper_positions):
+            d.error("type", "the line has no droppers")
+        span, dropper = _dropper_index(d, dropper_positions)
+        error = d.parameter("error", "m") if kind == "dropper_length" else 0.0
+        return Defect(kind, span=span, dropper=dropper, error=error)
+    if kind in ("steady_arm", "stagger_error"):
+        support = _support_index(d, len(dropper_positions) + 1)
+        error = d.parameter("error", "m", default=0.0) if kind == "steady_arm" else d.parameter("error", "m")
+        stiffness = d.parameter("stiffness", "N/m", default=None, positive=True) if kind == "steady_arm" else None
+        return Defect(kind, support=support, error=error, stiffness=stiffness)
+    if kind == "wear":
+        start, end = _on_line(d, "start", length), _on_line(d, "end", length)
+        if np.isfinite(start) and np.isfinite(end) and not end > start:
+            d.error("end", f"must lie after start ({start:g} m), got {end:g} m")
+        ratio = d.parameter("remaining_section", "1", positive=True, maximum=1.0)
+        return Defect(kind, position=start, end=end, remaining_section=ratio)
+    x = _on_line(d, "position", length)
+    if kind == "height_step":
+        return Defect(kind, position=x, angle=d.parameter("angle", "rad"))
+    mass = d.parameter("mass", "kg", positive=True)
+    ei = d.parameter("bending_stiffness", "N*m**2", default=0.0, minimum=0.0)
+    span = d.quantity("length", "m", default=0.0, minimum=0.0)
+    if ei > 0 and not span > 0:
+        d.error("length", "an added bending stiffness needs the length it acts over (> 0 m)")
+    return Defect(kind, position=x, mass=mass, bending_stiffness=ei, length=span)
+
+
+def read_defects(r: Reader, span_lengths: list[float], dropper_positions) -> tuple[Defect, ...]:
+    """The optional ``defects`` list: deviations of the real line from its design, each with provenance."""
+    if not r.has("defects") or r.data.get("defects") is None:
+        return ()
+    if not isinstance(r.data["defects"], list):
+        r.error("defects", "expected a list of defects, e.g. [{type: point_mass, position: '313.75 m', "
+                           "mass: {value: '5 kg', provenance: assumed, source: '...'}}]")
+        return ()
+    out = []
+    for d in r.sections("defects"):
+        kind = d.choice("type", DEFECT_TYPES)
+        d.string("description", default="")
+        out.append(_read_defect(d, kind, sum(span_lengths), dropper_positions))
+        d.finish()
+    return tuple(out)
 
 
 def load_catenary(path: str | Path) -> CatenaryModel:
