@@ -5,6 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..catenary.defects import defect_record
 from ..catenary.statics import StaticSolution, find_static_equilibrium, lateral_static_dict
 from ..config.catenary import CatenaryModel
 
@@ -52,7 +53,23 @@ class StaticReport:
                                     for x, v in zip(self.elasticity_x, self.elasticity)],
             "elasticity_nonuniformity": self.nonuniformity,
             **lateral_static_dict(sol),
+            **defects_dict(sol),
         }
+
+
+def defects_dict(sol: StaticSolution) -> dict:
+    """``defects``: each defect of the line with the change of the static CW height at it (mm)
+    against the same line without it (empty for a line without defects)."""
+    model = sol.model
+    if not model.defects or sol.healthy_cw_dy is None:
+        return {}
+    x, change = sol.geometry.node_x, sol.wire_dy("contact_wire") - sol.healthy_cw_dy
+    out = []
+    for d in model.defects:
+        rec = defect_record(model, d)
+        rec["static_height_change_mm"] = float(np.interp(rec["x_m"], x, change) * 1e3)
+        out.append(rec)
+    return {"defects": out, "max_static_height_change_mm": float(np.max(np.abs(change)) * 1e3)}
 
 
 def elasticity_points(model: CatenaryModel, span: int) -> np.ndarray:

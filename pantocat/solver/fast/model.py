@@ -17,6 +17,7 @@ from scipy.sparse.csgraph import reverse_cuthill_mckee
 from scipy.sparse.linalg import splu
 
 from ...catenary.cable2d import hermite
+from ...catenary.defects import steady_arm_stiffness
 from ...catenary.statics import StaticSolution
 from ...config.pantograph import LumpedPantograph
 from ...config.simulation import SimulationConfig
@@ -138,7 +139,8 @@ class LinearModel:
             if w is not None:
                 dofs = self.height_dofs(w.name, geo.support_nodes)
                 sup_i.append(dofs)
-                sup_k.append(np.full(len(dofs), support.stiffness))
+                # per support: a steady-arm defect may change one arm's stiffness
+                sup_k.append(steady_arm_stiffness(cat) if w is fc.contact_wire else np.full(len(dofs), support.stiffness))
                 sup_c.append(np.full(len(dofs), support.damping))
         sup_i = np.concatenate(sup_i)
         K = K + spring_matrix(self.size, sup_i, -np.ones_like(sup_i), np.concatenate(sup_k))
