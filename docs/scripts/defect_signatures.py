@@ -47,7 +47,8 @@ def main(out: str, quick: bool = False) -> None:
     for d in cfg_d.catenary.defects:
         x = defect_x(cfg_d.catenary, d)
         ax.axvline(x, color="0.3", ls=":", lw=1)
-        ax.text(x, ax.get_ylim()[1], d.type.replace("_", " "), fontsize=8, ha="center", va="bottom")
+        ax.text(x, 0.97, " " + d.type.replace("_", " "), fontsize=8, ha="left", va="top",
+                transform=ax.get_xaxis_transform())
     ax.axvspan(lo, hi, color="0.92", zorder=0, label="analysis section")
     ax.set_xlim(lo - 20, hi + 20) if not quick else None
     ax.set_xlabel("pantograph position [m]")
