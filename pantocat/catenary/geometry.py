@@ -82,6 +82,8 @@ def line_geometry(model: CatenaryModel, element_length: float | None = None,
         nodes.extend(a + (b - a) * np.arange(1, n + 1) / n)
     node_x = np.array(nodes)
     index = lambda xs: np.array([int(np.argmin(np.abs(node_x - x))) for x in xs], dtype=int)
+    if model.measured is not None:  # the measured heights are the target of the form-finding
+        dh = list(model.measured.height_at(np.array(dx)) - model.contact_wire_height)
     return LineGeometry(node_x=node_x, support_x=supports, support_nodes=index(supports),
                         dropper_x=np.array(dx), dropper_nodes=index(dx), dropper_span=np.array(dspan, dtype=int),
                         design_height_at_droppers=np.array(dh))

@@ -101,6 +101,19 @@ class Defect:
 
 
 @dataclass(frozen=True)
+class MeasuredProfile:
+    """A recording car's contact-wire profile: the form-finding fits the dropper lengths to it."""
+
+    file: str
+    position: tuple[float, ...]   # m along the line
+    height: tuple[float, ...]     # m above the rail
+    stagger: tuple[float, ...]    # m, + towards +z
+
+    def height_at(self, x) -> np.ndarray:
+        return np.interp(x, self.position, self.height)
+
+
+@dataclass(frozen=True)
 class CatenaryModel:
     name: str
     file: str
@@ -121,6 +134,7 @@ class CatenaryModel:
     gravity: float = 9.81
     lateral: LateralLayout | None = None         # 3D only (catenary/lateral.py); ignored in 2D
     defects: tuple[Defect, ...] = ()             # the real line's deviations from the design
+    measured: MeasuredProfile | None = None      # the CW as measured: the form-finding's target
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     @property
@@ -306,6 +320,12 @@ def read_catenary(data: dict, file: str) -> CatenaryModel:
     gravity = r.quantity("gravity", "m/s**2", default=9.81, minimum=0.0)
     lateral = read_stagger(r, stagger_raw, len(span_lengths) + 1, kind == "simple")
     defects = read_defects(r, span_lengths, dropper_positions)
+    measured = read_measured_profile(r, sum(span_lengths))
+    if measured is not None:
+        if r.has("presag"):
+            r.error("presag", "give either 'presag' or 'measured_profile' (the measured heights are the target)")
+        zs = tuple(float(z) for z in np.interp(np.cumsum([0.0, *span_lengths]), measured.position, measured.stagger))
+        lateral = LateralLayout(zs, (lateral.messenger_wire or zs) if kind == "simple" else None, True)
     r.finish()
 
     r.raise_if_problems()
@@ -316,7 +336,7 @@ def read_catenary(data: dict, file: str) -> CatenaryModel:
         stagger=max((abs(z) for z in lateral.contact_wire), default=0.0), lateral=lateral,
         contact_wire_height=cw_height,
         contact_wire=cw, messenger_wire=mw, droppers=dm, messenger_supports=msup, steady_arms=sarm,
-        element_length=element_length, support_grading=grading, gravity=gravity, defects=defects,
+        element_length=element_length, support_grading=grading, gravity=gravity, defects=defects, measured=measured,
         provenance=dict(r.provenance))
 
 
@@ -447,6 +467,62 @@ def read_defects(r: Reader, span_lengths: list[float], dropper_positions) -> tup
         out.append(_read_defect(d, kind, sum(span_lengths), dropper_positions))
         d.finish()
     return tuple(out)
+
+
+PROFILE_COLUMNS = ("position", "height", "stagger")
+
+
+def _profile_rows(r: Reader, path: Path) -> list[tuple[float, float, float]] | None:
+    """The CSV's rows (metres), or None after a problem named with its CSV line."""
+    import csv
+
+    where = f"{path.name}: CSV line"
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.reader(f))
+    header = [h.strip() for h in rows[0]] if rows else []
+    missing = [c for c in PROFILE_COLUMNS if c not in header]
+    if missing:
+        r.error("file", f"{where} 1: missing column(s) {', '.join(missing)}; expected a header "
+                        f"{','.join(PROFILE_COLUMNS)} (metres)")
+        return None
+    cols = [header.index(c) for c in PROFILE_COLUMNS]
+    out = []
+    for n, row in enumerate(rows[1:], start=2):
+        try:
+            out.append(tuple(float(row[c]) for c in cols))
+        except (ValueError, IndexError):
+            r.error("file", f"{where} {n}: expected three numbers (position, height, stagger in m), got {row}")
+            return None
+        if len(out) > 1 and not out[-1][0] > out[-2][0]:
+            r.error("file", f"{where} {n}: positions must increase, {out[-1][0]:g} m after {out[-2][0]:g} m")
+            return None
+    return out
+
+
+def read_measured_profile(r: Reader, length: float) -> MeasuredProfile | None:
+    """``measured_profile: {file: profile.csv, provenance: ..., source: ...}`` (relative to the
+    catenary file): the contact wire as a recording car measured it, position, height above the
+    rail, stagger, covering the whole line."""
+    m = r.section("measured_profile", required=False)
+    if m is None:
+        return None
+    name = m.string("file")
+    label = m.choice("provenance", PROVENANCE_LABELS)
+    r.provenance[m.key_path("file")] = Provenance(label, m.string("source", default=""))
+    m.finish()
+    path = Path(name) if Path(name).is_absolute() else Path(r.file).parent / name
+    if not path.is_file():
+        m.error("file", f"measured profile '{name}' not found (looked at {path})")
+        return None
+    rows = _profile_rows(m, path)
+    if rows is not None and len(rows) < 2:
+        m.error("file", f"{path.name}: needs at least two rows")
+    if rows is None or len(rows) < 2:
+        return None
+    pos, height, stagger = (tuple(c) for c in zip(*rows))
+    if pos[0] > 0.0 or pos[-1] < length:
+        m.error("file", f"{path.name}: covers {pos[0]:g} to {pos[-1]:g} m, the line 0 to {length:g} m")
+    return MeasuredProfile(str(path), pos, height, stagger)
 
 
 def load_catenary(path: str | Path) -> CatenaryModel:

@@ -54,7 +54,25 @@ class StaticReport:
             "elasticity_nonuniformity": self.nonuniformity,
             **lateral_static_dict(sol),
             **defects_dict(sol),
+            **measured_dict(sol),
         }
+
+
+def measured_dict(sol: StaticSolution) -> dict:
+    """``measured_profile``: the fit of the dropper lengths to a measured CW profile, its residual
+    (mm, CW height minus measured) at every dropper (fitted) and at the supports (not fitted: the
+    steady arms hold the wire at the support level of the design)."""
+    model, geo = sol.model, sol.geometry
+    if model.measured is None:
+        return {}
+    target = model.measured.height_at(geo.support_x) - model.contact_wire_height
+    at_droppers = (sol.cw_height_at_droppers() - geo.design_height_at_droppers) * 1e3
+    return {"measured_profile": {
+        "file": model.measured.file,
+        "residual_at_droppers_mm": [list(at_droppers[geo.dropper_span == j]) for j in range(len(model.span_lengths))],
+        "max_residual_at_droppers_mm": float(np.max(np.abs(at_droppers), initial=0.0)),
+        "residual_at_supports_mm": (sol.wire_dy("contact_wire")[geo.support_nodes] - target) * 1e3,
+    }}
 
 
 def defects_dict(sol: StaticSolution) -> dict:
