@@ -225,7 +225,9 @@ def _droppers(parts: _Parts, static: StaticSolution, line: LinearLine,
     _pair(parts, "D", top, bottom, c[:, None, None] * nn)
     np.add.at(parts.static_force, top, -force[:, None] * n)      # the tension pulls the clamps together
     np.add.at(parts.static_force, bottom, force[:, None] * n)
-    u0 = np.sum(n * (line.q_static[top] - line.q_static[bottom]), axis=1) - force / k
+    # a broken dropper (k = 0, catenary/defects.py) carries no force and has no stretch to take out
+    stretch = np.divide(force, k, out=np.zeros_like(force), where=k > 0)
+    u0 = np.sum(n * (line.q_static[top] - line.q_static[bottom]), axis=1) - stretch
     return LineDroppers(top, bottom, n, k, c, u0, force, length)
 
 

@@ -84,6 +84,7 @@ def test_missing_dropper_leaves_the_sag_of_the_doubled_interval(line, design):
     expected = cw.mass_per_length * g * l1 * l2 / (2 * cw.tension) + clamp * l1 * l2 / (cw.tension * (l1 + l2))
     chord = y_left + (y_right - y_left) * l1 / (l1 + l2)
     assert sol.dropper_forces()[i] == 0.0
+    assert np.all(np.isfinite(linear_line(sol).droppers.u0))  # the linearised line takes it too
     assert chord - y_mid == pytest.approx(expected, rel=0.05)
 
 
@@ -125,3 +126,29 @@ def test_defects_in_3d_stagger_error_and_point_mass(line):
     assert np.max(np.abs(np.delete(z - design_z, 5))) < 0.002
     sag = height_at(sol, HARD_SPOT_X, sol.healthy_cw_dy) - height_at(sol, HARD_SPOT_X)
     assert 0.015 < sag < 0.023  # the planar line's 18.8 mm, give or take the stagger
+
+
+def test_the_fast_solver_catenary_carries_the_defects(line, design):
+    """The fast solver's own assembly (``solver/fast/catenary.py``): the point mass on the CW's
+    lumped masses, the broken dropper without stiffness, the worn elements lighter."""
+    from pantocat.config.simulation import load_simulation
+    from pantocat.solver.fast.catenary import fast_catenary
+    from tests.conftest import STUDIES
+
+    cfg = load_simulation(STUDIES / "en50318-300kmh-fast.yaml")
+    defects = (Defect("point_mass", position=HARD_SPOT_X, mass=5.0), Defect("dropper_missing", span=6, dropper=5),
+               Defect("wear", position=320.0, end=326.0, remaining_section=0.5))
+    sick = replace(line, defects=defects)
+    sol = find_static_equilibrium(sick, n_probes=1)
+    fc, fh = fast_catenary(replace(cfg, catenary=sick), sol), fast_catenary(cfg, find_static_equilibrium(line, n_probes=1))
+    V = len(sol.handles.contact_wire.cable.vertical)
+    node = int(np.argmin(np.abs(sol.geometry.node_x - HARD_SPOT_X)))
+    healthy_node = int(np.argmin(np.abs(design.geometry.node_x - HARD_SPOT_X)))
+    extra = fc.blocks.M[0].diagonal()[V * node] - fh.blocks.M[0].diagonal()[V * healthy_node]
+    assert extra == pytest.approx(5.0, rel=0.02)  # the consistent wire mass differs with the mesh
+    assert fc.dropper_stiffness[dropper_index(line, 6, 5)] == 0.0
+    assert np.count_nonzero(fc.dropper_stiffness == 0.0) == 1
+    # the height coordinates' entries of the (consistent + lumped) mass add up to the wire's mass
+    cw_mass = lambda f: f.blocks.M[0].tocsr()[::V, ::V].sum()
+    worn = 0.5 * line.contact_wire.mass_per_length * 6.0
+    assert cw_mass(fc) - cw_mass(fh) == pytest.approx(5.0 - worn, abs=0.02)
