@@ -199,6 +199,29 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     print(f"wrote {out / 'sweep.json'}, {out / 'sweep.png'}, {out / 'report.html'} and one result folder per case")
 
 
+def cmd_tolerance(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from .config.registry import resolve
+    from .post.output import save_figure
+    from .studies.tolerance import load_tolerance, run_tolerance, tolerance_figure
+
+    study = load_tolerance(resolve(args.study, "study"))
+    if args.cases is not None:
+        study = replace(study, cases=args.cases)
+    study = replace(study, base=replace(study.base, output=replace(study.base.output, files="statistics")))
+    out = Path(args.out or f"out/{Path(study.file).stem}")
+    with _engine(args) as engine, _cases_progress("tolerance", [study.base.duration] * study.cases) as bar:
+        result = run_tolerance(study, out, engine=engine, progress=None if engine else bar)
+    save_figure(tolerance_figure(result), out / "tolerance.png")
+    for q, p in result["percentiles"].items():
+        print(f"{q:18s} 5 % {p['p5']:9.2f}   50 % {p['p50']:9.2f}   95 % {p['p95']:9.2f}")
+    if result["probability_meeting_limits"] is not None:
+        print(f"meeting the limits: {100 * result['probability_meeting_limits']:.1f} % of the cases")
+    print(f"wrote {out / 'tolerance.json'}, {out / 'tolerance.png'} and one result folder per case")
+    return 0
+
+
 def _study_report(out: Path, kind: str, argv: list[str]) -> None:
     import shlex
 
@@ -497,6 +520,14 @@ def _study_commands(sub) -> None:
     _engine_options(sw)
     sw.add_argument("--statistics-only", action="store_true", help="per case summary.json only (no time series, plots)")
     sw.set_defaults(func=cmd_sweep)
+
+    tl = sub.add_parser("tolerance", help="tolerance Monte Carlo: installation errors drawn from the study's "
+                                          "distributions, N cases (resumes an interrupted study)")
+    tl.add_argument("study", help="tolerance study YAML file or shipped name")
+    tl.add_argument("--out", default=None, help="output folder (default: out/<study name>)")
+    tl.add_argument("--cases", type=int, default=None, help="number of cases (default: the study's)")
+    _engine_options(tl)
+    tl.set_defaults(func=cmd_tolerance)
 
     o = sub.add_parser("optimise", help="design optimisation (differential evolution) of parameters by path")
     o.add_argument("study", help="optimisation study YAML file or shipped name")
