@@ -1,5 +1,5 @@
-"""Command line: ``pantocat static|run|validate|sweep|optimise|head-curve|bench|frf|static-force|modes|view|render|
-export``. User errors exit with code 2."""
+"""Command line: ``pantocat static|run|validate|sweep|tolerance|optimise|head-curve|bench|frf|static-force|modes|view|
+render|export``. User errors exit with code 2."""
 from __future__ import annotations
 
 import argparse

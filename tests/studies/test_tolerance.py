@@ -48,3 +48,16 @@ def test_a_short_study_runs_resumes_and_reports(tmp_path):
     table = lambda res: np.array([[r[q] for q in sorted(r)] for r in res["rows"]])
     np.testing.assert_array_equal(table(again), table(result))
     tolerance_figure(result).savefig(tmp_path / "t.png")
+
+
+def test_bad_tolerance_study_names_file_and_key(tmp_path):
+    from pantocat.errors import ConfigError
+
+    text = STUDY.read_text().replace("simulation: ../en50318-300kmh-fast.yaml",
+                                     f"simulation: {STUDIES / 'en50318-300kmh-fast.yaml'}")
+    (tmp_path / "t.yaml").write_text(text.replace("value: 10 mm", "value: -10 mm").replace("cases: 200", "cases: 1"))
+    with pytest.raises(ConfigError) as err:
+        load_tolerance(tmp_path / "t.yaml")
+    text = str(err.value)
+    assert "t.yaml: tolerances.dropper_length.value: must be >= 0 m" in text
+    assert "t.yaml: cases: must be >= 2, got 1" in text
