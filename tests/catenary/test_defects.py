@@ -152,3 +152,22 @@ def test_the_fast_solver_catenary_carries_the_defects(line, design):
     cw_mass = lambda f: f.blocks.M[0].tocsr()[::V, ::V].sum()
     worn = 0.5 * line.contact_wire.mass_per_length * 6.0
     assert cw_mass(fc) - cw_mass(fh) == pytest.approx(5.0 - worn, abs=0.02)
+
+
+def test_a_dropper_slack_in_the_static_state_leaves_the_fast_line_at_rest(line):
+    """A dropper 30 mm too long hangs slack; the fast solver's line must start in its static
+    balance all the same: the support next to it stays still before the pantograph gets there."""
+    from pantocat.config.simulation import load_simulation
+    from pantocat.solver.registry import simulate
+    from tests.conftest import STUDIES
+
+    sick = replace(line, defects=(Defect("dropper_length", span=6, dropper=1, error=0.03),))
+    cfg = load_simulation(STUDIES / "en50318-300kmh-fast.yaml")
+    cfg = replace(cfg, catenary=sick, distance=20.0, output=replace(cfg.output, solution_file=False),
+                  analysis=replace(cfg.analysis, section=(15.0, 30.0)))
+    static = find_static_equilibrium(sick, n_probes=1)
+    assert static.dropper_forces()[dropper_index(line, 6, 1)] == 0.0  # slack at rest
+    r = simulate(cfg, static=static)
+    k = list(np.asarray(r.support_x)).index(300.0)
+    uplift = np.asarray(r.support_uplift)[:, k] if np.ndim(r.support_uplift) == 2 else np.asarray(r.support_uplift[k])
+    assert np.max(np.abs(uplift)) < 1e-4  # 0.2 s after the start, 290 m ahead of the pantograph

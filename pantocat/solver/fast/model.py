@@ -86,6 +86,7 @@ class LinearModel:
         # the catenary balances itself at q_s; the pantographs carry their uplift
         q_static = np.concatenate([q_s, np.zeros(N - n)])
         self.f = K @ q_static
+        self._slack_at_rest(q_static)
         self.f[n:] = fp
         self._start_state(K, q_static, qp)
         self.support_y_static = (self.reference + q_s)[self.uplift_dofs]
@@ -160,6 +161,19 @@ class LinearModel:
         u0 = fc.dropper_lengths - (self.reference[top] - self.reference[bot])
         self.droppers = OneSided(top, bot, k, np.full_like(k, self.cfg.catenary.droppers.damping), u0)
         return K + spring_matrix(self.size, top, bot, k), D + spring_matrix(self.size, top, bot, self.droppers.c)
+
+    def _slack_at_rest(self, q_static: np.ndarray) -> None:
+        """A dropper slack in the static state (a dropper too long, catenary/defects.py) carries no
+        force there, but the step takes its taut spring k u back out wherever u <= 0: the balance
+        f keeps that out too, or the line would start out of equilibrium."""
+        d = self.droppers
+        if d is None:
+            return
+        u = q_static[d.i] - q_static[d.j] - d.u0
+        if np.any(u <= 0.0):
+            fs = np.where(u <= 0.0, d.k * u, 0.0)
+            np.add.at(self.f, d.i, -fs)
+            np.add.at(self.f, d.j, fs)
 
     def _start_state(self, K, q_static: np.ndarray, qp: list) -> None:
         """The catenary under each pantograph's mean force (linear static solve), the strips pressing
