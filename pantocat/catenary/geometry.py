@@ -30,6 +30,20 @@ class LineGeometry:
         return np.diff(self.node_x)
 
 
+def defect_breaks(model: CatenaryModel) -> list[float]:
+    """Where a defect needs a node: a point mass and the ends of its added bending stiffness, the
+    ends of a worn range, a kink (none on a line without defects: its mesh is the design's)."""
+    out: list[float] = []
+    for d in model.defects:
+        if d.type in ("point_mass", "height_step"):
+            out.append(d.position)
+        if d.type == "point_mass" and d.length > 0:
+            out.extend((d.position - d.length / 2, d.position + d.length / 2))
+        if d.type == "wear":
+            out.extend((d.position, d.end))
+    return out
+
+
 def line_geometry(model: CatenaryModel, element_length: float | None = None,
                   support_grading: float | None = None) -> LineGeometry:
     """Mesh the line: break points at supports and droppers, each gap cut into equal elements
@@ -57,6 +71,7 @@ def line_geometry(model: CatenaryModel, element_length: float | None = None,
             dspan.append(j)
             dh.append(-s)
     breaks.append(supports[-1])
+    breaks.extend(defect_breaks(model))
     for xs in supports:
         breaks.extend(xs + d for d in grading)
         breaks.extend(xs - d for d in grading)
@@ -67,6 +82,8 @@ def line_geometry(model: CatenaryModel, element_length: float | None = None,
         nodes.extend(a + (b - a) * np.arange(1, n + 1) / n)
     node_x = np.array(nodes)
     index = lambda xs: np.array([int(np.argmin(np.abs(node_x - x))) for x in xs], dtype=int)
+    if model.measured is not None:  # the measured heights are the target of the form-finding
+        dh = list(model.measured.height_at(np.array(dx)) - model.contact_wire_height)
     return LineGeometry(node_x=node_x, support_x=supports, support_nodes=index(supports),
                         dropper_x=np.array(dx), dropper_nodes=index(dx), dropper_span=np.array(dspan, dtype=int),
                         design_height_at_droppers=np.array(dh))

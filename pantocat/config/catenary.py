@@ -10,6 +10,8 @@ from .fields import PROVENANCE_LABELS, Provenance, Reader, load_yaml_file
 from .plausibility import check_stagger, check_system_height
 
 CATENARY_TYPES = ("simple", "trolley")
+DEFECT_TYPES = ("dropper_length", "dropper_missing", "point_mass", "wear", "steady_arm", "stagger_error",
+                "height_step")
 TENSIONING = ("balance_weight", "fixed_anchor")
 
 
@@ -79,6 +81,40 @@ class LateralLayout:
 
 
 @dataclass(frozen=True)
+class Defect:
+    """One defect of a real line (``catenary/defects.py`` applies it to the form-found design).
+    Indices are 1-based as in the files: ``span``, ``dropper`` (within its span), ``support``."""
+
+    type: str                      # one of DEFECT_TYPES
+    position: float = 0.0          # m along the line (point_mass, height_step; wear: range start)
+    end: float = 0.0               # m, wear: range end
+    span: int = 0                  # dropper_length, dropper_missing
+    dropper: int = 0
+    support: int = 0               # steady_arm, stagger_error
+    error: float = 0.0             # m: dropper length error (+ longer), arm height error (+ higher),
+    #                                stagger error (+ towards +z)
+    mass: float = 0.0              # kg, point_mass
+    bending_stiffness: float = 0.0  # N m^2, point_mass: added over ``length`` centred on the mass
+    length: float = 0.0            # m
+    remaining_section: float = 1.0  # wear: worn / nominal cross-section
+    stiffness: float | None = None  # N/m, steady_arm: its vertical stiffness (None: the line's)
+    angle: float = 0.0             # rad, height_step: the kink (+: the wire turns upwards)
+
+
+@dataclass(frozen=True)
+class MeasuredProfile:
+    """A recording car's contact-wire profile: the form-finding fits the dropper lengths to it."""
+
+    file: str
+    position: tuple[float, ...]   # m along the line
+    height: tuple[float, ...]     # m above the rail
+    stagger: tuple[float, ...]    # m, + towards +z
+
+    def height_at(self, x) -> np.ndarray:
+        return np.interp(x, self.position, self.height)
+
+
+@dataclass(frozen=True)
 class CatenaryModel:
     name: str
     file: str
@@ -98,6 +134,8 @@ class CatenaryModel:
     support_grading: float                       # m, first element next to a support (0: none)
     gravity: float = 9.81
     lateral: LateralLayout | None = None         # 3D only (catenary/lateral.py); ignored in 2D
+    defects: tuple[Defect, ...] = ()             # the real line's deviations from the design
+    measured: MeasuredProfile | None = None      # the CW as measured: the form-finding's target
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     @property
@@ -282,6 +320,13 @@ def read_catenary(data: dict, file: str) -> CatenaryModel:
     element_length, grading = _read_mesh(r)
     gravity = r.quantity("gravity", "m/s**2", default=9.81, minimum=0.0)
     lateral = read_stagger(r, stagger_raw, len(span_lengths) + 1, kind == "simple")
+    defects = read_defects(r, span_lengths, dropper_positions)
+    measured = read_measured_profile(r, sum(span_lengths))
+    if measured is not None:
+        if r.has("presag"):
+            r.error("presag", "give either 'presag' or 'measured_profile' (the measured heights are the target)")
+        zs = tuple(float(z) for z in np.interp(np.cumsum([0.0, *span_lengths]), measured.position, measured.stagger))
+        lateral = LateralLayout(zs, (lateral.messenger_wire or zs) if kind == "simple" else None, True)
     check_stagger(r, stagger_raw, lateral)
     check_system_height(r, span_lengths, encumbrance, cw, mw, dropper_positions, presag)
     r.finish()
@@ -294,7 +339,8 @@ def read_catenary(data: dict, file: str) -> CatenaryModel:
         stagger=max((abs(z) for z in lateral.contact_wire), default=0.0), lateral=lateral,
         contact_wire_height=cw_height,
         contact_wire=cw, messenger_wire=mw, droppers=dm, messenger_supports=msup, steady_arms=sarm,
-        element_length=element_length, support_grading=grading, gravity=gravity, provenance=dict(r.provenance))
+        element_length=element_length, support_grading=grading, gravity=gravity, defects=defects, measured=measured,
+        provenance=dict(r.provenance))
 
 
 def _stagger_of(r: Reader, key: str, raw, n_supports: int) -> tuple[float, ...] | None:
@@ -351,6 +397,135 @@ def read_stagger(r: Reader, raw, n_supports: int, has_messenger: bool) -> Latera
     s.finish()
     cw = cw or zero
     return LateralLayout(cw, (mw or cw) if has_messenger else None, True)
+
+
+def _on_line(d: Reader, key: str, length: float) -> float:
+    x = d.quantity(key, "m")
+    if np.isfinite(x) and not 0.0 < x < length:
+        d.error(key, f"{x:g} m lies outside the line (0, {length:g}) m")
+    return x
+
+
+def _dropper_index(d: Reader, dropper_positions) -> tuple[int, int]:
+    span = d.integer("span", minimum=1)
+    dropper = d.integer("dropper", minimum=1)
+    if 1 <= span <= len(dropper_positions):
+        n = len(dropper_positions[span - 1])
+        if dropper > n:
+            d.error("dropper", f"span {span} has {n} droppers (numbered from 1), got {dropper}")
+    elif span >= 1:
+        d.error("span", f"the line has {len(dropper_positions)} spans (numbered from 1), got {span}")
+    return span, dropper
+
+
+def _support_index(d: Reader, n_supports: int) -> int:
+    support = d.integer("support", minimum=1)
+    if support > n_supports:
+        d.error("support", f"the line has {n_supports} supports (numbered from 1), got {support}")
+    return support
+
+
+def _read_defect(d: Reader, kind: str, length: float, dropper_positions) -> Defect:
+    """One entry of ``defects``: its keys depend on its type (docs/defects.md)."""
+    if kind in ("dropper_length", "dropper_missing"):
+        if not any(dropper_positions):
+            d.error("type", "the line has no droppers")
+        span, dropper = _dropper_index(d, dropper_positions)
+        error = d.parameter("error", "m") if kind == "dropper_length" else 0.0
+        return Defect(kind, span=span, dropper=dropper, error=error)
+    if kind in ("steady_arm", "stagger_error"):
+        support = _support_index(d, len(dropper_positions) + 1)
+        error = d.parameter("error", "m", default=0.0) if kind == "steady_arm" else d.parameter("error", "m")
+        stiffness = d.parameter("stiffness", "N/m", default=None, positive=True) if kind == "steady_arm" else None
+        return Defect(kind, support=support, error=error, stiffness=stiffness)
+    if kind == "wear":
+        start, end = _on_line(d, "start", length), _on_line(d, "end", length)
+        if np.isfinite(start) and np.isfinite(end) and not end > start:
+            d.error("end", f"must lie after start ({start:g} m), got {end:g} m")
+        ratio = d.parameter("remaining_section", "1", positive=True, maximum=1.0)
+        return Defect(kind, position=start, end=end, remaining_section=ratio)
+    x = _on_line(d, "position", length)
+    if kind == "height_step":
+        return Defect(kind, position=x, angle=d.parameter("angle", "rad"))
+    mass = d.parameter("mass", "kg", positive=True)
+    ei = d.parameter("bending_stiffness", "N*m**2", default=0.0, minimum=0.0)
+    span = d.quantity("length", "m", default=0.0, minimum=0.0)
+    if ei > 0 and not span > 0:
+        d.error("length", "an added bending stiffness needs the length it acts over (> 0 m)")
+    return Defect(kind, position=x, mass=mass, bending_stiffness=ei, length=span)
+
+
+def read_defects(r: Reader, span_lengths: list[float], dropper_positions) -> tuple[Defect, ...]:
+    """The optional ``defects`` list: deviations of the real line from its design, each with provenance."""
+    if not r.has("defects") or r.data.get("defects") is None:
+        return ()
+    if not isinstance(r.data["defects"], list):
+        r.error("defects", "expected a list of defects, e.g. [{type: point_mass, position: '313.75 m', "
+                           "mass: {value: '5 kg', provenance: assumed, source: '...'}}]")
+        return ()
+    out = []
+    for d in r.sections("defects"):
+        kind = d.choice("type", DEFECT_TYPES)
+        d.string("description", default="")
+        out.append(_read_defect(d, kind, sum(span_lengths), dropper_positions))
+        d.finish()
+    return tuple(out)
+
+
+PROFILE_COLUMNS = ("position", "height", "stagger")
+
+
+def _profile_rows(r: Reader, path: Path) -> list[tuple[float, float, float]] | None:
+    """The CSV's rows (metres), or None after a problem named with its CSV line."""
+    import csv
+
+    where = f"{path.name}: CSV line"
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.reader(f))
+    header = [h.strip() for h in rows[0]] if rows else []
+    missing = [c for c in PROFILE_COLUMNS if c not in header]
+    if missing:
+        r.error("file", f"{where} 1: missing column(s) {', '.join(missing)}; expected a header "
+                        f"{','.join(PROFILE_COLUMNS)} (metres)")
+        return None
+    cols = [header.index(c) for c in PROFILE_COLUMNS]
+    out = []
+    for n, row in enumerate(rows[1:], start=2):
+        try:
+            out.append(tuple(float(row[c]) for c in cols))
+        except (ValueError, IndexError):
+            r.error("file", f"{where} {n}: expected three numbers (position, height, stagger in m), got {row}")
+            return None
+        if len(out) > 1 and not out[-1][0] > out[-2][0]:
+            r.error("file", f"{where} {n}: positions must increase, {out[-1][0]:g} m after {out[-2][0]:g} m")
+            return None
+    return out
+
+
+def read_measured_profile(r: Reader, length: float) -> MeasuredProfile | None:
+    """``measured_profile: {file: profile.csv, provenance: ..., source: ...}`` (relative to the
+    catenary file): the contact wire as a recording car measured it, position, height above the
+    rail, stagger, covering the whole line."""
+    m = r.section("measured_profile", required=False)
+    if m is None:
+        return None
+    name = m.string("file")
+    label = m.choice("provenance", PROVENANCE_LABELS)
+    r.provenance[m.key_path("file")] = Provenance(label, m.string("source", default=""))
+    m.finish()
+    path = Path(name) if Path(name).is_absolute() else Path(r.file).parent / name
+    if not path.is_file():
+        m.error("file", f"measured profile '{name}' not found (looked at {path})")
+        return None
+    rows = _profile_rows(m, path)
+    if rows is not None and len(rows) < 2:
+        m.error("file", f"{path.name}: needs at least two rows")
+    if rows is None or len(rows) < 2:
+        return None
+    pos, height, stagger = (tuple(c) for c in zip(*rows))
+    if pos[0] > 0.0 or pos[-1] < length:
+        m.error("file", f"{path.name}: covers {pos[0]:g} to {pos[-1]:g} m, the line 0 to {length:g} m")
+    return MeasuredProfile(str(path), pos, height, stagger)
 
 
 def load_catenary(path: str | Path) -> CatenaryModel:
