@@ -55,8 +55,11 @@ def main() -> int:
     a.folder.mkdir(parents=True, exist_ok=True)
     bad = 0
     for path in studies(a.only, a.flexible):
-        got = series(path)
         ref_file = a.folder / f"{path.stem}.npz"
+        if a.action == "compare" and not ref_file.exists():
+            print(f"new  {path.stem}: not in the record")
+            continue
+        got = series(path)
         if a.action == "record":
             np.savez(ref_file, **{k.replace("/", "|"): v for k, v in got.items()})
             print(f"recorded {path.stem}: {len(got)} series")
