@@ -103,7 +103,7 @@ SOLVERS: dict[str, SolverSpec] = {
     "fast": SolverSpec(
         "fast", "pantocat.solver.fast.case",
         "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",
-        SolverCost({2: 2}, 150.0, 5.0e3, 1.5e-7, influence_columns=True),
+        SolverCost({2: 2, 3: 4}, 150.0, 5.0e3, 1.5e-7, influence_columns=True), dimensions=(2, 3),
         pantograph_types=("lumped",), friction=False, head_suspensions=False, wire_models=("tensioned_beam",),
         default_wire_model="tensioned_beam", solution_file=False),
     "fast_cosim": SolverSpec(

@@ -8,25 +8,43 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...catenary.linear_line import LinearLine, linear_line
 from ...catenary.statics import StaticSolution
 from ...config.simulation import SimulationConfig
+from ...config.three_d import LateralInput
+from ...pantograph.head3d import HeadProfile
 from ..drawing import describe_linear
+from ..monolithic import StripSeries3D
 from ..result import RunResult, StripSeries
 from ..scaffold import RunScaffold, divergence_error
 from . import records, step
-from .catenary import FastCatenary, cached_fast_catenary
+from .catenary import FastCatenary, cached_fast_catenary, cached_linear_line
 from .integrator import Integrator, start
 from .model import LinearModel
+from .model3d import LineModel3D
 
 
 @dataclass(frozen=True)
 class StripOnWire:
     """A strip on the contact wire: its coordinate in the model (-1: moved from outside, as the
-    co-simulation's Exudyn pantographs are), its reference height (m), where it starts (m)."""
+    co-simulation's Exudyn pantographs are), its reference height (m), where it starts (m); in 3D
+    its head across the track and its pantograph's centre line."""
 
     dof: int
     reference: float
     x0: float
+    head: HeadProfile | None = None
+    lateral: LateralInput | None = None
+
+
+def line_model(cfg: SimulationConfig, static: StaticSolution | FastCatenary | LinearLine | None,
+               chains: bool = True) -> LinearModel:
+    """The model of a run in its dimensions: planar on the fast catenary, 3D on the linear line."""
+    if cfg.dimensions == 3:
+        line = static if isinstance(static, LinearLine) else \
+            linear_line(static) if isinstance(static, StaticSolution) else cached_linear_line(cfg)
+        return LineModel3D(cfg, line, chains)
+    return LinearModel(cfg, cached_fast_catenary(cfg) if static is None else static, chains)
 
 
 def prepared_kernel(cfg: SimulationConfig, model: LinearModel, strips: list[StripOnWire]
@@ -76,7 +94,7 @@ def step_all(integ: Integrator, k: records.Kernel, steps: int, scaffold: RunScaf
     done = 0
     while done < steps:
         n = min(chunk, steps - done)
-        part = records.Records(rec.force[done:done + n], rec.height[done:done + n], rec.uplift[done:done + n])
+        part = records.Records(*(a[done:done + n] for a in rec))
         status, ok, solves = step.run_steps(done + 1, n, k, part)
         integ.iterations += solves
         if status != step.OK:
@@ -93,21 +111,25 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | F
     """Run one simulation with the fast solver (no Exudyn solution file: with ``output:
     solution_file`` on, the node heights are recorded every write period for pictures instead)."""
     t0 = _time.perf_counter()
-    model = LinearModel(cfg, cached_fast_catenary(cfg) if static is None else static)
+    model = line_model(cfg, static)
     t1 = _time.perf_counter()
     strips, series = [], []
     for p, idx, strip_ref in model.pantographs:
-        for s in p.model.strips:
-            strips.append(StripOnWire(idx[0], strip_ref, p.start + s.x_offset))
-            series.append((p.name, s))
+        heads = model.heads(p) if cfg.dimensions == 3 else [None] * len(p.model.strips)
+        for s, head in zip(p.model.strips, heads):
+            strips.append(StripOnWire(idx[0], strip_ref, p.start + s.x_offset, head,
+                                      p.lateral if cfg.dimensions == 3 else None))
+            series.append((p.name, s, head))
     integ, k = prepared_kernel(cfg, model, strips)
     t2 = _time.perf_counter()
     load_kernel(k)
     wall = {"static": t1 - t0, "build": t2 - t1, "kernel_load": _time.perf_counter() - t2}
     q = k.state.q
-    first = (k.contacts.force.copy(), [s.reference + q[s.dof] for s in strips], q[model.uplift_dofs])
+    first = (k.contacts.force[None].copy(), np.array([[s.reference + q[s.dof] for s in strips]]),
+             q[model.uplift_dofs][None], np.column_stack([k.contacts.u, k.contacts.zone, k.contacts.lateral_force])[None])
     steps = int(round(cfg.duration / cfg.solver.time_step))
-    pictures = cfg.output.solution_file and cfg.output.files != "statistics"
+    # pictures of the node heights: planar only (a 3D frame would need the lateral field drawn too)
+    pictures = cfg.output.solution_file and cfg.output.files != "statistics" and cfg.dimensions == 2
     drawing, drawn = describe_linear(cfg, model) if pictures else (None, None)
     frames = _Frames(cfg, drawn, q) if drawing else None
     t0 = _time.perf_counter()
@@ -115,9 +137,20 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | F
     wall["dynamics"] = _time.perf_counter() - t0
     if drawing:
         drawing["frames"] = frames.record()
-    forces, heights, uplift = (np.vstack([a, b]) for a, b in zip(first, rec))
+    forces, heights, uplift, lateral = (np.concatenate([a, b]) for a, b in zip(first, rec))
     up = uplift + model.reference[model.uplift_dofs][None, :] - model.support_y_static[None, :]
-    out = [StripSeries(name, s.name, s.x_offset, forces[:, j], heights[:, j]) for j, (name, s) in enumerate(series)]
+    out = [_series(name, s, head, forces[:, j], heights[:, j], lateral[:, j]) for j, (name, s, head) in enumerate(series)]
+    info = {"coordinates": model.size, "bandwidth": integ.lu.bandwidth, "kernel": "compiled"}
+    if cfg.dimensions == 3:
+        info["dimensions"] = 3
     return scaffold.result(np.arange(steps + 1) * cfg.solver.time_step, out, up, wall, steps, integ.iterations, {},
-                           {"coordinates": model.size, "bandwidth": integ.lu.bandwidth, "kernel": "compiled"},
-                           drawing=drawing)
+                           info, drawing=drawing)
+
+
+def _series(pantograph: str, strip, head: HeadProfile | None, force: np.ndarray, height: np.ndarray,
+            lateral: np.ndarray) -> StripSeries:
+    """A strip's record; in 3D with where the wire ran on its head (u, zone, lateral force)."""
+    if head is None:
+        return StripSeries(pantograph, strip.name, strip.x_offset, force, height)
+    return StripSeries3D(pantograph, strip.name, strip.x_offset, force, height, lateral=lateral[:, 0].copy(),
+                         zone=lateral[:, 1].astype(int), lateral_force=lateral[:, 2].copy(), head=head)

@@ -14,6 +14,7 @@ from ...cache import cache_folder
 from ...catenary.builder import nodal_extras
 from ...catenary.geometry import LineGeometry
 from ...catenary.handles import WireHandles
+from ...catenary.linear_line import LinearLine, linear_line
 from ...catenary.linearised import axial_forces, element_properties, tensioned_beam_elements
 from ...catenary.static_cache import atomic_write, cached_static_equilibrium, static_key
 from ...catenary.statics import StaticSolution
@@ -115,3 +116,36 @@ def cached_fast_catenary(cfg: SimulationConfig) -> FastCatenary:
         _LIVE_FAST.pop(next(iter(_LIVE_FAST)))
     _LIVE_FAST[key] = cat
     return cat
+
+
+LINE_LAYOUT = 1  # bump when catenary.linear_line.LinearLine or linear_line changes
+_LIVE_LINE: dict[str, LinearLine] = {}
+
+
+def cached_linear_line(cfg: SimulationConfig) -> LinearLine:
+    """``linear_line`` of the 3D static state ``cached_static_equilibrium`` gives, kept beside it in
+    the cache folder as ``cached_fast_catenary`` keeps the planar matrices (same key: a changed
+    model or mesh rebuilds it; a file that does not load is rebuilt and rewritten)."""
+    el = cfg.solver.element_length
+    solve = lambda: linear_line(cached_static_equilibrium(cfg.catenary, el, n_probes=1, dimensions=3))  # noqa: E731
+    folder = cache_folder()
+    if folder is None:
+        return solve()
+    key = static_key(cfg.catenary, el, dimensions=3)[0]
+    if key in _LIVE_LINE:
+        return _LIVE_LINE[key]
+    path = folder / f"{key}.line-v{LINE_LAYOUT}.pkl"
+    try:
+        line = pickle.loads(path.read_bytes())
+        if not isinstance(line, LinearLine):
+            raise TypeError(type(line).__name__)
+    except Exception:  # missing, truncated, from another layout: build it again
+        line = solve()
+        try:
+            atomic_write(path, lambda tmp: Path(tmp).write_bytes(pickle.dumps(line, protocol=pickle.HIGHEST_PROTOCOL)))
+        except OSError:
+            pass
+    if len(_LIVE_LINE) >= 2:
+        _LIVE_LINE.pop(next(iter(_LIVE_LINE)))
+    _LIVE_LINE[key] = line
+    return line

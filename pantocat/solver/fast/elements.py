@@ -16,6 +16,8 @@ co-simulation with an Exudyn pantograph, ``solver/fast_cosim.py``).
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -25,6 +27,36 @@ from .banded import column_solve
 _penalty_contact = njit(cache=True)(laws.penalty_contact)
 _tension_only = njit(cache=True)(laws.tension_only)
 _bump_stop = njit(cache=True)(laws.bump_stop)
+ON_STRIP, ON_HORN, OFF_BOW = 0, 1, 2  # pantograph.head3d's zones
+
+
+@njit(cache=True)
+def head_surface(head, u):
+    """``pantograph.head3d.HeadProfile.surface`` compiled: (height, slope, zone) at ``u`` of the head
+    (length, crown, bow width or NaN, horn drop) (tests/solver/test_fast3d.py binds the two)."""
+    length, crown, bow, drop = head[0], head[1], head[2], head[3]
+    half = length / 2
+    a = abs(u)
+    if a <= half:
+        if crown == 0.0:
+            return 0.0, 0.0, ON_STRIP
+        r = u / half
+        return -crown * r * r, -2.0 * crown * r / half, ON_STRIP
+    if math.isnan(bow) or a > bow / 2:
+        return -crown, 0.0, OFF_BOW
+    slope = drop / (bow / 2 - half)
+    return -crown - slope * (a - half), (-slope if u > 0 else slope), ON_HORN
+
+
+@njit(cache=True)
+def centre_line(lateral, t):
+    """``config.three_d.LateralInput.at`` and ``rate`` compiled: the pantograph's centre line (m)
+    and its lateral velocity at t, from (offset, amplitude, frequency) (bound by the same test)."""
+    offset, amplitude, frequency = lateral[0], lateral[1], lateral[2]
+    if amplitude == 0.0:
+        return offset, 0.0
+    w = 2.0 * math.pi * frequency
+    return offset + amplitude * math.sin(2.0 * math.pi * frequency * t), amplitude * w * math.cos(w * t)
 
 
 @njit(cache=True)
@@ -81,22 +113,37 @@ def place(t, strips, wire, cs, rows, inv2):
         s0, s1, s2, s3 = 1 - 3 * x2 + 2 * x3, ln * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, ln * (-x2 + x3)
         w[c, 0], w[c, 1], w[c, 2], w[c, 3], w[c, 4] = strips.w0[c], -s0, -s1, -s2, -s3
         ref_w[c] = s0 * ref[e, 0] + s1 * ref[e, 1] + s2 * ref[e, 2] + s3 * ref[e, 3]
+        if wire.zdofs.shape[1]:  # 3D: the lateral field under the strip, the centre line at t
+            zr = wire.zreference
+            cs.zdofs[c, :] = wire.zdofs[e]
+            cs.zweights[c, 0], cs.zweights[c, 1], cs.zweights[c, 2], cs.zweights[c, 3] = s0, s1, s2, s3
+            cs.zreference[c] = s0 * zr[e, 0] + s1 * zr[e, 1] + s2 * zr[e, 2] + s3 * zr[e, 3]
+            cs.centre[c, 0], cs.centre[c, 1] = centre_line(strips.lateral[c], t)
 
 
 @njit(cache=True)
 def _droppers(p, qs, vs, x, dr, slack, out):
     """Slack droppers: the taut spring that K and D hold, minus the tension-only law, taken out."""
     bq, gv = p.bq, p.gv
-    for d in range(dr.top.shape[0]):
-        i, j = dr.top[d], dr.bottom[d]
-        u = (qs[i] + bq * x[i]) - (qs[j] + bq * x[j]) - dr.u0[d]
+    top, bottom, n = dr.top, dr.bottom, dr.direction
+    for d in range(top.shape[0]):
+        u = 0.0  # planar: one field, n = 1 (0 + 1 (a - b) is a - b to the bit)
+        for f in range(top.shape[1]):
+            i, j = top[d, f], bottom[d, f]
+            u += n[d, f] * ((qs[i] + bq * x[i]) - (qs[j] + bq * x[j]))
+        u -= dr.u0[d]
         slack[d] = u <= 0.0  # where the law leaves the taut spring
         if u <= 0.0:
             k, c = dr.k[d], dr.c[d]
-            rate = ((vs[i] + gv * x[i]) - (vs[j] + gv * x[j])) if c != 0.0 else 0.0
+            rate = 0.0
+            if c != 0.0:
+                for f in range(top.shape[1]):
+                    i, j = top[d, f], bottom[d, f]
+                    rate += n[d, f] * ((vs[i] + gv * x[i]) - (vs[j] + gv * x[j]))
             fs = (k * u + c * rate) - _tension_only(k, c, u, rate)
-            out[i] += fs  # a dropper's two ends are distinct coordinates
-            out[j] -= fs
+            for f in range(top.shape[1]):
+                out[top[d, f]] += fs * n[d, f]  # a dropper's ends are distinct coordinates
+                out[bottom[d, f]] -= fs * n[d, f]
 
 
 @njit(cache=True)
@@ -122,21 +169,54 @@ def nonlinear(p, qs, vs, x, strips, cs, dr, ds, st, out):
             wq += w[c, k] * qs[j]
             wv += w[c, k] * vs[j]
         gap = ref_s[c] - ref_w[c] + wq + bq * wx
-        f, dfdg = _penalty_contact(p.k, p.e, p.c, gap, wv + gv * wx)
-        cs.force[c] = f
-        cs.kappa[c] = dfdg * bq + p.c * gv if f > 0.0 else 0.0
+        if cs.zdofs.shape[1]:
+            f = _on_head(p, c, gap, wv + gv * wx, qs, vs, x, strips, cs, out)
+        else:
+            f, dfdg = _penalty_contact(p.k, p.e, p.c, gap, wv + gv * wx)
+            cs.force[c] = f
+            cs.kappa[c] = dfdg * bq + p.c * gv if f > 0.0 else 0.0
         for k in range(5):
             out[dofs[c, k]] -= f * w[c, k]
+
+
+@njit(cache=True)
+def _on_head(p, c, gap, rate, qs, vs, x, strips, cs, out):
+    """Contact c on a head with a width (3D), as ``contact.moving_contact.MovingContact.state``:
+    the wire at u = z_w - z_c on the surface h(u), h'(u); the normal force along the surface normal,
+    its vertical part returned (and kept with its tangent), its lateral part (a horn) added on the
+    wire's lateral field. The lateral position enters at the current iterate, its tangent not."""
+    bq, gv = p.bq, p.gv
+    zw, vzw = cs.zreference[c], 0.0
+    for k in range(4):
+        j = cs.zdofs[c, k]
+        zw += cs.zweights[c, k] * (qs[j] + bq * x[j])
+        vzw += cs.zweights[c, k] * (vs[j] + gv * x[j])
+    u = zw - cs.centre[c, 0]
+    h, dh, zone = head_surface(strips.head[c], u)
+    cs.u[c], cs.zone[c] = u, zone
+    f, kappa, lateral = 0.0, 0.0, 0.0
+    if zone != OFF_BOW:
+        norm = math.sqrt(1.0 + dh * dh)
+        fn, dfdg = _penalty_contact(p.k, p.e, p.c, (gap + h) / norm, (rate + dh * (vzw - cs.centre[c, 1])) / norm)
+        f, lateral = fn / norm, -fn * dh / norm
+        kappa = (dfdg * bq + p.c * gv) / (norm * norm) if fn > 0.0 else 0.0
+    cs.force[c], cs.kappa[c], cs.lateral_force[c] = f, kappa, lateral
+    for k in range(4):
+        out[cs.zdofs[c, k]] += lateral * cs.zweights[c, k]
+    return f
 
 
 @njit(cache=True)
 def _dropper_column(d, dr, ds, rows, inv2):
     """S^-1 (e_top - e_bottom) of dropper d, solved the first time it is needed."""
     if not ds.known[d]:
-        i, j = dr.top[d], dr.bottom[d]
         ud = ds.column
-        ud[d, i], ud[d, j] = 1.0, -1.0
-        ds.window[d, 0], ds.window[d, 1] = column_solve(rows, inv2, ud[d], min(i, j), max(i, j))
+        lo, hi = ud.shape[1], 0
+        for f in range(dr.top.shape[1]):
+            i, j = dr.top[d, f], dr.bottom[d, f]
+            ud[d, i], ud[d, j] = dr.direction[d, f], -dr.direction[d, f]
+            lo, hi = min(lo, i, j), max(hi, i, j)
+        ds.window[d, 0], ds.window[d, 1] = column_solve(rows, inv2, ud[d], lo, hi)
         ds.known[d] = True
 
 
@@ -160,7 +240,10 @@ def terms(p, cs, dr, ds, rows, inv2):
     t = n_c
     for d in range(slack.shape[0]):
         if slack[d]:
-            idx[t, 0], idx[t, 1], val[t, 0], val[t, 1] = dr.top[d], dr.bottom[d], 1.0, -1.0
+            nf = dr.top.shape[1]
+            for f in range(nf):
+                idx[t, f], idx[t, nf + f] = dr.top[d, f], dr.bottom[d, f]
+                val[t, f], val[t, nf + f] = dr.direction[d, f], -dr.direction[d, f]
             kd[t] = -(dr.k[d] * p.bq + dr.c[d] * p.gv)  # the taut spring's tangent, taken out
             _dropper_column(d, dr, ds, rows, inv2)
             src[t, 0], src[t, 1] = 1, d

@@ -37,6 +37,8 @@ class OneSided:
     k: np.ndarray
     c: np.ndarray
     u0: np.ndarray        # u = q_i - q_j - u0
+    # 3D: i, j (dropper, field) and u = sum over fields of direction (q_i - q_j) - u0
+    direction: np.ndarray | None = None
 
 
 def spring_matrix(size: int, i, j, k) -> sparse.csr_matrix:
@@ -203,7 +205,7 @@ class LinearModel:
         self.pantographs = [(p, [int(self.new[i]) for i in idx], ref) for p, idx, ref in self.pantographs]
         if self.droppers is not None:
             d = self.droppers
-            self.droppers = OneSided(self.new[d.i], self.new[d.j], d.k, d.c, d.u0)
+            self.droppers = OneSided(self.new[d.i], self.new[d.j], d.k, d.c, d.u0, d.direction)
         if self.stops is not None:
             i, j, k, limit, side = self.stops
             self.stops = (self.new[i], np.where(j >= 0, self.new[np.maximum(j, 0)], -1), k, limit, side)

@@ -19,21 +19,28 @@ Params = namedtuple("Params", "h s_acc s_a c1 c2 h1g hg ca bq gv tol k e c")
 State = namedtuple("State", "q v a acc qs vs a_star qp vp")
 # per strip: its coordinate (any, where w0 = 0), start position x0 (m), speed (m/s), reference
 # height, weight w0 (1: a coordinate of the model, 0: moved from outside) and that outside
-# (height, velocity)
-Strips = namedtuple("Strips", "dof x0 speed reference w0 ext")
+# (height, velocity); in 3D its head across the track (length, crown, bow width or NaN: no horns,
+# horn drop; pantograph.head3d.HeadProfile) and its centre line (offset, sway amplitude, frequency;
+# config.three_d.LateralInput)
+Strips = namedtuple("Strips", "dof x0 speed reference w0 ext head lateral")
 # the contact wire: node x, element chords, each element's (y0, y0', y1, y1') coordinates and
-# their reference values
-Wire = namedtuple("Wire", "node_x chord dofs reference")
+# their reference values; in 3D the same of its lateral field (z0, z0', z1, z1'; planar: no columns)
+Wire = namedtuple("Wire", "node_x chord dofs reference zdofs zreference")
 # per contact: its five coordinates, their S^-1 columns, its element (-1: none yet), weights w,
 # the reference part of the gap, each column's window, force F (N), tangent kappa, the row of
 # ``columns`` holding each coordinate's column
-Contacts = namedtuple("Contacts", "dofs columns element weights wire_reference window force kappa slot")
-Droppers = namedtuple("Droppers", "top bottom k c u0")         # u = q_top - q_bottom - u0
+# in 3D also the lateral field under it: coordinates, shape functions, reference z, the centre
+# line (z, z') now; where the wire runs on the head u (m), zone, lateral force on the wire (N)
+Contacts = namedtuple("Contacts", "dofs columns element weights wire_reference window force kappa slot "
+                                  "zdofs zweights zreference centre u zone lateral_force")
+# u = sum over fields of direction (q_top - q_bottom) - u0 (per dropper and field: planar one field)
+Droppers = namedtuple("Droppers", "top bottom k c u0 direction")
 # per dropper: slack now, its column known, S^-1 (e_top - e_bottom), that column's window
 DropperState = namedtuple("DropperState", "slack known column window")
 Stops = namedtuple("Stops", "i j k limit side")                # j = -1: ground
 Work = namedtuple("Work", "f f_new xt x c")
-Records = namedtuple("Records", "force height uplift")         # per step: (steps, strips/supports)
+# per step: (steps, strips/supports); lateral (steps, strips, 3): u, zone, lateral force (3D)
+Records = namedtuple("Records", "force height uplift lateral")
 Kernel = namedtuple("Kernel", "params state band f0 strips wire contacts droppers dropper_state stops "
                               "uplift_dofs work")
 
@@ -69,13 +76,18 @@ def _contacts(integ, model, strips: list) -> tuple[Strips, Wire, Contacts]:
     n_el = len(cw.node_x) - 1
     elem = np.array([model.cw_dofs(e) for e in range(n_el)], dtype=np.int64)
     chord = np.array([cw.segment_at(0.5 * (cw.node_x[e] + cw.node_x[e + 1]))[2] for e in range(n_el)])
-    wire = Wire(np.asarray(cw.node_x, dtype=float), chord, elem, np.ascontiguousarray(model.reference[elem]))
+    lateral = getattr(model, "lateral", False)
+    zel = (np.array([model.cw_z_dofs(e) for e in range(n_el)], dtype=np.int64) if lateral
+           else np.zeros((n_el, 0), dtype=np.int64))
+    wire = Wire(np.asarray(cw.node_x, dtype=float), chord, elem, np.ascontiguousarray(model.reference[elem]),
+                zel, np.ascontiguousarray(model.reference[zel]))
     dof = np.array([s.dof for s in strips], dtype=np.int64)
     external = np.array([s.dof < 0 for s in strips], dtype=bool)
     dof[external] = 0  # any coordinate: its weight is 0
     st = Strips(dof, np.array([s.x0 for s in strips], dtype=float), float(integ.cfg.speed),
                 np.array([0.0 if s.dof < 0 else s.reference for s in strips]), np.where(external, 0.0, 1.0),
-                np.zeros((n_c, 2)))
+                np.zeros((n_c, 2)), np.array([_head(s.head) for s in strips]).reshape(n_c, 4),
+                np.array([_centre(s.lateral) for s in strips]).reshape(n_c, 3))
     dofs = np.zeros((n_c, 5), dtype=np.int64)
     dofs[:, 0] = dof
     cols = np.zeros((n_c, 5, N))
@@ -86,17 +98,34 @@ def _contacts(integ, model, strips: list) -> tuple[Strips, Wire, Contacts]:
             nz = np.flatnonzero(cols[c, 0])
             win[c, 0] = (nz[0], nz[-1] + 1) if nz.size else (0, 0)
     slot = np.tile(np.arange(5, dtype=np.int64), (n_c, 1))  # row of cols holding each coordinate's column
+    nz = zel.shape[1]
     cs = Contacts(dofs, cols, np.full(n_c, -1, dtype=np.int64), np.zeros((n_c, 5)), np.zeros(n_c), win,
-                  np.zeros(n_c), np.zeros(n_c), slot)
+                  np.zeros(n_c), np.zeros(n_c), slot, np.zeros((n_c, nz), dtype=np.int64), np.zeros((n_c, nz)),
+                  np.zeros(n_c), np.zeros((n_c, 2)), np.zeros(n_c), np.zeros(n_c, dtype=np.int64), np.zeros(n_c))
     return st, wire, cs
+
+
+def _head(head) -> tuple[float, float, float, float]:
+    """A strip's ``HeadProfile`` as the compiled ``elements.head_surface`` reads it (None: flat)."""
+    if head is None:
+        return (np.inf, 0.0, np.nan, 0.0)
+    return (head.length, head.crown, np.nan if head.bow_width is None else head.bow_width, head.horn_drop)
+
+
+def _centre(lateral) -> tuple[float, float, float]:
+    """A pantograph's ``LateralInput`` as ``elements.centre_line`` reads it (None: centred)."""
+    return (0.0, 0.0, 0.0) if lateral is None else (lateral.offset, lateral.amplitude, lateral.frequency)
 
 
 def _droppers(model) -> tuple[Droppers, DropperState]:
     d = model.droppers
     if d is None:
-        dr = Droppers(_ints([]), _ints([]), np.zeros(0), np.zeros(0), np.zeros(0))
-    else:
-        dr = Droppers(_ints(d.i), _ints(d.j), *(np.asarray(a, dtype=float) for a in (d.k, d.c, d.u0)))
+        dr = Droppers(_ints([]).reshape(0, 1), _ints([]).reshape(0, 1), np.zeros(0), np.zeros(0), np.zeros(0),
+                      np.zeros((0, 1)))
+    else:  # planar: one field, direction +1 (u = q_i - q_j - u0)
+        i, j = (np.ascontiguousarray(_ints(a).reshape(len(d.k), -1)) for a in (d.i, d.j))
+        n = np.ones(i.shape) if getattr(d, "direction", None) is None else np.asarray(d.direction, dtype=float)
+        dr = Droppers(i, j, *(np.asarray(a, dtype=float) for a in (d.k, d.c, d.u0)), np.ascontiguousarray(n))
     n_d = len(dr.top)
     return dr, DropperState(np.zeros(n_d, dtype=np.bool_), np.zeros(n_d, dtype=np.bool_), np.zeros((n_d, model.size)),
                             np.zeros((n_d, 2), dtype=np.int64))
@@ -110,7 +139,8 @@ def _stops(model) -> Stops:
 
 
 def records(steps: int, n_strips: int, n_supports: int) -> Records:
-    return Records(np.empty((steps, n_strips)), np.empty((steps, n_strips)), np.empty((steps, n_supports)))
+    return Records(np.empty((steps, n_strips)), np.empty((steps, n_strips)), np.empty((steps, n_supports)),
+                   np.zeros((steps, n_strips, 3)))
 
 
 def _bandwidth(A: sparse.spmatrix) -> int:

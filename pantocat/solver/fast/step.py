@@ -108,22 +108,27 @@ def _nonlinear_residual(f, f_new, idx, g, val, cs, dr, st):
             if idx[a, k] >= 0:
                 f[idx[a, k]] += g[a] * val[a, k]
     largest = 0.0
-    for group in (dr.top, dr.bottom, st.i, st.j):
+    for group in (dr.top.ravel(), dr.bottom.ravel(), st.i, st.j):
         for j in group:
             if j >= 0:
                 largest = max(largest, abs(f[j] - f_new[j]))
-    dofs = cs.dofs
+    dofs, zdofs = cs.dofs, cs.zdofs
     for c in range(dofs.shape[0]):
         for k in range(5):
             j = dofs[c, k]
             largest = max(largest, abs(f[j] - f_new[j]))
-    for group in (dr.top, dr.bottom, st.i, st.j):
+        for k in range(zdofs.shape[1]):  # 3D: a horn's lateral force
+            j = zdofs[c, k]
+            largest = max(largest, abs(f[j] - f_new[j]))
+    for group in (dr.top.ravel(), dr.bottom.ravel(), st.i, st.j):
         for j in group:
             if j >= 0:
                 f[j] = 0.0
     for c in range(dofs.shape[0]):
         for k in range(5):
             f[dofs[c, k]] = 0.0
+        for k in range(zdofs.shape[1]):
+            f[zdofs[c, k]] = 0.0
     return largest
 
 
@@ -236,5 +241,10 @@ def run_steps(first, count, k, rec):
             rec.height[n, j] = ref_s[j] + s.q[strip[j]]
         for j in range(up_dofs.shape[0]):
             rec.uplift[n, j] = s.q[up_dofs[j]]
+        if k.contacts.zdofs.shape[1]:
+            for j in range(strip.shape[0]):
+                rec.lateral[n, j, 0] = k.contacts.u[j]
+                rec.lateral[n, j, 1] = k.contacts.zone[j]
+                rec.lateral[n, j, 2] = k.contacts.lateral_force[j]
     return OK, count, solves
 

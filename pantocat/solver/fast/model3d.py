@@ -1,0 +1,95 @@
+"""The fast solver's model in 3D: the whole line linearised about its 3D static state
+(``catenary.linear_line``: every wire's height and lateral position as tensioned beams, the
+registration arms' and messenger clamps' lateral springs, the droppers along their inclined static
+direction with their pendulum stiffness) and the lumped pantograph chains, vertical as in the
+planar model; numbered so that S is banded (``LinearModel._renumber``).
+
+The strips have a width: each contact reads where the wire runs on its head (``records.Strips.head``,
+``elements._on_head``); the pantographs' lateral motion is prescribed (their centre line), so their
+chains stay vertical and a horn's lateral reaction goes to the car body.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy import sparse
+from scipy.sparse.linalg import splu
+
+from ...catenary.linear_line import LinearLine
+from ...config.simulation import SimulationConfig
+from ...contact.moving_contact import static_penetration
+from ...pantograph import mean_contact_force
+from ...pantograph.head3d import HeadProfile
+from .model import LinearModel, OneSided, spring_matrix
+
+
+class LineModel3D(LinearModel):
+    """Matrices and non-linear elements of one 3D simulation (module docstring); the same records
+    as the planar :class:`LinearModel`, with the contact wire's lateral field (``cw_z_dofs``) and
+    the droppers' fields and directions."""
+
+    lateral = True
+
+    def __init__(self, cfg: SimulationConfig, line: LinearLine, chains: bool = True):
+        self.cfg, self.catenary, self.chains, self.line = cfg, line, chains, line
+        self.cable = line.cable
+        self.cw = line.contact_wire
+        self.node_x = [float(v) for v in line.contact_wire.node_x]
+        self.offset, self.n_catenary = line.offset, line.size
+        self.reference = line.reference.copy()
+        m_p, links, stops, fp, qp = self._pantograph_chains()
+        n, N = self.n_catenary, self.size
+        M = self._pad([line.mass]) + sparse.diags(np.concatenate([np.zeros(n), m_p]))
+        K = self._pad([line.stiffness]) + spring_matrix(N, *links[:2], links[2])
+        D = self._pad([line.damping]) + spring_matrix(N, *links[:2], links[3])
+        self.stops = None
+        if stops:
+            st = np.array(stops, dtype=float)
+            self.stops = (st[:, 0].astype(int), st[:, 1].astype(int), st[:, 2], st[:, 3], st[:, 4])
+        d = line.droppers
+        self.droppers = None if d is None else OneSided(d.top, d.bottom, d.stiffness, d.damping, d.u0, d.direction)
+        self.uplift_dofs = line.dofs("contact_wire", line.geometry.support_nodes, self.cable.Y)
+        # the line balances itself at q_s with its droppers taut; the pantographs carry their uplift
+        q_static = np.concatenate([line.q_static, np.zeros(N - n)])
+        self.f = K @ q_static
+        self.f[n:] = fp
+        self._start_state(K, q_static, qp)
+        self.support_y_static = (self.reference + line.q_static)[self.uplift_dofs]
+        self._renumber(M, K, D)
+
+    def heads(self, pl) -> list[HeadProfile]:
+        """The surface of each strip of a placement across the track: working length, crown, horns."""
+        return [HeadProfile.of(s, pl.model.horn_profile) for s in pl.model.strips]
+
+    def _start_state(self, K, q_static: np.ndarray, qp: list) -> None:
+        """The line under each pantograph's mean force (linear static solve), each head raised so
+        that its strips' surfaces, where the wire runs on them, press in by the static penetration."""
+        cfg, n, line = self.cfg, self.n_catenary, self.line
+        preload, loads = np.zeros(n), []
+        for pl, idx, dy0 in self.pantographs:
+            f_strip = mean_contact_force(pl.model, cfg.speed) / len(pl.model.strips)
+            xs = [pl.start + s.x_offset for s in pl.model.strips]
+            for x in xs:
+                preload += line.point_force(x, (f_strip, 0.0))
+            loads.append((f_strip, xs))
+        self.q0 = q_static.copy()
+        self.q0[:n] += splu(K[:n][:, :n].tocsc()).solve(preload)
+        position = self.reference + self.q0[:n]
+        heads = []
+        for (pl, idx, dy0), (f_strip, xs) in zip(self.pantographs, loads):
+            centre = []
+            for x, prof in zip(xs, self.heads(pl)):
+                (yd, ys), (zd, zs) = (line.interpolation(x, field) for field in line.fields)
+                u = float(zs @ position[zd]) - pl.lateral.at(0.0)
+                centre.append(float(ys @ position[yd]) - prof.surface(u)[0])
+            head = float(np.mean(centre)) + static_penetration(cfg.contact, f_strip)
+            heads.append((pl, idx, head - dy0))
+        self.q0[n:] = qp
+        self.pantographs = heads
+
+    def cw_dofs(self, element: int) -> np.ndarray:
+        """Coordinates (y0, y0', y1, y1') of a contact-wire element, in the solver's numbering."""
+        return self.new[self.line.element_dofs("contact_wire", element, self.cable.vertical)]
+
+    def cw_z_dofs(self, element: int) -> np.ndarray:
+        """Coordinates (z0, z0', z1, z1') of a contact-wire element, in the solver's numbering."""
+        return self.new[self.line.element_dofs("contact_wire", element, self.cable.lateral)]
