@@ -89,3 +89,25 @@ def test_fast3d_matches_monolithic_3d_on_a_short_stretch():
     assert np.max(np.abs(f.lateral - m.lateral)) < 5e-3
     assert np.ptp(m.lateral) > 0.05  # the stagger moves the contact across the strip: the check has teeth
     assert np.array_equal(f.zone, m.zone)
+
+
+def test_banded_cholesky_is_lapack_dpbtrf():
+    """The wide-band factor (3D) against LAPACK's on a banded SPD matrix, and its refusal, at the
+    same column, of one that is not positive definite."""
+    from scipy.linalg.lapack import dpbtrf
+
+    from pantocat.solver.fast.integrator import banded_cholesky
+
+    rng = np.random.default_rng(5)
+    kd, N = 12, 300
+    ab = rng.normal(size=(kd + 1, N)) * 0.1
+    ab[kd] = 5.0 + rng.random(N)
+    for r in range(kd):  # the storage's unused top-left corner: zero, as the fast solver fills it
+        ab[r, :kd - r] = 0.0
+    expected, info = dpbtrf(ab, lower=0)
+    got = ab.copy()
+    assert info == 0 and banded_cholesky(got) == 0
+    np.testing.assert_allclose(got, expected, rtol=1e-12, atol=1e-14)
+    bad = ab.copy()
+    bad[kd, 40] = -1.0
+    assert banded_cholesky(bad.copy()) == dpbtrf(bad, lower=0)[1] == 41
