@@ -64,6 +64,7 @@ def test_every_solver_costs_its_dimensions_and_the_cable_elements_agree():
 
 
 def test_a_solver_without_a_3d_model_is_refused_by_name():
-    cfg = load_simulation(STUDIES / "en50318-300kmh-fast.yaml")
-    with pytest.raises(ConfigError, match=r"mode 'fast' has no 3D model \(dimensions: 3 runs with the monolithic"):
+    cfg = load_simulation(STUDIES / "en50318-300kmh-multibody-fast.yaml")
+    with pytest.raises(ConfigError, match=r"mode 'fast_cosim' has no 3D model \(dimensions: 3 runs with the "
+                                          r"monolithic solver or the fast solver"):
         estimate_cost(replace(cfg, dimensions=3))
