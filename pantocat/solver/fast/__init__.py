@@ -3,7 +3,8 @@ integrated by pantocat's own sparse generalized-alpha, compiled by numba, for pa
 
 Same equations as Exudyn's monolithic solver with ``wire_model: tensioned_beam`` (the wire
 matrices are the very same, catenary/linearised.py; the static state is Exudyn's ANCF statics),
-but with the vertical coordinates only and without a general solver's per-coordinate work: the
+but with the wires' transverse coordinates only (vertical planar; vertical and lateral in 3D,
+``model3d``) and without a general solver's per-coordinate work: the
 system is linear except for a few dozen one-sided springs (slack droppers, bump stops) and the
 moving contacts. So the Newton matrix S = M + gamma' D + beta' K (x = the accelerations at
 t_n+1) is factorised once; the tangent of the contacts and slack droppers enters Newton as a
@@ -14,7 +15,8 @@ One job per module:
 
 - ``catenary``: the wires' tensioned-beam matrices about the ANCF statics, cached;
 - ``model``: the assembly of one simulation (catenary, lumped chains, supports, droppers, stops),
-  its start state, the banded numbering;
+  its start state, the banded numbering; ``model3d``: the same on the 3D linear line
+  (``catenary.linear_line``), the strips with their heads across the track;
 - ``integrator``: generalized-alpha's coefficients, S's factor, the start accelerations;
 - ``records``: the compiled step's data as named records, built from the model;
 - ``banded``, ``elements``, ``step``: the compiled step (banded solves and products; slack

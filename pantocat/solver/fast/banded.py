@@ -74,8 +74,8 @@ def _solve8(rows, inv2, b):
 @njit(cache=True, fastmath=True)
 def _solve_any(rows, inv2, b):
     """band_solve for any kd: the wider bands of 3D lines (the planar ones are padded to _solve8's);
-    fastmath lets LLVM split each row's sum into independent partial sums, so that the recurrence
-    waits on one multiply-add per unknown instead of kd (1.5-2x here)."""
+    fastmath lets LLVM split each row's sum into partial sums (the recurrence then need not wait
+    on kd multiply-adds in a row; not measured apart on this contended machine)."""
     N, kd = inv2.shape[0], rows.shape[1] - 1
     for j in range(N):
         s = b[j]

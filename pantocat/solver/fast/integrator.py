@@ -31,7 +31,7 @@ class BandedCholesky:
         np.add.at(ab, (self.bandwidth + P.row[upper] - P.col[upper], P.col[upper]), P.data[upper])
         if self.bandwidth <= KD_FIXED:
             self.factor, info = dpbtrf(ab, lower=0)
-        else:  # wider bands (3D): LAPACK's dpbtrf measured ~40x slower than this loop here
+        else:  # wider bands (3D): LAPACK's dpbtrf took 2.2 s on the EN line's S, this loop 0.06 s (shared machine)
             info = banded_cholesky(ab)
             self.factor = ab
         if info != 0:
