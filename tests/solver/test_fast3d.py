@@ -64,21 +64,24 @@ def test_compiled_inclined_dropper_is_tension_only_along_its_direction():
     assert list(slack) == [False, True] and np.any(out != 0.0)  # both branches exercised
 
 
-def _short(path: str, distance: float):
+def _short(path: str, distance: float, offset: float):
     cfg = load_simulation(ROOT / "studies" / path)
-    return replace(cfg, distance=distance, output=replace(cfg.output, solution_file=False))
+    placements = [replace(p, lateral=LateralInput(offset)) for p in cfg.pantographs]
+    return replace(cfg, distance=distance, pantographs=placements, output=replace(cfg.output, solution_file=False))
 
 
 @pytest.mark.extended
-def test_fast3d_matches_monolithic_3d_on_a_short_stretch():
-    """30 m of the EN line at 300 km/h with +-0.2 m stagger: contact force statistics and the
-    lateral contact position of the 3D fast solver against the 3D ANCF monolithic run. Tolerances:
-    the issue's figures for the full line (mean 1 %, sigma 3 %, extremes 5 %, lateral 5 mm), which
-    the full run meets with margin (docs/modelling.md, 3D on the fast solver)."""
+@pytest.mark.parametrize("offset", [0.0, 0.66], ids=["centred", "on-the-horn"])
+def test_fast3d_matches_monolithic_3d_on_a_short_stretch(offset):
+    """30 m of the EN line at 300 km/h with +-0.2 m stagger: contact force statistics, the lateral
+    contact position, zone and horn force of the 3D fast solver against the 3D ANCF monolithic run,
+    the pantograph centred and 0.66 m off centre (the wire then runs on the horn 88 % of the time).
+    Tolerances: the figures asked of the full line (mean 1 %, sigma 3 %, extremes 5 %, lateral
+    5 mm), which the full centred run meets with margin (docs/modelling.md, 3D on the fast solver)."""
     from pantocat.solver.registry import simulate
 
-    fast = simulate(_short("en50318-300kmh-3d-fast.yaml", 30.0))
-    mono = simulate(_short("en50318-300kmh-3d.yaml", 30.0))
+    fast = simulate(_short("en50318-300kmh-3d-fast.yaml", 30.0, offset))
+    mono = simulate(_short("en50318-300kmh-3d.yaml", 30.0, offset))
     assert fast.info["dimensions"] == 3
     f, m = fast.strips[0], mono.strips[0]
     assert len(f.force) == len(m.force)
@@ -87,8 +90,11 @@ def test_fast3d_matches_monolithic_3d_on_a_short_stretch():
     assert f.force.max() == pytest.approx(m.force.max(), rel=0.05)
     assert f.force.min() == pytest.approx(m.force.min(), rel=0.05)
     assert np.max(np.abs(f.lateral - m.lateral)) < 5e-3
-    assert np.ptp(m.lateral) > 0.05  # the stagger moves the contact across the strip: the check has teeth
+    assert np.ptp(m.lateral) > 0.05  # the stagger moves the contact across the head: the check has teeth
     assert np.array_equal(f.zone, m.zone)
+    horn = np.max(np.abs(m.lateral_force))
+    assert np.max(np.abs(f.lateral_force)) == pytest.approx(horn, rel=0.05, abs=1e-9)
+    assert (horn > 10.0) == (offset > 0.5)  # on the horn the head pushes the wire sideways
 
 
 def test_banded_cholesky_is_lapack_dpbtrf():
