@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any, Callable, Iterable, Mapping
 
 import yaml
 
@@ -17,6 +17,10 @@ from ..units import UnitError, parse_quantity
 
 PROVENANCE_LABELS = ("published", "secondary", "assumed")
 _MISSING = object()
+# Listeners told of every key a reader asks for, with its type, unit, default and bounds: the
+# file reference and the JSON Schemas are made from what the readers ask (config/schema.py).
+# Empty while files are only read.
+LISTENERS: list[Callable[["Reader", str, str, dict], None]] = []
 
 
 @dataclass(frozen=True)
@@ -60,6 +64,16 @@ class Reader:
         self.problems = problems if problems is not None else []
         self.provenance = provenance if provenance is not None else {}
         self._known: set[str] = set()
+        self.quiet = False  # the inside of a physical parameter: described by the parameter itself
+
+    def _note(self, key: str, kind: str, default: Any = _MISSING, **spec: Any) -> None:
+        """Tell the listeners what this read asks for (``default`` left out: a required key)."""
+        if LISTENERS and not self.quiet:
+            spec["required"] = default is _MISSING
+            if default is not _MISSING:
+                spec["default"] = default
+            for listen in LISTENERS:
+                listen(self, key, kind, spec)
 
     # -- plumbing -------------------------------------------------------------------------
     def key_path(self, key: str | int) -> str:
@@ -72,6 +86,7 @@ class Reader:
 
     def has(self, key: str) -> bool:
         self._known.add(key)
+        self._note(key, "any", None)
         return key in self.data
 
     def _get(self, key: str, default: Any) -> Any:
@@ -95,6 +110,7 @@ class Reader:
 
     # -- values ---------------------------------------------------------------------------
     def section(self, key: str, required: bool = True) -> "Reader | None":
+        self._note(key, "section", *(() if required else (None,)))
         raw = self._get(key, _MISSING if required else None)
         if raw is None:
             return None
@@ -105,8 +121,9 @@ class Reader:
 
     def sections(self, key: str, required: bool = True) -> list["Reader"]:
         """A list of mappings (e.g. several pantographs)."""
-        raw = self._get(key, _MISSING if required else [])
-        if raw is None:
+        self._note(key, "sections", *(() if required else (None,)))
+        raw = self._get(key, _MISSING if required else None)
+        if raw is None:   # absent and optional (a missing required key is reported by _get)
             return []
         if not isinstance(raw, list) or not raw:
             self.error(key, "expected a non-empty list of mappings")
@@ -143,6 +160,7 @@ class Reader:
     def quantity(self, key: str, unit: str, *, default: Any = _MISSING, minimum: float | None = None,
                  maximum: float | None = None, positive: bool = False) -> float:
         """A setting with a unit (``'1 m'``), not a physical parameter: no provenance needed."""
+        self._note(key, "quantity", default, unit=unit, minimum=minimum, maximum=maximum, positive=positive)
         raw = self._get(key, default)
         if raw is default and default is not _MISSING:
             return default
@@ -157,6 +175,7 @@ class Reader:
     def parameter(self, key: str, unit: str, *, default: Any = _MISSING, minimum: float | None = None,
                   maximum: float | None = None, positive: bool = False) -> float:
         """A physical parameter: ``{value: '1.35 kg/m', provenance: secondary, source: '...'}``."""
+        self._note(key, "parameter", default, unit=unit, minimum=minimum, maximum=maximum, positive=positive)
         raw = self._get(key, default)
         if raw is default and default is not _MISSING:
             return default
@@ -167,6 +186,7 @@ class Reader:
                             f"{{value: '1.0 {unit}', provenance: assumed, source: '...'}}")
             return float("nan")
         sub = Reader(self.file, raw, self.key_path(key), self.problems, self.provenance)
+        sub.quiet = True
         label = sub.choice("provenance", PROVENANCE_LABELS)
         source = sub.string("source", default="")
         value = sub.quantity("value", unit, minimum=minimum, maximum=maximum, positive=positive)
@@ -176,6 +196,7 @@ class Reader:
 
     def quantity_list(self, key: str, unit: str, *, default: Any = _MISSING, minimum: float | None = None,
                       positive: bool = False, length: int | None = None) -> list[float]:
+        self._note(key, "quantity_list", default, unit=unit, minimum=minimum, positive=positive, length=length)
         raw = self._get(key, default)
         if raw is default and default is not _MISSING:
             return default
@@ -197,6 +218,7 @@ class Reader:
         return out
 
     def integer(self, key: str, *, default: Any = _MISSING, minimum: int | None = None) -> int:
+        self._note(key, "integer", default, minimum=minimum)
         raw = self._get(key, default)
         if raw is default and default is not _MISSING:
             return default
@@ -216,6 +238,7 @@ class Reader:
 
     def choice(self, key: str, allowed: Iterable[str], *, default: Any = _MISSING) -> str:
         allowed = tuple(allowed)
+        self._note(key, "choice", default, allowed=allowed)
         raw = self._get(key, default)
         if raw is _MISSING:
             return allowed[0]
@@ -225,6 +248,7 @@ class Reader:
         return raw
 
     def string(self, key: str, *, default: Any = _MISSING) -> str:
+        self._note(key, "string", default)
         raw = self._get(key, default)
         if raw is _MISSING:
             return ""
@@ -234,6 +258,7 @@ class Reader:
         return raw
 
     def flag(self, key: str, *, default: Any = _MISSING) -> bool:
+        self._note(key, "flag", default)
         raw = self._get(key, default)
         if raw is _MISSING:
             return False

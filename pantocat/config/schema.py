@@ -1,0 +1,237 @@
+"""The file formats as the readers read them: every key with its type, unit, default and bounds.
+
+Nothing here repeats a reader. :func:`record` listens to a reader (``fields.LISTENERS``) while it
+reads files and keeps what each ``quantity`` / ``parameter`` / ``choice`` / ... call asks for;
+:func:`tree` merges those calls into one :class:`Key` per key path; :func:`json_schema` and
+:func:`markdown` write that tree out, with the one-line meanings of :mod:`.describe`. A key no
+file of the corpus reaches is not described: ``tests/config/test_file_reference.py`` compares the
+keys named in the readers' source with the described ones.
+"""
+from __future__ import annotations
+
+import json
+import re
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from typing import Any, Callable, Iterator
+
+from . import describe
+from .fields import LISTENERS, PROVENANCE_LABELS, Reader
+from ..errors import ConfigError
+
+ITEMS, NAMES = "[]", "*"   # path segments: the items of a list, the user-named keys of a mapping
+_INDEX = re.compile(r"\[\d+\]")
+# a quantity with a unit starts with a number and has something after it (units.parse_quantity)
+_NUMBER = r"^\s*[+\-\u2212]?(\d+\.?\d*|\.\d+)([eE][+\-\u2212]?\d+)?"
+_WITH_UNIT = _NUMBER + r"\s*\S"
+
+
+@dataclass
+class Key:
+    """One key path of a file kind, merged over every read of it."""
+
+    segments: tuple[str, ...]
+    kinds: dict[str, dict] = field(default_factory=dict)   # reader call -> its arguments
+    defaults: list[Any] = field(default_factory=list)
+    children: dict[str, "Key"] = field(default_factory=dict)
+    required: bool = False
+
+    @property
+    def path(self) -> str:
+        return display(self.segments)
+
+    def walk(self) -> Iterator["Key"]:
+        for c in self.children.values():
+            yield c
+            yield from c.walk()
+
+
+def display(segments: tuple[str, ...]) -> str:
+    out = ""
+    for s in segments:
+        out += s if s == ITEMS else (f".{s}" if out else s) if s != NAMES else (".<name>" if out else "<name>")
+    return out
+
+
+def _segments(path: str) -> list[str]:
+    out: list[str] = []
+    for part in _INDEX.sub(".[]", path).split("."):
+        if part:
+            out.append(ITEMS if part == ITEMS or part.isdigit() else part)
+    return out
+
+
+@dataclass
+class Recording:
+    """What the readers asked for while reading the files of one kind."""
+
+    kind: str
+    calls: list[tuple[tuple[str, ...], int, str, dict]] = field(default_factory=list)
+    readers: dict[int, tuple[str, ...]] = field(default_factory=dict)   # reader id -> its path
+    _alive: list[Reader] = field(default_factory=list)                 # keeps ids unique
+
+    def listen(self, reader: Reader, key: str, call: str, spec: dict) -> None:
+        parent = self.normalise(_segments(reader.path))
+        if id(reader) not in self.readers:
+            self.readers[id(reader)] = parent
+            self._alive.append(reader)
+        self.calls.append((self.normalise([*parent, *_segments(key)]), id(reader), call, spec))
+
+    def normalise(self, segs: list[str] | tuple[str, ...]) -> tuple[str, ...]:
+        segs = list(segs)
+        for free in describe.FREE_NAMES.get(self.kind, ()):
+            n = len(free)
+            if tuple(segs[:n]) == free and len(segs) > n:
+                segs[n] = NAMES
+        out = tuple(segs)
+        return describe.ALIASES.get(self.kind, {}).get(out, out)
+
+
+@contextmanager
+def record(kind: str, files: Callable[[], list[str]]) -> Iterator[Recording]:
+    """Listen while the body reads; only readers of the files ``files()`` names are kept."""
+    rec = Recording(kind)
+    wanted: set[str] = set()
+
+    def listen(reader: Reader, key: str, call: str, spec: dict) -> None:
+        if not wanted:
+            wanted.update(files())
+        if reader.file in wanted or reader.file.split(" (a variant of")[0] in wanted:
+            rec.listen(reader, key, call, spec)
+
+    LISTENERS.append(listen)
+    try:
+        yield rec
+    finally:
+        LISTENERS.remove(listen)
+
+
+def read_all(kind: str, load: Callable[[str], Any], files: list[str]) -> Recording:
+    """Read every file of the corpus with ``load`` (a file that does not load is a bug of the corpus)."""
+    with record(kind, lambda: files) as rec:
+        for f in files:
+            try:
+                load(f)
+            except ConfigError as exc:
+                raise ConfigError(exc.problems) from None
+    return rec
+
+
+def tree(rec: Recording) -> Key:
+    """One :class:`Key` per path; a key is required where every mapping that holds it asks for it."""
+    root = Key(())
+    per_reader: dict[tuple[int, tuple[str, ...]], bool] = {}
+    for segs, rid, call, spec in rec.calls:
+        node = root
+        for i in range(len(segs)):
+            node = node.children.setdefault(segs[i], Key(segs[:i + 1]))
+        spec = dict(spec)
+        required = spec.pop("required")
+        if "default" in spec:
+            node.defaults.append(spec.pop("default"))
+        node.kinds.setdefault(call, spec)
+        per_reader[(rid, segs)] = per_reader.get((rid, segs), False) or (required and call != "any")
+    instances: dict[tuple[str, ...], set[int]] = {}
+    for rid, path in rec.readers.items():
+        instances.setdefault(path, set()).add(rid)
+    for node in root.walk():
+        parent = node.segments[:-1]
+        holders = instances.get(parent, set())
+        node.required = bool(holders) and all(per_reader.get((rid, node.segments), False) for rid in holders)
+    return root
+
+
+# -- JSON Schema ---------------------------------------------------------------------------------
+def _quantity(spec: dict) -> dict:
+    if spec.get("unit", "1") != "1":
+        return {"type": "string", "pattern": _WITH_UNIT}
+    num: dict[str, Any] = {"type": "number"}
+    if spec.get("positive"):
+        num["exclusiveMinimum"] = 0
+    if spec.get("minimum") is not None:
+        num["minimum"] = spec["minimum"]
+    if spec.get("maximum") is not None:
+        num["maximum"] = spec["maximum"]
+    return {"anyOf": [num, {"type": "string", "pattern": _NUMBER}]}
+
+
+_REMOVE = {"type": "object", "properties": {"name": {"type": "string"}, "remove": {"const": True}},
+           "required": ["name", "remove"], "additionalProperties": False}
+
+
+class SchemaWriter:
+    """JSON Schemas of one reader's tree (``kind``: the :mod:`.describe` tables' name for it)."""
+
+    def __init__(self, kind: str, root: Key):
+        self.kind, self.root = kind, root
+
+    def call(self, node: Key, call: str, spec: dict, loose: bool) -> dict:
+        if call == "section":
+            return self.mapping(node, loose)
+        if call == "sections":
+            items = self.mapping(node.children[ITEMS], loose) if ITEMS in node.children else {"type": "object"}
+            return {"type": "array", "minItems": 1, "items": {"anyOf": [items, _REMOVE]} if loose else items}
+        if call == "parameter":
+            return {"type": "object", "properties": {"value": _quantity(spec), "provenance": {"enum": list(PROVENANCE_LABELS)},
+                                                     "source": {"type": "string"}},
+                    "required": [] if loose else ["value", "provenance"], "additionalProperties": False}
+        if call == "quantity":
+            return _quantity(spec)
+        if call == "quantity_list":
+            out: dict[str, Any] = {"type": "array", "items": _quantity(spec)}
+            if spec.get("length") is not None:
+                out["minItems"] = out["maxItems"] = spec["length"]
+            return out
+        if call == "integer":
+            return {"type": "integer", **({"minimum": spec["minimum"]} if spec.get("minimum") is not None else {})}
+        if call == "choice":
+            return {"enum": list(spec["allowed"])}
+        return {"string": {"type": "string"}, "flag": {"type": "boolean"}}[call]
+
+    def mapping(self, node: Key, loose: bool) -> dict:
+        props = {k: self.key(c, loose) for k, c in node.children.items() if k not in (ITEMS, NAMES)}
+        out: dict[str, Any] = {"type": "object", "properties": props,
+                               "additionalProperties": self.key(node.children[NAMES], loose)
+                               if NAMES in node.children else False}
+        required = [k for k, c in node.children.items() if c.required and k not in (ITEMS, NAMES)]
+        if required and not loose:
+            out["required"] = required
+        return out
+
+    def key(self, node: Key, loose: bool) -> dict:
+        """One key (``loose``: as a variant gives it, optional and removable with null)."""
+        override = describe.SCHEMAS.get(self.kind, {}).get(node.path)
+        calls = {c: s for c, s in node.kinds.items() if c != "any"}
+        options = [self.call(node, c, s, loose) for c, s in calls.items()]
+        if override is not None:
+            options.append(dict(override))
+        elif not options and ITEMS in node.children:
+            options.append({"type": "array", "items": self.key(node.children[ITEMS], loose)})
+        out: dict[str, Any] = options[0] if len(options) == 1 else ({"anyOf": options} if options else {})
+        if out and (loose or not node.required):   # null: the reader takes the default
+            out = {"anyOf": [out, {"type": "null"}]}
+        text = describe.meaning(self.kind, node.segments)
+        return {"description": text, **out} if text else out
+
+
+def json_schema(title: str, strict: dict[str, SchemaWriter], type_key: str = "", variants: bool = False) -> dict:
+    """The schema of a file kind: one reader's (``strict`` of one entry), or one per value of
+    ``type_key`` (the first the default); ``variants``: a file may be a ``variant_of`` another."""
+    head: dict[str, Any] = {"$schema": "https://json-schema.org/draft/2020-12/schema", "title": f"pantocat {title}"}
+    writers = list(strict.items())
+    body = writers[-1][1].mapping(writers[-1][1].root, False)
+    for value, w in reversed(writers[:-1]):
+        body = {"if": {"type": "object", "properties": {type_key: {"const": writers[-1][0]}}, "required": [type_key]},
+                "then": body, "else": w.mapping(w.root, False)}
+    if not variants:
+        return {**head, **body}
+    loose = []
+    for _, w in writers:
+        s = w.mapping(w.root, True)
+        s["properties"] = {"variant_of": {"type": "string", "description": describe.VARIANT_OF}, **s["properties"]}
+        loose.append(s)
+    return {**head, "if": {"type": "object", "required": ["variant_of"]}, "then": {"anyOf": loose}, "else": body}
+
+
+def dumps(schema: dict) -> str:
+    return json.dumps(schema, indent=1, ensure_ascii=False) + "\n"

@@ -1,0 +1,106 @@
+"""Every kind of pantocat file, its reader, and the files its description is recorded from.
+
+A kind's keys are what its reader asks for while reading the shipped files of that kind and the
+examples in ``pantocat/schemas/examples`` (a minimal and a full file per kind, and a ``*-form-*``
+file for each alternative way of writing a section). ``pantocat schema`` and
+``docs/scripts/file_reference.py`` write the JSON Schemas and ``docs/file-reference.md`` from here.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Callable, Mapping
+
+from ..config import schema as sch
+from ..config.catenary import load_catenary
+from ..config.fields import load_yaml_file
+from ..config.pantograph import load_pantograph, pantograph_mapping
+from ..config.registry import KINDS
+from ..config.simulation import load_simulation
+from .optimise import load_optimisation
+from .sweep import load_sweep
+from .validation import load_validation
+
+SCHEMAS = Path(__file__).resolve().parent.parent / "schemas"
+EXAMPLES = SCHEMAS / "examples"
+
+
+@dataclass(frozen=True)
+class Format:
+    """One reader: ``kind`` (the describe tables' name), ``file_kind`` (its schema's name)."""
+
+    kind: str
+    file_kind: str
+    title: str
+    load: Callable[[str], Any]
+    shipped: Callable[[], list[Path]]
+
+
+def _pantographs(type_: str) -> Callable[[], list[Path]]:
+    def files() -> list[Path]:
+        return [p for p in sorted(KINDS["pantograph"].glob("*.yaml"))
+                if pantograph_mapping(p).get("type", "lumped") == type_]
+    return files
+
+
+def _studies(kind: str) -> Callable[[], list[Path]]:
+    return lambda: [p for p in sorted(KINDS["study"].glob("*.yaml")) if kind_of(load_yaml_file(p)) == kind]
+
+
+FORMATS: tuple[Format, ...] = (
+    Format("catenary", "catenary", "catenary model", load_catenary, lambda: sorted(KINDS["catenary"].glob("*.yaml"))),
+    Format("lumped", "pantograph", "pantograph model, type: lumped", load_pantograph, _pantographs("lumped")),
+    Format("multibody", "pantograph", "pantograph model, type: multibody", load_pantograph, _pantographs("multibody")),
+    Format("simulation", "simulation", "simulation file", load_simulation, _studies("simulation")),
+    Format("sweep", "sweep", "sweep study", load_sweep, _studies("sweep")),
+    Format("optimisation", "optimisation", "optimisation study", load_optimisation, _studies("optimisation")),
+    Format("validation", "validation", "validation study", load_validation, _studies("validation")),
+)
+BY_KIND = {f.kind: f for f in FORMATS}
+FILE_KINDS = tuple(dict.fromkeys(f.file_kind for f in FORMATS))
+
+
+def kind_of(data: Mapping) -> str:
+    """The file kind of a mapping, from the keys only that kind has."""
+    if "variant_of" in data or data.get("type") in ("lumped", "multibody") or "masses" in data or "bodies" in data:
+        return "pantograph"
+    if "spans" in data or "contact_wire" in data:
+        return "catenary"
+    if "variables" in data:
+        return "optimisation"
+    if "cases" in data and "simulation" not in data:
+        return "validation"
+    if "simulation" in data:
+        return "sweep"
+    return "simulation"
+
+
+def examples(kind: str) -> list[Path]:
+    return sorted(EXAMPLES.glob(f"{kind}-*.yaml"))
+
+
+def corpus(kind: str) -> list[str]:
+    fmt = BY_KIND[kind]
+    return [str(p) for p in [*fmt.shipped(), *examples(kind)]]
+
+
+@lru_cache(maxsize=None)
+def key_tree(kind: str) -> sch.Key:
+    """Every key of a kind as its reader asks for it over the corpus."""
+    files = corpus(kind)
+    return sch.tree(sch.read_all(kind, BY_KIND[kind].load, files))
+
+
+def json_schema(file_kind: str) -> dict:
+    """The JSON Schema of a file kind (``pantograph``: lumped or multibody by ``type``, or a variant)."""
+    fmts = [f for f in FORMATS if f.file_kind == file_kind]
+    if not fmts:
+        raise KeyError(file_kind)
+    writers = {f.kind: sch.SchemaWriter(f.kind, key_tree(f.kind)) for f in fmts}
+    title = fmts[0].title.split(",")[0]
+    return sch.json_schema(title, writers, type_key="type", variants=file_kind == "pantograph")
+
+
+def schema_file(file_kind: str) -> Path:
+    return SCHEMAS / f"{file_kind}.schema.json"
