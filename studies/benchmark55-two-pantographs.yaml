@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # Two identical 3-mass pantographs raised 200 m apart at 300 km/h on the 55 m benchmark line.
 name: 55 m line, two pantographs 200 m apart, 300 km/h
 catenary: ../models/catenaries/benchmark-55m.yaml

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # EN 50318:2002 reference case at 250 km/h: one of the two validation cases.
 name: EN 50318 reference, 250 km/h
 catenary: ../models/catenaries/en50318-2002.yaml

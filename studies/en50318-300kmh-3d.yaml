@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # EN 50318:2002 reference case at 300 km/h in 3D: the same files as en50318-300kmh.yaml, with the
 # catenary's stagger (+-0.2 m zig-zag), the strip's working length and horns of the pantograph file.
 name: EN 50318 reference, 300 km/h, 3D

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # The EN 50318 reference case at 300 km/h with the fast solver: tensioned-beam wires linearised
 # about the ANCF static state, lumped pantograph, pantocat's own sparse generalized-alpha
 # (docs/performance.md). Differs from en50318-300kmh.yaml only in solver.mode.

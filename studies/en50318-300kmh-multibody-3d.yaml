@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # The generic high-speed multibody pantograph on the EN 50318 reference line at 300 km/h in 3D: the
 # same files as en50318-300kmh-multibody.yaml, with the catenary's stagger (+-0.2 m zig-zag), the
 # strips' working length and the horns of the pantograph file, the linkage of 3D rigid bodies

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # The generic high-speed multibody pantograph with bushings between its strips and spring boxes
 # (issue 12) on the EN 50318 reference line at 300 km/h; the same study as
 # en50318-300kmh-multibody.yaml but for the pantograph file. Not a validation: the effect of the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # The generic high-speed multibody pantograph on the EN 50318 reference line at 300 km/h.
 # Differs from en50318-300kmh-multibody.yaml only in its solver keys: the pantograph in Exudyn,
 # the catenary the fast linearised one (solver/fast_cosim.py), coupled each 1 ms step.

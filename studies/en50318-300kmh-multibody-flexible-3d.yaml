@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # The generic high-speed multibody pantograph with flexible rods (Craig-Bampton tie rod and levelling
 # rod, models/pantographs/generic-highspeed-multibody-flexible-rods.yaml) on the EN 50318 reference
 # line at 300 km/h in 3D; otherwise en50318-300kmh-multibody-3d.yaml (the rigid linkage), beside

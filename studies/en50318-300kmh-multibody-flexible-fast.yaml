@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # The generic high-speed multibody pantograph with flexible rods (Craig-Bampton tie rod and levelling
 # rod, models/pantographs/generic-highspeed-multibody-flexible-rods.yaml) on the fast catenary:
 # en50318-300kmh-multibody-fast.yaml with the flexible file. The co-simulation builds the pantograph

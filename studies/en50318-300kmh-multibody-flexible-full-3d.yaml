@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # The generic high-speed multibody pantograph with every linkage body flexible (Craig-Bampton lower
 # and upper arm and bow as tube frames, both rods as tubes:
 # models/pantographs/generic-highspeed-multibody-flexible-full.yaml) on the EN 50318 reference line

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # The generic high-speed multibody pantograph on the EN 50318 reference line at 300 km/h.
 # Not a validation (this is not the EN reference pantograph): its statistics are compared with
 # the lumped models' in docs/multibody-pantograph.md.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # EN 50318:2002 reference case at 300 km/h: the default simulation of `pantocat run`.
 name: EN 50318 reference, 300 km/h
 catenary: ../models/catenaries/en50318-2002.yaml

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # The head-suspension studies' base run: the two-strip 3-mass pantograph (mechanical head
 # suspension) on the 55 m benchmark line at 300 km/h, mean force 169 N (static + aerodynamic).
 # head-suspension-cases.yaml and head-suspension-optimise*.yaml change it by parameter path.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/sweep.schema.json
 # Mechanical against passive pneumatic head suspensions (issue #13), cases 1-6, 300 km/h on the
 # 55 m benchmark line, two-strip 3-mass pantograph, mean force 169 N.
 # `pantocat sweep head-suspension-cases` (table and figures in docs/head-suspension.md).

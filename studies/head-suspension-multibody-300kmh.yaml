@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # The multibody pantograph (spring-box heads) on the 55 m benchmark line at 300 km/h: the base of
 # the multibody head-suspension comparison (head-suspension-multibody-cases.yaml), mean 157 N
 # (EN 50367 AC target at 300 km/h): held by trimming the static uplift (mean_force, studies/trim.py).

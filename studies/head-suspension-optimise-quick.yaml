@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/optimisation.schema.json
 # The quick twin of head-suspension-optimise.yaml: same problem, a budget of 12 runs (one
 # population) that takes under 10 minutes on two workers here.
 name: Pneumatic head suspension optimisation, 300 km/h (quick)

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/optimisation.schema.json
 # Optimisation of the pneumatic head suspension (issue #13): spring stiffness, working zone
 # L_pneum, orifice and bow mass within realistic bounds, starting from case 3 (springs x0.1)
 # on the 55 m line at 300 km/h. Objective: sigma of the contact force; constraints: mean force

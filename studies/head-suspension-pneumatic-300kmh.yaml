@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # Case 3 of the head-suspension study as a simulation of its own: the two-strip 3-mass pantograph
 # with pneumatic head suspensions, springs 0.1 x nominal, no clearance, on the 55 m benchmark
 # line at 300 km/h (mean force 169 N). The base of the head-suspension optimisations.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/validation.schema.json
 # EN 50318:2002 validation: the reference case at two speeds against the acceptance ranges.
 # Ranges: EN 50318:2002 Annex A as quoted by two independent secondary sources (a 2016 IEEE
 # Trans. Power Delivery paper, Table III, and an open-source validator); the standard's text is

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/catenary.schema.json
 # 55 m-span simple catenary often quoted for the 2015 international benchmark (10 spans).
 # No acceptance ranges are available to us for this set: it serves multi-pantograph runs,
 # performance work and studies, not pass/fail validation.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/catenary.schema.json
 # EN 50318:2002 reference catenary, candidate model (2D, simple catenary, 10 spans of 60 m).
 # The standard's text is not available to us; values come from public secondary sources that
 # agree with each other (see ../../shared/reference/en50318.md in the project workspace).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/catenary.schema.json
 # Single-wire trolley line of a tramway: contact wire only, hung at each pole (no messenger).
 # Representative values, not a specific line.
 name: Tramway trolley wire, 30 m spans

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # The 55 m benchmark 3-mass pantograph with its head (bow) carried by two contact strips, each on
 # its own mechanical head suspension (spring box) to the frame: the bow mass is shared equally by
 # the strips, each spring box has half the benchmark's head stiffness, so the two strips moving

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # Best design of `pantocat optimise head-suspension-optimise-quick` (12 runs, seed 1; docs/head-suspension.md):
 # benchmark-3mass-two-strips-pneumatic-soft.yaml with the four design variables replaced. Written by the
 # optimiser (comments of the source file are not carried over).

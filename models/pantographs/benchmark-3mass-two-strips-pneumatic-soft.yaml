@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # benchmark-3mass-two-strips-pneumatic.yaml with springs 0.1 x nominal (case 3 of the head-suspension study).
 # The two-strip benchmark 3-mass pantograph (benchmark-3mass-two-strips-mechanical.yaml) with a
 # passive pneumatic head suspension under each strip: a double-acting cylinder whose chambers

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # The two-strip benchmark 3-mass pantograph (benchmark-3mass-two-strips-mechanical.yaml) with a
 # passive pneumatic head suspension under each strip: a double-acting cylinder whose chambers
 # are fed by one supply through an excess-flow valve, two unpreloaded springs outside the

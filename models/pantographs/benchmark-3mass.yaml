@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # Three-mass pantograph quoted with the 55 m benchmark catenary set.
 # The source lists m = 6.0 / 9.0 / 7.5 kg (head / frame / base) and k = 160 / 15 500 / 7 000 N/m
 # without saying which spring joins which masses. We read the stiffnesses from the roof up

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # Two-mass pantograph of the EN 50318:2002 reference case (candidate values).
 name: EN 50318 reference pantograph, 2 masses
 type: lumped

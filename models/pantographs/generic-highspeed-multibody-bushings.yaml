@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # Generic high-speed single-arm pantograph, multibody, with bushings between the strips and their
 # spring boxes (issue 12). The same linkage, head and values as generic-highspeed-multibody.yaml
 # (its header explains the geometry); each strip rides on a carrier (spring-box plunger and strip

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # Generic high-speed single-arm pantograph, multibody, with every linkage body (lower arm, upper arm, both rods, bow) flexible (issue 12).
 # The partially flexible file (generic-highspeed-multibody-flexible-partial.yaml: its header explains
 # the tubes, the planar-frame approximation and the masses) with the lower arm flexible too: lower

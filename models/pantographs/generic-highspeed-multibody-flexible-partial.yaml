@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # Generic high-speed single-arm pantograph, multibody, with the upper arm, both rods and the bow flexible (issue 12).
 # The same linkage as generic-highspeed-multibody.yaml (its header explains the geometry). Flexible
 # bodies are Craig-Bampton bodies meshed from tubes: the rods as `shape: tube`, the arms and the bow

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # Generic high-speed single-arm pantograph, multibody, with the two rods flexible (issue 12).
 # The same linkage as generic-highspeed-multibody.yaml (its header explains the geometry); the
 # lower (tie) rod and the upper (levelling) rod are Craig-Bampton bodies meshed from their tube

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # generic-highspeed-multibody.yaml with a passive pneumatic head suspension under each strip (springs
 # 0.1 x the spring box, no clearance), for the head-suspension study (docs/head-suspension.md).
 # A variant of that file (docs/multibody-pantograph.md, "Variants"): the spring box's travels are

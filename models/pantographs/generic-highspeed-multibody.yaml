@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/pantograph.schema.json
 # Generic single-arm high-speed pantograph, multibody (issue 5).
 # Not a real product: every value is representative and labelled `assumed`. The linkage
 # geometry was chosen by two small optimisations of the drawing (tie-rod end points so that the

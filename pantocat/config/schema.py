@@ -128,7 +128,9 @@ def tree(rec: Recording) -> Key:
         spec = dict(spec)
         required = spec.pop("required")
         if "default" in spec:
-            node.defaults.append(spec.pop("default"))
+            default = spec.pop("default")
+            if call != "any":
+                node.defaults.append(default)
         node.kinds.setdefault(call, spec)
         per_reader[(rid, segs)] = per_reader.get((rid, segs), False) or (required and call != "any")
     instances: dict[tuple[str, ...], set[int]] = {}
@@ -207,6 +209,8 @@ class SchemaWriter:
             options.append(dict(override))
         elif not options and ITEMS in node.children:
             options.append({"type": "array", "items": self.key(node.children[ITEMS], loose)})
+        elif not options and node.children:   # read whole, then key by key
+            options.append(self.mapping(node, loose))
         out: dict[str, Any] = options[0] if len(options) == 1 else ({"anyOf": options} if options else {})
         if out and (loose or not node.required):   # null: the reader takes the default
             out = {"anyOf": [out, {"type": "null"}]}
@@ -235,3 +239,86 @@ def json_schema(title: str, strict: dict[str, SchemaWriter], type_key: str = "",
 
 def dumps(schema: dict) -> str:
     return json.dumps(schema, indent=1, ensure_ascii=False) + "\n"
+
+
+# -- the file reference --------------------------------------------------------------------------
+def _unit(spec: dict) -> str:
+    return "" if spec.get("unit", "1") == "1" else f" [`{spec['unit']}`]"
+
+
+_TYPES = {"section": "mapping", "sections": "list of mappings", "integer": "whole number", "choice": "one of",
+          "string": "text", "flag": "true / false"}
+
+
+def _type_text(node: Key, override: dict | None) -> str:
+    out = []
+    for call, spec in node.kinds.items():
+        if call == "parameter":
+            out.append("parameter" + (_unit(spec) or " (number)"))
+        elif call == "quantity":
+            out.append(("quantity" + _unit(spec)) if _unit(spec) else "number")
+        elif call == "quantity_list":
+            n = f"{spec['length']} × " if spec.get("length") else "list of "
+            out.append(n + (_unit(spec).strip() or "numbers"))
+        elif call in _TYPES:
+            out.append(_TYPES[call])
+    if not out:
+        t = (override or {}).get("type")
+        out.append({"array": "list", "object": "mapping", "integer": "whole number"}.get(t, "see meaning")
+                   if t or override else "mapping" if node.children and ITEMS not in node.children else
+                   "list" if node.children else "see meaning")
+    return " or ".join(dict.fromkeys(out))
+
+
+def _bounds_text(node: Key) -> str:
+    out: list[str] = []
+    for call, spec in node.kinds.items():
+        u = _unit(spec).replace(" [", " ").replace("]", "").replace("`", "") if spec.get("unit", "1") != "1" else ""
+        if call == "choice":
+            out.append(" \\| ".join(f"`{a}`" for a in spec["allowed"]))
+        if spec.get("positive"):
+            out.append(f"> 0{u}")
+        if spec.get("minimum") is not None:
+            out.append(f">= {spec['minimum']:g}{u}")
+        if spec.get("maximum") is not None:
+            out.append(f"<= {spec['maximum']:g}{u}")
+    return ", ".join(dict.fromkeys(out))
+
+
+def _value_text(v: Any, unit: str) -> str:
+    if v is None or v == []:
+        return "none"
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return "none" if v != v else f"{v:g}" + ("" if unit in ("", "1") else f" {unit}")
+    return f"`{v}`" if v != "" else "empty"
+
+
+def default_text(kind: str, node: Key) -> str:
+    """'required', the default (SI units, as the reader holds it), or 'varies' (a bug of the tables)."""
+    if node.required:
+        return "**required**"
+    given = describe.default_text(kind, node.path)
+    if given is not None:
+        return given
+    unit = next((s.get("unit", "") for c, s in node.kinds.items() if "unit" in s), "")
+    texts = {_value_text(v, unit) for v in node.defaults}
+    if not texts:   # required where it is read: one of alternative forms (its meaning says which)
+        return "in its form" if set(node.kinds) - {"any"} else "none"
+    return texts.pop() if len(texts) == 1 else "varies"
+
+
+def rows(kind: str, root: Key) -> list[Key]:
+    """The keys a reference lists: every key but a list's items without a type of their own."""
+    return [n for n in root.walk() if n.kinds or n.segments[-1] not in (ITEMS,)]
+
+
+def markdown(kind: str, root: Key) -> str:
+    """The reference table of one reader's keys."""
+    lines = ["| key | type [unit] | default | allowed | meaning |", "|---|---|---|---|---|"]
+    for n in rows(kind, root):
+        override = describe.SCHEMAS.get(kind, {}).get(n.path)
+        lines.append(f"| `{n.path}` | {_type_text(n, override)} | {default_text(kind, n)} | {_bounds_text(n)} | "
+                     f"{describe.meaning(kind, n.segments) or '**undocumented**'} |")
+    return "\n".join(lines) + "\n"

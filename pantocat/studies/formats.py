@@ -104,3 +104,72 @@ def json_schema(file_kind: str) -> dict:
 
 def schema_file(file_kind: str) -> Path:
     return SCHEMAS / f"{file_kind}.schema.json"
+
+
+FULL_SHIPPED = {"multibody": ("pantograph", "generic-highspeed-multibody.yaml")}
+_WHERE = {"catenary": "models/catenaries/*.yaml", "pantograph": "models/pantographs/*.yaml",
+          "simulation": "studies/*.yaml", "sweep": "studies/*.yaml", "optimisation": "studies/*.yaml",
+          "validation": "studies/*.yaml"}
+_INTRO = """# File reference
+
+Every key of every pantocat file, generated from the readers themselves by
+`python docs/scripts/file_reference.py` (`pantocat schema --markdown` prints it): the type, unit, default and
+bounds of each key are what the reader asks for, so this page cannot drift from what `pantocat check` and
+`pantocat run` accept (`tests/config/test_file_reference.py` fails when it is stale). Do not edit it by hand:
+change a meaning in `pantocat/config/describe.py`.
+
+- **quantity**: a number with its unit, `'300 km/h'`, `'20 kN'`, `'1.35 kg/m'` (converted to SI once); a
+  bare number only where the unit is 1. The unit column gives the SI unit; any unit of the same dimension is
+  taken.
+- **parameter**: a physical value with its provenance, `{value: '1.35 kg/m', provenance: secondary, source:
+  '...'}`; `provenance` is `published`, `secondary` or `assumed`.
+- **default**: in SI units; *required*: the reader refuses the file without it; *in its form*: needed when
+  that form of its section is used (the meaning names the alternatives); *none*: absent means not used.
+- **3D only**: read always, used by a `dimensions: 3` run only (a planar run notes that it ignored it).
+- A pantograph file may be a `variant_of:` another (`docs/multibody-pantograph.md`, "Variants").
+
+Editors with a YAML language server validate and complete a file from its JSON Schema (`pantocat schema
+KIND > KIND.schema.json`, or the ones shipped in `pantocat/schemas/`), named on the file's first line:
+
+```yaml
+# yaml-language-server: $schema=../../pantocat/schemas/catenary.schema.json
+```
+
+`pantocat check FILE...` reads any of these files and reports every problem at once; `pantocat new catenary
+--from en50318-2002 --out my-line.yaml` starts a file of your own (`docs/own-line.md`).
+"""
+
+
+def _example_block(title: str, path: Path) -> list[str]:
+    text = path.read_text(encoding="utf-8").rstrip("\n")
+    return [f"#### {title}: `{path.name}`", "", "```yaml", text, "```", ""]
+
+
+def reference_markdown() -> str:
+    """``docs/file-reference.md``: one section per reader, its table and its examples."""
+    out = [_INTRO]
+    for fmt in FORMATS:
+        out += [f"## {fmt.title[0].upper()}{fmt.title[1:]} (`{_WHERE[fmt.file_kind]}`)", "",
+                f"JSON Schema: `pantocat schema {fmt.file_kind}`.", "", sch.markdown(fmt.kind, key_tree(fmt.kind))]
+        files = examples(fmt.kind)
+        by_role = {"minimal": [p for p in files if p.stem.endswith("-minimal")],
+                   "full": [p for p in files if p.stem.endswith("-full")],
+                   "another form": [p for p in files if "-form-" in p.stem]}
+        if fmt.kind in FULL_SHIPPED:
+            kind, name = FULL_SHIPPED[fmt.kind]
+            by_role["full"].append(KINDS[kind] / name)
+        out += ["### Examples", ""]
+        for role, paths in by_role.items():
+            for p in paths:
+                out += _example_block(role[0].upper() + role[1:], p)
+    return "\n".join(out).rstrip("\n") + "\n"
+
+
+def write_all(docs: Path) -> list[Path]:
+    """Write the shipped JSON Schemas and ``docs/file-reference.md``; returns the files written."""
+    written = []
+    for fk in FILE_KINDS:
+        schema_file(fk).write_text(sch.dumps(json_schema(fk)), encoding="utf-8")
+        written.append(schema_file(fk))
+    (docs / "file-reference.md").write_text(reference_markdown(), encoding="utf-8")
+    return [*written, docs / "file-reference.md"]
