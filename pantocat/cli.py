@@ -1,5 +1,5 @@
 """Command line: ``pantocat static|run|validate|sweep|optimise|head-curve|bench|frf|static-force|modes|view|render|
-export``. User errors exit with code 2."""
+export|check|schema|new``. User errors exit with code 2."""
 from __future__ import annotations
 
 import argparse
@@ -616,10 +616,47 @@ def _picture_commands(sub) -> None:
     ex.set_defaults(func=cmd_export)
 
 
+def cmd_check(args: argparse.Namespace) -> int:
+    from .studies.check import check_command
+
+    return check_command(args.files)
+
+
+def cmd_schema(args: argparse.Namespace) -> int:
+    from .studies.formats import schema_command
+
+    return schema_command(args.kind, args.markdown)
+
+
+def cmd_new(args: argparse.Namespace) -> int:
+    from .studies.template import new_command
+
+    return new_command(args.kind, args.origin, args.out)
+
+
+def _file_commands(sub) -> None:
+    """check, schema, new: the files themselves."""
+    c = sub.add_parser("check", help="read model, simulation or study files and report every problem at once "
+                                     "(nothing is built or run)")
+    c.add_argument("files", nargs="+", metavar="FILE", help="any pantocat YAML file")
+    c.set_defaults(func=cmd_check)
+    sc = sub.add_parser("schema", help="the JSON Schema of a file kind (for editors), or the file reference")
+    sc.add_argument("kind", nargs="?", choices=("catenary", "pantograph", "simulation", "sweep", "optimisation",
+                                                "validation"), help="file kind")
+    sc.add_argument("--markdown", action="store_true", help="print docs/file-reference.md instead")
+    sc.set_defaults(func=cmd_schema)
+    n = sub.add_parser("new", help="a commented file of your own from a shipped catenary or pantograph")
+    n.add_argument("kind", choices=("catenary", "pantograph"))
+    n.add_argument("--from", dest="origin", required=True, metavar="SHIPPED",
+                   help="a shipped model's name (en50318-2002) or a file")
+    n.add_argument("--out", required=True, metavar="FILE", help="the new file (not overwritten)")
+    n.set_defaults(func=cmd_new)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pantocat", description="Pantograph-catenary interaction on Exudyn.")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
-    for add in (_simulation_commands, _study_commands, _tool_commands, _picture_commands):
+    for add in (_simulation_commands, _study_commands, _tool_commands, _picture_commands, _file_commands):
         add(sub)
     return p
 

@@ -39,7 +39,7 @@ SCHEMAS: dict[str, dict[str, dict[str, Any]]] = {
               "cases[].parameters": {"type": "object", "minProperties": 1},
               "batch": {"type": "integer", "minimum": 1, "maximum": 64}},
     "optimisation": {"variables[].bounds": {"type": "array", "minItems": 2, "maxItems": 2},
-                     "objective": {"anyOf": [{"enum": ["std_N", "max_N", "stat_max_N", "mean_N", "en50367"]},
+                     "objective": {"anyOf": [{"enum": ["std_N", "max_N", "stat_max_N", "en50367"]},
                                              {"type": "object", "required": ["weighted"]}]}},
 }
 
@@ -316,7 +316,7 @@ MEANINGS: dict[str, dict[str, str]] = {
         "variables": "the design variables",
         "variables[].path": "the parameter's path",
         "variables[].bounds": "[low, high] with units",
-        "objective": "what is minimised: std_N, max_N, stat_max_N, mean_N, en50367, or {weighted: {std_N: 1, ...}}",
+        "objective": "what is minimised: std_N, max_N, stat_max_N, en50367, or {weighted: {std_N: 1, mean_N: ...}}",
         "constraints": "conditions a design must meet (violations are penalised)",
         "constraints.mean_force": "hold the mean contact force",
         "mean_force.target": "the mean force to hold",

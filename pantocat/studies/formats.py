@@ -18,6 +18,8 @@ from ..config.fields import load_yaml_file
 from ..config.pantograph import load_pantograph, pantograph_mapping
 from ..config.registry import KINDS
 from ..config.simulation import load_simulation
+from ..errors import ConfigError, Problem
+from .check import kind_of
 from .optimise import load_optimisation
 from .sweep import load_sweep
 from .validation import load_validation
@@ -59,21 +61,6 @@ FORMATS: tuple[Format, ...] = (
 )
 BY_KIND = {f.kind: f for f in FORMATS}
 FILE_KINDS = tuple(dict.fromkeys(f.file_kind for f in FORMATS))
-
-
-def kind_of(data: Mapping) -> str:
-    """The file kind of a mapping, from the keys only that kind has."""
-    if "variant_of" in data or data.get("type") in ("lumped", "multibody") or "masses" in data or "bodies" in data:
-        return "pantograph"
-    if "spans" in data or "contact_wire" in data:
-        return "catenary"
-    if "variables" in data:
-        return "optimisation"
-    if "cases" in data and "simulation" not in data:
-        return "validation"
-    if "simulation" in data:
-        return "sweep"
-    return "simulation"
 
 
 def examples(kind: str) -> list[Path]:
@@ -173,3 +160,14 @@ def write_all(docs: Path) -> list[Path]:
         written.append(schema_file(fk))
     (docs / "file-reference.md").write_text(reference_markdown(), encoding="utf-8")
     return [*written, docs / "file-reference.md"]
+
+
+def schema_command(file_kind: str | None, markdown: bool) -> int:
+    """``pantocat schema``: a JSON Schema, or the file reference."""
+    if markdown:
+        print(reference_markdown(), end="")
+        return 0
+    if file_kind is None:
+        raise ConfigError([Problem("command line", "KIND", f"give a file kind: {', '.join(FILE_KINDS)} (or --markdown)")])
+    print(sch.dumps(json_schema(file_kind)), end="")
+    return 0

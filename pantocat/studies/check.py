@@ -1,0 +1,168 @@
+"""``pantocat check FILE...``: read any pantocat file as a run would, report every problem at once,
+and say in a few lines what the file describes; nothing is built or simulated.
+
+A file's kind follows from its keys (:func:`formats.kind_of`); it is read by that kind's reader
+(a pantograph variant merged with its bases first), a simulation also through the run's cost
+estimate, so that a file ``check`` passes is one ``pantocat run`` starts.
+"""
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Mapping
+
+from ..config.fields import load_yaml_file
+from ..errors import ConfigError, Problem
+
+
+@dataclass
+class Checked:
+    """One file's verdict: its kind, its problems (empty: fine) and the summary lines."""
+
+    file: str
+    kind: str = ""
+    problems: list[Problem] = field(default_factory=list)
+    summary: list[str] = field(default_factory=list)
+
+
+def _provenance(prov: dict) -> str:
+    counts = Counter(p.label for p in prov.values())
+    return ", ".join(f"{counts[k]} {k}" for k in ("published", "secondary", "assumed") if counts[k]) or "none"
+
+
+def catenary_summary(cat) -> list[str]:
+    spans = Counter(cat.span_lengths)
+    span_text = " + ".join(f"{n} x {length:g} m" for length, n in spans.items())
+    lines = [f"{cat.name}: {cat.type} line, {len(cat.span_lengths)} spans ({span_text}), {cat.length:g} m",
+             f"contact wire {cat.contact_wire.tension / 1e3:g} kN, {cat.contact_wire.mass_per_length:g} kg/m, "
+             f"wave speed {cat.contact_wire.wave_speed * 3.6:.0f} km/h"]
+    if cat.messenger_wire is not None:
+        drop = [len(p) for p in cat.dropper_positions]
+        lines.append(f"messenger {cat.messenger_wire.tension / 1e3:g} kN, {cat.messenger_wire.mass_per_length:g} kg/m; "
+                     f"encumbrance {cat.encumbrance:g} m; {min(drop)}-{max(drop)} droppers per span")
+    lines.append(f"stagger up to {cat.stagger * 1e3:.0f} mm (3D); elements {cat.element_length:g} m; "
+                 f"provenance: {_provenance(cat.provenance)}")
+    return lines
+
+
+def pantograph_summary(model, chain: tuple[str, ...] = ()) -> list[str]:
+    lines = [f"{model.name}: {model.type}, strips {', '.join(s.name for s in model.strips)}, "
+             f"static uplift {model.static_uplift:g} N"]
+    if len(chain) > 1:
+        lines.append("variant of " + " -> ".join(Path(c).name for c in chain[1:]))
+    if model.type == "lumped":
+        lines.append("masses " + ", ".join(f"{m.name} {m.mass:g} kg" for m in model.masses)
+                     + f" (total {sum(m.mass for m in model.masses):g} kg)")
+        head = model.head_suspension
+        if head is not None:
+            lines.append(f"head suspension: {type(head).__name__}")
+    else:
+        flexible = [b.name for b in model.bodies if b.flexible is not None]
+        lines.append(f"{len(model.bodies)} bodies ({sum(b.mass for b in model.bodies):.1f} kg), {len(model.joints)} "
+                     f"joints" + (f"; flexible: {', '.join(flexible)} (3D)" if flexible else ""))
+    lines.append(f"provenance: {_provenance(model.provenance)}")
+    return lines
+
+
+def simulation_summary(cfg) -> list[str]:
+    from ..solver.cost import estimate_cost
+
+    lo, hi = cfg.section()
+    lines = [f"{cfg.name}: {cfg.speed * 3.6:.0f} km/h, {cfg.travel():g} m ({cfg.duration:.2f} s), "
+             f"{cfg.dimensions}D, solver {cfg.solver.mode} ({cfg.solver.wire_model}, {cfg.solver.time_step * 1e3:g} ms), "
+             f"analysis {lo:g}-{hi:g} m"]
+    lines += ["catenary " + catenary_summary(cfg.catenary)[0]]
+    for p in cfg.pantographs:
+        lines.append(f"pantograph '{p.name}' at {p.start:g} m: {Path(p.model.file).name} ({p.model.type}, "
+                     f"{p.model.static_uplift:g} N)")
+    lines.append(f"estimated cost: {estimate_cost(cfg).text()}")
+    return lines
+
+
+def _study_summary(study) -> list[str]:
+    if hasattr(study, "variables"):   # an optimisation
+        lines = [f"{study.name}: from {Path(study.base.file).name}, budget {study.budget} runs, population "
+                 f"{study.population}, objective {study.objective}"]
+        return lines + [f"variable {v.path}: {v.low:g} to {v.high:g} {v.unit}" for v in study.variables]
+    if hasattr(study, "cases_"):      # a sweep
+        names = [c.name for c in study.cases_]
+        return [f"{study.name}: {len(names)} cases from {Path(study.cases[0].file).name}",
+                "cases " + ", ".join(names[:8]) + (", ..." if len(names) > 8 else "")]
+    return [f"{study.name}: {len(study.cases)} cases"] + [
+        f"{Path(c.simulation.file).name}: {', '.join(c.ranges)}" for c in study.cases]
+
+
+def _read(kind: str, path: str) -> list[str]:
+    """Read ``path`` as ``kind`` (raises ConfigError) and return its summary."""
+    if kind == "catenary":
+        from ..config.catenary import load_catenary
+        return catenary_summary(load_catenary(path))
+    if kind == "pantograph":
+        from ..config.pantograph import load_pantograph
+        from ..config.registry import KINDS
+        from ..config.variants import load_resolved
+        return pantograph_summary(load_pantograph(path), load_resolved(path, KINDS["pantograph"]).chain)
+    if kind == "simulation":
+        from ..config.simulation import load_simulation
+        from ..solver.cost import check_cost
+        cfg = load_simulation(path)
+        check_cost(cfg)   # pantocat run refuses these before anything is written
+        return simulation_summary(cfg)
+    return _study_summary(_STUDY_LOADERS[kind]()(path))
+
+
+def _loader(module: str, name: str) -> Callable[[], Callable[[str], Any]]:
+    def load() -> Callable[[str], Any]:
+        import importlib
+        return getattr(importlib.import_module(f"pantocat.studies.{module}"), name)
+    return load
+
+
+_STUDY_LOADERS = {"sweep": _loader("sweep", "load_sweep"), "optimisation": _loader("optimise", "load_optimisation"),
+                  "validation": _loader("validation", "load_validation")}
+
+
+def kind_of(data: Mapping) -> str:
+    """The file kind of a mapping, from the keys only that kind has."""
+    if "variant_of" in data or data.get("type") in ("lumped", "multibody") or "masses" in data or "bodies" in data:
+        return "pantograph"
+    if "spans" in data or "contact_wire" in data:
+        return "catenary"
+    if "variables" in data:
+        return "optimisation"
+    if "cases" in data and "simulation" not in data:
+        return "validation"
+    if "simulation" in data:
+        return "sweep"
+    return "simulation"
+
+
+def check_file(path: str | Path) -> Checked:
+    """Read one file; every problem it has is in ``problems``."""
+    out = Checked(str(path))
+    try:
+        out.kind = kind_of(load_yaml_file(path))
+        out.summary = _read(out.kind, str(path))
+    except ConfigError as exc:
+        out.problems = list(exc.problems)
+    return out
+
+
+def report(checked: Checked) -> str:
+    """What ``pantocat check`` prints for one file."""
+    if not checked.problems:
+        return "\n".join([f"{checked.file}: ok ({checked.kind})"] + [f"  {line}" for line in checked.summary])
+    n = len(checked.problems)
+    lines = [f"{checked.file}: {n} problem{'s' if n > 1 else ''}" + (f" ({checked.kind})" if checked.kind else "")]
+    for p in checked.problems:
+        where = p.path or "(file)"
+        lines.append(f"  - {where}: {p.message}" if p.file == checked.file else f"  - {p}")
+    return "\n".join(lines)
+
+
+def check_command(files: list[str]) -> int:
+    """``pantocat check``: every file's report; 0 when all are fine, else 2."""
+    results = [check_file(f) for f in files]
+    print("\n".join(report(c) for c in results))
+    return 2 if any(c.problems for c in results) else 0
