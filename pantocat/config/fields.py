@@ -112,7 +112,7 @@ class Reader:
     def section(self, key: str, required: bool = True) -> "Reader | None":
         self._note(key, "section", *(() if required else (None,)))
         raw = self._get(key, _MISSING if required else None)
-        if raw is None:
+        if raw is None or raw is _MISSING:   # missing and required: reported by _get
             return None
         if not isinstance(raw, Mapping):
             self.error(key, f"expected a mapping, got {type(raw).__name__}")
@@ -123,7 +123,7 @@ class Reader:
         """A list of mappings (e.g. several pantographs)."""
         self._note(key, "sections", *(() if required else (None,)))
         raw = self._get(key, _MISSING if required else None)
-        if raw is None:   # absent and optional (a missing required key is reported by _get)
+        if raw is None or raw is _MISSING:   # absent: optional, or reported by _get
             return []
         if not isinstance(raw, list) or not raw:
             self.error(key, "expected a non-empty list of mappings")

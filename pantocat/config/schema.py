@@ -157,7 +157,7 @@ def _quantity(spec: dict) -> dict:
     return {"anyOf": [num, {"type": "string", "pattern": _NUMBER}]}
 
 
-_REMOVE = {"type": "object", "properties": {"name": {"type": "string"}, "remove": {"const": True}},
+REMOVE = {"type": "object", "properties": {"name": {"type": "string"}, "remove": {"const": True}},
            "required": ["name", "remove"], "additionalProperties": False}
 
 
@@ -172,7 +172,7 @@ class SchemaWriter:
             return self.mapping(node, loose)
         if call == "sections":
             items = self.mapping(node.children[ITEMS], loose) if ITEMS in node.children else {"type": "object"}
-            return {"type": "array", "minItems": 1, "items": {"anyOf": [items, _REMOVE]} if loose else items}
+            return {"type": "array", "minItems": 1, "items": {"anyOf": [items, REMOVE]} if loose else items}
         if call == "parameter":
             return {"type": "object", "properties": {"value": _quantity(spec), "provenance": {"enum": list(PROVENANCE_LABELS)},
                                                      "source": {"type": "string"}},
