@@ -16,6 +16,8 @@ from ..errors import ConfigError, Problem
 from ..units import UnitError, parse_quantity
 
 PROVENANCE_LABELS = ("published", "secondary", "assumed")
+# libyaml's parser where PyYAML has it (the same safe constructors and resolver, ~10x faster)
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _MISSING = object()
 # Listeners told of every key a reader asks for, with its type, unit, default and bounds: the
 # file reference and the JSON Schemas are made from what the readers ask (config/schema.py).
@@ -39,7 +41,7 @@ def load_yaml_file(path: str | Path) -> Mapping[str, Any]:
     if p.is_dir():
         raise ConfigError([Problem(str(path), "", "is a directory, expected a YAML file")])
     try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
+        data = yaml.load(p.read_text(encoding="utf-8"), Loader=_LOADER)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else ""

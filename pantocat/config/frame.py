@@ -31,10 +31,13 @@ across the track is modelled as one tube in the plane (a planar-frame approximat
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+import hashlib
+import json
+from dataclasses import astuple, dataclass
 
 import numpy as np
 
+from ..cache import cache_folder
 from .fields import Reader
 
 INTERFACE_RADIUS_FACTOR = 1.25   # default node-set radius over the largest outer radius at the point
@@ -101,14 +104,36 @@ def frame_solid(members: tuple[FrameMember, ...]):
     return outer - inner
 
 
+def _unit_properties(members: tuple[FrameMember, ...]) -> tuple[float, list[float], float]:
+    """Volume (m^3), centre (m) and inertia normal to the plane per unit density of the frame's
+    solid, kept in the cache folder by the members' geometry: OCC's boolean union takes ~0.5 s a
+    frame, which every read of the model file (``pantocat check``) would pay again."""
+    folder = cache_folder()
+    key = hashlib.sha256(repr([astuple(m) for m in members]).encode()).hexdigest()[:24]
+    path = folder / "frame-solids-v1" / f"{key}.json" if folder else None
+    try:
+        volume, centre, izz = json.loads(path.read_text())
+        return float(volume), [float(c) for c in centre], float(izz)
+    except (OSError, ValueError, TypeError, AttributeError):
+        pass
+    solid = frame_solid(members)
+    # OCC's inertia matrix is about the centre of mass, per unit density
+    out = (float(solid.mass), [float(v) for v in solid.center], float(solid.inertia[2, 2]))
+    if path is not None:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(f".{key}.tmp")
+            tmp.write_text(json.dumps(out))
+            tmp.replace(path)
+        except OSError:
+            pass   # a cache only
+    return out
+
+
 def mass_properties(members: tuple[FrameMember, ...], density: float) -> tuple[float, np.ndarray, float]:
     """kg, local centre of mass (3,) m, inertia about the centre of mass normal to the plane (kg m^2)."""
-    solid = frame_solid(members)
-    volume = float(solid.mass)
-    centre = np.array([float(v) for v in solid.center])
-    # OCC's inertia matrix is about the centre of mass, per unit density
-    izz = float(solid.inertia[2, 2])
-    return density * volume, centre, density * izz
+    volume, centre, izz = _unit_properties(members)
+    return density * volume, np.array(centre), density * izz
 
 
 @dataclass(frozen=True)

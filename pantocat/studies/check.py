@@ -99,10 +99,14 @@ def _read(kind: str, path: str) -> list[str]:
         from ..config.catenary import load_catenary
         return catenary_summary(load_catenary(path))
     if kind == "pantograph":
-        from ..config.pantograph import load_pantograph
+        from ..config.pantograph import read_pantograph
         from ..config.registry import KINDS
         from ..config.variants import load_resolved
-        return pantograph_summary(load_pantograph(path), load_resolved(path, KINDS["pantograph"]).chain)
+        resolved = load_resolved(path, KINDS["pantograph"])   # as load_pantograph, the chain kept
+        try:
+            return pantograph_summary(read_pantograph(resolved.data, path), resolved.chain)
+        except ConfigError as exc:
+            raise resolved.explain(exc) from None
     if kind == "simulation":
         from ..config.simulation import load_simulation
         from ..solver.cost import check_cost

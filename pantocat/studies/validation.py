@@ -8,8 +8,9 @@ from typing import Callable
 from ..config.fields import Reader, load_yaml_file
 from ..config.registry import resolve
 from ..config.simulation import SimulationConfig, load_simulation, with_mode
-from ..post.summary import QUANTITIES
 
+# the quantities a range may be given for (post/summary.QUANTITIES), with their units; not imported
+# from post: reading a validation file (pantocat check) then needs no solver or pantograph module
 UNITS = {"mean_N": "N", "std_N": "N", "stat_max_N": "N", "stat_min_N": "N", "max_N": "N", "min_N": "N",
          "contact_loss_pct": "%", "uplift_max_mm": "mm"}
 
@@ -40,7 +41,7 @@ def load_validation(path: str | Path) -> ValidationStudy:
         rr = c.section("ranges")
         ranges = {}
         if rr is not None:
-            for q in QUANTITIES:
+            for q in UNITS:
                 if rr.has(q):
                     vals = rr.data[q]
                     if not (isinstance(vals, list) and len(vals) == 2 and all(isinstance(v, (int, float)) for v in vals)

@@ -151,3 +151,10 @@ def test_the_key_tree_sees_either_or_keys_as_optional():
     assert not keys["spans.count"].required and not keys["spans.lengths"].required
     assert keys["contact_wire.tension"].required
     assert re.search(r"in its form", sch.default_text("catenary", keys["droppers.stiffness"]))
+
+
+def test_a_validation_range_may_be_given_for_every_summary_quantity():
+    from pantocat.post.summary import QUANTITIES
+    from pantocat.studies.validation import UNITS
+
+    assert tuple(UNITS) == QUANTITIES
