@@ -10,10 +10,15 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Mapping
+from typing import TYPE_CHECKING, Any, Callable, Mapping
 
 from ..config.fields import load_yaml_file
 from ..errors import ConfigError, Problem
+
+if TYPE_CHECKING:
+    from ..config.catenary import CatenaryModel
+    from ..config.pantograph_base import PantographModel
+    from ..config.simulation import SimulationConfig
 
 
 @dataclass
@@ -31,7 +36,7 @@ def _provenance(prov: dict) -> str:
     return ", ".join(f"{counts[k]} {k}" for k in ("published", "secondary", "assumed") if counts[k]) or "none"
 
 
-def catenary_summary(cat) -> list[str]:
+def catenary_summary(cat: CatenaryModel) -> list[str]:
     spans = Counter(cat.span_lengths)
     span_text = " + ".join(f"{n} x {length:g} m" for length, n in spans.items())
     lines = [f"{cat.name}: {cat.type} line, {len(cat.span_lengths)} spans ({span_text}), {cat.length:g} m",
@@ -46,7 +51,7 @@ def catenary_summary(cat) -> list[str]:
     return lines
 
 
-def pantograph_summary(model, chain: tuple[str, ...] = ()) -> list[str]:
+def pantograph_summary(model: PantographModel, chain: tuple[str, ...] = ()) -> list[str]:
     lines = [f"{model.name}: {model.type}, strips {', '.join(s.name for s in model.strips)}, "
              f"static uplift {model.static_uplift:g} N"]
     if len(chain) > 1:
@@ -65,7 +70,7 @@ def pantograph_summary(model, chain: tuple[str, ...] = ()) -> list[str]:
     return lines
 
 
-def simulation_summary(cfg) -> list[str]:
+def simulation_summary(cfg: SimulationConfig) -> list[str]:
     from ..solver.cost import estimate_cost
 
     lo, hi = cfg.section()

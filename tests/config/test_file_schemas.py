@@ -12,7 +12,6 @@ import jsonschema
 import pytest
 import yaml
 
-from pantocat.errors import ConfigError
 from pantocat.studies import formats
 from pantocat.studies.check import check_file, kind_of
 from tests.conftest import ROOT
