@@ -173,5 +173,11 @@ def report(checked: Checked) -> str:
 def check_command(files: list[str]) -> int:
     """``pantocat check``: every file's report; 0 when all are fine, else 2."""
     results = [check_file(f) for f in files]
-    print("\n".join(report(c) for c in results))
-    return 2 if any(c.problems for c in results) else 0
+    code = 2 if any(c.problems for c in results) else 0
+    try:
+        print("\n".join(report(c) for c in results), flush=True)
+    except BrokenPipeError:   # `pantocat check ... | head`: the reader left; the verdict stands
+        import os
+        import sys
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    return code
