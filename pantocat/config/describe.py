@@ -60,7 +60,7 @@ for _kind in ("catenary", "lumped", "multibody", "simulation", "sweep", "optimis
 
 COMMON: dict[str, str] = {
     "name": "a name for tables, figures and reports",
-    "description": "free text about the file (not read)",
+    "description": "free text about the file",
     "mass_per_length": "mass per unit length",
     "tension": "tension held by the tensioning device",
     "axial_stiffness": "axial stiffness EA",
