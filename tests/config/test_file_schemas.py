@@ -25,6 +25,19 @@ EXPRESSIBLE = re.compile(r"unknown key|missing required key|allowed values|expec
 _SCHEMA_LINE = re.compile(r"^# yaml-language-server: \$schema=(\S+)$")
 
 
+def _judged(path: Path) -> bool:
+    """A broken file the schema judges: YAML that parses to a mapping and no variant (a variant's
+    problems name the merged model's keys, bodies[lower_rod], not the file's)."""
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError:
+        return False
+    return isinstance(data, dict) and "variant_of" not in data
+
+
+JUDGED = [p for p in BAD if _judged(p)]
+
+
 def validator(file_kind: str) -> jsonschema.Draft202012Validator:
     schema = json.loads(formats.schema_file(file_kind).read_text())
     return jsonschema.Draft202012Validator(schema)
@@ -123,13 +136,10 @@ def expressible(kind: str, path: str, message: str) -> bool:
     return bool(set(node.kinds) - {"any"}) and bool(EXPRESSIBLE.search(message))
 
 
-def _reader_problems(path: Path) -> tuple[set[str], set[str]] | None:
-    """The reader's problems in the file itself, all and those a schema can state (None: the file
-    is not one the schema judges)."""
+def _reader_problems(path: Path) -> tuple[set[str], set[str]]:
+    """The reader's problems in the file itself: all, and those a schema can state."""
     result = check_file(path)
-    data = yaml.safe_load(path.read_text()) if result.kind else None
-    if not isinstance(data, dict) or "variant_of" in data:
-        return None   # not YAML, or a variant: the reader names the merged model's keys
+    data = yaml.safe_load(path.read_text())
     kind = data.get("type", "lumped") if result.kind == "pantograph" else result.kind
     mine = [p for p in result.problems if p.file == str(path) and p.path]
     return {p.path for p in mine}, {p.path for p in mine if expressible(kind, p.path, p.message)}
@@ -139,14 +149,11 @@ def _near(a: str, b: str) -> bool:
     return a == b or a.startswith(b + ".") or a.startswith(b + "[") or b.startswith(a + ".") or b.startswith(a + "[")
 
 
-@pytest.mark.parametrize("path", BAD, ids=lambda p: p.name)
+@pytest.mark.parametrize("path", JUDGED, ids=lambda p: p.name)
 def test_on_a_broken_file_the_schema_and_the_reader_agree(path):
-    got = _reader_problems(path)
-    if got is None:
-        pytest.skip("not a mapping the schema judges (invalid YAML or a variant)")
-    reader, expressible = got
+    reader, stated = _reader_problems(path)
     schema = schema_problems(check_file(path).kind, yaml.safe_load(path.read_text()))
-    missed = {p for p in expressible if not any(_near(p, s) for s in schema)}
+    missed = {p for p in stated if not any(_near(p, s) for s in schema)}
     assert not missed, f"the reader finds {missed}, the schema does not (schema: {schema})"
     extra = {s for s in schema if not any(_near(s, p) for p in reader)}
     assert not extra, f"the schema finds {extra}, the reader does not (reader: {reader})"
@@ -154,6 +161,6 @@ def test_on_a_broken_file_the_schema_and_the_reader_agree(path):
 
 def test_the_broken_files_of_check_are_broken():
     own = [p for p in BAD if p.parent.name == "bad-check"]
-    assert len(own) >= 7
+    assert len(own) >= 7 and len([p for p in own if p in JUDGED]) >= 5
     for path in own:
         assert check_file(path).problems, path.name
