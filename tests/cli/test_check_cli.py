@@ -101,8 +101,9 @@ def test_check_names_every_problem_of_a_file_at_once():
     assert "simple, trolley" in allowed
 
 
-def _cli(*argv, cwd=ROOT) -> subprocess.CompletedProcess:
-    env = {"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin", "PANTOCAT_CACHE": str(cwd / ".cache")}
+def _cli(*argv, cache, cwd=ROOT) -> subprocess.CompletedProcess:
+    """``pantocat ARGV`` in its own process, its cache folder ``cache``."""
+    env = {"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin", "PANTOCAT_CACHE": str(cache)}
     return subprocess.run([sys.executable, "-m", "pantocat", *argv], cwd=cwd, env=env, capture_output=True,
                           text=True, timeout=300)
 
@@ -110,7 +111,7 @@ def _cli(*argv, cwd=ROOT) -> subprocess.CompletedProcess:
 def test_check_exits_2_with_every_file_named_and_no_traceback(tmp_path):
     bad = ROOT / "tests" / "data" / "bad-check"
     done = _cli("check", str(ROOT / "studies" / "en50318-300kmh.yaml"), str(bad / "simulation-many-problems.yaml"),
-                str(bad / "not-yaml.yaml"), cwd=tmp_path)
+                str(bad / "not-yaml.yaml"), cache=tmp_path / ".cache", cwd=tmp_path)
     assert done.returncode == 2, done.stderr
     assert "Traceback" not in done.stdout + done.stderr
     assert "en50318-300kmh.yaml: ok (simulation)" in done.stdout
@@ -121,7 +122,7 @@ def test_check_exits_2_with_every_file_named_and_no_traceback(tmp_path):
 
 def test_check_summarises_a_line_a_pantograph_and_a_run(tmp_path):
     done = _cli("check", "models/catenaries/en50318-2002.yaml", "models/pantographs/generic-highspeed-multibody-bushings.yaml",
-                "studies/en50318-300kmh.yaml")
+                "studies/en50318-300kmh.yaml", cache=tmp_path)
     assert done.returncode == 0, done.stdout + done.stderr
     out = done.stdout
     assert "simple line, 10 spans (10 x 60 m), 600 m" in out
@@ -135,11 +136,11 @@ def test_check_reads_every_shipped_file_in_under_two_seconds_each(tmp_path):
     """Measured as the user runs it: one process per file, its import included, after a first check
     has filled the cache folder (pint's registry and the quantities read before; the first check on
     a fresh machine also imports pint and builds its registry)."""
-    assert _cli("check", *map(str, SHIPPED), cwd=tmp_path).returncode == 0
+    assert _cli("check", *map(str, SHIPPED), cache=tmp_path, cwd=tmp_path).returncode == 0
     times = {}
     for path in SHIPPED:
         t0 = time.perf_counter()
-        done = _cli("check", str(path), cwd=tmp_path)
+        done = _cli("check", str(path), cache=tmp_path, cwd=tmp_path)
         times[path.name] = time.perf_counter() - t0
         assert done.returncode == 0, done.stdout + done.stderr
     slow = {k: round(v, 2) for k, v in times.items() if v > 2.0}
@@ -148,7 +149,7 @@ def test_check_reads_every_shipped_file_in_under_two_seconds_each(tmp_path):
 
 def test_new_writes_a_template_check_sends_back_until_every_value_has_its_provenance(tmp_path):
     mine = tmp_path / "my-line.yaml"
-    done = _cli("new", "catenary", "--from", "en50318-2002", "--out", str(mine), cwd=tmp_path)
+    done = _cli("new", "catenary", "--from", "en50318-2002", "--out", str(mine), cache=tmp_path, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     text = mine.read_text()
     assert text.startswith("# yaml-language-server: $schema=")
@@ -159,7 +160,7 @@ def test_new_writes_a_template_check_sends_back_until_every_value_has_its_proven
     assert all(p.path.endswith("provenance") for p in checked.problems)
     mine.write_text(text.replace("provenance: TODO", "provenance: assumed"))
     assert not check_file(mine).problems
-    again = _cli("new", "catenary", "--from", "en50318-2002", "--out", str(mine), cwd=tmp_path)
+    again = _cli("new", "catenary", "--from", "en50318-2002", "--out", str(mine), cache=tmp_path, cwd=tmp_path)
     assert again.returncode == 2 and "exists" in again.stderr
 
 
@@ -171,9 +172,9 @@ def test_new_writes_a_variant_pantograph_whole():
     assert "bushing:" in text and "actuation:" in text   # the variant's change and its base's keys
 
 
-def test_schema_prints_a_schema_and_the_reference():
-    done = _cli("schema", "catenary")
+def test_schema_prints_a_schema_and_the_reference(tmp_path):
+    done = _cli("schema", "catenary", cache=tmp_path)
     assert done.returncode == 0
     assert (ROOT / "pantocat" / "schemas" / "catenary.schema.json").read_text() == done.stdout
-    md = _cli("schema", "--markdown")
+    md = _cli("schema", "--markdown", cache=tmp_path)
     assert md.stdout == (ROOT / "docs" / "file-reference.md").read_text()
