@@ -109,7 +109,12 @@ def _unit_properties(members: tuple[FrameMember, ...]) -> tuple[float, list[floa
     solid, kept in the cache folder by the members' geometry: OCC's boolean union takes ~0.5 s a
     frame, which every read of the model file (``pantocat check``) would pay again."""
     folder = cache_folder()
-    key = hashlib.sha256(repr([astuple(m) for m in members]).encode()).hexdigest()[:24]
+    try:   # the geometry kernel's version is part of the key (read without importing it)
+        from importlib.metadata import version
+        kernel = version("netgen-mesher")
+    except Exception:   # noqa: BLE001 - any failure: no version, the key still holds the geometry
+        kernel = ""
+    key = hashlib.sha256(repr([kernel, *(astuple(m) for m in members)]).encode()).hexdigest()[:24]
     path = folder / "frame-solids-v1" / f"{key}.json" if folder else None
     try:
         volume, centre, izz = json.loads(path.read_text())
