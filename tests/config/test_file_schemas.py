@@ -164,3 +164,10 @@ def test_the_broken_files_of_check_are_broken():
     assert len(own) >= 7 and len([p for p in own if p in JUDGED]) >= 5
     for path in own:
         assert check_file(path).problems, path.name
+
+
+@pytest.mark.parametrize("file_kind", formats.FILE_KINDS)
+def test_each_shipped_schema_is_a_valid_json_schema(file_kind):
+    schema = json.loads(formats.schema_file(file_kind).read_text())
+    jsonschema.Draft202012Validator.check_schema(schema)
+    assert schema["$schema"].endswith("2020-12/schema")
