@@ -15,6 +15,8 @@ THREE_D = "3D only"
 VARIANT_OF = ("the base file this one varies (relative to this file, or a shipped pantograph's name): its keys "
               "are laid over the base's; 'key: null' removes a key, {name: x, remove: true} a named list item")
 
+# the choice keys that decide which other keys a mapping has (a head suspension's type, a body's kind)
+DISCRIMINATORS = ("type", "shape", "kind")
 # mappings whose keys the user names (segments of the path, '*' in the tree)
 FREE_NAMES: dict[str, tuple[tuple[str, ...], ...]] = {"multibody": (("points",),)}
 # a reader's internal key read as the value of its parent
@@ -46,7 +48,7 @@ SCHEMAS: dict[str, dict[str, dict[str, Any]]] = {
 # defaults that depend on other keys or on the file (the readers compute them)
 DEFAULTS: dict[str, dict[str, str]] = {
     "catenary": {"mesh.support_grading": "element_length / 8", "contact_wire_height": "5.3 m (assumed)",
-                 "encumbrance": "0 m for a trolley line"},
+                 "encumbrance": "0 m for a trolley line", "stagger": "none (no stagger)"},
     "multibody": {"bodies[].flexible.length": "the distance of the axis points",
                   "bodies[].flexible.interface_radius": "1.25 x the largest outer radius of the members there",
                   "bodies[].flexible.members[].outer_diameter": "the frame's outer_diameter"},

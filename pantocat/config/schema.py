@@ -35,6 +35,9 @@ class Key:
     defaults: list[Any] = field(default_factory=list)
     children: dict[str, "Key"] = field(default_factory=dict)
     required: bool = False
+    # a mapping whose keys depend on its 'type' (shape, kind): {"key": "type", "default": ...,
+    # "by": {value: (keys allowed, keys required)}}
+    cases: dict = field(default_factory=dict)
 
     @property
     def path(self) -> str:
@@ -68,6 +71,7 @@ class Recording:
     kind: str
     calls: list[tuple[tuple[str, ...], int, str, dict]] = field(default_factory=list)
     readers: dict[int, tuple[str, ...]] = field(default_factory=dict)   # reader id -> its path
+    chosen: dict[int, tuple[str, Any]] = field(default_factory=dict)   # reader id -> (its type key, value)
     _alive: list[Reader] = field(default_factory=list)                 # keeps ids unique
 
     def listen(self, reader: Reader, key: str, call: str, spec: dict) -> None:
@@ -76,6 +80,10 @@ class Recording:
             self.readers[id(reader)] = parent
             self._alive.append(reader)
         self.calls.append((self.normalise([*parent, *_segments(key)]), id(reader), call, spec))
+        if call == "choice" and key in describe.DISCRIMINATORS:
+            value = reader.data.get(key, spec.get("default"))
+            if value in spec["allowed"]:
+                self.chosen[id(reader)] = (key, value)
 
     def normalise(self, segs: list[str] | tuple[str, ...]) -> tuple[str, ...]:
         segs = list(segs)
@@ -118,7 +126,8 @@ def read_all(kind: str, load: Callable[[str], Any], files: list[str]) -> Recordi
 
 
 def tree(rec: Recording) -> Key:
-    """One :class:`Key` per path; a key is required where every mapping that holds it asks for it."""
+    """One :class:`Key` per path; a key is required where every mapping that holds it asks for it
+    first as required (not after probing it with ``has``)."""
     root = Key(())
     per_reader: dict[tuple[int, tuple[str, ...]], bool] = {}
     for segs, rid, call, spec in rec.calls:
@@ -132,7 +141,8 @@ def tree(rec: Recording) -> Key:
             if call != "any":
                 node.defaults.append(default)
         node.kinds.setdefault(call, spec)
-        per_reader[(rid, segs)] = per_reader.get((rid, segs), False) or (required and call != "any")
+        # the first ask decides: a key probed with has() first is read only when given (optional)
+        per_reader.setdefault((rid, segs), required and call != "any")
     instances: dict[tuple[str, ...], set[int]] = {}
     for rid, path in rec.readers.items():
         instances.setdefault(path, set()).add(rid)
@@ -140,7 +150,34 @@ def tree(rec: Recording) -> Key:
         parent = node.segments[:-1]
         holders = instances.get(parent, set())
         node.required = bool(holders) and all(per_reader.get((rid, node.segments), False) for rid in holders)
+    _cases(rec, root, instances, per_reader)
     return root
+
+
+def _cases(rec: Recording, root: Key, instances: dict, per_reader: dict) -> None:
+    """The keys each value of a mapping's type allows and requires (where the corpus has several)."""
+    asked: dict[int, dict[str, bool]] = {}
+    for (rid, segs), required in per_reader.items():
+        if segs[:-1] == rec.readers.get(rid):
+            asked.setdefault(rid, {})[segs[-1]] = required
+    for path, rids in instances.items():
+        picks = [rec.chosen.get(rid) for rid in rids]
+        if None in picks or len({p[0] for p in picks}) != 1:
+            continue
+        by: dict[Any, tuple[set, set]] = {}
+        for rid, (_, value) in zip(rids, picks):
+            got = asked.get(rid, {})
+            allowed, required = by.get(value, (set(), None))
+            need = {k for k, r in got.items() if r}
+            by[value] = (allowed | set(got), need if required is None else required & need)
+        node = root
+        for seg in path:
+            node = node.children[seg]
+        if len(by) > 1:
+            key = picks[0][0]
+            order = node.children[key].kinds["choice"]["allowed"]   # not the readers' order in memory
+            node.cases = {"key": key, "default": next(iter(node.children[key].defaults), None),
+                          "by": {v: by[v] for v in order if v in by}}
 
 
 # -- JSON Schema ---------------------------------------------------------------------------------
@@ -198,7 +235,20 @@ class SchemaWriter:
         required = [k for k, c in node.children.items() if c.required and k not in (ITEMS, NAMES)]
         if required and not loose:
             out["required"] = required
+        if node.cases and not loose:
+            out["allOf"] = [self.case(node.cases, value) for value in node.cases["by"]]
         return out
+
+    @staticmethod
+    def case(cases: dict, value: Any) -> dict:
+        """The keys a mapping may and must have when its type is ``value`` (the default: also absent)."""
+        key, (allowed, required) = cases["key"], cases["by"][value]
+        given: dict[str, Any] = {"properties": {key: {"const": value}}, "required": [key]}
+        when = {"anyOf": [given, {"not": {"required": [key]}}]} if value == cases["default"] else given
+        then: dict[str, Any] = {"propertyNames": {"enum": sorted(allowed)}}
+        if required:
+            then["required"] = sorted(required)
+        return {"if": when, "then": then}
 
     def key(self, node: Key, loose: bool) -> dict:
         """One key (``loose``: as a variant gives it, optional and removable with null)."""
@@ -295,10 +345,20 @@ def _value_text(v: Any, unit: str) -> str:
     return f"`{v}`" if v != "" else "empty"
 
 
-def default_text(kind: str, node: Key) -> str:
+def _required_for(node: Key, parent: Key | None) -> str:
+    """'**required** for type: x' where only some values of the parent's type ask for the key."""
+    if parent is None or not parent.cases:
+        return ""
+    values = [v for v, (_, required) in parent.cases["by"].items() if node.segments[-1] in required]
+    return f"**required** for {parent.cases['key']}: {', '.join(map(str, values))}" if values else ""
+
+
+def default_text(kind: str, node: Key, parent: Key | None = None) -> str:
     """'required', the default (SI units, as the reader holds it), or 'varies' (a bug of the tables)."""
     if node.required:
         return "**required**"
+    if _required_for(node, parent):
+        return _required_for(node, parent)
     given = describe.default_text(kind, node.path)
     if given is not None:
         return given
@@ -319,6 +379,9 @@ def markdown(kind: str, root: Key) -> str:
     lines = ["| key | type [unit] | default | allowed | meaning |", "|---|---|---|---|---|"]
     for n in rows(kind, root):
         override = describe.SCHEMAS.get(kind, {}).get(n.path)
-        lines.append(f"| `{n.path}` | {_type_text(n, override)} | {default_text(kind, n)} | {_bounds_text(n)} | "
+        parent = root
+        for seg in n.segments[:-1]:
+            parent = parent.children[seg]
+        lines.append(f"| `{n.path}` | {_type_text(n, override)} | {default_text(kind, n, parent)} | {_bounds_text(n)} | "
                      f"{describe.meaning(kind, n.segments) or '**undocumented**'} |")
     return "\n".join(lines) + "\n"

@@ -66,7 +66,9 @@ def schema_problems(file_kind: str, data) -> set[str]:
     for error in validator(file_kind).iter_errors(data):
         for leaf in _leaves(error):
             base = _reader_path(leaf.absolute_path)
-            if leaf.validator == "additionalProperties":
+            if "propertyNames" in leaf.absolute_schema_path:   # a key this mapping's type does not have
+                out.add(f"{base}.{leaf.instance}" if base else str(leaf.instance))
+            elif leaf.validator == "additionalProperties":
                 extra = set(leaf.instance) - set(leaf.schema.get("properties", {}))
                 out |= {f"{base}.{k}" if base else str(k) for k in extra}
             elif leaf.validator == "required":
@@ -101,6 +103,15 @@ def test_the_schemas_refuse_what_they_can_express():
     assert schema_problems("catenary", {**good, "contact_wire": wire}) == {"contact_wire.tension"}
     sim = {"catenary": "x", "pantographs": [{"model": "y", "start": 300}], "speed": "300 km/h"}
     assert schema_problems("simulation", sim) == {"pantographs[0].start"}   # a length needs a unit
+
+
+def test_the_keys_a_mapping_may_have_follow_its_type():
+    lumped = yaml.safe_load((ROOT / "models" / "pantographs" / "benchmark-3mass-two-strips-mechanical.yaml").read_text())
+    assert schema_problems("pantograph", lumped) == set()
+    head = {**lumped["head_suspension"], "orifice": {"value": "1e-8 m**3/(s*Pa)", "provenance": "assumed"}}
+    assert schema_problems("pantograph", {**lumped, "head_suspension": head}) == {"head_suspension.orifice"}
+    pneumatic = {**lumped["head_suspension"], "type": "pneumatic"}
+    assert "head_suspension.piston_area" in schema_problems("pantograph", {**lumped, "head_suspension": pneumatic})
 
 
 def test_a_variant_may_leave_out_and_remove_keys_but_not_misspell_them():
