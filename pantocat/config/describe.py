@@ -25,7 +25,10 @@ ALIASES: dict[str, dict[tuple[str, ...], tuple[str, ...]]] = {
 
 _PAIR_OF_NAMES = {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2}
 _NAMES = {"type": "array", "items": {"type": "string"}, "minItems": 1}
-_WITH_UNIT = {"type": "string", "pattern": r"^\s*[+\-\u2212]?(\d+\.?\d*|\.\d+)([eE][+\-\u2212]?\d+)?\s*\S"}
+# a quantity starts with a number (units.parse_quantity); one with a unit has something after it
+NUMBER = r"^\s*[+\-\u2212]?(\d+\.?\d*|\.\d+)([eE][+\-\u2212]?\d+)?"
+WITH_UNIT = NUMBER + r"\s*\S"
+_WITH_UNIT = {"type": "string", "pattern": WITH_UNIT}
 # JSON Schemas of keys a reader takes whole (``Reader.has`` and its own checks)
 SCHEMAS: dict[str, dict[str, dict[str, Any]]] = {
     "catenary": {"droppers.positions_per_span": {"type": "array", "items": {"type": "array", "items": _WITH_UNIT}}},

@@ -17,13 +17,10 @@ from typing import Any, Callable, Iterator
 
 from . import describe
 from .fields import LISTENERS, PROVENANCE_LABELS, Reader
-from ..errors import ConfigError
 
 ITEMS, NAMES = "[]", "*"   # path segments: the items of a list, the user-named keys of a mapping
 _INDEX = re.compile(r"\[\d+\]")
-# a quantity with a unit starts with a number and has something after it (units.parse_quantity)
-_NUMBER = r"^\s*[+\-\u2212]?(\d+\.?\d*|\.\d+)([eE][+\-\u2212]?\d+)?"
-_WITH_UNIT = _NUMBER + r"\s*\S"
+_NUMBER, _WITH_UNIT = describe.NUMBER, describe.WITH_UNIT
 
 
 @dataclass
@@ -118,10 +115,7 @@ def read_all(kind: str, load: Callable[[str], Any], files: list[str]) -> Recordi
     """Read every file of the corpus with ``load`` (a file that does not load is a bug of the corpus)."""
     with record(kind, lambda: files) as rec:
         for f in files:
-            try:
-                load(f)
-            except ConfigError as exc:
-                raise ConfigError(exc.problems) from None
+            load(f)
     return rec
 
 
