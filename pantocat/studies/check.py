@@ -1,7 +1,7 @@
 """``pantocat check FILE...``: read any pantocat file as a run would, report every problem at once,
 and say in a few lines what the file describes; nothing is built or simulated.
 
-A file's kind follows from its keys (:func:`formats.kind_of`); it is read by that kind's reader
+A file's kind follows from its keys (:func:`kind_of`); it is read by that kind's reader
 (a pantograph variant merged with its bases first), a simulation also through the run's cost
 estimate, so that a file ``check`` passes is one ``pantocat run`` starts.
 """
