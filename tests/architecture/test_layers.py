@@ -139,6 +139,11 @@ def test_the_checker_sees_cycles_and_long_functions(tmp_path, monkeypatch):
     assert long_functions() == ["pantocat.solver.b.f: 92 lines"]
 
 
+def _is_package_module(module: str | None) -> bool:
+    """An absolute import of pantocat itself (``pantocat`` or ``pantocat.x``, not ``pantocatx``)."""
+    return module is not None and (module == "pantocat" or module.startswith("pantocat."))
+
+
 def private_reads() -> list[str]:
     """``x._name`` on anything but ``self`` / ``cls``, and ``from m import _name``: a module reading
     another one's private parts."""
@@ -149,7 +154,7 @@ def private_reads() -> list[str]:
                 base = node.value
                 if not (isinstance(base, ast.Name) and base.id in ("self", "cls")):
                     out.append(f"{name}:{node.lineno}: .{node.attr}")
-            elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith(("pantocat", "")) and node.level:
+            elif isinstance(node, ast.ImportFrom) and (node.level or _is_package_module(node.module)):
                 out += [f"{name}:{node.lineno}: imports {a.name}" for a in node.names
                         if a.name.startswith("_") and not a.name.startswith("__")]
     return out
@@ -157,3 +162,23 @@ def private_reads() -> list[str]:
 
 def test_no_module_reads_another_ones_private_parts():
     assert not private_reads(), "\n".join(private_reads())
+
+
+def test_the_private_check_sees_relative_and_absolute_imports(tmp_path, monkeypatch):
+    """A private name imported relatively or absolutely, or read as an attribute, is reported; a
+    public one and another library's private name are not."""
+    pkg = tmp_path / "pantocat"
+    (pkg / "solver").mkdir(parents=True)
+    (pkg / "__init__.py").write_text("")
+    (pkg / "solver" / "__init__.py").write_text("")
+    (pkg / "solver" / "a.py").write_text("_y = 1\nz = 2\n")
+    (pkg / "solver" / "b.py").write_text(
+        "from pantocat.solver.a import _y\n"       # absolute: reported
+        "from .a import _y as y2\n"                # relative: reported
+        "from pantocat.solver.a import z\n"        # public: fine
+        "from numpy import _globals\n"             # another library's: not ours to police
+        "import pantocat.solver.a as a\n"
+        "w = a._y\n")                               # attribute: reported
+    monkeypatch.setattr(__import__(__name__, fromlist=["PACKAGE"]), "PACKAGE", pkg)
+    assert private_reads() == ["pantocat.solver.b:1: imports _y", "pantocat.solver.b:2: imports _y",
+                               "pantocat.solver.b:6: ._y"]
