@@ -9,7 +9,7 @@ import pytest
 from pantocat.catenary.statics import find_static_equilibrium
 from pantocat.catenary.statics3d import find_static_equilibrium_3d, lateral_static_dict, pull_off_closed_form
 from pantocat.config.catenary import LateralLayout, load_catenary
-from tests.cli.test_cli_errors import run_cli
+from tests.conftest import run_cli
 from tests.conftest import MODELS
 
 

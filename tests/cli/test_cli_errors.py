@@ -1,16 +1,7 @@
 """Bad input through the command line: one clear message, exit code 2, no traceback, no files."""
-import subprocess
-import sys
-
 import yaml
 
-from tests.conftest import MODELS, ROOT
-
-
-def run_cli(*args, cwd):
-    env = {"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin", "EXUDYN_SUPPRESS_UI_WINDOW_OPEN": "1"}
-    return subprocess.run([sys.executable, "-m", "pantocat", *args], cwd=cwd, capture_output=True, text=True,
-                          env=env, timeout=120)
+from tests.conftest import MODELS, ROOT, run_cli
 
 
 def test_missing_file(tmp_path):

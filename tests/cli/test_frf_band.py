@@ -1,6 +1,6 @@
 """``pantocat frf --min-frequency/--max-frequency/--points``: the band asked is the band computed
 (bad values: tests/cli/test_cli_errors.py)."""
-from tests.cli.test_cli_errors import run_cli
+from tests.conftest import run_cli
 
 
 def test_a_band_of_a_lumped_model_gives_that_many_points(tmp_path):

@@ -1,7 +1,7 @@
 """`pantocat static` end to end on the EN 50318 line: table, static.json keys, pictures."""
 import json
 
-from tests.cli.test_cli_errors import run_cli
+from tests.conftest import run_cli
 from tests.conftest import MODELS
 
 

@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from tests.conftest import MODELS, ROOT
-from tests.studies.test_parametric import tiny_simulation
+from tests.conftest import tiny_simulation
 
 
 def run(args, cwd):

@@ -9,7 +9,7 @@ import yaml
 
 from pantocat.config.pantograph import load_pantograph, pantograph_mapping
 from pantocat.errors import ConfigError
-from tests.cli.test_cli_errors import run_cli
+from tests.conftest import run_cli
 from tests.conftest import MODELS, STUDIES
 
 FLEX_FILE = MODELS / "pantographs" / "generic-highspeed-multibody-flexible-rods.yaml"

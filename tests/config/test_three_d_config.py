@@ -5,7 +5,7 @@ import yaml
 from pantocat.config.catenary import load_catenary
 from pantocat.config.simulation import load_simulation
 from pantocat.errors import ConfigError
-from tests.cli.test_cli_errors import run_cli
+from tests.conftest import run_cli
 from tests.conftest import MODELS, STUDIES
 
 

@@ -17,7 +17,7 @@ from pantocat.pantograph import reduced_cache
 from pantocat.studies.optimise import best_pantograph_yaml
 from pantocat.studies.parameters import apply
 from pantocat.studies.run import resolved_configuration
-from tests.cli.test_cli_errors import run_cli
+from tests.conftest import run_cli
 from tests.conftest import MODELS, ROOT, STUDIES
 
 PANTOS = MODELS / "pantographs"

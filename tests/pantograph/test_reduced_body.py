@@ -4,7 +4,7 @@ the cache of reduced models.
 The validation tube is the notes' case: aluminium, 1 m, 60 x 4 mm (inner 52 mm), 10 mm mesh size,
 second-order tetrahedra, interfaces at both end faces, 8 fixed-interface modes. One build is
 shared by the module (and kept in the cache folder: ``$PANTOCAT_CACHE`` if set, else a temporary
-folder of the test run, tests/pantograph/conftest.py)."""
+folder of the test run shared by its workers, tests/conftest.py)."""
 import time
 
 import numpy as np

@@ -176,7 +176,7 @@ def test_en50318_300kmh_3d_with_stagger_keeps_sigma_and_follows_the_zig_zag(plan
 def test_run_command_in_3d_reports_the_lateral_position(tmp_path):
     import yaml
 
-    from tests.cli.test_cli_errors import run_cli
+    from tests.conftest import run_cli
 
     d = yaml.safe_load((STUDIES / "en50318-300kmh-3d.yaml").read_text())
     for k in ("catenary",):

@@ -36,13 +36,20 @@ def test_the_whole_run_process_is_timed_from_outside():
     imports (more than the run's own dynamics), and only the summary files are written."""
     from pantocat.studies.benchmark import time_process
 
+    from pantocat.config.registry import KINDS
+    from pantocat.config.simulation import load_simulation
+    from pantocat.pantograph import mean_contact_force
+
     r = time_process("en50318-300kmh-fast", statistics_only=True, repeats=2)
     assert "error" not in r, r
     assert len(r["process_wall_all_s"]) == 2 and r["process_rtf_min"] <= r["process_rtf"]
     assert r["simulated_s"] == pytest.approx(4.32, rel=0.01)
     assert r["process_rtf"] == pytest.approx(r["process_wall_s"] / r["simulated_s"])
     assert r["process_wall_s"] > 0.5  # an interpreter, Exudyn and numba cannot start faster
-    assert r["mean_force_N"] == pytest.approx(119.3, rel=0.01)
+    # the run behind the timing is the real one: its mean contact force is the pantograph's force
+    # balance (static uplift + aerodynamic force at the study's speed) within 1 %
+    cfg = load_simulation(KINDS["study"] / "en50318-300kmh-fast.yaml")
+    assert r["mean_force_N"] == pytest.approx(mean_contact_force(cfg.pantographs[0].model, cfg.speed), rel=0.01)
 
 
 def test_a_statistics_only_run_writes_the_summary_and_resumes(tmp_path):

@@ -9,7 +9,7 @@ import pantocat.studies.run as run_module
 from pantocat.config.pantograph import load_pantograph
 from pantocat.studies.optimise import best_pantograph_yaml, figures, load_optimisation, optimise
 from tests.conftest import STUDIES
-from tests.studies.test_parametric import tiny_simulation
+from tests.conftest import tiny_simulation
 from pantocat.pantograph import mean_contact_force
 
 

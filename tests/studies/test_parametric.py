@@ -10,17 +10,7 @@ from pantocat.config.simulation import load_simulation
 from pantocat.errors import ConfigError
 from pantocat.studies.parameters import apply
 from pantocat.studies.sweep import load_sweep, run_sweep
-from tests.conftest import MODELS, STUDIES
-
-PNEUMATIC = MODELS / "pantographs" / "benchmark-3mass-two-strips-pneumatic.yaml"
-
-
-def tiny_simulation(tmp_path, model=PNEUMATIC):
-    sim = {"name": "tiny", "catenary": str(MODELS / "catenaries" / "tram-trolley-30m.yaml"),
-           "pantographs": [{"name": "p", "model": str(model), "start": "40 m"}], "speed": "60 km/h",
-           "distance": "8 m", "analysis": {"section": ["41 m", "47 m"]}, "outputs": {"solution_file": False}}
-    (tmp_path / "sim.yaml").write_text(yaml.safe_dump(sim))
-    return tmp_path / "sim.yaml"
+from tests.conftest import MODELS, PNEUMATIC, STUDIES, tiny_simulation
 
 
 def test_paths_reach_nested_fields_named_items_and_whole_models(tmp_path):
