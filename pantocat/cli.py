@@ -43,6 +43,7 @@ def cmd_static(args: argparse.Namespace) -> int:
     from .config.registry import resolve
     from .post.output import save_figure, write_json
     from .post.plots import elasticity_figure, static_geometry_figure
+    from .post.tables import static_table
     from .studies.static import elasticity_points, static_analysis
 
     model = load_catenary(resolve(args.catenary, "catenary"))
@@ -56,35 +57,9 @@ def cmd_static(args: argparse.Namespace) -> int:
     save_figure(static_geometry_figure(report), out / "static_geometry.png")
     save_figure(elasticity_figure(report), out / "elasticity.png")
     write_json(out / "static.json", data)
-    print(_static_table(data))
-    if "registration_arm_pull_off_N" in data:
-        print(_lateral_table(data))
+    print(static_table(data))
     print(f"wrote {out / 'static.json'}, static_geometry.png, elasticity.png ({data['wall_time_s']:.1f} s)")
     return 0
-
-
-def _static_table(d: dict) -> str:
-    lines = [f"{d['catenary']} ({d['type']}, {d['spans']} spans, {d['length_m']:g} m)"]
-    if d["dropper_lengths_m"] and d["dropper_lengths_m"][0]:
-        j = d["elasticity_span"] - 1
-        lines.append(f"  span {j + 1}:  x [m]   dropper length [m]   force [N]   CW height [mm]   design [mm]")
-        for x, length, f, h, hd in zip(d["dropper_x_m"][j], d["dropper_lengths_m"][j], d["dropper_forces_N"][j],
-                                       d["cw_height_at_droppers_m"][j], d["design_height_at_droppers_m"][j]):
-            lines.append(f"          {x:7.2f}   {length:12.4f}   {f:14.1f}   {1e3 * h:12.2f}   {1e3 * hd:10.2f}")
-        lines.append(f"  max CW height error at droppers: {d['max_height_error_mm']:.3f} mm")
-    e = [p["value"] for p in d["elasticity_mm_per_N"]]
-    lines.append(f"  elasticity in span {d['elasticity_span']}: min {min(e):.3f}, max {max(e):.3f} mm/N, "
-                 f"non-uniformity {100 * d['elasticity_nonuniformity']:.1f} %")
-    return "\n".join(lines)
-
-
-def _lateral_table(d: dict) -> str:
-    lines = ["  support   stagger [m]   CW z [m]   arm pull-off [N]   T·Δθ [N]"]
-    for i, (s, z, f, c) in enumerate(zip(d["cw_stagger_m"], d["cw_lateral_at_supports_m"],
-                                         d["registration_arm_pull_off_N"], d["registration_arm_pull_off_closed_form_N"])):
-        lines.append(f"  {i + 1:7d}   {s:11.3f}   {z:8.4f}   {f:16.1f}   {c:8.1f}")
-    lines.append(f"  max CW lateral error at supports: {d['max_cw_lateral_error_mm']:.3f} mm")
-    return "\n".join(lines)
 
 
 def _default_study() -> Path:
@@ -99,6 +74,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     from .config.registry import resolve
     from .config.simulation import load_simulation
     from .post.figure_process import FigureProcess, worth_figure_processes
+    from .post.tables import run_table
     from .studies.run import run_to_folder
 
     path = resolve(args.simulation, "study") if args.simulation else _default_study()
@@ -121,7 +97,7 @@ def cmd_run(args: argparse.Namespace) -> int:
             bar.set_postfix_str(f"x = {x:.0f} m", refresh=True)
 
         summary = run_to_folder(cfg, out, progress, force=args.force, figures=figures)
-    print(_run_table(summary))
+    print(run_table(summary))
     if cfg.output.files == "statistics":
         print(f"wrote {out}/summary.json")
     else:
@@ -129,28 +105,6 @@ def cmd_run(args: argparse.Namespace) -> int:
               + (", lateral.png, strip_use.png" if cfg.dimensions == 3 else "")
               + (", solution.sol" if (out / "solution.sol").exists() else ""))
     return 0
-
-
-def _run_table(s: dict) -> str:
-    lines = [f"{s['name']}: {s['speed_kmh']:.0f} km/h, section {s['analysis_section_m'][0]:g}-"
-             f"{s['analysis_section_m'][1]:g} m, {s['simulated_time_s']:.2f} s simulated in "
-             f"{s['wall_time_s']:.1f} s (RTF {s['real_time_factor']:.2f})",
-             f"  {'pantograph':<20} {'mean':>7} {'sigma':>7} {'m+3s':>7} {'m-3s':>7} {'max':>7} {'min':>7} {'loss %':>7}"]
-    for p in s["pantographs"]:
-        rows = [(p["name"], p["stats"])] + [(f"  {q['name']}", q["stats"]) for q in p.get("strips", [])]
-        for name, st in rows:
-            lines.append(f"  {name:<20} {st['mean_N']:7.1f} {st['std_N']:7.1f} {st['stat_max_N']:7.1f} "
-                         f"{st['stat_min_N']:7.1f} {st['max_N']:7.1f} {st['min_N']:7.1f} {st['contact_loss_pct']:7.2f}")
-    lines.append(f"  max uplift at supports: {s['uplift_max_mm']:.1f} mm")
-    for p in s["pantographs"]:
-        lat = p.get("lateral")
-        if lat:  # a 3D run
-            lines.append(f"  {p['name']}: lateral contact position {1e3 * lat['min_m']:.0f} to {1e3 * lat['max_m']:.0f} mm "
-                         f"(strip ends +-{1e3 * lat['strip_half_length_m']:.0f} mm), off the working length "
-                         f"{lat['off_strip_pct']:.1f} % of the time")
-            if "warning" in lat:
-                lines.append(f"  WARNING: {lat['warning']}")
-    return "\n".join(lines)
 
 
 VALIDATIONS = {"en50318": "validation-en50318"}
@@ -204,6 +158,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     _study_report(out, "sweep", ["sweep", args.study])
     print(sweep_table(result))
     print(f"wrote {out / 'sweep.json'}, {out / 'sweep.png'}, {out / 'report.html'} and one result folder per case")
+    return 0
 
 
 def _study_report(out: Path, kind: str, argv: list[str]) -> None:
@@ -212,7 +167,6 @@ def _study_report(out: Path, kind: str, argv: list[str]) -> None:
     from .post.report import write_study_report
 
     write_study_report(out, kind, " ".join(shlex.quote(a) for a in ["pantocat", *argv, "--out", str(out)]))
-    return 0
 
 
 @contextmanager
@@ -231,6 +185,7 @@ def _engine(args: argparse.Namespace):
 def cmd_optimise(args: argparse.Namespace) -> int:
     from .config.registry import resolve
     from .post.output import save_figure, write_text
+    from .post.tables import optimisation_table
     from .studies.optimise import best_pantograph_yaml, figures, load_optimisation, optimise
 
     opt = load_optimisation(resolve(args.study, "study"))
@@ -242,33 +197,25 @@ def cmd_optimise(args: argparse.Namespace) -> int:
     conv, scatter = figures(result)
     save_figure(conv, out / "convergence.png")
     save_figure(scatter, out / "sigma-fmax.png")
-    b = result["best"]
-    print(f"{opt.name}: {len(result['evaluations'])} evaluations, best objective {b['objective']:.3f} "
-          f"(sigma {b['stats']['std_N']:.2f} N, Fmax {b['stats']['max_N']:.1f} N, mean {b['stats']['mean_N']:.1f} N)")
-    for k, v in b["parameters"].items():
-        print(f"  {k} = {v}")
+    print(optimisation_table(opt.name, result))
     print(f"wrote {out / 'optimisation.json'}, best-pantograph.yaml, convergence.png, sigma-fmax.png")
     return 0
 
 
 def cmd_head_curve(args: argparse.Namespace) -> int:
     from .config.registry import resolve
+    from .post.tables import head_curve_table
     from .studies.head_curve import head_curve_command
 
     report = head_curve_command(str(resolve(args.pantograph, "pantograph")), args.out)
-    k = report["stiffness_N_per_m"]
-    print(f"{report['pantograph']} ({report['type']}), strip {report['strip']}: stiffness per zone "
-          + ", ".join(f"{z} {v:.0f} N/m" for z, v in k.items()) + f"; hysteresis {report['hysteresis_J']:.3f} J")
-    if "polytropic_check" in report:
-        pc = report["polytropic_check"]
-        print(f"  sealed chambers vs polytropic closed form: {pc['max_error_cap_pct']:.4f} % (cap), "
-              f"{pc['max_error_rod_pct']:.4f} % (rod)")
+    print(head_curve_table(report))
     print(f"wrote {Path(args.out) / 'head_curve.csv'}, head_curve.png, head_curve.json")
     return 0
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
     from .post.output import write_json
+    from .post.tables import bench_table
     from .studies.benchmark import DEFAULT_SOLVERS, benchmark
 
     def progress(i: int, n: int, name: str) -> None:
@@ -280,53 +227,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
     result = benchmark(quick=args.quick, progress=progress, solvers=tuple(args.solver or DEFAULT_SOLVERS),
                        only=tuple(args.case) if args.case else None)
     write_json(out / "bench.json", result)
-    print(f"{'case':<26} {'spans':>5} {'wall s':>8} {'dyn s':>8} {'sim s':>7} {'RTF':>6} {'RTF dyn':>8} "
-          f"{'steps':>6} {'Newton/step':>11} {'peak MiB':>9}")
-    for name, c in result["cases"].items():
-        if "error" in c:
-            print(f"{name:<26} failed: {c['error']}")
-            continue
-        print(f"{name:<26} {c['spans']:5d} {c['wall_s']:8.2f} {c['dynamics_s']:8.2f} {c['simulated_s']:7.2f} "
-              f"{c['rtf']:6.2f} {c['rtf_dynamics']:8.2f} {c['steps']:6d} {c['newton_per_step']:11.2f} "
-              f"{c['peak_memory_MiB']:9.0f}")
-    for name, c in result.get("processes", {}).items():
-        if "error" in c:
-            print(f"process {name} failed: {c['error']}")
-        else:
-            print(f"process {name}: median {c['process_wall_s']:.2f} s of {len(c['process_wall_all_s'])} for "
-                  f"{c['simulated_s']:.2f} s simulated, RTF {c['process_rtf']:.2f} (min {c['process_rtf_min']:.2f}; "
-                  f"timed from outside)")
-    for solver, e in result["cost_exponent_5_to_20_spans"].items():
-        print(f"{solver}: cost exponent 5 -> 20 spans (dynamics per simulated second): {e:.2f}")
-    if result["cost_3d_over_planar"]:
-        c = result["cost_3d_over_planar"]
-        print(f"exudyn: 3D / planar EN 50318 run: wall {c['wall_s']:.2f}x, dynamics {c['dynamics_s']:.2f}x")
-    _print_issue14(result.get("issue14", {}))
+    print(bench_table(result))
     print(f"wrote {out / 'bench.json'}")
     return 0
-
-
-def _print_issue14(figures: dict) -> None:
-    """The figures of issue 14 against their targets (at least the target for the sweep's ratio,
-    at most for the others)."""
-    for name, f in figures.items():
-        if isinstance(f, dict) and "value" in f:
-            at_least = name == "sweep_vs_one_process_per_case"
-            met = f["value"] >= f["target"] if at_least else f["value"] <= f["target"]
-            print(f"issue 14: {name}: {f['value']:.3f} (target {'>=' if at_least else '<='} {f['target']}): "
-                  f"{'met' if met else 'missed'}")
-    mb = figures.get("multibody", {})
-    if "rel_diff" in mb:
-        diffs = ", ".join(f"{k} {100 * v:+.2f} %" for k, v in mb["rel_diff"].items())
-        print(f"issue 14: multibody on the fast catenary vs monolithic: {diffs} (limits 1/3/5/5 %): "
-              f"{'met' if mb['within_limits'] else 'missed'}; dynamics {mb['dynamics_speed_up']:.1f}x faster")
-    if "cases_per_hour" in figures.get("sweep", {}):
-        sw = figures["sweep"]
-        print(f"issue 14: sweep of {sw['cases']} cases on {sw['workers']} workers: {sw['wall_s']:.1f} s "
-              f"({sw['cpu_s']:.1f} s CPU), {sw['cases_per_hour']:.0f} cases per hour")
-    for b, runs in figures.get("sweep_batches", {}).get("runs", {}).items():
-        times = ", ".join(f"{r['wall_s']:.1f} s ({r['cpu_s']:.1f} s CPU)" for r in runs if "wall_s" in r)
-        print(f"issue 14: sweep --batch {b}: {times}")
 
 
 def cmd_frf(args: argparse.Namespace) -> int:
@@ -391,19 +294,12 @@ def cmd_static_force(args: argparse.Namespace) -> int:
 
 def cmd_modes(args: argparse.Namespace) -> int:
     from .config.registry import resolve
+    from .post.tables import modes_table
     from .studies.modes import modes_command
 
     path = resolve(args.pantograph, "pantograph")
     summary = modes_command(str(path), args.out)
-    for b in summary["bodies"]:
-        cached = "from the cache" if b["from_cache"] else f"built in {b['build_time_s']:.0f} s"
-        print(f"{b['name']}: {b['tetrahedra']} tetrahedra, {b['mass_kg']:.3f} kg ({cached}); bending free-free "
-              f"{', '.join(f'{f:.1f}' for f in b['free_free_bending_Hz'])} Hz, interfaces held "
-              f"{', '.join(f'{f:.1f}' for f in b['interfaces_held_bending_Hz'])} Hz")
-    pm = summary["pantograph_modes"]
-    print(f"pantograph modes at {pm['working_height_m']:.2f} m: {', '.join(f'{f:.2f}' for f in pm['flexible_Hz'][:8])} Hz "
-          f"(rigid twin {', '.join(f'{f:.2f}' for f in pm['rigid_twin_Hz'][:4])} Hz)")
-    print(f"wrote {', '.join(Path(f).name for f in summary['files'])} to {args.out}")
+    print(modes_table(summary, args.out))
     return 0
 
 
@@ -524,24 +420,16 @@ def _study_commands(sub) -> None:
 
 
 def _bench_flexible(args: argparse.Namespace, out: Path, progress) -> int:
-    """Issue 12's cost figure alone: fully flexible against rigid, side by side (bench-flexible.json)."""
+    """The flexible pantograph's cost figure alone: fully flexible against rigid, side by side
+    (bench-flexible.json)."""
     from .post.output import write_json
+    from .post.tables import flexible_bench_table
     from .studies.benchmark import flexible_figure
 
-    progress(0, 1, "issue 12: fully flexible against rigid multibody pantograph, 3D")
+    progress(0, 1, "fully flexible against rigid multibody pantograph, 3D")
     result = flexible_figure(quick=args.quick)
     write_json(out / "bench-flexible.json", result)
-    for kind, runs in result["runs"].items():
-        for r in runs:
-            if "error" in r:
-                print(f"{kind}: failed: {r['error']}")
-            else:
-                print(f"{kind:<9} dynamics {r['dynamics_s']:7.2f} s  CPU {r['cpu_s']:7.2f} s  "
-                      f"Newton/step {r['newton_per_step']:.2f}  mean {r['mean_force_N']:.2f} N  "
-                      f"load {r['load_average']:.1f}")
-    d = result["dynamics_ratio"]
-    print(f"flexible / rigid dynamics, best of each over {result['distance_m']:g} m: {d['value']:.2f}x "
-          f"(target <= {d['target']:g}x); CPU {result['cpu_ratio']:.2f}x")
+    print(flexible_bench_table(result))
     print(f"wrote {out / 'bench-flexible.json'}")
     return 0
 
@@ -553,12 +441,12 @@ def _tool_commands(sub) -> None:
     b.add_argument("--quick", action="store_true", help="short runs: a smoke test, not the figures")
     b.add_argument("--solver", action="append", choices=tuple(SOLVERS),
                    help="run only this solver's cases (repeatable; default: monolithic and fast); with fast "
-                        "and fast_cosim also issue 14's figures (multibody pair, 100-case sweep)")
+                        "and fast_cosim also their figures against the targets (multibody pair, 100-case sweep)")
     b.add_argument("--case", action="append",
                    help="run only this case (repeatable), e.g. --case en50318_300kmh --case en50318_300kmh_3d")
     b.add_argument("--flexible", action="store_true",
-                   help="only issue 12's cost figure: the fully flexible pantograph's run against the rigid "
-                        "multibody run, 3D, alternately twice each")
+                   help="only the flexible pantograph's cost figure: the fully flexible pantograph's run against "
+                        "the rigid multibody run, 3D, alternately twice each")
     b.set_defaults(func=cmd_bench)
 
     f = sub.add_parser("frf", help="dynamic impedance of a pantograph at its strips (0.5-20 Hz unless asked) "

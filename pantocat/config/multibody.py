@@ -139,6 +139,7 @@ class MultibodyPantograph:
     aero_v2: float                        # N/(m/s)^2 on the bow
     aero_v1: float                        # N/(m/s)
     type: str = "multibody"
+    strips_key = "head.strips"            # where the file lists its strips (PantographModel)
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     @property

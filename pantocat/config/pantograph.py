@@ -17,7 +17,7 @@ from .pantograph_base import HornModel, PantographModel, StripModel, read_aerody
 from .head_suspension import MechanicalHead, PneumaticHead, read_head_suspension
 
 __all__ = ["HornModel", "LumpedMass", "LumpedPantograph", "PantographModel", "StripModel", "PANTOGRAPH_READERS",
-           "load_pantograph", "pantograph_mapping", "read_pantograph"]
+           "load_pantograph", "pantograph_mapping", "read_pantograph", "register_reader"]
 
 
 @dataclass(frozen=True)
@@ -47,6 +47,7 @@ class LumpedPantograph:
     head_suspension: MechanicalHead | PneumaticHead | None = None
     type: str = "lumped"
     horns: HornModel | None = None  # 3D only
+    strips_key = "strips"           # where the file lists its strips (PantographModel)
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     @property
@@ -109,6 +110,12 @@ PANTOGRAPH_READERS: dict[str, Callable[[dict, str], PantographModel]] = {
     "lumped": read_lumped,
     "multibody": read_multibody,
 }
+
+
+def register_reader(kind: str, reader: Callable[[dict, str], PantographModel]) -> None:
+    """Read files with ``type: <kind>`` with ``reader(data, file)`` (``pantocat.pantograph.register_kind``
+    registers a whole kind: this reader and its physics)."""
+    PANTOGRAPH_READERS[kind] = reader
 
 
 def read_pantograph(data: dict, file: str) -> PantographModel:

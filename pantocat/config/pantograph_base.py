@@ -19,6 +19,7 @@ class PantographModel(Protocol):
     file: str
     type: str
     provenance: dict[str, Provenance]
+    strips_key: str   # where its file lists the strips (``strips``, ``head.strips``): messages name it
 
     @property
     def strips(self) -> tuple["StripModel", ...]: ...

@@ -185,7 +185,7 @@ def _read_solver(r: Reader, placements: list[PantographPlacement], contact: Cont
         return SolverSettings()
     if s.has("mode") and s.data["mode"] in ALIASES:   # an older name of a solver
         s.data["mode"] = ALIASES[s.data["mode"]]
-    mode = s.choice("mode", MODES, default="monolithic")
+    mode = s.choice("mode", tuple(SOLVERS), default="monolithic")  # solvers registered since import too
     spec = SOLVERS.get(mode, SOLVERS["monolithic"])
     solver = SolverSettings(
         mode=mode,

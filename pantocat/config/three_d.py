@@ -68,11 +68,6 @@ def read_dimensions(r: Reader) -> int:
     return int(raw)
 
 
-def _strips_key(model) -> str:
-    """Where a model file lists its strips (a multibody file under its head)."""
-    return "head.strips" if model.type == "multibody" else "strips"
-
-
 def three_d_only_data(catenary, placements) -> dict[str, list[str]]:
     """What in these models only a 3D run uses, per file (for the note of a planar run)."""
     out: dict[str, list[str]] = {}
@@ -90,7 +85,7 @@ def three_d_only_data(catenary, placements) -> dict[str, list[str]]:
         if m is None:
             continue
         where = f"pantograph {Path(m.file).name}"
-        strips = _strips_key(m)
+        strips = m.strips_key
         for j, s in enumerate(m.strips):
             if getattr(s, "length", None) is not None:
                 add(where, f"{strips}[{j}].length")
@@ -125,7 +120,7 @@ def check_dimensions(r: Reader, dimensions: int, catenary, placements, solver) -
             continue
         for j, s in enumerate(m.strips):
             if s.length is None:
-                r.problems.append(Problem(m.file, f"{_strips_key(m)}[{j}].length",
+                r.problems.append(Problem(m.file, f"{m.strips_key}[{j}].length",
                                           f"dimensions: 3 needs the working length of strip '{s.name}', e.g. "
                                           "length: {value: '1.1 m', provenance: assumed, source: '...'} (a high-speed "
                                           "bow: 1.0-1.2 m)"))

@@ -1,4 +1,4 @@
-"""Pantograph files written as a variant of another file (``variant_of:``, issue 12).
+"""Pantograph files written as a variant of another file (``variant_of:``).
 
 ``variant_of: base.yaml`` (relative to the variant's folder, else a shipped pantograph of that
 name) loads the base, itself possibly a variant, and lays the variant's keys over it:

@@ -1,6 +1,6 @@
 """One contact strip on its seat on the bow: the strip slides along the bow's vertical (the bow's
 local y) and rides on its head suspension (spring box or pneumatic cylinder,
-:mod:`~pantocat.pantograph.head_suspension`), directly or through a bushing (issue 12):
+:mod:`~pantocat.pantograph.head_suspension`), directly or through a bushing:
 
     no ``bushing`` in the file:   bow --[head suspension]-- strip
     with one:                     bow --[head suspension]-- carrier --[bushing k_b, c_b]-- strip

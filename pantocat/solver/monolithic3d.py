@@ -16,7 +16,7 @@ from ..catenary.builder3d import build_catenary_3d
 from ..catenary.statics3d import StaticSolution3D, find_static_equilibrium_3d
 from ..config.simulation import SimulationConfig
 from ..contact.contact3d import MovingContact3D
-from ..pantograph import PantographHandles, StripHandles, build_pantograph
+from ..pantograph import PantographHandles, StripHandles, build_pantograph, kind_of
 from ..pantograph.head3d import HeadProfile, head_graphics
 from .monolithic import MonolithicSystem, run_system, set_initial_state
 from .result import RunResult, StripSeries
@@ -82,7 +82,7 @@ def _add_pantographs(mbs: exu.MainSystem, cfg: SimulationConfig, static: StaticS
         ph = build_pantograph(mbs, p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=head, keep=keep,
                               rail_level=-cfg.catenary.contact_wire_height, dimensions=3)
         pantos.append(ph)
-        if p.model.type == "lumped":  # a multibody head draws its own 3D strips and horns
+        if not kind_of(p.model).draws_own_head:  # a multibody head draws its own 3D strips and horns
             _draw_head(mbs, ph, profiles)
         for sh, prof in zip(ph.strips, profiles):
             pos = (lambda x0: lambda t: x0 + cfg.speed * t)(p.start + sh.x_offset)

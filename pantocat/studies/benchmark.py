@@ -1,5 +1,5 @@
 """Performance benchmark: real-time factor of the EN 50318 run, cost scaling with line length,
-two pantographs; with a fast solver also the figures of issue 14 (``issue_figures``): the step time,
+two pantographs; with a fast solver also its figures against their targets (``target_figures``): the step time,
 5 -> 50 spans and four pantographs, the multibody pantograph on the fast catenary against the
 monolithic run, a 100-case sweep on two warm workers against one process per case. Each case runs
 in its own process so its peak memory is its own; whole processes are timed from outside, with
@@ -90,7 +90,7 @@ def with_spans(cfg: SimulationConfig, spans: int) -> SimulationConfig:
 
 # the reference (Exudyn's monolithic solver, ANCF wires) and the fast solver
 DEFAULT_SOLVERS = ("monolithic", "fast")
-SPANS_FAST = (5, 10, 20, 50)  # the fast solver also runs the 3 km line (issue 14: cost 5 -> 50 spans)
+SPANS_FAST = (5, 10, 20, 50)  # the fast solver also runs the 3 km line (its cost 5 -> 50 spans)
 # the shipped study each solver's whole `pantocat run` process is timed on (EN 50318, 300 km/h)
 PROCESS_STUDIES = {"monolithic": "en50318-300kmh", "fast": "en50318-300kmh-fast",
                    "fast_cosim": "en50318-300kmh-multibody-fast"}  # fast_cosim: the multibody pantograph
@@ -213,12 +213,12 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
         cost = np.array([results[f"{solver}/spans_{n}"].get("rtf_dynamics", np.nan) for n in (5, 10, 20)])
         exponent[solver] = float(np.polyfit(np.log(ns), np.log(cost), 1)[0]) if np.all(np.isfinite(cost)) else float("nan")
         scaling[solver] = {n: float(c / cost[0]) for n, c in zip((5, 10, 20), cost)}
-    issue = issue_figures(results, processes, quick, progress, solvers, extras=not only) \
+    targets = target_figures(results, processes, quick, progress, solvers, extras=not only) \
         if {"fast", "fast_cosim"} & set(solvers) else {}
     return {
         "machine": {"cpu": platform.processor() or platform.machine(), "cores": mp.cpu_count(),
                     "python": platform.python_version(), "load_average_at_end": os.getloadavg()},
-        "issue14": issue,
+        "targets": targets,
         "warm_up": warm_up,
         "cases": results,
         "processes": processes,
@@ -229,7 +229,7 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
     }
 
 
-# issue 14's limits on the multibody pantograph on the fast catenary against the monolithic run
+# the limits set for the multibody pantograph on the fast catenary against the monolithic run
 MULTIBODY_LIMITS = {"mean_N": 0.01, "std_N": 0.03, "max_N": 0.05, "min_N": 0.05}
 MULTIBODY_STUDIES = {"monolithic": "en50318-300kmh-multibody", "fast_cosim": "en50318-300kmh-multibody-fast"}
 
@@ -253,13 +253,13 @@ def multibody_figure(quick: bool = False) -> dict:
     return out
 
 
-# issue 12: the fully flexible pantograph against the rigid multibody one, same 3D line and files
+# the fully flexible pantograph against the rigid multibody one, same 3D line and files
 FLEXIBLE_STUDIES = {"rigid": "en50318-300kmh-multibody-3d", "flexible": "en50318-300kmh-multibody-flexible-full-3d"}
 FLEXIBLE_COST_LIMIT = 1.5
 
 
 def flexible_figure(quick: bool = False, repeats: int = 2) -> dict:
-    """Issue 12's cost figure: the dynamics of the fully flexible pantograph's run against the rigid
+    """The flexible pantograph's cost figure: the dynamics of the fully flexible pantograph's run against the rigid
     multibody run over the first 60 m of the EN line in 3D (10 m with ``quick``), each in its own
     process, alternately ``repeats`` times (a neighbour's load shifts in minutes): the best of each."""
     distance, section = (10.0, (12.0, 20.0)) if quick else (60.0, (20.0, 70.0))
@@ -278,7 +278,7 @@ def flexible_figure(quick: bool = False, repeats: int = 2) -> dict:
             "cpu_ratio": cpu["flexible"] / cpu["rigid"]}
 
 
-SWEEP_BATCHES = (1, 4)  # issue 14: cases stepped together or not, measured alternately in one bench
+SWEEP_BATCHES = (1, 4)  # cases stepped together or not, measured alternately in one bench
 
 
 def time_sweep(cases: int = 100, workers: int = 2, study: str = "en50318-300kmh-fast", batch: int = 1) -> dict:
@@ -309,9 +309,9 @@ def batched_sweeps(repeats: int = 2, cases: int = 100) -> dict:
             "batched_over_unbatched": best[SWEEP_BATCHES[-1]] / best[1] if best[1] else float("nan")}
 
 
-def issue_figures(results: dict, processes: dict, quick: bool, progress=None,
+def target_figures(results: dict, processes: dict, quick: bool, progress=None,
                   solvers: tuple[str, ...] = ("fast", "fast_cosim"), extras: bool = True) -> dict:
-    """Issue 14's figures from this run's cases, processes and (``extras``) two more measurements:
+    """The fast solvers' figures against their targets from this run's cases, processes and (``extras``) two more measurements:
     the multibody pantograph (with fast_cosim), the sweep (with fast); each ratio is formed from
     numbers measured in this run."""
     out: dict = {}
@@ -333,12 +333,12 @@ def issue_figures(results: dict, processes: dict, quick: bool, progress=None,
         out["fast_peak_memory_50_spans_4_pantographs_MiB"] = {"value": four["peak_memory_MiB"], "target": 2048}
     if extras and "fast_cosim" in solvers:
         if progress:
-            progress(0, 1, "issue 14: multibody pantograph, fast catenary vs monolithic")
+            progress(0, 1, "multibody pantograph, fast catenary vs monolithic")
         out["multibody"] = multibody_figure(quick)
     single = processes.get("fast/en50318-300kmh-fast --statistics-only", {})
     if extras and not quick and "process_wall_s" in single:
         if progress:
-            progress(0, 1, "issue 14: 100-case sweep on 2 workers")
+            progress(0, 1, "100-case sweep on 2 workers")
         out["sweep_batches"] = batched_sweeps()
         sweep = out["sweep_batches"]["runs"]["1"][0]
         out["sweep"] = sweep

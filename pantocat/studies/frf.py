@@ -231,12 +231,23 @@ FRF_METHODS: dict[str, FRFMethod] = {
     "lumped": FRFMethod(_frf_of_chain, identify=False),
     "multibody": FRFMethod(frf_time_domain, identify=True),
 }
+# a kind without a method of its own: its builder on the time-domain rig (any builder runs there)
+TIME_DOMAIN = FRFMethod(frf_time_domain, identify=True)
+
+
+def register_frf_method(kind: str, method: FRFMethod) -> None:
+    """The FRF of pantographs of ``kind`` (``type:``) computed by ``method`` (default: :data:`TIME_DOMAIN`)."""
+    FRF_METHODS[kind] = method
+
+
+def frf_method(model: PantographModel) -> FRFMethod:
+    return FRF_METHODS.get(model.type, TIME_DOMAIN)
 
 
 def frf(model: PantographModel, frequencies_hz: np.ndarray | None = None, **kwargs) -> FRFResult:
     """FRF of any pantograph model: multibody by time integration, lumped analytically
     (:func:`frf_time_domain` also runs a lumped chain, e.g. to check the two against each other)."""
-    return FRF_METHODS[model.type].compute(model, frequencies_hz, **kwargs)
+    return frf_method(model).compute(model, frequencies_hz, **kwargs)
 
 
 # -- files ------------------------------------------------------------------------------------

@@ -18,6 +18,7 @@ import numpy as np
 
 from ..config.head_suspension import MechanicalHead, PneumaticHead
 from ..errors import PantocatError
+from ..pantograph import kind_of
 from ..pantograph.head_suspension import ATMOSPHERE, add_head_suspension, volumes
 
 _HIDDEN = {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
@@ -143,13 +144,11 @@ def closed_form_check(model: PneumaticHead, static_force: float, amplitude: floa
 
 def head_of(model) -> tuple[MechanicalHead | PneumaticHead, float, str]:
     """The (first strip's) head suspension of a pantograph model and its static force (N)."""
-    if model.type == "lumped":
-        if model.head_suspension is None:
-            raise PantocatError(f"{model.file}: no head_suspension section (a lumped pantograph needs one for "
-                                "head-curve)")
-        return model.head_suspension, model.static_uplift / len(model.strips), model.strips[0].name
-    s = model.strip_bodies[0]
-    return s.suspension, model.static_uplift / len(model.strip_bodies) + s.moving_mass * 9.81, s.name
+    seats = kind_of(model).head_suspensions(model)
+    if not seats:
+        raise PantocatError(f"{model.file}: no head_suspension section (a {model.type} pantograph needs one for "
+                            "head-curve)")
+    return seats[0].suspension, seats[0].static_force, seats[0].strip
 
 
 def head_curve(model) -> tuple[dict, dict]:

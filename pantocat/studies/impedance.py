@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from ..config.pantograph import load_pantograph
-from .frf import FRF_METHODS, frf, frf_lumped, write_frf
+from .frf import frf, frf_lumped, frf_method, write_frf
 from .identify import identify_three_mass, write_lumped_yaml
 
 
@@ -27,7 +27,7 @@ def frf_command(pantograph_path: str, out_dir: str, identify: bool = True,
     if result.fit_residual is not None:
         summary["max_force_fit_residual"] = float(np.max(result.fit_residual))
     compare = None
-    if identify and FRF_METHODS[model.type].identify:
+    if identify and frf_method(model).identify:
         ident = identify_three_mass(result, model)
         path = write_lumped_yaml(ident, out / "equivalent-3mass.yaml")
         compare = frf_lumped(ident.model, result.frequencies)

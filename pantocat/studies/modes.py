@@ -35,7 +35,7 @@ PANTOGRAPH_MODES = 12   # frequencies listed for the assembled pantograph
 
 
 def _check_model(model, path: str) -> MultibodyPantograph:
-    if not isinstance(model, MultibodyPantograph):
+    if not kind_of(model).linkage:
         raise ConfigError([Problem(path, "type", f"modes need a multibody model with flexible bodies, got {model.type!r}")])
     if not any(b.flexible is not None for b in model.bodies):
         raise ConfigError([Problem(path, "bodies", "no body is 'kind: flexible': there is no reduced model to compute")])

@@ -153,11 +153,12 @@ def apply(cfg: SimulationConfig, path: str, raw: Any, file: str, key: str) -> Si
 
 
 def _check_model(model, file: str, key: str) -> None:
-    head = getattr(model, "head_suspension", None)
-    if isinstance(head, PneumaticHead):
-        r = Reader(file, {}, key)
-        problems_of_pneumatic(head, r, "head_suspension.")
-        r.raise_if_problems()
+    """A changed value checked as the model file's reader would (a pneumatic head's consistency)."""
+    r = Reader(file, {}, key)
+    for seat in {s.key: s for s in kind_of(model).head_suspensions(model)}.values():  # a shared head once
+        if isinstance(seat.suspension, PneumaticHead):
+            problems_of_pneumatic(seat.suspension, r, f"{seat.key}.")
+    r.raise_if_problems()
 
 
 def apply_all(cfg: SimulationConfig, parameters: dict[str, Any], file: str, key: str) -> SimulationConfig:

@@ -9,6 +9,7 @@ import numpy as np
 from ..config.multibody import MultibodyPantograph
 from ..config.pantograph import load_pantograph
 from ..errors import ConfigError, Problem
+from ..pantograph import kind_of
 from ..pantograph.linkage import Linkage
 from ..pantograph.multibody import plan_layout, solve_static_state
 from ..post.output import save_figure, write_text
@@ -95,7 +96,7 @@ def linkage_figure(model: MultibodyPantograph, heights: np.ndarray):
 def static_force_command(pantograph_path: str, out_dir: str, speed: float = 0.0) -> dict:
     """``pantocat static-force PANTOGRAPH.yaml --out DIR`` (multibody models): the curve's files."""
     model = load_pantograph(pantograph_path)
-    if not isinstance(model, MultibodyPantograph):  # a linkage study: lumped chains have no working range
+    if not kind_of(model).linkage:  # a linkage study: lumped chains have no working range
         raise ConfigError([Problem(str(pantograph_path), "type",
                                    f"the static force curve needs a multibody model, got {model.type!r}")])
     return write_static_force(model, out_dir, speed=speed)

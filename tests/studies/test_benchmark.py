@@ -19,12 +19,12 @@ def test_quick_benchmark_reports_every_case():
         assert c["steps"] > 0 and c["newton_per_step"] >= 1 and c["peak_memory_MiB"] > 10
     assert r["cases"]["fast/two_pantographs"]["pantographs"] == 2
     assert all(math.isfinite(e) for e in r["cost_exponent_5_to_20_spans"].values())
-    issue = r["issue14"]  # issue 14's figures, each from this run's own cases
-    assert issue["fast_cost_exponent"]["spans"] == [5, 10, 20, 50] and math.isfinite(issue["fast_cost_exponent"]["value"])
+    targets = r["targets"]  # the figures against their targets, each from this run's own cases
+    assert targets["fast_cost_exponent"]["spans"] == [5, 10, 20, 50] and math.isfinite(targets["fast_cost_exponent"]["value"])
     assert r["cases"]["fast/spans_50_four_pantographs"]["pantographs"] == 4
-    assert issue["fast_peak_memory_50_spans_4_pantographs_MiB"]["value"] == \
+    assert targets["fast_peak_memory_50_spans_4_pantographs_MiB"]["value"] == \
         r["cases"]["fast/spans_50_four_pantographs"]["peak_memory_MiB"]
-    assert issue["fast_dynamics_ms_per_step"]["value"] == pytest.approx(
+    assert targets["fast_dynamics_ms_per_step"]["value"] == pytest.approx(
         1e3 * r["cases"]["fast/en50318_300kmh"]["dynamics_s"] / r["cases"]["fast/en50318_300kmh"]["steps"])
     # the fast solver runs the same physics: the same mean force within 1 %
     for n in names:
