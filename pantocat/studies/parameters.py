@@ -23,6 +23,7 @@ from ..config.head_suspension import PneumaticHead, problems_of_pneumatic
 from ..config.fields import Reader
 from ..config.simulation import SimulationConfig
 from ..errors import ConfigError, Problem
+from ..pantograph import kind_of
 from ..units import UnitError, parse_quantity
 
 # SI unit of each field a study may vary (by field name; "contact.friction" is a coefficient)
