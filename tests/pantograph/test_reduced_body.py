@@ -128,5 +128,8 @@ def test_first_bending_frequency_converges_with_mesh_size():
     rate = np.polyfit(np.log(sizes[:-1]), np.log(err), 1)[0]
     change = abs(freqs[0] / freqs[-1] - 1)
     print(f"mesh sizes {sizes} m, f1 {freqs} Hz, change {100 * change:.4f} %, rate {rate:.2f}")
-    assert rate > 0                     # the difference to the finest mesh shrinks with the element size
+    # the eigenvalue error of second-order elements falls as h^4 (twice the order of the elements):
+    # the fitted rate must reach that (measured here: 10.4 on these non-nested meshes, the finest
+    # as reference; first-order tetrahedra, or a reduction that lost the fine mesh, would not)
+    assert rate >= 4.0, rate
     assert change < 1e-3                # and the coarsest mesh is already within 0.1 % of it
