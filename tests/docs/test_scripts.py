@@ -20,6 +20,7 @@ def run_script(name: str, *args: str, cwd) -> str:
     return done.stdout
 
 
+@pytest.mark.extended  # both solvers again: their agreement is asserted by tests/studies/test_validation_en50318.py
 def test_fast_vs_ancf_script_compares_the_two_solvers(tmp_path):
     out = run_script("fast_vs_ancf.py", str(tmp_path / "fig.png"), cwd=tmp_path)
     assert (tmp_path / "fig.png").stat().st_size > 10_000

@@ -42,7 +42,9 @@ def en50318_300():
     return cfg, summarize(simulate(cfg))
 
 
-@pytest.mark.slow
+# two whole EN runs, one at half the step: a convergence study, the extended tier (the EN
+# validation at the default step stays in the default tier, tests/studies/test_validation_en50318.py)
+@pytest.mark.extended
 def test_halving_the_time_step_changes_sigma_by_less_than_2_percent(en50318_300):
     cfg, coarse = en50318_300
     fine_cfg = replace(cfg, solver=replace(cfg.solver, time_step=cfg.solver.time_step / 2))
@@ -53,7 +55,9 @@ def test_halving_the_time_step_changes_sigma_by_less_than_2_percent(en50318_300)
     assert s1["mean_N"] == pytest.approx(s0["mean_N"], rel=0.01)
 
 
-@pytest.mark.slow
+# the same whole run as tests/solver/test_cosim.py's monolithic reference, which the default tier
+# makes (two pantographs on the 55 m line): here the extended tier
+@pytest.mark.extended
 def test_two_pantographs_200m_apart_on_the_55m_line():
     """Shipped study: both run, plausible statistics, and the trailing pantograph, riding on the
     waves the leading one leaves, sees the larger standard deviation."""

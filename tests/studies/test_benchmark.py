@@ -6,7 +6,9 @@ import pytest
 from pantocat.studies.benchmark import benchmark
 
 
-@pytest.mark.slow
+# every bench case in its own process (about fifteen runs): the extended tier; the bench's timing
+# from outside stays in the default tier (the process and sweep tests below)
+@pytest.mark.extended
 def test_quick_benchmark_reports_every_case():
     r = benchmark(quick=True)
     names = {"en50318_300kmh", "spans_5", "spans_10", "spans_20", "two_pantographs"}
