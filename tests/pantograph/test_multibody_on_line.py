@@ -31,7 +31,9 @@ def test_multibody_study_runs_with_force_balance_and_pressure_at_set_point(multi
     assert abs(p.mean() - cfg.pantographs[0].model.control.setpoint(cfg.speed)) < 0.01 * p.mean()
 
 
-@pytest.mark.slow
+# an FRF, an identification and a third whole run: the extended tier (identification stays in the
+# default tier, tests/studies/test_identify.py)
+@pytest.mark.extended
 def test_identified_three_mass_model_reproduces_the_multibody_sigma(multibody_run, tmp_path):
     from pantocat.studies.impedance import frf_command
 
