@@ -10,7 +10,7 @@ from pantocat.catenary import static_cache
 from pantocat.catenary.lateral import pull_off_closed_form
 from pantocat.catenary.statics import find_static_equilibrium, lateral_static_dict
 from pantocat.config.catenary import LateralLayout, load_catenary
-from tests.cli.test_cli_errors import run_cli
+from tests.conftest import run_cli
 from tests.conftest import MODELS
 
 

@@ -6,7 +6,9 @@ import pytest
 from pantocat.studies.benchmark import benchmark
 
 
-@pytest.mark.slow
+# every bench case in its own process (about fifteen runs): the extended tier; the bench's timing
+# from outside stays in the default tier (the process and sweep tests below)
+@pytest.mark.extended
 def test_quick_benchmark_reports_every_case():
     r = benchmark(quick=True)
     names = {"en50318_300kmh", "spans_5", "spans_10", "spans_20", "two_pantographs"}
@@ -19,12 +21,12 @@ def test_quick_benchmark_reports_every_case():
         assert c["steps"] > 0 and c["newton_per_step"] >= 1 and c["peak_memory_MiB"] > 10
     assert r["cases"]["fast/two_pantographs"]["pantographs"] == 2
     assert all(math.isfinite(e) for e in r["cost_exponent_5_to_20_spans"].values())
-    issue = r["issue14"]  # issue 14's figures, each from this run's own cases
-    assert issue["fast_cost_exponent"]["spans"] == [5, 10, 20, 50] and math.isfinite(issue["fast_cost_exponent"]["value"])
+    targets = r["targets"]  # the figures against their targets, each from this run's own cases
+    assert targets["fast_cost_exponent"]["spans"] == [5, 10, 20, 50] and math.isfinite(targets["fast_cost_exponent"]["value"])
     assert r["cases"]["fast/spans_50_four_pantographs"]["pantographs"] == 4
-    assert issue["fast_peak_memory_50_spans_4_pantographs_MiB"]["value"] == \
+    assert targets["fast_peak_memory_50_spans_4_pantographs_MiB"]["value"] == \
         r["cases"]["fast/spans_50_four_pantographs"]["peak_memory_MiB"]
-    assert issue["fast_dynamics_ms_per_step"]["value"] == pytest.approx(
+    assert targets["fast_dynamics_ms_per_step"]["value"] == pytest.approx(
         1e3 * r["cases"]["fast/en50318_300kmh"]["dynamics_s"] / r["cases"]["fast/en50318_300kmh"]["steps"])
     # the fast solver runs the same physics: the same mean force within 1 %
     for n in names:
@@ -36,13 +38,20 @@ def test_the_whole_run_process_is_timed_from_outside():
     imports (more than the run's own dynamics), and only the summary files are written."""
     from pantocat.studies.benchmark import time_process
 
+    from pantocat.config.registry import KINDS
+    from pantocat.config.simulation import load_simulation
+    from pantocat.pantograph import mean_contact_force
+
     r = time_process("en50318-300kmh-fast", statistics_only=True, repeats=2)
     assert "error" not in r, r
     assert len(r["process_wall_all_s"]) == 2 and r["process_rtf_min"] <= r["process_rtf"]
     assert r["simulated_s"] == pytest.approx(4.32, rel=0.01)
     assert r["process_rtf"] == pytest.approx(r["process_wall_s"] / r["simulated_s"])
     assert r["process_wall_s"] > 0.5  # an interpreter, Exudyn and numba cannot start faster
-    assert r["mean_force_N"] == pytest.approx(119.3, rel=0.01)
+    # the run behind the timing is the real one: its mean contact force is the pantograph's force
+    # balance (static uplift + aerodynamic force at the study's speed) within 1 %
+    cfg = load_simulation(KINDS["study"] / "en50318-300kmh-fast.yaml")
+    assert r["mean_force_N"] == pytest.approx(mean_contact_force(cfg.pantographs[0].model, cfg.speed), rel=0.01)
 
 
 def test_a_statistics_only_run_writes_the_summary_and_resumes(tmp_path):
