@@ -23,7 +23,7 @@ from ..catenary.statics import StaticSolution
 from ..config.simulation import PantographPlacement, SimulationConfig, SolverSettings
 from ..contact.moving_contact import FLAT, MovingContact
 from ..exudyn_settings import quiet_settings
-from ..pantograph import PantographHandles, StripHandles, build_pantograph
+from ..pantograph import PantographHandles, StripHandles, build_pantograph, kind_of
 from ..pantograph.head3d import HeadProfile, head_graphics
 from .result import RunResult, StripSeries
 from .drawing import describe_system, unloaded_heights
@@ -155,7 +155,7 @@ def _add_pantographs(mbs: exu.MainSystem, cfg: SimulationConfig, cat: CatenaryHa
         ph = build_pantograph(mbs, p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=head, keep=keep,
                               rail_level=-cfg.catenary.contact_wire_height, dimensions=cat.dimensions)
         pantos.append(ph)
-        if p.model.type == "lumped" and profiles[0] is not FLAT:  # a multibody head draws its own strips
+        if not kind_of(p.model).draws_own_head and profiles[0] is not FLAT:  # a multibody head draws its own strips
             _draw_head(mbs, ph, profiles)
         for sh, prof in zip(ph.strips, profiles):
             pos = (lambda x0: lambda t: x0 + cfg.speed * t)(p.start + sh.x_offset)
