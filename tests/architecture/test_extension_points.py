@@ -21,7 +21,7 @@ from pantocat.cli import main
 from pantocat.config.fields import Provenance, Reader
 from pantocat.config.pantograph import PANTOGRAPH_READERS
 from pantocat.config.pantograph_base import StripModel, read_strips
-from pantocat.config.solvers import SOLVERS, SolverSpec
+from pantocat.config.solvers import SOLVERS, SolverCost, SolverSpec
 from pantocat.pantograph import KINDS, PantographHandles, PantographKind, StripHandles, register_kind
 from pantocat.solver.registry import register_solver
 from pantocat.solver.result import StripSeries
@@ -121,7 +121,9 @@ def registered():
     saved = [(d, dict(d)) for d in (KINDS, PANTOGRAPH_READERS, SOLVERS)]
     assert isinstance(PogoKind(), PantographKind)
     register_kind("pogo", PogoKind(), read_pogo)
-    register_solver(SolverSpec("quasi_static", "", "the static start held: a toy", friction=False,
+    # a solver states what a run costs, so the estimate before a run knows it
+    cost = SolverCost(coordinates_per_node={2: 2}, base_MiB=150.0, bytes_per_coordinate=5e3, s_per_coordinate_step=1e-7)
+    register_solver(SolverSpec("quasi_static", "", "the static start held: a toy", cost, friction=False,
                                solution_file=False), planar=QuasiStatic())
     yield
     for registry, before in saved:
