@@ -21,3 +21,9 @@ strips:
 horns:       # 3D only
   bow_width: {value: 1.95 m, provenance: secondary, source: "1 950 mm pantograph head (TSI Energy, Regulation (EU) 1301/2014, 4.2.9.2; secondary)"}
   drop: {value: 0.2 m, provenance: assumed, source: "fall of the horn from strip end to tip, typical bow drawing"}
+  # the horn as a tube around its centreline: the contact of a turnout wire at a switch (3D only)
+  tube_radius: {value: 12 mm, provenance: assumed, source: "horn tube of 24 mm diameter, typical bow drawing; a wire must not sink into it"}
+  contact:
+    stiffness: {value: 5e5 N/m, provenance: assumed, source: "10x the strip's 50 kN/m: 100 N sinks a wire 0.2 mm into the 12 mm tube"}
+    damping: {value: 50 N*s/m, provenance: assumed, source: "numerical damping of the penalty, as the strip's"}
+    friction: {value: 0.3, provenance: secondary, source: "copper wire on a steel/aluminium horn, dry: mu 0.2-0.4 (tribology handbooks, secondary)"}

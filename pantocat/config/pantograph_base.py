@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from .fields import Provenance, Reader
+from .three_d import TubeContactLaw, read_tube_contact
 
 
 class PantographModel(Protocol):
@@ -47,6 +48,8 @@ class HornModel:
 
     bow_width: float  # m, across the horn tips
     drop: float       # m, fall of the horn surface from the strip end to the horn tip
+    tube_radius: float | None = None  # m, the horn as a tube around its centreline (a switch's contact)
+    contact: TubeContactLaw | None = None  # the wire-on-horn penalty law (stiffer than the strip's)
 
 
 def read_strips(r: Reader, default_name: str = "strip") -> tuple[StripModel, ...]:
@@ -63,11 +66,13 @@ def read_strips(r: Reader, default_name: str = "strip") -> tuple[StripModel, ...
 
 
 def read_horns(r: Reader, strips: tuple[StripModel, ...]) -> HornModel | None:
-    """``horns: {bow_width: ..., drop: ...}`` (3D only; absent: the bow ends with the strips)."""
+    """``horns: {bow_width: ..., drop: ..., tube_radius: ..., contact: {...}}`` (3D only; absent: the
+    bow ends with the strips; ``tube_radius`` and ``contact``: the horn as a tube, for a switch)."""
     h = r.section("horns", required=False)
     if h is None:
         return None
-    horns = HornModel(h.parameter("bow_width", "m", positive=True), h.parameter("drop", "m", positive=True))
+    horns = HornModel(h.parameter("bow_width", "m", positive=True), h.parameter("drop", "m", positive=True),
+                      h.parameter("tube_radius", "m", default=None, positive=True), read_tube_contact(h))
     h.finish()
     longest = max((s.length for s in strips if s.length is not None), default=0.0)
     if horns.bow_width == horns.bow_width and horns.bow_width <= longest:

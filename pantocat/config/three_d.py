@@ -41,6 +41,33 @@ class LateralInput:
         return bool(self.offset or self.amplitude)
 
 
+@dataclass(frozen=True)
+class TubeContactLaw:
+    """Penalty law of a wire on a tube (a horn, a strip with rounded ends; ``contact/tube.py``):
+    F_n = k delta^e + c d(delta)/dt, Coulomb friction mu F_n regularised below ``slip_velocity``."""
+
+    stiffness: float            # N/m^e
+    exponent: float = 1.0
+    damping: float = 0.0        # N s/m
+    friction: float = 0.0
+    slip_velocity: float = 1e-3  # m/s: |F_t| = mu F_n within 0.02 % above 0.05 m/s of sliding
+
+
+def read_tube_contact(r: Reader, key: str = "contact") -> TubeContactLaw | None:
+    """``contact: {stiffness: {value: '5e5 N/m', provenance: ..., source: ...}, exponent: 1,
+    damping: ..., friction: ..., slip_velocity: '1 mm/s'}`` (absent: None)."""
+    c = r.section(key, required=False)
+    if c is None:
+        return None
+    law = TubeContactLaw(c.parameter("stiffness", "N/m", positive=True),
+                         c.number("exponent", default=1.0, minimum=1.0),
+                         c.parameter("damping", "N*s/m", default=0.0, minimum=0.0),
+                         c.parameter("friction", "1", default=0.0, minimum=0.0),
+                         c.quantity("slip_velocity", "m/s", default=1e-3, positive=True))
+    c.finish()
+    return law
+
+
 def read_lateral_input(p: Reader) -> LateralInput:
     """``lateral: {offset: '0.1 m', sway: {amplitude: '0.05 m', frequency: '0.5 Hz'}}`` of one
     pantograph placement (absent: on the track centre line)."""
