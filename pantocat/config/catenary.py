@@ -136,6 +136,9 @@ def _wire(r: Reader | None) -> WireModel | None:
     return w
 
 
+read_wire = _wire  # a wire's data, also for a switch's turnout wire (config/switch.py)
+
+
 def _support(r: Reader | None) -> SupportModel | None:
     if r is None:
         return None

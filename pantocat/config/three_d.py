@@ -53,17 +53,22 @@ class TubeContactLaw:
     slip_velocity: float = 1e-3  # m/s: |F_t| = mu F_n within 0.02 % above 0.05 m/s of sliding
 
 
+def read_tube_law(c: Reader) -> TubeContactLaw:
+    """The law's keys of section ``c`` (the caller finishes it: it may hold more)."""
+    return TubeContactLaw(c.parameter("stiffness", "N/m", positive=True),
+                          c.number("exponent", default=1.0, minimum=1.0),
+                          c.parameter("damping", "N*s/m", default=0.0, minimum=0.0),
+                          c.parameter("friction", "1", default=0.0, minimum=0.0),
+                          c.quantity("slip_velocity", "m/s", default=1e-3, positive=True))
+
+
 def read_tube_contact(r: Reader, key: str = "contact") -> TubeContactLaw | None:
     """``contact: {stiffness: {value: '5e5 N/m', provenance: ..., source: ...}, exponent: 1,
     damping: ..., friction: ..., slip_velocity: '1 mm/s'}`` (absent: None)."""
     c = r.section(key, required=False)
     if c is None:
         return None
-    law = TubeContactLaw(c.parameter("stiffness", "N/m", positive=True),
-                         c.number("exponent", default=1.0, minimum=1.0),
-                         c.parameter("damping", "N*s/m", default=0.0, minimum=0.0),
-                         c.parameter("friction", "1", default=0.0, minimum=0.0),
-                         c.quantity("slip_velocity", "m/s", default=1e-3, positive=True))
+    law = read_tube_law(c)
     c.finish()
     return law
 

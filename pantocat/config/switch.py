@@ -1,0 +1,197 @@
+"""A railway switch (``type: switch`` catenary files) and the switch study (``study: switch``).
+
+At a switch the contact wire of the turnout track comes in from the side of the pantograph. The
+file gives the main contact wire (here a straight rigid wire holding the bow at a static force,
+at a lateral position over the bow) and the turnout wire: a pre-tensioned 3D ANCF cable of its own
+between two fixed anchors, a straight chord in plan and elevation through the crossing point.
+
+Geometry (the model's frame: x along the track, y up, z lateral + right, from the bow's centre line
+and the main wire's height): in plan the turnout wire crosses the main wire at x_c with the
+horizontal incidence beta to the track, coming from ``side`` (right: from +z); in elevation it
+rises towards the crossing at the vertical incidence gamma (it comes in below the main wire's level:
+the case a horn must lift it) and passes the crossing ``landing_height`` above the main wire. So
+before the crossing z(x) = z_main + s (x_c - x) tan(beta), y(x) = h_land - (x_c - x) tan(gamma)
+/ cos(beta) (s = +1 right, -1 left).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .catenary import WireModel, read_wire
+from .fields import Provenance, Reader, load_yaml_file
+from .three_d import TubeContactLaw, read_tube_law
+
+SIDES = {"right": 1.0, "left": -1.0}
+
+
+@dataclass(frozen=True)
+class MainWire:
+    """The main contact wire as a straight rigid wire along the track."""
+
+    lateral_position: float  # m, from the bow's centre line (+ right)
+    static_force: float      # N, with which it holds the bow down
+
+
+@dataclass(frozen=True)
+class SwitchLine:
+    """A switch: the rigid main wire and the turnout wire, its anchors and incidence."""
+
+    name: str
+    file: str
+    line_length: float             # m, along the track, anchor to anchor of the turnout wire
+    crossing: float                # m, x of the crossing in plan (0 < x_c < line_length)
+    horizontal_incidence: float    # rad, in plan, to the track
+    vertical_incidence: float      # rad, in elevation, rising towards the crossing
+    landing_height: float          # m, turnout wire above the main wire at the crossing
+    side: float                    # +1: the turnout wire comes from the right (+z), -1: left
+    main_wire: MainWire
+    turnout_wire: WireModel
+    wire_radius: float             # m, of the turnout wire's section (contact geometry)
+    element_length: float          # m, of the turnout wire's ANCF elements
+    provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
+
+    def turnout_at(self, x: float) -> tuple[float, float]:
+        """(height above the main wire, lateral position) of the turnout wire's chord at x (m)."""
+        d = self.crossing - x
+        return (self.landing_height - d * math.tan(self.vertical_incidence) / math.cos(self.horizontal_incidence),
+                self.main_wire.lateral_position + self.side * d * math.tan(self.horizontal_incidence))
+
+    def mirrored(self) -> "SwitchLine":
+        """The same switch seen from the other side of the track."""
+        main = MainWire(-self.main_wire.lateral_position, self.main_wire.static_force)
+        return _replace(self, side=-self.side, main_wire=main)
+
+
+def _replace(obj, **changes):
+    import dataclasses  # noqa: PLC0415 - one use
+    return dataclasses.replace(obj, **changes)
+
+
+def _angle(r: Reader, key: str) -> float:
+    """An incidence angle strictly between 0 and 90 degrees (rad)."""
+    value = r.quantity(key, "rad")
+    if value == value and not 0.0 < value < math.pi / 2:
+        r.error(key, f"{math.degrees(value):g} deg: an incidence angle lies strictly between 0 and 90 deg (0: the "
+                     "wires never meet; 90: the turnout wire crosses the track square)")
+    return value
+
+
+def read_switch_line(data: dict, file: str) -> SwitchLine:
+    """Validate a ``type: switch`` catenary mapping; raises ``ConfigError`` listing every problem."""
+    r = Reader(file, data)
+    name = r.string("name", default=Path(file).stem)
+    r.string("description", default="")
+    r.choice("type", ("switch",))
+    length = r.quantity("line_length", "m", positive=True)
+    m = r.section("main_wire")
+    main = None
+    if m is not None:
+        m.choice("model", ("rigid",))
+        main = MainWire(m.parameter("lateral_position", "m"), m.parameter("static_force", "N", positive=True))
+        m.finish()
+    c = r.section("crossing")
+    x_c = beta = gamma = h = float("nan")
+    side = 1.0
+    if c is not None:
+        x_c = c.quantity("position", "m")
+        if x_c == x_c and length == length and not 0.0 < x_c < length:
+            c.error("position", f"{x_c:g} m: the crossing lies outside the line (0 to {length:g} m)")
+        beta, gamma = _angle(c, "horizontal_incidence"), _angle(c, "vertical_incidence")
+        h = c.parameter("landing_height", "m")
+        side = SIDES[c.choice("side", tuple(SIDES), default="right")]
+        c.finish()
+    t = r.section("turnout_wire")
+    wire_radius = element = float("nan")
+    wire = None
+    if t is not None:
+        wire_radius = t.parameter("radius", "m", positive=True)
+        element = t.quantity("element_length", "m", default=1.0, positive=True)
+        wire = read_wire(t)
+    r.finish()
+    r.raise_if_problems()
+    return SwitchLine(name, file, length, x_c, beta, gamma, h, side, main, wire, wire_radius, element,
+                      dict(r.provenance))
+
+
+def load_switch_line(path: str | Path) -> SwitchLine:
+    """Load and validate a switch catenary file."""
+    return read_switch_line(dict(load_yaml_file(path)), str(path))
+
+
+@dataclass(frozen=True)
+class SwitchStudy:
+    """``study: switch``: one pantograph under the switch at one speed."""
+
+    name: str
+    file: str
+    line: SwitchLine
+    pantograph: object             # PantographModel (3D head: strips with length, horns as tubes)
+    speed: float                   # m/s
+    start: float                   # m, x of the bow's centre at t = 0
+    end: float                     # m, x of the bow's centre at the end of the run
+    strip_end_radius: float        # m, rounded ends of the strips (capsules)
+    strip_contact: TubeContactLaw
+    time_step: float               # s
+    horn_stiffness_ratio: float = field(default=0.0, compare=False)
+
+
+def _check_horns(r: Reader, pantograph, strip_law: TubeContactLaw | None) -> None:
+    """A switch needs the horns as tubes with their own law, stiffer than the strips'."""
+    horns = pantograph.horn_profile
+    where = f"pantograph {Path(pantograph.file).name}"
+    if horns is None:
+        r.error("pantograph", f"{where} has no horns: a switch study needs horns: {{tube_radius, contact}}")
+        return
+    from ..errors import Problem  # noqa: PLC0415 - base layer, one use
+    if horns.tube_radius is None:
+        r.problems.append(Problem(pantograph.file, "horns.tube_radius",
+                                  "a switch study models the horn as a tube: give its radius, e.g. tube_radius: "
+                                  "{value: 12 mm, provenance: assumed, source: '...'}"))
+    if horns.contact is None:
+        r.problems.append(Problem(pantograph.file, "horns.contact",
+                                  "a switch study needs the wire-on-horn penalty law: contact: {stiffness: ...}"))
+    elif strip_law is not None and horns.contact.stiffness <= strip_law.stiffness:
+        r.problems.append(Problem(pantograph.file, "horns.contact.stiffness",
+                                  f"{horns.contact.stiffness:g} N/m: the horn's penalty must be stiffer than the "
+                                  f"strip's ({strip_law.stiffness:g} N/m in {Path(r.file).name}): a wire must not "
+                                  "sink into the tube"))
+
+
+def read_switch_study(data: dict, file: str) -> SwitchStudy:
+    """Validate a switch study mapping (paths relative to the file)."""
+    from .pantograph import load_pantograph  # noqa: PLC0415 - the pantograph reader registry
+    from ..errors import ConfigError  # noqa: PLC0415
+    r = Reader(file, data)
+    name = r.string("name", default=Path(file).stem)
+    r.choice("study", ("switch",))
+    base = Path(file).parent
+    line = pantograph = None
+    try:
+        line = load_switch_line(base / r.string("catenary"))
+        pantograph = load_pantograph(base / r.string("pantograph"))
+    except ConfigError as exc:
+        r.problems.extend(exc.problems)
+    speed = r.quantity("speed", "m/s", positive=True)
+    start = r.quantity("start", "m", default=0.0)
+    end = r.quantity("end", "m", default=float("nan"))
+    s = r.section("strip_contact")
+    law, radius = None, float("nan")
+    if s is not None:
+        law, radius = read_tube_law(s), s.parameter("end_radius", "m", positive=True)
+        s.finish()
+    time_step = r.quantity("time_step", "s", default=5e-4, positive=True)
+    r.finish()
+    if pantograph is not None:
+        _check_horns(r, pantograph, law)
+    r.raise_if_problems()
+    if end != end:
+        end = line.crossing + 2.0
+    return SwitchStudy(name, file, line, pantograph, speed, start, end, radius, law, time_step,
+                       pantograph.horn_profile.contact.stiffness / law.stiffness)
+
+
+def load_switch_study(path: str | Path) -> SwitchStudy:
+    """Load and validate a switch study file."""
+    return read_switch_study(dict(load_yaml_file(path)), str(path))

@@ -1,0 +1,14 @@
+# A turnout wire landing on the bow at a switch, 30 km/h, the lumped 3D pantograph (rigid head).
+# pantocat switch studies/switch-30kmh.yaml --out runs/switch
+name: switch 7.5 deg / 2 deg, 30 km/h, lumped 3D pantograph
+study: switch
+catenary: ../models/catenaries/switch-turnout-7.5deg.yaml
+pantograph: ../models/pantographs/en50318-2mass.yaml
+speed: 30 km/h
+start: 4 m              # bow centre at t = 0: the turnout wire still beyond the horn tip
+strip_contact:
+  end_radius: {value: 20 mm, provenance: assumed, source: "rounded strip end, half the depth of a 40 mm strip on its carrier"}
+  stiffness: {value: 50 kN/m, provenance: assumed, source: "penalty stiffness commonly used (EN 50318 secondary)"}
+  damping: {value: 50 N*s/m, provenance: assumed, source: "numerical damping of the penalty"}
+  friction: {value: 0.3, provenance: assumed, source: "copper on carbon, dry"}
+time_step: 0.5 ms       # step-converged for the closest-point penalty law (exudyn notes)
