@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Sequence
 
 import numpy as np
@@ -55,12 +56,15 @@ class HermiteSegment:
     t1: Vec
     length: float
 
+    @cached_property
+    def _q(self) -> Vec:
+        return np.array((self.r0, self.t0, self.r1, self.t1), float)
+
     def at(self, xi: float) -> tuple[Vec, Vec, Vec]:
         """Position, dr/dxi and d2r/dxi2 at xi in [0, 1]."""
         s, ds, dds = hermite(xi, self.length)
-        q = (self.r0, self.t0, self.r1, self.t1)
-        return (sum(a * b for a, b in zip(s, q)), sum(a * b for a, b in zip(ds, q)),
-                sum(a * b for a, b in zip(dds, q)))
+        q = self._q
+        return np.dot(s, q), np.dot(ds, q), np.dot(dds, q)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,135 @@
+"""A pantograph under a railway switch: the turnout wire (a pre-tensioned 3D ANCF cable between two
+fixed anchors) coming in from the side over a rigid main wire that holds the bow at its static
+force; every wire with every strip and horn (``contact/switch.py``), several contacts at once.
+
+The frame: x along the track, y up from the strip's static top under the main wire, z lateral from
+the bow's centre line. The turnout wire's reference is its chord (``SwitchLine.turnout_at``) lifted
+by the parabolic sag m g x (L - x) / (2 T), so under gravity it hangs close to the chord. The static
+state of wire and pantograph (the bow beyond the turnout wire's reach) is solved first; then one
+generalized-alpha run at the study's step, recording every contact each step.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import time as _time
+from dataclasses import dataclass, field
+
+import exudyn as exu
+import exudyn.itemInterface as eii
+import numpy as np
+
+from ..catenary.cable3d import SPATIAL
+from ..config.simulation import SolverSettings
+from ..config.switch import SwitchStudy
+from ..contact.switch import CableContact, CableWire, RigidWireContact, StripFrame, add_strip_load, head_surfaces
+from ..exudyn_settings import quiet_settings
+from ..pantograph import build_pantograph
+from .monolithic import dynamic_settings
+
+GRAVITY = 9.81
+
+
+@dataclass
+class SwitchSystem:
+    """The built system and what the run reads."""
+
+    sc: exu.SystemContainer
+    mbs: exu.MainSystem
+    wire: CableWire
+    contacts: list             # CableContact (turnout) and RigidWireContact (main wire)
+    frames: list[StripFrame]
+    main_height: float         # m, centre of the rigid main wire
+    keep: list = field(default_factory=list)
+
+
+def _turnout_wire(mbs, study: SwitchStudy, main_height: float) -> CableWire:
+    line, w = study.line, study.line.turnout_wire
+    n = max(2, int(math.ceil(line.line_length / line.element_length)))
+    xs = np.linspace(0.0, line.line_length, n + 1)
+    sag = w.mass_per_length * GRAVITY * xs * (line.line_length - xs) / (2.0 * w.tension)
+    pts = np.array([[x, main_height + line.turnout_at(x)[0] + s, line.turnout_at(x)[1]] for x, s in zip(xs, sag)])
+    tang = np.gradient(pts, axis=0)
+    tang /= np.linalg.norm(tang, axis=1)[:, None]
+    nodes = [SPATIAL.add_node(mbs, p, t) for p, t in zip(pts, tang)]
+    props = dict(massPerLength=w.mass_per_length, bendingStiffness=w.bending_stiffness, axialStiffness=w.axial_stiffness,
+                 bendingDamping=w.bending_damping, axialDamping=w.axial_damping,
+                 referenceAxialStrain=-w.tension / w.axial_stiffness)  # starts at tension T
+    lengths = [float(np.linalg.norm(pts[i + 1] - pts[i])) for i in range(n)]
+    elements = [SPATIAL.add_element(mbs, [nodes[i], nodes[i + 1]], lengths[i], props, SPATIAL.wire_visualization)
+                for i in range(n)]
+    ground = mbs.AddNode(eii.NodePointGround())
+    gm = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=ground, coordinate=0))
+    for node in (nodes[0], nodes[-1]):  # fixed anchors: position held, slope free
+        for k in range(3):
+            m = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=k))
+            mbs.AddObject(eii.CoordinateConstraint(markerNumbers=[gm, m]))
+    for e in elements:
+        m = mbs.AddMarker(eii.MarkerBodyMass(bodyNumber=e))
+        mbs.AddLoad(eii.LoadMassProportional(markerNumber=m, loadVector=[0.0, -GRAVITY, 0.0]))
+    return CableWire(elements, nodes, lengths, study.line.wire_radius)
+
+
+def build(study: SwitchStudy) -> SwitchSystem:
+    """The switch, the pantograph and all contacts in one Exudyn system."""
+    sc = exu.SystemContainer()
+    mbs = sc.AddSystem()
+    keep: list = []
+    line, pan = study.line, study.pantograph
+    force = line.main_wire.static_force
+    model = dataclasses.replace(pan, static_uplift=force - pan.aerodynamic_force(study.speed))
+    handles = build_pantograph(mbs, model, name="pantograph", x0=study.start, speed=study.speed, head_height=0.0,
+                               keep=keep, dimensions=3)
+    # the rigid main wire sinks force / k into the strip at rest: the bow starts in equilibrium
+    main_height = line.wire_radius - force / study.strip_contact.stiffness
+    wire = _turnout_wire(mbs, study, main_height)
+    contacts, frames = [], []
+    for strip_model, strip in zip(pan.strips, handles.strips):
+        frame = StripFrame(study.start + strip.x_offset, study.speed, strip)
+        surfaces = head_surfaces(strip_model.length, study.strip_end_radius, study.strip_contact, pan.horn_profile)
+        mine = [CableContact(mbs, wire, s, frame, f"turnout/{strip.name}/{s.name}") for s in surfaces]
+        mine.append(RigidWireContact(main_height, line.main_wire.lateral_position, line.wire_radius, surfaces[0],
+                                     frame, f"main/{strip.name}/strip"))
+        add_strip_load(mbs, strip.marker, mine)
+        contacts.extend(mine)
+        frames.append(frame)
+    mbs.Assemble()
+    wire.bind(mbs)
+    return SwitchSystem(sc, mbs, wire, contacts, frames, main_height, keep)
+
+
+def _static(system: SwitchSystem) -> None:
+    """The wire under gravity and tension, the bow on the main wire: start the run from there."""
+    mbs = system.mbs
+    ss = quiet_settings()
+    ss.staticSolver.newton.relativeTolerance = 1e-10
+    ss.staticSolver.numberOfLoadSteps = 4
+    mbs.SolveStatic(ss)
+    q = mbs.systemData.GetODE2Coordinates()
+    mbs.systemData.SetODE2Coordinates(q, exu.ConfigurationType.Initial)
+    mbs.systemData.SetODE2Coordinates_t(np.zeros_like(q), exu.ConfigurationType.Initial)
+
+
+def run(study: SwitchStudy, record) -> dict:
+    """Build, solve the static state and run the pass; ``record(system, t)`` is called at the start
+    of every step (after the contacts are placed). Returns wall times and step counts."""
+    t0 = _time.perf_counter()
+    system = build(study)
+    _static(system)
+    t1 = _time.perf_counter()
+    duration = (study.end - study.start) / study.speed
+
+    def pre_step(mbs, t):
+        for c in system.contacts:
+            c.place(mbs, t)
+        record(system, t)
+        return True
+
+    system.mbs.SetPreStepUserFunction(pre_step)
+    solver = SolverSettings(time_step=study.time_step)
+    ss = dynamic_settings(solver, duration)
+    ss.solution.sensors.writePeriod = duration
+    system.mbs.SolveDynamic(ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)
+    t2 = _time.perf_counter()
+    return {"build_and_static_s": t1 - t0, "dynamics_s": t2 - t1, "steps": int(round(duration / study.time_step)),
+            "elements": len(system.wire.elements)}
