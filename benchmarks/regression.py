@@ -18,7 +18,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from tests.studies.test_study_files import short, simulations  # noqa: E402  (one definition of "short")
+from tests.studies.test_study_files import kind, short, simulations  # noqa: E402  (one definition of "short")
 from pantocat.solver.registry import simulate  # noqa: E402
 
 
@@ -36,7 +36,8 @@ def series(path: Path) -> dict[str, np.ndarray]:
 
 
 def studies(only: list[str], flexible: bool) -> list[Path]:
-    paths = sorted((ROOT / "studies").glob("*.yaml"))
+    # switch studies are not simulation files (study: switch): tests/studies/test_switch.py runs them
+    paths = [p for p in sorted((ROOT / "studies").glob("*.yaml")) if kind(p) != "switch"]
     if only:
         paths = [p for p in paths if p.stem in only]
     elif not flexible:

@@ -1,4 +1,4 @@
-"""Command line: ``pantocat static|run|validate|sweep|optimise|head-curve|bench|frf|static-force|modes|view|render|
+"""Command line: ``pantocat static|run|validate|sweep|optimise|head-curve|switch|bench|frf|static-force|modes|view|render|
 export``. User errors exit with code 2."""
 from __future__ import annotations
 
@@ -260,6 +260,24 @@ def cmd_head_curve(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_switch(args: argparse.Namespace) -> int:
+    from .config.switch import load_switch_study
+    from .studies.switch import run_switch
+
+    study = load_switch_study(args.study)
+    out = Path(args.out or f"out/{Path(args.study).stem}")
+    s = run_switch(study, out, mirror=args.mirror)
+    w = s["switch"]
+    print(f"{s['name']}: {w['outcome']}; min horn clearance "
+          + ("-" if w["min_horn_clearance_mm"] is None else f"{w['min_horn_clearance_mm']:.1f} mm")
+          + f"; peak horn force {w['peak_horn_normal_N']:.1f} N normal, {w['peak_horn_lateral_N']:.1f} N lateral; "
+          f"dynamics {s['wall_time']['dynamics_s']:.1f} s")
+    for text in w["warnings"]:
+        print(f"  warning: {text}")
+    print(f"wrote {out / 'summary.json'}, series.npz")
+    return 0
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     from .post.output import write_json
     from .studies.benchmark import DEFAULT_SOLVERS, benchmark
@@ -508,6 +526,13 @@ def _study_commands(sub) -> None:
     hc.add_argument("pantograph", help="pantograph YAML file or shipped name")
     hc.add_argument("--out", default="out/head-curve", help="output folder (default: out/head-curve)")
     hc.set_defaults(func=cmd_head_curve)
+
+    sw = sub.add_parser("switch", help="a pantograph under a railway switch: does the turnout wire land on the "
+                                       "strips (guided), pass under a horn (straddled) or miss the bow")
+    sw.add_argument("study", help="switch study YAML file (study: switch)")
+    sw.add_argument("--out", default=None, help="output folder (default: out/<study file name>)")
+    sw.add_argument("--mirror", action="store_true", help="the mirrored switch: the turnout wire from the other side")
+    sw.set_defaults(func=cmd_switch)
 
 
 def _bench_flexible(args: argparse.Namespace, out: Path, progress) -> int:

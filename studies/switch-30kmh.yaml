@@ -2,7 +2,7 @@
 # pantocat switch studies/switch-30kmh.yaml --out runs/switch
 name: switch 7.5 deg / 2 deg, 30 km/h, lumped 3D pantograph
 study: switch
-catenary: ../models/catenaries/switch-turnout-7.5deg.yaml
+catenary: ../models/catenaries/switch/turnout-7.5deg.yaml
 pantograph: ../models/pantographs/en50318-2mass.yaml
 speed: 30 km/h
 start: 4 m              # bow centre at t = 0: the turnout wire still beyond the horn tip

@@ -10,7 +10,7 @@ from pantocat.config.switch import load_switch_line, load_switch_study
 from pantocat.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[2]
-LINE = ROOT / "models/catenaries/switch-turnout-7.5deg.yaml"
+LINE = ROOT / "models/catenaries/switch/turnout-7.5deg.yaml"
 STUDY = ROOT / "studies/switch-30kmh.yaml"
 PANTOGRAPH = ROOT / "models/pantographs/en50318-2mass.yaml"
 
@@ -76,3 +76,13 @@ def test_a_horn_softer_than_the_strip_is_refused(tmp_path):
     with pytest.raises(ConfigError) as e:
         load_switch_study(study)
     assert [p.path for p in e.value.problems] == ["horns.contact.stiffness"]
+
+
+def test_shipped_switch_files_load_with_provenance():
+    files = sorted((ROOT / "models/catenaries/switch").glob("*.yaml"))
+    assert files
+    for f in files:
+        line = load_switch_line(f)
+        assert line.turnout_wire.tension > 0 and 0 < line.crossing < line.line_length
+        assert all(p.label in ("published", "secondary", "assumed") for p in line.provenance.values())
+        assert "turnout_wire.tension" in line.provenance and "crossing.landing_height" in line.provenance

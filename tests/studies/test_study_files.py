@@ -21,6 +21,8 @@ STRETCH = 30.0  # m per pantograph: past a dropper or two at 300 km/h
 
 def kind(path) -> str:
     data = yaml.safe_load(path.read_text())
+    if data.get("study") == "switch":
+        return "switch"
     if "variables" in data:
         return "optimisation"
     if "cases" in data and all(isinstance(c, dict) and "ranges" in c for c in data["cases"]):
@@ -65,7 +67,21 @@ def _pantograph_bodies(study, placement) -> list:
     return pantograph_mapping(model).get("bodies", []) or []   # a variant merged with its base
 
 
-@pytest.mark.parametrize("path", [_tiered(p) for p in sorted(STUDIES.glob("*.yaml"))], ids=lambda p: p.stem)
+SIMULATION_FILES = [p for p in sorted(STUDIES.glob("*.yaml")) if kind(p) != "switch"]
+SWITCH_FILES = [p for p in sorted(STUDIES.glob("*.yaml")) if kind(p) == "switch"]
+
+
+@pytest.mark.parametrize("path", SWITCH_FILES, ids=lambda p: p.stem)
+def test_switch_study_file_runs_the_first_contact_with_the_horn(path):
+    from pantocat.config.switch import load_switch_study
+    from pantocat.studies.switch import run_switch
+    study = load_switch_study(path)
+    w = run_switch(replace(study, start=6.0, end=6.6))["switch"]   # the wire reaches the horn at x ~ 6.35 m
+    assert w["first_contact"] is not None and "horn" in w["first_contact"]["part"]
+    assert w["warnings"] == []
+
+
+@pytest.mark.parametrize("path", [_tiered(p) for p in SIMULATION_FILES], ids=lambda p: p.stem)
 def test_study_file_runs_a_short_stretch_with_its_own_solver(path):
     cfgs = simulations(path)
     assert cfgs, f"{path.name} stands for no simulation"
