@@ -5,10 +5,10 @@ Outcome (``summary.json``, block ``switch``):
   working length with the normal pointing up);
 - ``straddled``: before that it passed the horn-tip plane below the tip's underside, or got under a
   strip (a strip contact whose normal points down): the bow would carry it off;
-- ``missed``: no contact at all.
+- ``missed``: no contact at all; ``undecided``: it touched, but the run ended before it landed.
 ``min_horn_clearance_mm``: where the wire passes the horn-tip plane (the lateral plane of the tip,
 at the instant the wire's point in that plane is at the bow's x), the signed height of the wire's
-underside... above the tip's underside: negative, the wire passes below the tip. A straddle can
+underside above the tip's underside: negative, the wire passes below the tip. A straddle can
 have no force signature (the wire passes under the tip without touching it): clearance decides.
 Nothing lost silently: an interpenetration deeper than the surface's radius and a wire leaving all
 surfaces after landing are listed with time and position (``warnings``).
@@ -132,7 +132,8 @@ def outcome(s: dict, study: SwitchStudy) -> dict:
     clear = {h: _clearance(s, h, land[0]) for h in ("horn_left", "horn_right")}
     passed = [c for c in clear.values() if c is not None]
     straddle = any(b is not None for b in below) or any(c < 0 for c in passed)
-    result = "straddled" if straddle else "guided" if land[0] is not None else "missed"
+    result = "straddled" if straddle else "guided" if land[0] is not None else \
+        "missed" if first is None else "undecided"  # touched, but the run ended before a landing
     forces = {n.split("/", 1)[1]: s[f"{n}:force"] for n in horns}
     return {
         "outcome": result,

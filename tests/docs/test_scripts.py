@@ -64,3 +64,15 @@ def test_optimise_throughput_script_runs_one_and_two_workers_with_the_same_desig
 def test_multibody_3d_figure_script_draws_the_3d_pantograph(tmp_path):
     out = run_script("multibody_3d_figure.py", str(tmp_path / "mb3d.png"), cwd=tmp_path)
     assert "wrote" in out and (tmp_path / "mb3d.png").stat().st_size > 5_000
+
+
+def test_switch_measurements_script_compares_step_mesh_and_mirror(tmp_path):
+    out = run_script("switch_measurements.py", str(tmp_path), cwd=tmp_path)
+    assert (tmp_path / "switch-pass.png").stat().st_size > 10_000
+    data = json.loads((tmp_path / "switch-measurements.json").read_text())
+    ref = data["reference"]["switch"]["peak_horn_normal_N"]
+    assert ref > 0
+    for case in ("step_halved", "elements_halved"):
+        assert abs(data[case]["switch"]["peak_horn_normal_N"] / ref - 1) <= 0.05, case
+    assert data["mirrored"]["switch"]["peak_horn_normal_N"] == pytest.approx(ref, rel=0.01)
+    assert "reference" in out
