@@ -134,7 +134,6 @@ class SwitchStudy:
     strip_end_radius: float        # m, rounded ends of the strips (capsules)
     strip_contact: TubeContactLaw
     time_step: float               # s
-    horn_stiffness_ratio: float = field(default=0.0, compare=False)
 
 
 def _check_horns(r: Reader, pantograph, strip_law: TubeContactLaw | None) -> None:
@@ -188,8 +187,7 @@ def read_switch_study(data: dict, file: str) -> SwitchStudy:
     r.raise_if_problems()
     if end != end:
         end = line.crossing + 2.0
-    return SwitchStudy(name, file, line, pantograph, speed, start, end, radius, law, time_step,
-                       pantograph.horn_profile.contact.stiffness / law.stiffness)
+    return SwitchStudy(name, file, line, pantograph, speed, start, end, radius, law, time_step)
 
 
 def load_switch_study(path: str | Path) -> SwitchStudy:

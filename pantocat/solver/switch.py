@@ -22,7 +22,8 @@ import numpy as np
 from ..catenary.cable3d import SPATIAL
 from ..config.simulation import SolverSettings
 from ..config.switch import SwitchStudy
-from ..contact.switch import CableContact, CableWire, RigidWireContact, StripFrame, add_strip_load, head_surfaces
+from ..contact.switch import (CableContact, CableWire, ContactRecord, RigidWireContact, StripFrame, add_strip_load,
+                              head_surfaces)
 from ..exudyn_settings import quiet_settings
 from ..pantograph import build_pantograph
 from .monolithic import dynamic_settings
@@ -116,6 +117,8 @@ def run(study: SwitchStudy, record) -> dict:
     t0 = _time.perf_counter()
     system = build(study)
     _static(system)
+    for c in system.contacts:  # what the static solve evaluated is not a step of the run
+        c.now = ContactRecord()
     t1 = _time.perf_counter()
     duration = (study.end - study.start) / study.speed
 

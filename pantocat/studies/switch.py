@@ -45,7 +45,7 @@ class Recorder:
         self.rows["t"].append(t), self.rows["x"].append(origin[0])
         self.rows["strip_y"].append([f.origin(system.mbs, t)[0][1] for f in system.frames])
         for c in system.contacts:
-            w = c.now.where
+            w = c.now.where  # as the last converged step left it (pre-step: the bow already at the step's end)
             self.rows[f"{c.name}:force"].append(c.now.force)
             self.rows[f"{c.name}:normal"].append(c.now.normal_force)
             self.rows[f"{c.name}:gap"].append(c.now.gap)
