@@ -36,8 +36,9 @@ def figure(study, series, path: Path) -> None:
     fig, ax = plt.subplots(1, 3, figsize=(14, 4))
     horns = study.pantograph.horn_profile
     half = study.pantograph.strips[0].length / 2
-    wire = series["turnout/head/strip:wire"]
     x = series["x"]
+    wire = series["turnout/head/strip:wire"].copy()
+    wire[~(np.abs(wire[:, 0] - x) < 0.05)] = np.nan  # the closest point of the wire near the strip's plane only
     ax[0].plot(wire[:, 2], x, label="turnout wire at the bow's plane")
     ax[0].axvline(study.line.main_wire.lateral_position, color="C3", label="main wire (rigid)")
     ax[0].axvspan(-half, half, color="0.85", label="strip")
@@ -67,7 +68,7 @@ def main() -> None:
     a = ap.parse_args()
     a.out.mkdir(parents=True, exist_ok=True)
     base = load_switch_study(ROOT / "studies/switch-30kmh.yaml")
-    base = dataclasses.replace(base, start=5.5, end=7.0 if a.quick else 10.5)
+    base = dataclasses.replace(base, start=5.5, end=8.6 if a.quick else 10.5)
     cases = {"reference": base, "step_halved": dataclasses.replace(base, time_step=base.time_step / 2),
              "elements_halved": dataclasses.replace(base, line=dataclasses.replace(
                  base.line, element_length=base.line.element_length / 2)),

@@ -3,10 +3,12 @@ fixed anchors) coming in from the side over a rigid main wire that holds the bow
 force; every wire with every strip and horn (``contact/switch.py``), several contacts at once.
 
 The frame: x along the track, y up from the strip's static top under the main wire, z lateral from
-the bow's centre line. The turnout wire's reference is its chord (``SwitchLine.turnout_at``) lifted
-by the parabolic sag m g x (L - x) / (2 T), so under gravity it hangs close to the chord. The static
-state of wire and pantograph (the bow beyond the turnout wire's reach) is solved first; then one
-generalized-alpha run at the study's step, recording every contact each step.
+the bow's centre line. The turnout wire lies on its chord (``SwitchLine.turnout_at``) at its tension:
+its weight is carried by its own droppers and messenger, which are not modelled (a taut wire
+between two anchors alone would sag m g L^2 / (8 T), 6 cm over 24 m at 12 kN, below the chord
+whatever its stress-free shape); its mass and inertia are kept. The static state of wire and
+pantograph (the bow beyond the turnout wire's reach) is solved first; then one generalized-alpha
+run at the study's step, recording every contact each step.
 """
 from __future__ import annotations
 
@@ -28,8 +30,6 @@ from ..exudyn_settings import quiet_settings
 from ..pantograph import build_pantograph
 from .monolithic import dynamic_settings
 
-GRAVITY = 9.81
-
 
 @dataclass
 class SwitchSystem:
@@ -48,8 +48,7 @@ def _turnout_wire(mbs, study: SwitchStudy, main_height: float) -> CableWire:
     line, w = study.line, study.line.turnout_wire
     n = max(2, int(math.ceil(line.line_length / line.element_length)))
     xs = np.linspace(0.0, line.line_length, n + 1)
-    sag = w.mass_per_length * GRAVITY * xs * (line.line_length - xs) / (2.0 * w.tension)
-    pts = np.array([[x, main_height + line.turnout_at(x)[0] + s, line.turnout_at(x)[1]] for x, s in zip(xs, sag)])
+    pts = np.array([[x, main_height + line.turnout_at(x)[0], line.turnout_at(x)[1]] for x in xs])
     tang = np.gradient(pts, axis=0)
     tang /= np.linalg.norm(tang, axis=1)[:, None]
     nodes = [SPATIAL.add_node(mbs, p, t) for p, t in zip(pts, tang)]
@@ -65,9 +64,6 @@ def _turnout_wire(mbs, study: SwitchStudy, main_height: float) -> CableWire:
         for k in range(3):
             m = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=k))
             mbs.AddObject(eii.CoordinateConstraint(markerNumbers=[gm, m]))
-    for e in elements:
-        m = mbs.AddMarker(eii.MarkerBodyMass(bodyNumber=e))
-        mbs.AddLoad(eii.LoadMassProportional(markerNumber=m, loadVector=[0.0, -GRAVITY, 0.0]))
     return CableWire(elements, nodes, lengths, study.line.wire_radius)
 
 

@@ -1,8 +1,8 @@
 """The switch study: one pass of a pantograph under a turnout wire, and what happened.
 
 Outcome (``summary.json``, block ``switch``):
-- ``guided``: the turnout wire reached the top of a strip from above (a strip contact inside its
-  working length with the normal pointing up);
+- ``guided``: after touching the head, the turnout wire reached the top of a strip from above
+  (its point nearest the strip in the strip's plane, inside the working length, above the strip);
 - ``straddled``: before that it passed the horn-tip plane below the tip's underside, or got under a
   strip (a strip contact whose normal points down): the bow would carry it off;
 - ``missed``: no contact at all; ``undecided``: it touched, but the run ended before it landed.
@@ -121,8 +121,11 @@ def outcome(s: dict, study: SwitchStudy) -> dict:
     touching = np.any([s[f"{n}:normal"] > 0 for n in turnout], axis=0)
     first = _first(touching)
 
-    def on_top(n):  # a strip contact inside the working length, from above
-        return (s[f"{n}:normal"] > 0) & (s[f"{n}:normal_dir"][:, 1] > 0.7) & (np.abs(s[f"{n}:centre"][:, 2]) < half)
+    touched = np.cumsum(touching) > 0
+
+    def on_top(n):  # after a contact, the wire over a strip inside its working length, from above
+        return touched & (s[f"{n}:normal_dir"][:, 1] > 0.7) & (np.abs(s[f"{n}:wire"][:, 2]) < half) & \
+            (np.abs(s[f"{n}:wire"][:, 0] - s["x"]) < 0.05)
 
     def under(n):   # the wire below a strip, within its length
         return (s[f"{n}:normal_dir"][:, 1] < 0) & (np.abs(s[f"{n}:wire"][:, 2]) < half) & (s[f"{n}:gap"] < 0.05)

@@ -76,7 +76,7 @@ def test_switch_study_file_runs_the_first_contact_with_the_horn(path):
     from pantocat.config.switch import load_switch_study
     from pantocat.studies.switch import run_switch
     study = load_switch_study(path)
-    w = run_switch(replace(study, start=6.0, end=6.6))["switch"]   # the wire reaches the horn at x ~ 6.35 m
+    w = run_switch(replace(study, start=7.9, end=8.5))["switch"]   # the wire reaches the horn at x ~ 8.2 m
     assert w["first_contact"] is not None and "horn" in w["first_contact"]["part"]
     assert w["warnings"] == []
 
