@@ -6,9 +6,10 @@ The frame: x along the track, y up from the strip's static top under the main wi
 the bow's centre line. The turnout wire lies on its chord (``SwitchLine.turnout_at``) at its tension:
 its weight is carried by its own droppers and messenger, which are not modelled (a taut wire
 between two anchors alone would sag m g L^2 / (8 T), 6 cm over 24 m at 12 kN, below the chord
-whatever its stress-free shape); its mass and inertia are kept. The static state of wire and
-pantograph (the bow beyond the turnout wire's reach) is solved first; then one generalized-alpha
-run at the study's step, recording every contact each step.
+whatever its stress-free shape); its mass and inertia are kept. So the start is static as built
+(the wire straight at its tension, the lumped chain in equilibrium on the main wire at its static
+force, the bow beyond the turnout wire's reach); one generalized-alpha run at the study's step
+follows, recording every contact each step.
 """
 from __future__ import annotations
 
@@ -24,9 +25,7 @@ import numpy as np
 from ..catenary.cable3d import SPATIAL
 from ..config.simulation import SolverSettings
 from ..config.switch import SwitchStudy
-from ..contact.switch import (CableContact, CableWire, ContactRecord, RigidWireContact, StripFrame, add_strip_load,
-                              head_surfaces)
-from ..exudyn_settings import quiet_settings
+from ..contact.switch import CableContact, CableWire, RigidWireContact, StripFrame, add_strip_load, head_surfaces
 from ..pantograph import build_pantograph
 from .monolithic import dynamic_settings
 
@@ -95,26 +94,11 @@ def build(study: SwitchStudy) -> SwitchSystem:
     return SwitchSystem(sc, mbs, wire, contacts, frames, main_height, keep)
 
 
-def _static(system: SwitchSystem) -> None:
-    """The wire under gravity and tension, the bow on the main wire: start the run from there."""
-    mbs = system.mbs
-    ss = quiet_settings()
-    ss.staticSolver.newton.relativeTolerance = 1e-10
-    ss.staticSolver.numberOfLoadSteps = 4
-    mbs.SolveStatic(ss)
-    q = mbs.systemData.GetODE2Coordinates()
-    mbs.systemData.SetODE2Coordinates(q, exu.ConfigurationType.Initial)
-    mbs.systemData.SetODE2Coordinates_t(np.zeros_like(q), exu.ConfigurationType.Initial)
-
-
 def run(study: SwitchStudy, record) -> dict:
-    """Build, solve the static state and run the pass; ``record(system, t)`` is called at the start
+    """Build and run the pass; ``record(system, t)`` is called at the start
     of every step (after the contacts are placed). Returns wall times and step counts."""
     t0 = _time.perf_counter()
-    system = build(study)
-    _static(system)
-    for c in system.contacts:  # what the static solve evaluated is not a step of the run
-        c.now = ContactRecord()
+    system = build(study)  # already static: the wire on its chord at its tension, the bow on the main wire
     t1 = _time.perf_counter()
     duration = (study.end - study.start) / study.speed
 
@@ -130,5 +114,5 @@ def run(study: SwitchStudy, record) -> dict:
     ss.solution.sensors.writePeriod = duration
     system.mbs.SolveDynamic(ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)
     t2 = _time.perf_counter()
-    return {"build_and_static_s": t1 - t0, "dynamics_s": t2 - t1, "steps": int(round(duration / study.time_step)),
+    return {"build_s": t1 - t0, "dynamics_s": t2 - t1, "steps": int(round(duration / study.time_step)),
             "elements": len(system.wire.elements)}

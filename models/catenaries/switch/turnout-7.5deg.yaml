@@ -17,7 +17,7 @@ crossing:
   side: right
 turnout_wire:
   radius: {value: 6 mm, provenance: assumed, source: "AC-120 contact wire, about 12 mm across"}
-  element_length: 0.5 m
+  element_length: 0.125 m   # mesh-converged: peak horn force 76.8 N at 0.5 m, 65.1 at 0.25, 64.8 at 0.125, 64.9 at 0.0625 m (the wire's impact on the horn is a wave on the string)
   mass_per_length: {value: 1.07 kg/m, provenance: secondary, source: "AC-120 Cu contact wire, 1.07 kg/m (EN 50149, secondary)"}
   tension: {value: 12 kN, provenance: assumed, source: "turnout contact wire tension, typical 10-15 kN on conventional lines"}
   axial_stiffness: {value: 1.44e7 N, provenance: assumed, source: "E = 120 GPa copper alloy x 120 mm2"}
