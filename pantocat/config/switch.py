@@ -15,12 +15,15 @@ before the crossing z(x) = z_main + s (x_c - x) tan(beta), y(x) = h_land - (x_c 
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..errors import ConfigError, Problem
 from .catenary import WireModel, read_wire
 from .fields import Provenance, Reader, load_yaml_file
+from .pantograph import load_pantograph
 from .three_d import TubeContactLaw, read_tube_law
 
 SIDES = {"right": 1.0, "left": -1.0}
@@ -61,12 +64,7 @@ class SwitchLine:
     def mirrored(self) -> "SwitchLine":
         """The same switch seen from the other side of the track."""
         main = MainWire(-self.main_wire.lateral_position, self.main_wire.static_force)
-        return _replace(self, side=-self.side, main_wire=main)
-
-
-def _replace(obj, **changes):
-    import dataclasses  # noqa: PLC0415 - one use
-    return dataclasses.replace(obj, **changes)
+        return dataclasses.replace(self, side=-self.side, main_wire=main)
 
 
 def _angle(r: Reader, key: str) -> float:
@@ -143,7 +141,6 @@ def _check_horns(r: Reader, pantograph, strip_law: TubeContactLaw | None) -> Non
     if horns is None:
         r.error("pantograph", f"{where} has no horns: a switch study needs horns: {{tube_radius, contact}}")
         return
-    from ..errors import Problem  # noqa: PLC0415 - base layer, one use
     if horns.tube_radius is None:
         r.problems.append(Problem(pantograph.file, "horns.tube_radius",
                                   "a switch study models the horn as a tube: give its radius, e.g. tube_radius: "
@@ -160,8 +157,6 @@ def _check_horns(r: Reader, pantograph, strip_law: TubeContactLaw | None) -> Non
 
 def read_switch_study(data: dict, file: str) -> SwitchStudy:
     """Validate a switch study mapping (paths relative to the file)."""
-    from .pantograph import load_pantograph  # noqa: PLC0415 - the pantograph reader registry
-    from ..errors import ConfigError  # noqa: PLC0415
     r = Reader(file, data)
     name = r.string("name", default=Path(file).stem)
     r.choice("study", ("switch",))
