@@ -91,3 +91,19 @@ def test_the_cli_writes_the_switch_block(tmp_path):
     block = json.loads((tmp_path / "out/summary.json").read_text())["switch"]
     assert block["first_contact"]["part"] == "head/horn_right"
     assert set(block) >= {"outcome", "landing", "min_horn_clearance_mm", "peak_horn_normal_N", "bow_lowest_mm"}
+
+
+def test_a_contact_deeper_than_the_tube_and_a_wire_leaving_every_surface_are_reported():
+    import numpy as np
+    from pantocat.studies.switch import _warnings
+    study = load_switch_study(STUDY)
+    n = 6
+    s = {"t": np.arange(n) * 1e-3, "x": 5.0 + np.arange(n) * 0.01}
+    for part in ("turnout/head/strip", "turnout/head/horn_right"):
+        s[f"{part}:gap"] = np.full(n, 0.01)
+        s[f"{part}:normal"] = np.zeros(n)
+    s["turnout/head/horn_right:gap"][2] = -0.013                   # 13 mm into a 12 mm tube
+    s["turnout/head/strip:normal"][1:3] = 50.0                     # on the strip, then off everything
+    out = _warnings(s, study, ["turnout/head/strip", "turnout/head/horn_right"], landed=1)
+    assert any("horn_right: interpenetration 13.0 mm" in w and "t = 0.0020 s, x = 5.020 m" in w for w in out)
+    assert any("left all contact surfaces at t = 0.0030 s, x = 5.030 m" in w for w in out)
