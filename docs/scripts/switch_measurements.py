@@ -33,7 +33,7 @@ def one(study):
 
 def figure(study, series, path: Path) -> None:
     import matplotlib.pyplot as plt  # noqa: PLC0415 - the figure only
-    fig, ax = plt.subplots(1, 3, figsize=(14, 4))
+    fig, ax = plt.subplots(1, 4, figsize=(18, 4))
     horns = study.pantograph.horn_profile
     half = study.pantograph.strips[0].length / 2
     x = series["x"]
@@ -57,6 +57,15 @@ def figure(study, series, path: Path) -> None:
         ax[2].plot(series["t"], series[f"{name}:normal"], label=name)
     ax[2].set(xlabel="t (s)", ylabel="normal force (N)", title="contact forces per part")
     ax[2].legend(fontsize=7)
+    tip = series["tip:horn_right"]
+    ax[3].plot(series["t"], tip[:, 1] * 1e3)
+    passing = np.flatnonzero(np.diff(np.sign(tip[:, 0])) != 0)
+    for i in passing[:1]:
+        ax[3].axvline(series["t"][i], color="k", ls=":", label="the wire passes the tip at the bow")
+    ax[3].axhline(0.0, color="C3", lw=0.8)
+    ax[3].set(xlabel="t (s)", ylabel="clearance (mm)",
+              title="wire underside above the right horn tip's underside,\nin the tip's lateral plane")
+    ax[3].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
