@@ -64,7 +64,7 @@ def figure(study, series, path: Path) -> None:
         ax[3].axvline(series["t"][i], color="k", ls=":", label="the wire passes the tip at the bow")
     ax[3].axhline(0.0, color="C3", lw=0.8)
     ax[3].set(xlabel="t (s)", ylabel="clearance (mm)",
-              title="wire underside above the right horn tip's underside,\nin the tip's lateral plane")
+              title="clearance at the right horn tip\n(wire underside above the tip's underside)")
     ax[3].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
