@@ -3,6 +3,7 @@ calls): the model of one simulation, its strips, the integrator at the start sta
 steps a progress period (or an output write period) per call, and the ``RunResult``."""
 from __future__ import annotations
 
+import sys
 import time as _time
 from dataclasses import dataclass
 from typing import Callable
@@ -47,8 +48,33 @@ def load_kernel(k: records.Kernel) -> Callable:
     ~40 us more on named records than on plain tuples (measured 65-85 against 25-41 us), every
     call, and the co-simulation calls once per step."""
     rec = records.records(0, len(k.strips.dof), len(k.uplift_dofs))
+    sig = tuple(numba.typeof(a) for a in (1, 0, k, rec))
+    cold = kernel_cached(sig) is False
+    if cold:  # the one wait a new user meets: said, not silent
+        print("pantocat: compiling the fast solver's step (numba, once after an install or an update; "
+              "~25 s on an idle machine, longer under load) ...", file=sys.stderr, flush=True)
+    t0 = _time.perf_counter()
     step.run_steps(1, 0, k, rec)
-    return step.run_steps.get_overload(tuple(numba.typeof(a) for a in (1, 0, k, rec)))
+    if cold:
+        print(f"pantocat: compiled in {_time.perf_counter() - t0:.0f} s, cached for the next runs",
+              file=sys.stderr, flush=True)
+    return step.run_steps.get_overload(sig)
+
+
+def kernel_cached(sig: tuple) -> bool | None:
+    """Whether ``step.run_steps`` for these argument types is compiled in this process or in numba's
+    on-disk cache (its index file: the key numba itself looks up, with the source stamp checked), so
+    that loading it costs no compile. None when numba's cache internals are not as expected (private
+    API, numba 0.68): then nothing is said rather than something wrong."""
+    disp = step.run_steps
+    try:
+        if tuple(sig) in disp.overloads:
+            return True
+        cache = disp._cache
+        key = cache._index_key(sig, disp.targetctx.codegen())
+        return key in cache._cache_file._load_index()
+    except Exception:  # noqa: BLE001 - any change of numba's internals
+        return None
 
 
 def failure(status: int) -> str:

@@ -1,0 +1,57 @@
+"""The first fast run after an install compiles numba's step for minutes under load: it must say so,
+and only then. The cache is asked where numba itself looks (``case.kernel_cached``), checked here in
+fresh interpreters with their own numba cache folder (``NUMBA_CACHE_DIR``)."""
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+MESSAGE = "compiling the fast solver's step"
+
+# the records of a short EN 50318 fast run, and whether numba has its step without compiling
+_ASK = """
+from dataclasses import replace
+from pantocat.config.simulation import load_simulation
+from pantocat.config.registry import KINDS
+from pantocat.solver.fast import case, records
+from pantocat.solver.fast.catenary import cached_fast_catenary
+from pantocat.solver.fast.model import LinearModel
+import numba
+cfg = load_simulation(KINDS["study"] / "en50318-300kmh-fast.yaml")
+model = LinearModel(cfg, cached_fast_catenary(cfg))
+strips = [case.StripOnWire(idx[0], ref, p.start + s.x_offset) for p, idx, ref in model.pantographs for s in p.model.strips]
+integ, k = case.prepared_kernel(cfg, model, strips)
+rec = records.records(0, len(k.strips.dof), len(k.uplift_dofs))
+print("CACHED", case.kernel_cached(tuple(numba.typeof(a) for a in (1, 0, k, rec))))
+"""
+
+
+def _env(cache: Path, tmp: Path) -> dict:
+    return {**os.environ, "PYTHONPATH": str(ROOT), "NUMBA_CACHE_DIR": str(cache),
+            "PANTOCAT_CACHE": os.environ.get("PANTOCAT_CACHE", str(tmp / "pc")), "EXUDYN_SUPPRESS_UI_WINDOW_OPEN": "1", "MPLBACKEND": "Agg"}
+
+
+def test_an_empty_numba_cache_is_seen_as_not_compiled(tmp_path):
+    p = subprocess.run([sys.executable, "-c", _ASK], capture_output=True, text=True, cwd=tmp_path,
+                       env=_env(tmp_path / "numba", tmp_path), timeout=600)
+    assert p.returncode == 0, p.stderr
+    assert "CACHED False" in p.stdout
+
+
+@pytest.mark.extended
+def test_the_first_run_says_it_compiles_and_the_second_does_not(tmp_path):
+    """A real compile (~25 s idle, minutes under load), then the same run from the warm cache."""
+    env = _env(tmp_path / "numba", tmp_path)
+    cmd = [sys.executable, "-m", "pantocat", "run", "en50318-300kmh-fast", "--statistics-only", "--out"]
+    first = subprocess.run(cmd + [str(tmp_path / "a")], capture_output=True, text=True, env=env, timeout=1800)
+    assert first.returncode == 0, first.stderr
+    assert MESSAGE in first.stderr and "compiled in" in first.stderr
+    second = subprocess.run(cmd + [str(tmp_path / "b")], capture_output=True, text=True, env=env, timeout=1800)
+    assert second.returncode == 0, second.stderr
+    assert MESSAGE not in second.stderr
+    ask = subprocess.run([sys.executable, "-c", _ASK], capture_output=True, text=True, cwd=tmp_path, env=env,
+                         timeout=600)
+    assert "CACHED True" in ask.stdout, ask.stderr
