@@ -22,7 +22,8 @@ from pantocat.solver.fast.model import LinearModel
 import numba
 cfg = load_simulation(KINDS["study"] / "en50318-300kmh-fast.yaml")
 model = LinearModel(cfg, cached_fast_catenary(cfg))
-strips = [case.StripOnWire(idx[0], ref, p.start + s.x_offset) for p, idx, ref in model.pantographs for s in p.model.strips]
+strips = [case.StripOnWire(idx[0], ref, p.start + s.x_offset)
+          for p, idx, ref in model.pantographs for s in p.model.strips]
 integ, k = case.prepared_kernel(cfg, model, strips)
 rec = records.records(0, len(k.strips.dof), len(k.uplift_dofs))
 print("CACHED", case.kernel_cached(tuple(numba.typeof(a) for a in (1, 0, k, rec))))
@@ -30,8 +31,8 @@ print("CACHED", case.kernel_cached(tuple(numba.typeof(a) for a in (1, 0, k, rec)
 
 
 def _env(cache: Path, tmp: Path) -> dict:
-    return {**os.environ, "PYTHONPATH": str(ROOT), "NUMBA_CACHE_DIR": str(cache),
-            "PANTOCAT_CACHE": os.environ.get("PANTOCAT_CACHE", str(tmp / "pc")), "EXUDYN_SUPPRESS_UI_WINDOW_OPEN": "1", "MPLBACKEND": "Agg"}
+    return {**os.environ, "PYTHONPATH": str(ROOT), "NUMBA_CACHE_DIR": str(cache), "MPLBACKEND": "Agg",
+            "PANTOCAT_CACHE": os.environ.get("PANTOCAT_CACHE", str(tmp / "pc")), "EXUDYN_SUPPRESS_UI_WINDOW_OPEN": "1"}
 
 
 def test_an_empty_numba_cache_is_seen_as_not_compiled(tmp_path):
