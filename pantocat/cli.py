@@ -297,6 +297,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
         c = result["cost_3d_over_planar"]
         print(f"exudyn: 3D / planar EN 50318 run: wall {c['wall_s']:.2f}x, dynamics {c['dynamics_s']:.2f}x")
     _print_issue14(result.get("issue14", {}))
+    from .studies.benchmark import timer_table  # Exudyn's timer shares per case, the first fast run
+    for line in timer_table(result):
+        print(line)
     print(f"wrote {out / 'bench.json'}")
     return 0
 

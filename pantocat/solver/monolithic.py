@@ -229,6 +229,22 @@ class _Stepping:
         return True
 
 
+# Exudyn's solver timers (show.computationTime), off by default: normal runs keep Exudyn's settings
+# unchanged; a benchmark process turns them on for its own runs (collect_exudyn_timers).
+_TIMERS = {"on": False}
+TIMER_NAMES = ("ODE2RHS", "newtonIncrement", "factorization", "jacobianODE2", "python", "total")
+
+
+def collect_exudyn_timers(on: bool = True) -> None:
+    """Carry Exudyn's timer breakdown out of every following monolithic run of this process in
+    ``RunResult.info["exudyn_timers"]`` (s per timer; measuring costs a little, so off by default)."""
+    _TIMERS["on"] = on
+
+
+def _timers(solver: exu.MainSolverImplicitSecondOrder) -> dict[str, float]:
+    return {name: float(getattr(solver.timer, name)) for name in TIMER_NAMES}
+
+
 def _support_uplift(m: MonolithicSystem, t: np.ndarray) -> np.ndarray:
     """CW rise above its static height at every support (m), at the recorded times."""
     uplift = np.column_stack([np.asarray(m.mbs.GetSensorStoredData(s))[:, 2] for s in m.sensors])
@@ -254,6 +270,7 @@ def run_system(cfg: SimulationConfig, scaffold: RunScaffold, m: MonolithicSystem
     h, end = cfg.solver.time_step, cfg.duration
     ss = dynamic_settings(cfg.solver, end)
     scaffold.write_solution(ss)
+    ss.show.computationTime = _TIMERS["on"]  # prints nothing at verboseMode 0 (quiet_settings)
     solver = exu.MainSolverImplicitSecondOrder()
     t0 = _time.perf_counter()
     outcome = {"ok": True, "why": ""}
@@ -266,6 +283,8 @@ def run_system(cfg: SimulationConfig, scaffold: RunScaffold, m: MonolithicSystem
     stepping.record(m.mbs.systemData.GetTime())
     scaffold.keep_solution()
 
+    if _TIMERS["on"]:
+        info = {**(info or {}), "exudyn_timers": _timers(solver)}
     t = np.array(stepping.times)
     series = [st.series() for st in m.strips]
     return scaffold.result(t, series, _support_uplift(m, t), {"static": m.t_static, "build": m.t_build,

@@ -29,6 +29,9 @@ from .run import simulate
 def _case(cfg: SimulationConfig, queue) -> None:
     from ..post.summary import summarize
 
+    from ..solver.monolithic import collect_exudyn_timers
+
+    collect_exudyn_timers(True)  # this process is the case's own: the timers stay out of normal runs
     t0, c0 = time.perf_counter(), time.process_time()
     try:
         r = simulate(cfg)
@@ -50,7 +53,38 @@ def _case(cfg: SimulationConfig, queue) -> None:
         "newton_per_step": r.newton_iterations / max(r.steps, 1),
         "peak_memory_MiB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
         "mean_force_N": float(np.mean(f)), "stats": stats, "load_average": os.getloadavg()[0],
+        **_timer_shares(r.info.get("exudyn_timers")),
     })
+
+
+# Exudyn's timers as printed: the residual of the elements and the loads (ODE2RHS), the
+# back-substitution (newtonIncrement), the LU factorization, the Jacobian, the Python user functions
+TIMER_KEYS = {"ODE2RHS": "ode2_rhs", "newtonIncrement": "newton_increment", "factorization": "factorization",
+              "jacobianODE2": "jacobian", "python": "python"}
+
+
+def _timer_shares(timers: dict | None) -> dict:
+    """Exudyn's timer breakdown of one run (s), and each timer's share of Exudyn's total."""
+    if not timers or timers.get("total", 0.0) <= 0.0:
+        return {}
+    total = timers["total"]
+    return {"exudyn_timers_s": timers,
+            "exudyn_timer_shares": {key: timers[name] / total for name, key in TIMER_KEYS.items()}}
+
+
+def timer_table(result: dict) -> list[str]:
+    """The printed lines of Exudyn's timer shares per case, and the first fast run's kernel load."""
+    lines = []
+    rows = {n: c["exudyn_timer_shares"] for n, c in result["cases"].items() if "exudyn_timer_shares" in c}
+    if rows:
+        lines.append(f"{'Exudyn timers (% of total)':<34}" + "".join(f"{k:>17}" for k in TIMER_KEYS))
+        for name, sh in rows.items():
+            lines.append(f"{name:<34}" + "".join(f"{100 * sh[k]:17.1f}" for k in TIMER_KEYS.values()))
+    w = result.get("warm_up", {})
+    if "kernel_load_s" in w:
+        lines.append(f"first fast run (warm-up, {w['wall_s']:.1f} s): kernel load {w['kernel_load_s']:.1f} s "
+                     f"(the numba compile when its cache was empty, else the load from the cache)")
+    return lines
 
 
 def run_case(cfg: SimulationConfig) -> dict:
@@ -154,9 +188,9 @@ def _warm_up(base: SimulationConfig, solvers: tuple[str, ...]) -> dict:
     if not fast:
         return {}
     t0 = time.perf_counter()
-    run_case(replace(base, distance=5.0, analysis=replace(base.analysis, section=None),
-                     solver=with_mode(base.solver, fast[0])))
-    return {"wall_s": time.perf_counter() - t0}
+    r = run_case(replace(base, distance=5.0, analysis=replace(base.analysis, section=None),
+                         solver=with_mode(base.solver, fast[0])))
+    return {"wall_s": time.perf_counter() - t0, **({"kernel_load_s": r["kernel_load_s"]} if "error" not in r else {})}
 
 
 def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEFAULT_SOLVERS,
