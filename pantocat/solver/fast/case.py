@@ -10,6 +10,7 @@ from typing import Callable
 
 import numba
 import numpy as np
+from numba.core.caching import FunctionCache
 
 from ...catenary.statics import StaticSolution
 from ...config.simulation import SimulationConfig
@@ -63,17 +64,21 @@ def load_kernel(k: records.Kernel) -> Callable:
 
 def kernel_cached(sig: tuple) -> bool | None:
     """Whether ``step.run_steps`` for these argument types is compiled in this process or in numba's
-    on-disk cache (its index file: the key numba itself looks up, with the source stamp checked), so
-    that loading it costs no compile. None when numba's cache internals are not as expected (private
-    API, numba 0.68): then nothing is said rather than something wrong."""
+    on-disk cache; from the cache it is loaded into the dispatcher here, as numba's own first call
+    would (the same ``FunctionCache``, its key and source stamp checked), so nothing is loaded
+    twice. None when numba's cache does not answer as expected: then nothing is said."""
     disp = step.run_steps
     try:
         if tuple(sig) in disp.overloads:
             return True
-        cache = disp._cache
-        key = cache._index_key(sig, disp.targetctx.codegen())
-        return key in cache._cache_file._load_index()
-    except Exception:  # noqa: BLE001 - any change of numba's internals
+        compiled = FunctionCache(disp.py_func).load_overload(tuple(sig), disp.targetctx)
+        if compiled is None:
+            return False
+        if not compiled.objectmode:  # what numba's dispatcher does with a cache hit
+            disp.targetctx.insert_user_function(compiled.entry_point, compiled.fndesc, [compiled.library])
+        disp.add_overload(compiled)
+        return True
+    except Exception:  # noqa: BLE001 - a change of numba's cache: say nothing rather than something wrong
         return None
 
 
