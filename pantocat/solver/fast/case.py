@@ -3,12 +3,14 @@ calls): the model of one simulation, its strips, the integrator at the start sta
 steps a progress period (or an output write period) per call, and the ``RunResult``."""
 from __future__ import annotations
 
+import sys
 import time as _time
 from dataclasses import dataclass
 from typing import Callable
 
 import numba
 import numpy as np
+from numba.core.caching import FunctionCache
 
 from ...catenary.linear_line import LinearLine, linear_line
 from ...catenary.statics import StaticSolution
@@ -65,8 +67,37 @@ def load_kernel(k: records.Kernel) -> Callable:
     ~40 us more on named records than on plain tuples (measured 65-85 against 25-41 us), every
     call, and the co-simulation calls once per step."""
     rec = records.records(0, len(k.strips.dof), len(k.uplift_dofs))
+    sig = tuple(numba.typeof(a) for a in (1, 0, k, rec))
+    cold = kernel_cached(sig) is False
+    if cold:  # the one wait a new user meets: said, not silent
+        print("pantocat: compiling the fast solver's step (numba, once after an install or an update; "
+              "~25 s on an idle machine, longer under load) ...", file=sys.stderr, flush=True)
+    t0 = _time.perf_counter()
     step.run_steps(1, 0, k, rec)
-    return step.run_steps.get_overload(tuple(numba.typeof(a) for a in (1, 0, k, rec)))
+    if cold:
+        print(f"pantocat: compiled in {_time.perf_counter() - t0:.0f} s, cached for the next runs",
+              file=sys.stderr, flush=True)
+    return step.run_steps.get_overload(sig)
+
+
+def kernel_cached(sig: tuple) -> bool | None:
+    """Whether ``step.run_steps`` for these argument types is compiled in this process or in numba's
+    on-disk cache; from the cache it is loaded into the dispatcher here, as numba's own first call
+    would (the same ``FunctionCache``, its key and source stamp checked), so nothing is loaded
+    twice. None when numba's cache does not answer as expected: then nothing is said."""
+    disp = step.run_steps
+    try:
+        if tuple(sig) in disp.overloads:
+            return True
+        compiled = FunctionCache(disp.py_func).load_overload(tuple(sig), disp.targetctx)
+        if compiled is None:
+            return False
+        if not compiled.objectmode:  # what numba's dispatcher does with a cache hit
+            disp.targetctx.insert_user_function(compiled.entry_point, compiled.fndesc, [compiled.library])
+        disp.add_overload(compiled)
+        return True
+    except Exception:  # noqa: BLE001 - a change of numba's cache: say nothing rather than something wrong
+        return None
 
 
 def failure(status: int) -> str:
