@@ -41,8 +41,7 @@ SCHEMAS: dict[str, dict[str, dict[str, Any]]] = {
                    for q in ("mean_N", "std_N", "stat_max_N", "stat_min_N", "max_N", "min_N", "contact_loss_pct",
                              "uplift_max_mm")},
     "sweep": {"grid[].values": {"type": "array", "minItems": 1},
-              "cases[].parameters": {"type": "object", "minProperties": 1},
-              "batch": {"type": "integer", "minimum": 1, "maximum": 64}},
+              "cases[].parameters": {"type": "object", "minProperties": 1}},
     "optimisation": {"variables[].bounds": {"type": "array", "minItems": 2, "maxItems": 2},
                      "objective": {"anyOf": [{"enum": ["std_N", "max_N", "stat_max_N", "en50367"]},
                                              {"type": "object", "required": ["weighted"]}]}},
@@ -57,7 +56,6 @@ DEFAULTS: dict[str, dict[str, str]] = {
                   "bodies[].flexible.members[].outer_diameter": "the frame's outer_diameter"},
     "simulation": {"pantographs[].name": "pantograph 1, 2, ...", "solver.wire_model": "the solver's own",
                    "solver.mb_max_step": "time_step / 4", "dimensions": "`2`"},
-    "sweep": {"batch": "`1`"},
     "optimisation": {"objective": "`std_N`"},
 }
 for _kind in ("catenary", "lumped", "multibody", "simulation", "sweep", "optimisation"):
@@ -153,6 +151,31 @@ MEANINGS: dict[str, dict[str, str]] = {
         "mesh.element_length": "target element length (a solver's element_length overrides it)",
         "mesh.support_grading": "length of the first element next to a support (0: no grading)",
         "gravity": "gravitational acceleration",
+        "largest_stagger": "3D plausibility limit: a support's stagger beyond it is refused as a typo (raise it for a "
+                           "special line)",
+        "defects": "deviations of the real line from its design, acting on the form-found design (docs/defects.md)",
+        "defects[].type": "dropper_length, dropper_missing, point_mass, wear, steady_arm, stagger_error or height_step",
+        "defects[].description": "free text about the defect",
+        "defects[].span": "the dropper's span, numbered from 1",
+        "defects[].dropper": "the dropper within its span, numbered from 1",
+        "defects[].support": "the support (steady arm), numbered from 1 from the line's start",
+        "defects[].error": "dropper_length: + too long, - too short; steady_arm: + set too high; stagger_error "
+                           "(3D only): + towards +z",
+        "defects[].stiffness": "steady_arm: this arm's own vertical stiffness (absent: the line's)",
+        "defects[].position": "point_mass, height_step: position along the line from its first support",
+        "defects[].mass": "point_mass: a lumped mass (and its weight) on the contact wire",
+        "defects[].bending_stiffness": "point_mass: bending stiffness added to the contact wire over 'length'",
+        "defects[].length": "point_mass: the length centred on 'position' the added bending stiffness acts over",
+        "defects[].start": "wear: start of the worn range along the line",
+        "defects[].end": "wear: end of the worn range (after start)",
+        "defects[].remaining_section": "wear: worn / nominal section r (0 < r <= 1): mass and EA x r, EI x r^2",
+        "defects[].angle": "height_step: an unstressed kink of the contact wire, + turning upwards",
+        "measured_profile": "the contact wire as a recording car measured it, the form-finding target (instead "
+                            "of presag; its stagger replaces 'stagger')",
+        "measured_profile.file": "CSV with columns position, height (above the rail), stagger, in m, covering the "
+                                 "line (relative to this file)",
+        "measured_profile.provenance": "provenance of the measured values",
+        "measured_profile.source": "source of the measured values",
     },
     "lumped": {
         "type": "lumped: a chain of masses",
@@ -315,7 +338,6 @@ MEANINGS: dict[str, dict[str, str]] = {
         "grid": "every combination of the values of several parameters",
         "grid[].path": "the parameter's path (catenary.contact_wire.tension, pantograph.masses.head.mass, speed ...)",
         "grid[].values": "its values with their units",
-        "batch": "fast-solver cases stepped together",
     },
     "optimisation": {
         "variables": "the design variables",

@@ -59,3 +59,30 @@ mesh:
   element_length: 0.5 m
   support_grading: 0.1 m
 gravity: 9.81 m/s**2
+largest_stagger: {value: 0.4 m, provenance: assumed, source: "example: a plausibility limit raised for a special line"}
+defects:                      # deviations of the real line from its design (docs/defects.md)
+  - type: point_mass
+    description: a hard spot, e.g. a splice
+    position: 80 m
+    mass: {value: 5 kg, provenance: assumed, source: "example"}
+    bending_stiffness: {value: 400 N*m**2, provenance: assumed, source: "example"}
+    length: 0.4 m
+  - {type: dropper_missing, span: 2, dropper: 2}
+  - type: dropper_length
+    span: 1
+    dropper: 2
+    error: {value: -20 mm, provenance: assumed, source: "example"}
+  - type: wear
+    start: 100 m
+    end: 110 m
+    remaining_section: {value: 0.8, provenance: assumed, source: "example"}
+  - type: steady_arm
+    support: 2
+    error: {value: 20 mm, provenance: assumed, source: "example"}
+    stiffness: {value: 600 N/m, provenance: assumed, source: "example"}
+  - type: stagger_error
+    support: 3
+    error: {value: 50 mm, provenance: assumed, source: "example"}
+  - type: height_step
+    position: 30 m
+    angle: {value: 0.01 rad, provenance: assumed, source: "example"}

@@ -7,4 +7,3 @@ simulation: en50318-300kmh-fast
 grid:
   - {path: speed, values: [250 km/h, 300 km/h]}
   - {path: catenary.contact_wire.tension, values: [20 kN, 22 kN]}
-batch: 1
