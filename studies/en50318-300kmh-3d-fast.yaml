@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # EN 50318:2002 reference case at 300 km/h in 3D with the fast solver: the same files as
 # en50318-300kmh-3d.yaml (stagger +-0.2 m, the strip's working length and horns of the pantograph
 # file), the line linearised about its 3D static state (docs/modelling.md, "3D on the fast solver").

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/simulation.schema.json
 # The EN 50318 reference case at 300 km/h on the fast solver, on the line with a hard spot (5 kg
 # at 313.75 m) and a broken dropper (x = 270 m) in the analysis section (docs/defects.md).
 # Differs from en50318-300kmh-fast.yaml only in the catenary.

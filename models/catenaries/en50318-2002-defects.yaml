@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/catenary.schema.json
 # The EN 50318:2002 reference catenary (en50318-2002.yaml, copied: catenary files have no
 # variant_of) with two defects in its central spans: a hard spot and a broken dropper (docs/defects.md).
 # EN 50318:2002 reference catenary, candidate model (2D, simple catenary, 10 spans of 60 m).
