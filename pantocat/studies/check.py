@@ -90,6 +90,9 @@ def _study_summary(study) -> list[str]:
         lines = [f"{study.name}: from {Path(study.base.file).name}, budget {study.budget} runs, population "
                  f"{study.population}, objective {study.objective}"]
         return lines + [f"variable {v.path}: {v.low:g} to {v.high:g} {v.unit}" for v in study.variables]
+    if hasattr(study, "sigma"):       # a tolerance Monte Carlo
+        return [f"{study.name}: {study.cases} cases from {Path(study.base.file).name}, seed {study.seed}",
+                "tolerances " + ", ".join(f"{k} {v * 1e3:g} mm" for k, v in study.sigma.items())]
     if hasattr(study, "cases_"):      # a sweep
         names = [c.name for c in study.cases_]
         return [f"{study.name}: {len(names)} cases from {Path(study.cases[0].file).name}",
@@ -129,7 +132,8 @@ def _loader(module: str, name: str) -> Callable[[], Callable[[str], Any]]:
 
 
 _STUDY_LOADERS = {"sweep": _loader("sweep", "load_sweep"), "optimisation": _loader("optimise", "load_optimisation"),
-                  "validation": _loader("validation", "load_validation")}
+                  "validation": _loader("validation", "load_validation"),
+                  "tolerance": _loader("tolerance", "load_tolerance")}
 
 
 def kind_of(data: Mapping) -> str:
@@ -138,6 +142,8 @@ def kind_of(data: Mapping) -> str:
         return "pantograph"
     if "spans" in data or "contact_wire" in data:
         return "catenary"
+    if "tolerances" in data:
+        return "tolerance"
     if "variables" in data:
         return "optimisation"
     if "cases" in data and "simulation" not in data:

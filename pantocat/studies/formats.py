@@ -22,6 +22,7 @@ from ..errors import ConfigError, Problem
 from .check import kind_of
 from .optimise import load_optimisation
 from .sweep import load_sweep
+from .tolerance import load_tolerance
 from .validation import load_validation
 
 SCHEMAS = Path(__file__).resolve().parent.parent / "schemas"
@@ -58,6 +59,9 @@ FORMATS: tuple[Format, ...] = (
     Format("sweep", "sweep", "sweep study", load_sweep, _studies("sweep")),
     Format("optimisation", "optimisation", "optimisation study", load_optimisation, _studies("optimisation")),
     Format("validation", "validation", "validation study", load_validation, _studies("validation")),
+    # shipped in their own folder (a Monte Carlo is many runs, not one of the quick studies)
+    Format("tolerance", "tolerance", "tolerance Monte Carlo study", load_tolerance,
+           lambda: sorted(KINDS["study"].glob("tolerance/*.yaml"))),
 )
 BY_KIND = {f.kind: f for f in FORMATS}
 FILE_KINDS = tuple(dict.fromkeys(f.file_kind for f in FORMATS))
@@ -96,7 +100,7 @@ def schema_file(file_kind: str) -> Path:
 FULL_SHIPPED = {"multibody": ("pantograph", "generic-highspeed-multibody.yaml")}
 _WHERE = {"catenary": "models/catenaries/*.yaml", "pantograph": "models/pantographs/*.yaml",
           "simulation": "studies/*.yaml", "sweep": "studies/*.yaml", "optimisation": "studies/*.yaml",
-          "validation": "studies/*.yaml"}
+          "validation": "studies/*.yaml", "tolerance": "studies/tolerance/*.yaml"}
 _INTRO = """# File reference
 
 Every key of every pantocat file, generated from the readers themselves by

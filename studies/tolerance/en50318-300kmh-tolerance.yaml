@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../pantocat/schemas/tolerance.schema.json
 # Tolerance Monte Carlo of the EN 50318 line at 300 km/h on the fast solver (docs/defects.md):
 # every dropper's length and every steady arm's height drawn from a normal distribution.
 #   pantocat tolerance studies/tolerance/en50318-300kmh-tolerance.yaml [--cases N] [--workers 2]
