@@ -58,7 +58,7 @@ DEFAULTS: dict[str, dict[str, str]] = {
                    "solver.mb_max_step": "time_step / 4", "dimensions": "`2`"},
     "optimisation": {"objective": "`std_N`"},
 }
-for _kind in ("catenary", "lumped", "multibody", "simulation", "sweep", "optimisation"):
+for _kind in ("catenary", "lumped", "multibody", "simulation", "sweep", "optimisation", "tolerance"):
     DEFAULTS.setdefault(_kind, {})["name"] = "the file's name"
 
 COMMON: dict[str, str] = {
@@ -338,6 +338,21 @@ MEANINGS: dict[str, dict[str, str]] = {
         "grid": "every combination of the values of several parameters",
         "grid[].path": "the parameter's path (catenary.contact_wire.tension, pantograph.masses.head.mass, speed ...)",
         "grid[].values": "its values with their units",
+    },
+    "tolerance": {
+        "cases": "number of Monte Carlo cases (at least 2), each a line with its own drawn installation errors",
+        "seed": "seed of the random draws: the same seed, the same cases",
+        "tolerances": "the installation tolerances: each a standard deviation sigma of a normal distribution",
+        "tolerances.dropper_length": "sigma of every dropper's length error (a dropper_length defect each)",
+        "tolerances.steady_arm_height": "sigma of every steady arm's height error (a steady_arm defect each)",
+        "tolerances.stagger": "3D only: sigma of every support's stagger error (a stagger_error defect each)",
+        "limits": "acceptance limits on each case's statistics: the share of cases within them is reported",
+        "limits.mean_N": "at most this mean contact force",
+        "limits.std_N": "at most this standard deviation of the contact force",
+        "limits.max_N": "at most this maximum contact force",
+        "limits.min_N": "at least this minimum contact force",
+        "limits.contact_loss_pct": "at most this share of time out of contact, in percent",
+        "limits.uplift_max_mm": "at most this uplift at the supports",
     },
     "optimisation": {
         "variables": "the design variables",
