@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../pantocat/schemas/switch.schema.json
 # A turnout wire landing on the bow at a switch, 30 km/h, the lumped 3D pantograph (rigid head).
 # pantocat switch studies/switch-30kmh.yaml --out runs/switch
 name: switch 7.5 deg / 2 deg, 30 km/h, lumped 3D pantograph

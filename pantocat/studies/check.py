@@ -7,6 +7,7 @@ estimate, so that a file ``check`` passes is one ``pantocat run`` starts.
 """
 from __future__ import annotations
 
+import math
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,6 +20,7 @@ if TYPE_CHECKING:
     from ..config.catenary import CatenaryModel
     from ..config.pantograph_base import PantographModel
     from ..config.simulation import SimulationConfig
+    from ..config.switch import SwitchLine, SwitchStudy
 
 
 @dataclass
@@ -85,6 +87,25 @@ def simulation_summary(cfg: SimulationConfig) -> list[str]:
     return lines
 
 
+def switch_line_summary(line: SwitchLine) -> list[str]:
+    side = "right" if line.side > 0 else "left"
+    return [f"{line.name}: switch, turnout wire from the {side} over {line.line_length:g} m, crossing at "
+            f"{line.crossing:g} m, {math.degrees(line.horizontal_incidence):g} deg in plan, "
+            f"{math.degrees(line.vertical_incidence):g} deg in elevation, {line.landing_height * 1e3:g} mm above "
+            f"the main wire",
+            f"main wire rigid at {line.main_wire.lateral_position:g} m, {line.main_wire.static_force:g} N; turnout "
+            f"wire {line.turnout_wire.tension / 1e3:g} kN, {line.turnout_wire.mass_per_length:g} kg/m, elements "
+            f"{line.element_length:g} m (3D); provenance: {_provenance(line.provenance)}"]
+
+
+def switch_study_summary(study: SwitchStudy) -> list[str]:
+    return [f"{study.name}: {study.speed * 3.6:.0f} km/h from {study.start:g} to {study.end:g} m, time step "
+            f"{study.time_step * 1e3:g} ms, 3D",
+            "catenary " + switch_line_summary(study.line)[0],
+            f"pantograph {Path(study.pantograph.file).name} ({study.pantograph.type}), horn tube "
+            f"{study.pantograph.horn_profile.tube_radius * 1e3:g} mm"]
+
+
 def _study_summary(study) -> list[str]:
     if hasattr(study, "variables"):   # an optimisation
         lines = [f"{study.name}: from {Path(study.base.file).name}, budget {study.budget} runs, population "
@@ -103,9 +124,15 @@ def _study_summary(study) -> list[str]:
 
 def _read(kind: str, path: str) -> list[str]:
     """Read ``path`` as ``kind`` (raises ConfigError) and return its summary."""
+    if kind == "catenary" and load_yaml_file(path).get("type") == "switch":
+        from ..config.switch import load_switch_line
+        return switch_line_summary(load_switch_line(path))
     if kind == "catenary":
         from ..config.catenary import load_catenary
         return catenary_summary(load_catenary(path))
+    if kind == "switch":
+        from ..config.switch import load_switch_study
+        return switch_study_summary(load_switch_study(path))
     if kind == "pantograph":
         from ..config.pantograph import read_pantograph
         from ..config.registry import KINDS
@@ -140,8 +167,10 @@ def kind_of(data: Mapping) -> str:
     """The file kind of a mapping, from the keys only that kind has."""
     if "variant_of" in data or data.get("type") in ("lumped", "multibody") or "masses" in data or "bodies" in data:
         return "pantograph"
-    if "spans" in data or "contact_wire" in data:
+    if "spans" in data or "contact_wire" in data or data.get("type") == "switch":
         return "catenary"
+    if data.get("study") == "switch":
+        return "switch"
     if "tolerances" in data:
         return "tolerance"
     if "variables" in data:

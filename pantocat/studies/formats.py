@@ -18,6 +18,7 @@ from ..config.fields import load_yaml_file
 from ..config.pantograph import load_pantograph, pantograph_mapping
 from ..config.registry import KINDS
 from ..config.simulation import load_simulation
+from ..config.switch import load_switch_line, load_switch_study
 from ..errors import ConfigError, Problem
 from .check import kind_of
 from .optimise import load_optimisation
@@ -38,6 +39,7 @@ class Format:
     title: str
     load: Callable[[str], Any]
     shipped: Callable[[], list[Path]]
+    type_value: str = ""   # a variant of its file kind's schema: the value of ``type`` that selects it
 
 
 def _pantographs(type_: str) -> Callable[[], list[Path]]:
@@ -53,6 +55,9 @@ def _studies(kind: str) -> Callable[[], list[Path]]:
 
 FORMATS: tuple[Format, ...] = (
     Format("catenary", "catenary", "catenary model", load_catenary, lambda: sorted(KINDS["catenary"].glob("*.yaml"))),
+    # a railway switch: a catenary file of its own type, shipped in its own folder
+    Format("switch-line", "catenary", "catenary model, type: switch", load_switch_line,
+           lambda: sorted(KINDS["catenary"].glob("switch/*.yaml")), type_value="switch"),
     Format("lumped", "pantograph", "pantograph model, type: lumped", load_pantograph, _pantographs("lumped")),
     Format("multibody", "pantograph", "pantograph model, type: multibody", load_pantograph, _pantographs("multibody")),
     Format("simulation", "simulation", "simulation file", load_simulation, _studies("simulation")),
@@ -62,6 +67,7 @@ FORMATS: tuple[Format, ...] = (
     # shipped in their own folder (a Monte Carlo is many runs, not one of the quick studies)
     Format("tolerance", "tolerance", "tolerance Monte Carlo study", load_tolerance,
            lambda: sorted(KINDS["study"].glob("tolerance/*.yaml"))),
+    Format("switch", "switch", "switch study", load_switch_study, _studies("switch")),
 )
 BY_KIND = {f.kind: f for f in FORMATS}
 FILE_KINDS = tuple(dict.fromkeys(f.file_kind for f in FORMATS))
@@ -88,7 +94,7 @@ def json_schema(file_kind: str) -> dict:
     fmts = [f for f in FORMATS if f.file_kind == file_kind]
     if not fmts:
         raise KeyError(file_kind)
-    writers = {f.kind: sch.SchemaWriter(f.kind, key_tree(f.kind)) for f in fmts}
+    writers = {f.type_value or f.kind: sch.SchemaWriter(f.kind, key_tree(f.kind)) for f in fmts}
     title = fmts[0].title.split(",")[0]
     return sch.json_schema(title, writers, type_key="type", variants=file_kind == "pantograph")
 
@@ -100,7 +106,8 @@ def schema_file(file_kind: str) -> Path:
 FULL_SHIPPED = {"multibody": ("pantograph", "generic-highspeed-multibody.yaml")}
 _WHERE = {"catenary": "models/catenaries/*.yaml", "pantograph": "models/pantographs/*.yaml",
           "simulation": "studies/*.yaml", "sweep": "studies/*.yaml", "optimisation": "studies/*.yaml",
-          "validation": "studies/*.yaml", "tolerance": "studies/tolerance/*.yaml"}
+          "validation": "studies/*.yaml", "tolerance": "studies/tolerance/*.yaml",
+          "switch-line": "models/catenaries/switch/*.yaml", "switch": "studies/*.yaml"}
 _INTRO = """# File reference
 
 Every key of every pantocat file, generated from the readers themselves by
@@ -140,7 +147,7 @@ def reference_markdown() -> str:
     """``docs/file-reference.md``: one section per reader, its table and its examples."""
     out = [_INTRO]
     for fmt in FORMATS:
-        out += [f"## {fmt.title[0].upper()}{fmt.title[1:]} (`{_WHERE[fmt.file_kind]}`)", "",
+        out += [f"## {fmt.title[0].upper()}{fmt.title[1:]} (`{_WHERE.get(fmt.kind, _WHERE[fmt.file_kind])}`)", "",
                 f"JSON Schema: `pantocat schema {fmt.file_kind}`.", "", sch.markdown(fmt.kind, key_tree(fmt.kind))]
         files = examples(fmt.kind)
         by_role = {"minimal": [p for p in files if p.stem.endswith("-minimal")],

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../pantocat/schemas/catenary.schema.json
 # A railway switch: the turnout track's contact wire comes in from the right of the pantograph at
 # 7.5 deg in plan and 2 deg in elevation (rising towards the crossing), over a main contact wire taken
 # as a straight rigid wire 0.31 m left of the bow's centre, holding the bow at 80 N. The turnout wire
