@@ -74,7 +74,9 @@ FILE_KINDS = tuple(dict.fromkeys(f.file_kind for f in FORMATS))
 
 
 def examples(kind: str) -> list[Path]:
-    return sorted(EXAMPLES.glob(f"{kind}-*.yaml"))
+    # by role, not by prefix alone: the switch study's switch-minimal, the switch line's switch-line-minimal
+    return sorted(p for p in EXAMPLES.glob(f"{kind}-*.yaml")
+                  if p.stem[len(kind) + 1:] in ("minimal", "full") or p.stem[len(kind) + 1:].startswith("form-"))
 
 
 def corpus(kind: str) -> list[str]:

@@ -1,7 +1,8 @@
 # yaml-language-server: $schema=../pantograph.schema.json
 # A lumped pantograph with every key: bump stops on a link, two strips with their working length
-# and crown (3D), horns (3D), aerodynamic uplift. The head suspension's keys: see the shipped
-# benchmark-3mass-two-strips-*.yaml files (head_suspension: mechanical or pneumatic).
+# and crown (3D), horns (3D, as tubes with their contact law), aerodynamic uplift. The head
+# suspension's keys: see the shipped benchmark-3mass-two-strips-*.yaml files (head_suspension:
+# mechanical or pneumatic).
 name: Example three-mass pantograph
 description: every key of a lumped pantograph file
 type: lumped
@@ -34,3 +35,11 @@ strips:
 horns:
   bow_width: {value: 1.95 m, provenance: assumed, source: "example"}
   drop: {value: 0.2 m, provenance: assumed, source: "example"}
+  # the horn as a tube with its own contact law (a switch study needs both)
+  tube_radius: {value: 12 mm, provenance: assumed, source: "example"}
+  contact:
+    stiffness: {value: 5e5 N/m, provenance: assumed, source: "example"}
+    exponent: 1
+    damping: {value: 50 N*s/m, provenance: assumed, source: "example"}
+    friction: {value: 0.3, provenance: assumed, source: "example"}
+    slip_velocity: 1 mm/s
