@@ -57,8 +57,10 @@ DEFAULTS: dict[str, dict[str, str]] = {
     "simulation": {"pantographs[].name": "pantograph 1, 2, ...", "solver.wire_model": "the solver's own",
                    "solver.mb_max_step": "time_step / 4", "dimensions": "`2`"},
     "optimisation": {"objective": "`std_N`"},
+    "switch": {"end": "crossing.position + 2 m"},
 }
-for _kind in ("catenary", "lumped", "multibody", "simulation", "sweep", "optimisation", "tolerance"):
+for _kind in ("catenary", "switch-line", "lumped", "multibody", "simulation", "sweep", "optimisation", "tolerance",
+              "switch"):
     DEFAULTS.setdefault(_kind, {})["name"] = "the file's name"
 
 COMMON: dict[str, str] = {
@@ -101,6 +103,15 @@ _HEAD = {
     "stroke": "pneumatic: half the piston's stroke, from mid stroke to an end",
     "friction_force": "pneumatic: Coulomb friction of the piston seals",
     "friction_velocity": "pneumatic: velocity over which the friction force builds up (regularised)",
+}
+
+# a penalty law of a wire on a tube (three_d.read_tube_law): a horn's, a switch study's strips'
+_TUBE_LAW = {
+    "stiffness": "penalty stiffness k of F_n = k d^e + c dd/dt (d: how deep the wire sinks into the surface)",
+    "exponent": "penalty exponent e (1: linear)",
+    "damping": "penalty damping c",
+    "friction": "Coulomb friction coefficient against the sliding in the tangent plane",
+    "slip_velocity": "sliding velocity over which the friction force builds up (regularised)",
 }
 
 MEANINGS: dict[str, dict[str, str]] = {
@@ -199,6 +210,10 @@ MEANINGS: dict[str, dict[str, str]] = {
         "horns": "3D only: the horns beyond the strips' working length",
         "horns.bow_width": "3D only: width of the bow across the horn tips",
         "horns.drop": "3D only: fall of the horn surface from the strip end to the horn tip",
+        "horns.tube_radius": "3D only: radius of the horn as a tube around its centreline (a switch study needs "
+                             "it; absent: the horn is a surface only)",
+        "horns.contact": "3D only: the wire-on-horn penalty law, stiffer than the strips' (a switch study needs it)",
+        **{f"horns.contact.{k}": f"3D only: {v}" for k, v in _TUBE_LAW.items()},
     },
     "multibody": {
         "type": "multibody: a linkage of rigid (or flexible) bodies joined by pins and bushings",
@@ -338,6 +353,39 @@ MEANINGS: dict[str, dict[str, str]] = {
         "grid": "every combination of the values of several parameters",
         "grid[].path": "the parameter's path (catenary.contact_wire.tension, pantograph.masses.head.mass, speed ...)",
         "grid[].values": "its values with their units",
+    },
+    "switch-line": {
+        "type": "switch: a railway switch, the turnout track's contact wire coming in from the side of the bow "
+                "(run by a switch study, in 3D)",
+        "line_length": "length of the turnout wire along the track, anchor to anchor",
+        "main_wire": "the main contact wire: a straight rigid wire along the track, over the bow",
+        "main_wire.model": "rigid: a straight rigid wire (the one model)",
+        "main_wire.lateral_position": "lateral position of the main wire from the bow's centre line (+: right)",
+        "main_wire.static_force": "the force with which the main wire holds the bow down",
+        "crossing": "where and how the turnout wire crosses the main wire",
+        "crossing.position": "x of the crossing in plan, from the turnout wire's first anchor (inside the line)",
+        "crossing.horizontal_incidence": "angle of the turnout wire to the track in plan (between 0 and 90 deg)",
+        "crossing.vertical_incidence": "angle at which the turnout wire rises towards the crossing in elevation "
+                                       "(between 0 and 90 deg)",
+        "crossing.landing_height": "height of the turnout wire above the main wire at the crossing",
+        "crossing.side": "the side the turnout wire comes from: right (+z) or left",
+        "turnout_wire": "the turnout track's contact wire: a pre-tensioned ANCF cable between two anchors, the data "
+                        "of a catenary's contact wire and its radius",
+        "turnout_wire.radius": "radius of the wire's section (its contact surface)",
+        "turnout_wire.element_length": "length of the wire's ANCF elements",
+    },
+    "switch": {
+        "study": "switch: one pass of a pantograph under a railway switch (pantocat switch, 3D)",
+        "catenary": "the switch file (type: switch), relative to this file",
+        "pantograph": "the pantograph file, relative to this file; its horns need tube_radius and contact",
+        "speed": "train speed",
+        "start": "x of the bow's centre at t = 0, along the turnout wire's line",
+        "end": "x of the bow's centre at the end of the run",
+        "strip_contact": "the wire-on-strip penalty law and the strips' rounded ends (the horns' law is in the "
+                         "pantograph file)",
+        "strip_contact.end_radius": "radius of the strips' rounded ends (a strip is a capsule)",
+        **{f"strip_contact.{k}": v for k, v in _TUBE_LAW.items()},
+        "time_step": "time step of the run",
     },
     "tolerance": {
         "cases": "number of Monte Carlo cases (at least 2), each a line with its own drawn installation errors",
