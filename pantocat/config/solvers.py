@@ -98,7 +98,7 @@ SOLVERS: dict[str, SolverSpec] = {
     "cosim": SolverSpec(
         "cosim", "pantocat.solver.cosim",
         "FE-MB co-simulation: catenary and pantographs in two Exudyn systems (docs/cosimulation.md)",
-        SolverCost({2: 4}, 170.0, 5.5e3, 2.5e-6, s_per_pantograph_step=6e-4),
+        SolverCost({2: 4, 3: 6}, 170.0, 5.5e3, 2.5e-6, s_per_pantograph_step=6e-4), dimensions=(2, 3),
         wire_models=("ancf",), own_pantograph_system=True),
     "fast": SolverSpec(
         "fast", "pantocat.solver.fast.case",

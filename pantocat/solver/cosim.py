@@ -44,13 +44,16 @@ import exudyn.itemInterface as eii
 import numpy as np
 
 from ..catenary.builder import build_catenary
+from ..catenary.cable3d import cable_element
 from ..catenary.handles import CatenaryHandles, WireHandles
 from ..catenary.statics import StaticSolution
 from ..config.simulation import ContactLaw, SimulationConfig
-from ..contact.moving_contact import contact_force
+from ..config.three_d import LateralInput
+from ..contact.moving_contact import FLAT, contact_force
 from ..pantograph import PantographHandles, StripHandles, build_pantograph, own_system_dimensions
-from .coupling import PantographSide, PantographStrip, extrapolate_motion
-from .monolithic import dynamic_settings, set_initial_state
+from ..pantograph.head3d import HeadProfile
+from .coupling import PantographSide, PantographStrip, extrapolate_motion, head_contact
+from .monolithic import StripSeries3D, _head_profiles, _touch_height, dynamic_settings, set_initial_state
 from .result import RunResult, StripSeries
 from .drawing import describe_system, unloaded_heights
 from .scaffold import RunScaffold
@@ -71,8 +74,9 @@ class CoupledStrip(PantographStrip):
 
     def __init__(self, fe: exu.MainSystem, mb: exu.MainSystem, law: ContactLaw, wire: WireHandles,
                  pantograph: PantographHandles, strip: StripHandles, x0: float, speed: float,
-                 interpolation: str, coupling: str = "strip"):
-        super().__init__(mb, law, pantograph, strip, x0, speed, interpolation)
+                 interpolation: str, coupling: str = "strip", head: HeadProfile = FLAT,
+                 lateral: LateralInput | None = None):
+        super().__init__(mb, law, pantograph, strip, x0, speed, interpolation, head, lateral)
         self.wire, self.coupling = wire, coupling
         self.applied = 0.0          # N, the wire's load at the end of the last FE step
         self.element, self.local = wire.element_at(x0)
@@ -99,12 +103,16 @@ class CoupledStrip(PantographStrip):
         fe.SetLoadParameter(self.fe_load, 'loadVector', [self.law.friction * f, f, 0.0])
         self.applied = f
 
-    def wire_load_at_step_end(self, t: float, wire_y: float, wire_v: float) -> float:
-        """The normal force the FE step that ended at t put on the wire (N)."""
+    def wire_load_at_step_end(self, t: float, wire_y: float, wire_v: float, *lateral: float) -> float:
+        """The vertical force the FE step that ended at t put on the wire (N). ``lateral``: in 3D,
+        the wire's (z, dz/dt, material vz) there."""
         if self.coupling != "strip":
             return self.applied
         ys, vs = extrapolate_motion(self.strip_history, t)
-        return contact_force(self.law, ys - wire_y, vs - wire_v)
+        if not self.spatial:
+            return contact_force(self.law, ys - wire_y, vs - wire_v)
+        return head_contact(self.law, self.head, ys, vs, wire_y, lateral[0], wire_v, lateral[2],
+                            self.lateral.at(t), self.lateral.rate(t)).vertical
 
     def _on_wire(self, fe, t, load):
         # implicit on the FE side: the contact law against the wire's current Newton iterate and the
@@ -112,19 +120,39 @@ class CoupledStrip(PantographStrip):
         # against the strip's iterate; contact loss and re-contact happen inside the FE step
         ys, vs = extrapolate_motion(self.strip_history, t)
         lp = [self.local, 0.0, 0.0]
+        if self.spatial:  # on the head surface across the track, as the monolithic 3D contact
+            rw = fe.GetObjectOutputBody(self.element, _POS, localPosition=lp)
+            vw = fe.GetObjectOutputBody(self.element, _VEL, localPosition=lp)
+            hc = head_contact(self.law, self.head, ys, vs, rw[1], rw[2], vw[1], vw[2],
+                              self.lateral.at(t), self.lateral.rate(t))
+            return [self.law.friction * hc.normal, hc.vertical, hc.lateral]
         yw = fe.GetObjectOutputBody(self.element, _POS, localPosition=lp)[1]
         vw = fe.GetObjectOutputBody(self.element, _VEL, localPosition=lp)[1]
         f = contact_force(self.law, ys - yw, vs - vw)
         return [self.law.friction * f, f, 0.0]
 
-    def wire_under_strip(self, fe: exu.MainSystem, t: float) -> tuple[float, float, float]:
-        """(height m, total derivative d/dt y_w(x(t), t) m/s, material velocity m/s) in the FE state."""
+    def wire_under_strip(self, fe: exu.MainSystem, t: float) -> tuple[float, ...]:
+        """(height m, total derivative d/dt y_w(x(t), t) m/s, material velocity m/s) in the FE state;
+        in 3D followed by the same three of the lateral position z_w."""
         e, s = self.wire.element_at(self.x(t))
         lp = [s, 0.0, 0.0]
-        y = fe.GetObjectOutputBody(e, _POS, localPosition=lp)[1]
-        v = fe.GetObjectOutputBody(e, _VEL, localPosition=lp)[1]
+        r = fe.GetObjectOutputBody(e, _POS, localPosition=lp)
+        v = fe.GetObjectOutputBody(e, _VEL, localPosition=lp)
         r1 = fe.GetObjectOutputBody(e, _SLOPE, localPosition=lp)
-        return y, v + self.speed * r1[1] / r1[0], v
+        out = (r[1], v[1] + self.speed * r1[1] / r1[0], v[1])
+        if not self.spatial:
+            return out
+        return out + (r[2], v[2] + self.speed * r1[2] / r1[0], v[2])
+
+    def series(self) -> StripSeries:
+        """What is recorded of the strip: in 3D also where the wire ran on the head."""
+        args = (self.pantograph.name, self.strip.name, self.strip.x_offset, np.array(self.forces),
+                np.array(self.heights))
+        if not self.spatial:
+            return StripSeries(*args)
+        rows = np.array(self.rows3d, dtype=float).reshape(-1, 3)
+        return StripSeries3D(*args, lateral=rows[:, 0], zone=rows[:, 1].astype(int), lateral_force=rows[:, 2],
+                             head=self.head)
 
 
 @dataclass
@@ -150,18 +178,23 @@ def build_cosim(cfg: SimulationConfig, static: StaticSolution | None, coupling: 
     fe = SC.AddSystem()
     mb = SC.AddSystem()
     cat: CatenaryHandles = build_catenary(fe, cfg.catenary, start.static.geometry, start.static.form,
-                                          start.static.cw_profile, start.static.mw_profile, n_probes=0)
+                                          start.static.cw_profile, start.static.mw_profile, n_probes=0,
+                                          cable=cable_element(cfg.dimensions))
     set_initial_state(fe, cat, start.static, start.state)
     keep = list(cat.keep_alive)
     pantos: list[PantographHandles] = []
     strips: list[CoupledStrip] = []
     for p, head in zip(cfg.pantographs, start.head_heights):
+        # 3D: the strips' real width and horns, the head raised where a crowned strip touches
+        profiles = _head_profiles(p, cat)
+        head -= _touch_height(p, start.static, profiles)
+        dims = 3 if cfg.dimensions == 3 else own_system_dimensions(p.model)
         ph = build_pantograph(mb, p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=head, keep=keep,
-                              rail_level=-cfg.catenary.contact_wire_height, dimensions=own_system_dimensions(p.model))
+                              rail_level=-cfg.catenary.contact_wire_height, dimensions=dims)
         pantos.append(ph)
-        for sh in ph.strips:
+        for sh, prof in zip(ph.strips, profiles):
             strips.append(CoupledStrip(fe, mb, cfg.contact, cat.contact_wire, ph, sh, p.start + sh.x_offset,
-                                       cfg.speed, cfg.solver.interpolation, coupling))
+                                       cfg.speed, cfg.solver.interpolation, coupling, prof, p.lateral))
     fe.Assemble()
     mb.Assemble()
     return CosimSystems(SC, fe, mb, cat, pantos, strips, start, keep, _time.perf_counter() - t1)
@@ -213,9 +246,9 @@ class _Coupler:
         """Steps 2-4 for the FE step that just ended at t_end (the FE state is at t_end)."""
         applied = []
         for st in self.c.strips:
-            y, dydt, v = st.wire_under_strip(self.c.fe, t_end)
-            st.interface.advance(t_end, y, dydt, v)
-            applied.append(st.wire_load_at_step_end(t_end, y, v))
+            w = st.wire_under_strip(self.c.fe, t_end)
+            st.interface.advance(t_end, *w)
+            applied.append(st.wire_load_at_step_end(t_end, w[0], w[2], *w[3:]))
         self.why = self.mb.window(self.times[-1], t_end, applied)
         if self.why.startswith("the pantograph side"):
             return False
@@ -236,7 +269,8 @@ class _Coupler:
         return True
 
     def info(self, fe_solver, coupling: str) -> dict:
-        return {**self.mb.info(), "fe_jacobians": int(fe_solver.it.newtonJacobiCount), "coupling": coupling}
+        dims = {"dimensions": 3} if self.cfg.dimensions == 3 else {}
+        return {**self.mb.info(), "fe_jacobians": int(fe_solver.it.newtonJacobiCount), "coupling": coupling, **dims}
 
 
 def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | None = None,
@@ -269,8 +303,7 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
 
     t = np.array(coupler.times)
     up = np.array(coupler.uplift) - c.start.static_support_dy[None, :]
-    series = [StripSeries(st.pantograph.name, st.strip.name, st.strip.x_offset, np.array(st.forces),
-                          np.array(st.heights)) for st in c.strips]
+    series = [st.series() for st in c.strips]
     return scaffold.result(t, series, up, {"static": c.start.wall_time, "build": c.t_build, "dynamics": t_dyn},
                            int(fe_solver.it.currentStepIndex), int(fe_solver.it.newtonStepsCount),
                            coupler.mb.signals.arrays(), coupler.info(fe_solver, coupling), drawing=drawing)

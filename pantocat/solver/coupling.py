@@ -12,17 +12,21 @@ t_n+1 is recorded, with its mismatch to the FE step's end load (``Mismatch``).
 """
 from __future__ import annotations
 
+import math
 import time as _time
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
 from ..config.simulation import ContactLaw, SolverSettings
-from ..contact.moving_contact import contact_force
+from ..config.three_d import LateralInput
+from ..contact.moving_contact import FLAT, contact_force
 from ..exudyn_settings import quiet_settings
 from ..pantograph import PantographHandles, StripHandles
+from ..pantograph.head3d import OFF_BOW, HeadProfile
 from .monolithic import dynamic_settings
 from .scaffold import SignalRecorder
 
@@ -44,17 +48,41 @@ class InterfaceElement:
         self.hermite = interpolation == "hermite"
         self.t0 = self.t1 = 0.0
         self.y0 = self.y1 = self.d0 = self.d1 = self.v0 = self.v1 = 0.0
+        # the lateral field (3D): position z_w(x(t), t), its total derivative, material velocity
+        self.z0 = self.z1 = self.dz0 = self.dz1 = self.vz0 = self.vz1 = 0.0
 
-    def start(self, t: float, y: float, dydt: float, v: float) -> None:
+    def start(self, t: float, y: float, dydt: float, v: float,
+              z: float = 0.0, dzdt: float = 0.0, vz: float = 0.0) -> None:
         self.t0 = self.t1 = t
         self.y0 = self.y1 = y
         self.d0 = self.d1 = dydt
         self.v0 = self.v1 = v
+        self.z0 = self.z1 = z
+        self.dz0 = self.dz1 = dzdt
+        self.vz0 = self.vz1 = vz
 
-    def advance(self, t1: float, y1: float, dydt1: float, v1: float) -> None:
+    def advance(self, t1: float, y1: float, dydt1: float, v1: float,
+                z1: float = 0.0, dzdt1: float = 0.0, vz1: float = 0.0) -> None:
         """Next window: [previous end, t1]."""
         self.t0, self.y0, self.d0, self.v0 = self.t1, self.y1, self.d1, self.v1
         self.t1, self.y1, self.d1, self.v1 = t1, y1, dydt1, v1
+        self.z0, self.dz0, self.vz0 = self.z1, self.dz1, self.vz1
+        self.z1, self.dz1, self.vz1 = z1, dzdt1, vz1
+
+    def lateral(self, t: float) -> tuple[float, float]:
+        """Wire lateral position (m) and material lateral velocity (m/s) at t in the window: the
+        same interpolation as the height."""
+        h = self.t1 - self.t0
+        if h <= 0.0:
+            return self.z1, self.vz1
+        s = min(max((t - self.t0) / h, 0.0), 1.0)
+        vz = self.vz0 + s * (self.vz1 - self.vz0)
+        if not self.hermite:
+            return self.z0 + s * (self.z1 - self.z0), vz
+        s2, s3 = s * s, s * s * s
+        z = ((2 * s3 - 3 * s2 + 1) * self.z0 + (s3 - 2 * s2 + s) * h * self.dz0
+             + (-2 * s3 + 3 * s2) * self.z1 + (s3 - s2) * h * self.dz1)
+        return z, vz
 
     def height(self, t: float) -> tuple[float, float]:
         """Wire height (m) and material vertical velocity (m/s) at t in the window."""
@@ -90,14 +118,46 @@ def extrapolate_motion(history: list[tuple[float, float, float]], t: float) -> t
     return y, v
 
 
+class HeadContact(NamedTuple):
+    """The contact of a strip's head surface with the wire: forces on the wire (N), where it runs."""
+
+    normal: float
+    vertical: float
+    lateral: float
+    u: float    # m, on the strip from the pantograph's centre line
+    zone: int   # pantograph.head3d: ON_STRIP, ON_HORN, OFF_BOW
+
+
+def head_contact(law: ContactLaw, head: HeadProfile, ys: float, vs: float, yw: float, zw: float,
+                 vyw: float, vzw: float, zc: float, vzc: float) -> HeadContact:
+    """The 3D contact law of :meth:`pantocat.contact.moving_contact.MovingContact.state` on given
+    states (strip ys, vs; wire yw, zw, vyw, vzw; centre line zc, vzc): the gap normal to the head
+    surface h(u) at u = zw - zc, its force along the surface normal, nothing off the bow."""
+    u = zw - zc
+    h, dh, zone = head.surface(u)
+    if zone == OFF_BOW:
+        return HeadContact(0.0, 0.0, 0.0, u, zone)
+    if dh == 0.0:
+        fn = contact_force(law, ys + h - yw, vs - vyw)
+        return HeadContact(fn, fn, 0.0, u, zone)
+    norm = math.sqrt(1.0 + dh * dh)
+    fn = contact_force(law, (ys + h - yw) / norm, (vs + dh * (vzw - vzc) - vyw) / norm)
+    return HeadContact(fn, fn / norm, -fn * dh / norm, u, zone)
+
+
 class PantographStrip:
     """One contact strip on the MB side: its interface element, the contact force on the strip
     against it, the strip's recent states (to predict its motion over the coming FE step)."""
 
     def __init__(self, mb: exu.MainSystem, law: ContactLaw, pantograph: PantographHandles, strip: StripHandles,
-                 x0: float, speed: float, interpolation: str):
+                 x0: float, speed: float, interpolation: str, head: HeadProfile = FLAT,
+                 lateral: LateralInput | None = None):
         self.law, self.pantograph, self.strip = law, pantograph, strip
         self.x0, self.speed = x0, speed
+        # 3D: the head surface across the track and the pantograph's centre line (planar: flat, z = 0)
+        self.head, self.lateral = head, (lateral if lateral is not None else LateralInput())
+        self.spatial = head is not FLAT
+        self.rows3d: list[tuple[float, int, float]] = []  # 3D: (u m, zone, lateral force N) per record
         self.interface = InterfaceElement(interpolation)
         self.force = 0.0            # N, contact force at the last coupling time
         self.previous = None        # N, the one before (for the force predictor)
@@ -136,9 +196,17 @@ class PantographStrip:
         return self._force(t, ys, vs), ys
 
     def _force(self, t: float, ys: float, vs: float) -> float:
-        """Normal force (N) of a strip at height ys moving at vs against the interface element at t."""
+        """Vertical force (N) of a strip at height ys moving at vs against the interface element at t."""
         yw, vw = self.interface.height(t)
-        return contact_force(self.law, ys - yw, vs - vw)
+        if not self.spatial:
+            return contact_force(self.law, ys - yw, vs - vw)
+        return self.head_contact(t, ys, vs).vertical
+
+    def head_contact(self, t: float, ys: float, vs: float) -> HeadContact:
+        """3D: the contact of the head surface with the interface element at t."""
+        yw, vw = self.interface.height(t)
+        zw, vzw = self.interface.lateral(t)
+        return head_contact(self.law, self.head, ys, vs, yw, zw, vw, vzw, self.lateral.at(t), self.lateral.rate(t))
 
     def _contact_law(self, mb, t, item, displacement, velocity, stiffness, damping, offset):
         """The contact force on the strip (positive: pushing it down) at its displacement and velocity."""
@@ -151,6 +219,9 @@ class PantographStrip:
         self.strip_history = self.strip_history[-1:] + [(t, *self.strip_state(mb))]
         self.forces.append(f)
         self.heights.append(ys)
+        if self.spatial:
+            hc = self.head_contact(t, *self.strip_state(mb))
+            self.rows3d.append((hc.u, hc.zone, hc.lateral))
 
 
 def mb_settings(solver: SolverSettings, end_time: float) -> exu.SimulationSettings:
