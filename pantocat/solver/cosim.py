@@ -222,6 +222,10 @@ class _Coupler:
     def __init__(self, c: CosimSystems, cfg: SimulationConfig, scaffold: RunScaffold):
         self.c, self.cfg, self.scaffold = c, cfg, scaffold
         self.h = cfg.solver.time_step
+        # the interface elements at the start state before the MB solver is initialised: an implicit
+        # MB side computes its initial accelerations there, with the contact force against them
+        for st in c.strips:
+            st.interface.start(0.0, *st.wire_under_strip(c.fe, 0.0))
         self.mb = PantographSide(c.mb, c.pantographs, c.strips, cfg.solver, cfg.duration)
         self.support_nodes = [sa.node for sa in c.catenary.steady_arms]
         self.times: list[float] = []
@@ -229,8 +233,6 @@ class _Coupler:
         self.why, self.t = "", 0.0
 
     def start(self) -> None:
-        for st in self.c.strips:
-            st.interface.start(0.0, *st.wire_under_strip(self.c.fe, 0.0))
         self.record(0.0)
 
     def record(self, t: float) -> None:
