@@ -32,11 +32,16 @@ def both(cfg) -> tuple[RunResult, RunResult]:
 
 
 def check_agreement(mono: RunResult, cosim: RunResult) -> None:
+    print()
     for row in statistics_table(cosim, mono):
+        print(f"{row['quantity']:8s} monolithic {row['reference']:9.3f} cosim {row['value']:9.3f} "
+              f"{100 * row['rel_diff']:+.3f} %")
         if row["quantity"] in TOLERANCE:
             assert abs(row["rel_diff"]) < TOLERANCE[row["quantity"]], row
     for a, b in zip(mono.strips, cosim.strips):
         assert cosim.time == pytest.approx(mono.time)
+        print(f"lateral position: largest difference {np.max(np.abs(a.lateral - b.lateral)):.2e} m; "
+              f"force mismatch RMS {cosim.info['force_mismatch_rms_N']:.3f} N")
         assert np.max(np.abs(a.lateral - b.lateral)) < LATERAL_M
         assert np.array_equal(a.zone, b.zone)
 
