@@ -116,7 +116,7 @@ def check_dimensions(r: Reader, dimensions: int, catenary, placements, solver) -
     if spec is not None and spec.implementation(3) is None:
         with_3d = " or ".join(f"'{s.name}'" for s in SOLVERS.values() if s.implementation(3) is not None)
         r.error("dimensions", f"dimensions: 3 runs with solver mode {with_3d} only; mode '{solver.mode}' keeps the "
-                              "planar model (the fast solver and the co-simulation are vertical-only)")
+                              "planar model (the fast solver and its co-simulation are vertical-only)")
     elif solver.wire_model != "ancf":
         r.error("dimensions", "dimensions: 3 uses the 3D ANCF cable; set solver.wire_model to 'ancf'")
     for i, pl in enumerate(placements):

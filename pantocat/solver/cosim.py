@@ -53,7 +53,7 @@ from ..contact.moving_contact import FLAT, contact_force
 from ..pantograph import PantographHandles, StripHandles, build_pantograph, own_system_dimensions
 from ..pantograph.head3d import HeadProfile
 from .coupling import PantographSide, PantographStrip, extrapolate_motion, head_contact
-from .monolithic import StripSeries3D, _head_profiles, _touch_height, dynamic_settings, set_initial_state
+from .monolithic import StripSeries3D, dynamic_settings, head_profiles, set_initial_state, touch_height
 from .result import RunResult, StripSeries
 from .drawing import describe_system, unloaded_heights
 from .scaffold import RunScaffold
@@ -186,8 +186,8 @@ def build_cosim(cfg: SimulationConfig, static: StaticSolution | None, coupling: 
     strips: list[CoupledStrip] = []
     for p, head in zip(cfg.pantographs, start.head_heights):
         # 3D: the strips' real width and horns, the head raised where a crowned strip touches
-        profiles = _head_profiles(p, cat)
-        head -= _touch_height(p, start.static, profiles)
+        profiles = head_profiles(p, cat)
+        head -= touch_height(p, start.static, profiles)
         dims = 3 if cfg.dimensions == 3 else own_system_dimensions(p.model)
         ph = build_pantograph(mb, p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=head, keep=keep,
                               rail_level=-cfg.catenary.contact_wire_height, dimensions=dims)

@@ -113,7 +113,7 @@ class MonolithicSystem:
     static: StaticSolution
 
 
-def _head_profiles(p: PantographPlacement, cat: CatenaryHandles) -> list[HeadProfile]:
+def head_profiles(p: PantographPlacement, cat: CatenaryHandles) -> list[HeadProfile]:
     """The surface of each strip across the track: its width, crown and horns on a line with a
     lateral field; flat on a planar one."""
     if cat.contact_wire.cable.lateral is None:
@@ -121,7 +121,7 @@ def _head_profiles(p: PantographPlacement, cat: CatenaryHandles) -> list[HeadPro
     return [HeadProfile.of(s, p.model.horn_profile) for s in p.model.strips]
 
 
-def _touch_height(p: PantographPlacement, static: StaticSolution, profiles: list[HeadProfile]) -> float:
+def touch_height(p: PantographPlacement, static: StaticSolution, profiles: list[HeadProfile]) -> float:
     """How far the head surface lies below the strip's centre where the wire runs at the start (a
     crowned strip touches below its centre: the head is raised by this)."""
     if all(pr is FLAT for pr in profiles):
@@ -150,8 +150,8 @@ def _add_pantographs(mbs: exu.MainSystem, cfg: SimulationConfig, cat: CatenaryHa
     """Every pantograph at its static start, and one moving contact per strip."""
     pantos, strips = [], []
     for p, head in zip(cfg.pantographs, start.head_heights):
-        profiles = _head_profiles(p, cat)
-        head -= _touch_height(p, start.static, profiles)
+        profiles = head_profiles(p, cat)
+        head -= touch_height(p, start.static, profiles)
         ph = build_pantograph(mbs, p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=head, keep=keep,
                               rail_level=-cfg.catenary.contact_wire_height, dimensions=cat.dimensions)
         pantos.append(ph)

@@ -91,7 +91,7 @@ def test_strip_without_length_in_3d(tmp_path):
 def test_bad_dimensions_and_3d_refusals(tmp_path):
     assert "sim.yaml: dimensions: got 4; allowed values: 2" in error(tmp_path, sim=lambda d: d.update(dimensions=4))
     msg = error(tmp_path, sim=lambda d: d["solver"].update(mode="linear"))
-    assert "dimensions: 3 runs with solver mode 'monolithic' only; mode 'fast'" in msg
+    assert "dimensions: 3 runs with solver mode 'monolithic' or 'cosim' only; mode 'fast'" in msg
 
 
 def test_multibody_strip_without_length_in_3d_is_refused(tmp_path):
@@ -109,7 +109,7 @@ def test_multibody_strip_without_length_in_3d_is_refused(tmp_path):
     assert load_simulation(STUDIES / "en50318-300kmh-multibody-3d.yaml").dimensions == 3
 
 
-@pytest.mark.parametrize("mode", ["cosim", "fast_cosim"])
+@pytest.mark.parametrize("mode", ["fast_cosim"])  # cosim has a 3D model (tests/solver/test_cosim3d.py)
 def test_multibody_in_3d_with_a_vertical_only_solver_is_refused(tmp_path, mode):
     d = yaml.safe_load((STUDIES / "en50318-300kmh-multibody-3d.yaml").read_text())
     d["catenary"] = str(MODELS / "catenaries" / "en50318-2002.yaml")
@@ -119,7 +119,8 @@ def test_multibody_in_3d_with_a_vertical_only_solver_is_refused(tmp_path, mode):
     f.write_text(yaml.safe_dump(d))
     with pytest.raises(ConfigError) as exc:
         load_simulation(f)
-    assert f"dimensions: 3 runs with solver mode 'monolithic' only; mode '{mode}' keeps the planar model" in str(exc.value)
+    assert f"dimensions: 3 runs with solver mode 'monolithic' or 'cosim' only; mode '{mode}' keeps the planar model" \
+        in str(exc.value)
 
 
 def test_lateral_input_of_a_pantograph(tmp_path):
