@@ -73,3 +73,22 @@ def test_rigid_multibody_3d_cosim_follows_the_monolithic_3d_run():
     check_agreement(mono, cosim)
     # the run starts where the monolithic one does: the MB side's initial accelerations see the wire
     assert abs(cosim.strips[0].force[1] - mono.strips[0].force[1]) < 0.5  # N
+
+
+def test_a_3d_cosim_with_a_section_beyond_the_line_exits_2_naming_file_and_key(tmp_path):
+    import yaml
+
+    from tests.cli.test_cli_errors import run_cli
+    from tests.conftest import MODELS
+
+    d = yaml.safe_load((STUDIES / "en50318-300kmh-3d.yaml").read_text())
+    d["catenary"] = str(MODELS / "catenaries" / "en50318-2002.yaml")
+    d["pantographs"][0]["model"] = str(MODELS / "pantographs" / "en50318-2mass.yaml")
+    d["solver"]["mode"] = "cosim"
+    d["analysis"]["section"] = ["100 m", "5000 m"]
+    f = tmp_path / "sim.yaml"
+    f.write_text(yaml.safe_dump(d))
+    r = run_cli("run", str(f), "--out", str(tmp_path / "run"), cwd=tmp_path)
+    assert r.returncode == 2, r.stderr
+    assert "sim.yaml: analysis.section: ends at 5000 m, beyond the line" in r.stderr
+    assert "Traceback" not in r.stderr and not (tmp_path / "run").exists()
