@@ -1,4 +1,6 @@
-"""Split-solver co-simulation: the catenary (FE) and the pantographs (MB) in two Exudyn systems.
+"""Split-solver co-simulation: the catenary (FE) and the pantographs (MB) in two Exudyn systems,
+planar or 3D (the 3D ANCF catenary, the 3D pantograph, the head-surface contact on both sides:
+``coupling.head_contact``; the interface element carries the wire's lateral position too).
 
 FE side: the catenary, implicit Newmark / generalized-alpha (as ``solver.integrator`` says) at a
 fixed step h = ``solver.time_step`` (no adaptive retry: a retried step would need the MB window

@@ -9,6 +9,10 @@ wire under it at t_n+1 (``InterfaceElement``), the controllers' hooks run, the p
 integrated from t_n to t_n+1 (DOPRI5, or generalized-alpha for a linkage: ``pantograph_solver``)
 with the contact force against the interface element (``PantographStrip``), and the force at
 t_n+1 is recorded, with its mismatch to the FE step's end load (``Mismatch``).
+
+In 3D the interface element also carries the wire's lateral position (``InterfaceElement.lateral``)
+and both sides evaluate the contact of the strip's head surface (width, crown, horns) with the
+wire, ``head_contact``: the law of the monolithic 3D contact on given states.
 """
 from __future__ import annotations
 
