@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import subprocess
 import sys
-import time
 
 import pytest
 import yaml
@@ -132,19 +131,14 @@ def test_check_summarises_a_line_a_pantograph_and_a_run(tmp_path):
     assert "300 km/h" in out and "solver monolithic" in out and "estimated cost" in out
 
 
-def test_check_reads_every_shipped_file_in_under_two_seconds_each(tmp_path):
-    """Measured as the user runs it: one process per file, its import included, after a first check
-    has filled the cache folder (pint's registry and the quantities read before; the first check on
-    a fresh machine also imports pint and builds its registry)."""
+def test_check_reads_every_shipped_file_one_process_each(tmp_path):
+    """As the user runs it: one process per file, after a first check has filled the cache folder.
+    Its time (the 2 s figure) is measured by benchmarks/check_times.py, not asserted here: a timed
+    unit test fails on a loaded machine, not on slow code."""
     assert _cli("check", *map(str, SHIPPED), cache=tmp_path, cwd=tmp_path).returncode == 0
-    times = {}
     for path in SHIPPED:
-        t0 = time.perf_counter()
         done = _cli("check", str(path), cache=tmp_path, cwd=tmp_path)
-        times[path.name] = time.perf_counter() - t0
         assert done.returncode == 0, done.stdout + done.stderr
-    slow = {k: round(v, 2) for k, v in times.items() if v > 2.0}
-    assert not slow, slow
 
 
 def test_new_writes_a_template_check_sends_back_until_every_value_has_its_provenance(tmp_path):
