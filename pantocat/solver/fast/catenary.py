@@ -89,63 +89,49 @@ def fast_catenary(cfg: SimulationConfig, static: StaticSolution) -> FastCatenary
 
 FAST_LAYOUT = 2  # bump when FastCatenary or fast_catenary changes (2: moved to solver/fast/catenary.py)
 _LIVE_FAST: dict[str, FastCatenary] = {}  # this process's last ones: a warm sweep worker reuses them
-
-
-def cached_fast_catenary(cfg: SimulationConfig) -> FastCatenary:
-    """``fast_catenary`` of the static state ``cached_static_equilibrium`` gives, kept beside it in
-    the cache folder (same key, so a changed model or mesh rebuilds it; a file that does not load
-    is rebuilt and rewritten)."""
-    folder = cache_folder()
-    if folder is None:
-        return fast_catenary(cfg, cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1))
-    key = static_key(cfg.catenary, cfg.solver.element_length)[0]
-    if key in _LIVE_FAST:
-        return _LIVE_FAST[key]
-    path = folder / f"{key}.fast-v{FAST_LAYOUT}.pkl"
-    try:
-        cat = pickle.loads(path.read_bytes())
-        if not isinstance(cat, FastCatenary):
-            raise TypeError(type(cat).__name__)
-    except Exception:  # missing, truncated, from another layout: build it again
-        cat = fast_catenary(cfg, cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=1))
-        try:
-            atomic_write(path, lambda tmp: Path(tmp).write_bytes(pickle.dumps(cat, protocol=pickle.HIGHEST_PROTOCOL)))
-        except OSError:
-            pass
-    if len(_LIVE_FAST) >= 2:
-        _LIVE_FAST.pop(next(iter(_LIVE_FAST)))
-    _LIVE_FAST[key] = cat
-    return cat
-
-
 LINE_LAYOUT = 1  # bump when catenary.linear_line.LinearLine or linear_line changes
 _LIVE_LINE: dict[str, LinearLine] = {}
 
 
-def cached_linear_line(cfg: SimulationConfig) -> LinearLine:
-    """``linear_line`` of the 3D static state ``cached_static_equilibrium`` gives, kept beside it in
-    the cache folder as ``cached_fast_catenary`` keeps the planar matrices (same key: a changed
-    model or mesh rebuilds it; a file that does not load is rebuilt and rewritten)."""
-    el = cfg.solver.element_length
-    solve = lambda: linear_line(cached_static_equilibrium(cfg.catenary, el, n_probes=1, dimensions=3))  # noqa: E731
-    folder = cache_folder()
-    if folder is None:
-        return solve()
-    key = static_key(cfg.catenary, el, dimensions=3)[0]
-    if key in _LIVE_LINE:
-        return _LIVE_LINE[key]
-    path = folder / f"{key}.line-v{LINE_LAYOUT}.pkl"
+def _kept(live: dict, key: str, file_name: str, kind: type, build):
+    """``build()``'s result kept in this process (its last two) and in the cache folder under
+    ``file_name`` (a file that does not load, or holds something else, is rebuilt and rewritten)."""
+    if key in live:
+        return live[key]
+    path = cache_folder() / file_name
     try:
-        line = pickle.loads(path.read_bytes())
-        if not isinstance(line, LinearLine):
-            raise TypeError(type(line).__name__)
+        obj = pickle.loads(path.read_bytes())
+        if not isinstance(obj, kind):
+            raise TypeError(type(obj).__name__)
     except Exception:  # missing, truncated, from another layout: build it again
-        line = solve()
+        obj = build()
         try:
-            atomic_write(path, lambda tmp: Path(tmp).write_bytes(pickle.dumps(line, protocol=pickle.HIGHEST_PROTOCOL)))
+            atomic_write(path, lambda tmp: Path(tmp).write_bytes(pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)))
         except OSError:
             pass
-    if len(_LIVE_LINE) >= 2:
-        _LIVE_LINE.pop(next(iter(_LIVE_LINE)))
-    _LIVE_LINE[key] = line
-    return line
+    if len(live) >= 2:
+        live.pop(next(iter(live)))
+    live[key] = obj
+    return obj
+
+
+def cached_fast_catenary(cfg: SimulationConfig) -> FastCatenary:
+    """``fast_catenary`` of the static state ``cached_static_equilibrium`` gives, kept beside it in
+    the cache folder (same key, so a changed model or mesh rebuilds it)."""
+    el = cfg.solver.element_length
+    build = lambda: fast_catenary(cfg, cached_static_equilibrium(cfg.catenary, el, n_probes=1))  # noqa: E731
+    if cache_folder() is None:
+        return build()
+    key = static_key(cfg.catenary, el)[0]
+    return _kept(_LIVE_FAST, key, f"{key}.fast-v{FAST_LAYOUT}.pkl", FastCatenary, build)
+
+
+def cached_linear_line(cfg: SimulationConfig) -> LinearLine:
+    """``linear_line`` of the 3D static state ``cached_static_equilibrium`` gives, kept beside it in
+    the cache folder as ``cached_fast_catenary`` keeps the planar matrices (same key)."""
+    el = cfg.solver.element_length
+    build = lambda: linear_line(cached_static_equilibrium(cfg.catenary, el, n_probes=1, dimensions=3))  # noqa: E731
+    if cache_folder() is None:
+        return build()
+    key = static_key(cfg.catenary, el, dimensions=3)[0]
+    return _kept(_LIVE_LINE, key, f"{key}.line-v{LINE_LAYOUT}.pkl", LinearLine, build)
