@@ -1,6 +1,7 @@
 """The cost estimate made before a run: its coordinates against the built models', and the
 refusal of runs that would not fit."""
 from dataclasses import replace
+import re
 
 import pytest
 
@@ -64,7 +65,15 @@ def test_every_solver_costs_its_dimensions_and_the_cable_elements_agree():
 
 
 def test_a_solver_without_a_3d_model_is_refused_by_name():
+    """The refusal names the solver and every solver of the table that does run 3D, none other."""
+    two_d_only = [s for s in SOLVERS.values() if 3 not in s.dimensions]
+    if not two_d_only:
+        pytest.skip("every registered solver runs 3D: no refusal left to check")
+    spec = two_d_only[0]
     cfg = load_simulation(STUDIES / "en50318-300kmh-multibody-fast.yaml")
-    with pytest.raises(ConfigError, match=r"mode 'fast_cosim' has no 3D model \(dimensions: 3 runs with the "
-                                          r"monolithic solver or the fast solver"):
-        estimate_cost(replace(cfg, dimensions=3))
+    with pytest.raises(ConfigError) as err:
+        estimate_cost(replace(cfg, dimensions=3, solver=with_mode(cfg.solver, spec.name)))
+    message = str(err.value)
+    assert f"mode '{spec.name}' has no 3D model" in message
+    named = set(re.findall(r"the (\w+) solver", message))
+    assert named == {s.name for s in SOLVERS.values() if 3 in s.dimensions}
