@@ -127,6 +127,7 @@ def test_zero_stagger_3d_line_has_the_planar_vertical_spectrum(planar):
     np.testing.assert_allclose(vertical[:30], f2, rtol=1e-6)
 
 
+@pytest.mark.extended
 def test_stagger_lowers_the_vertical_frequencies_by_the_along_track_share_of_the_tension(planar, staggered):
     """With +-0.2 m stagger on 60 m spans the wires run at atan(0.4 / 60) in plan view: the along-track
     tension H = T cos(angle) and the vertical frequencies (~ sqrt(H)) fall by ~1.1e-5."""

@@ -7,6 +7,7 @@ import shlex
 import subprocess
 import sys
 
+import pytest
 from tests.conftest import ROOT
 
 PAGE = ROOT / "docs" / "own-line.md"
@@ -30,6 +31,7 @@ def shown_lines() -> list[str]:
             for line in block.splitlines() if line.strip() and line.strip() != "..."]
 
 
+@pytest.mark.extended
 def test_every_command_of_the_page_runs_and_prints_what_it_shows(tmp_path):
     (tmp_path / "docs").symlink_to(ROOT / "docs")
     env = {"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin", "MPLBACKEND": "Agg", "EXUDYN_SUPPRESS_UI_WINDOW_OPEN": "1",

@@ -67,6 +67,7 @@ def test_multibody_3d_figure_script_draws_the_3d_pantograph(tmp_path):
     assert "wrote" in out and (tmp_path / "mb3d.png").stat().st_size > 5_000
 
 
+@pytest.mark.extended
 def test_switch_measurements_script_compares_step_mesh_and_mirror(tmp_path):
     out = run_script("switch_measurements.py", str(tmp_path), cwd=tmp_path)
     assert (tmp_path / "switch-pass.png").stat().st_size > 10_000

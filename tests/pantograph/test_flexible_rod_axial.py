@@ -54,6 +54,7 @@ def _ground_marker(mbs, ground, point, rot):
 
 
 @pytest.mark.parametrize("direction", ["axial", "lateral"])
+@pytest.mark.extended
 def test_a_clamped_rod_has_the_stiffness_of_a_bar_and_a_timoshenko_cantilever(direction):
     force = {"axial": 1000.0, "lateral": 10.0}[direction]   # N
     sc, mbs, rod, ground, rot = _rod(0.0)

@@ -73,6 +73,7 @@ def test_static_stroke_puts_the_piston_on_a_spring_when_the_supply_does_not_bala
     assert pneumatic_force(h, u, 0.0, *(2 * [h.supply_pressure + ATMOSPHERE])) == pytest.approx(h.supply_force + 3.5)
 
 
+@pytest.mark.extended
 def test_force_balance_mean_contact_force_on_a_short_run(tmp_path):
     """Quasi-static (20 km/h, two whole spans): the strips push the wire with the static uplift plus
     the aerodynamic force, less what the roof spring (the chain's lowest link) gives back as the

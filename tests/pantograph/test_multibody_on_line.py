@@ -20,7 +20,7 @@ def multibody_run():
     return cfg, res, summarize(res)
 
 
-@pytest.mark.slow
+@pytest.mark.extended
 def test_multibody_study_runs_with_force_balance_and_pressure_at_set_point(multibody_run):
     cfg, res, summary = multibody_run
     s = summary["pantographs"][0]

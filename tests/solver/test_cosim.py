@@ -148,6 +148,7 @@ def coupled_and_monolithic(static55):
             for mode in ("cosim", "monolithic") for k in (1, 2, 4)}
 
 
+@pytest.mark.extended
 def test_the_coupling_error_falls_at_second_order_in_the_fe_step(coupled_and_monolithic):
     """The co-simulation's own error, against the monolithic run at the same step h, sample by
     sample: its sources are the strip's motion predicted over the FE step (cubic Hermite, O(h^4) a
@@ -173,6 +174,7 @@ def short_mono_1ms(short55, static55):
     return simulate(short55, static=static55)
 
 
+@pytest.mark.extended
 def test_contact_law_in_the_fe_step_couples_closer_than_a_predicted_force(short55, static55, short_cosim_1ms,
                                                                            short_mono_1ms):
     """Coupling error = co-simulation vs monolithic at the same h: the "strip" coupling (contact law
@@ -190,6 +192,7 @@ def test_contact_law_in_the_fe_step_couples_closer_than_a_predicted_force(short5
     assert info["force_mismatch_rms_N"] < 0.5 * force.info["force_mismatch_rms_N"]
 
 
+@pytest.mark.extended
 def test_linear_and_hermite_interpolation_both_run_close_to_each_other(short55, static55, short_cosim_1ms):
     linear = simulate(with_solver(short55, mode="cosim", interpolation="linear"), static=static55)
     diff = force_difference_rms(linear, short_cosim_1ms)
@@ -218,7 +221,7 @@ def test_a_diverging_cosim_names_time_position_and_what_to_try(short55, static55
         simulate(cfg, static=static55)
 
 
-@pytest.mark.slow
+@pytest.mark.extended
 def test_multibody_pantograph_cosim_follows_the_monolithic_run():
     """The linkage has joints: the MB side falls back to implicit sub-steps and still agrees."""
     from pantocat.config.pantograph import load_pantograph

@@ -46,7 +46,7 @@ def check_agreement(mono: RunResult, cosim: RunResult) -> None:
         assert np.array_equal(a.zone, b.zone)
 
 
-@pytest.mark.slow
+@pytest.mark.extended
 def test_lumped_3d_cosim_follows_the_monolithic_3d_run_past_a_support():
     mono, cosim = both(short("en50318-300kmh-3d.yaml", 50.0, 20.0))  # passes the support at 60 m
     check_agreement(mono, cosim)
@@ -66,7 +66,7 @@ def test_wire_on_the_horn_pushes_sideways_as_in_the_monolithic_run():
     check_agreement(mono, cosim)
 
 
-@pytest.mark.slow
+@pytest.mark.extended
 def test_rigid_multibody_3d_cosim_follows_the_monolithic_3d_run():
     mono, cosim = both(short("en50318-300kmh-multibody-3d.yaml", 50.0, 15.0))
     assert cosim.info["mb_method"] == "generalized-alpha"  # the linkage's joints: implicit MB side

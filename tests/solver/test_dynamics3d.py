@@ -41,6 +41,7 @@ def test_zero_stagger_3d_run_is_the_planar_run():
     assert np.all(r3.strips[0].zone == ON_STRIP)
 
 
+@pytest.mark.extended
 def test_friction_acts_along_the_track_as_in_the_planar_model():
     cfg = en3d(distance=10.0, zero_stagger=True)
     cfg = replace(cfg, contact=replace(cfg.contact, friction=0.3))
@@ -173,6 +174,7 @@ def test_en50318_300kmh_3d_with_stagger_keeps_sigma_and_follows_the_zig_zag(plan
     assert [q["pass"] for q in check(s, ranges)] == [q["pass"] for q in check(planar_en, ranges)]
 
 
+@pytest.mark.extended
 def test_run_command_in_3d_reports_the_lateral_position(tmp_path):
     import yaml
 

@@ -45,6 +45,7 @@ def test_the_compiled_step_reproduces_the_numpy_step_within_round_off():
     _agree(compiled, reference)
 
 
+@pytest.mark.extended
 def test_two_pantographs_with_bump_stops_agree_too():
     """Several contacts (a dense small Woodbury system) and the chain's bump stops, which engage."""
     cfg = _short_line(load_simulation(STUDIES / "en50318-300kmh-fast.yaml"), spans=4)

@@ -117,6 +117,7 @@ def test_lateral_offset_moves_the_contact_point_on_both_strips():
         assert b.force == pytest.approx(a.force, abs=1e-9)              # flat strip: the same vertical contact
 
 
+@pytest.mark.extended
 def test_run_folder_and_viewer_of_a_3d_multibody_run(tmp_path):
     import json
 
@@ -188,6 +189,7 @@ def test_en50318_300kmh_multibody_3d_with_stagger_follows_the_zig_zag(planar_mb)
     assert lat["off_strip_pct"] == 0.0
 
 
+@pytest.mark.extended
 def test_pneumatic_head_suspensions_on_the_3d_strips_run_as_in_2d():
     cfg = mb3d(distance=5.0, zero_stagger=True, newton_tolerance=1e-7)
     pneumatic = load_pantograph(PNEUMATIC)

@@ -8,6 +8,7 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
 import yaml
 
 from pantocat.studies.engine import Engine
@@ -29,6 +30,7 @@ def test_a_worker_that_dies_is_survived_and_its_case_rerun(tmp_path):
     assert marker.read_text() == "crashed" and pid != os.getpid()
 
 
+@pytest.mark.extended
 def test_a_study_killed_with_kill_9_resumes_without_repeating_or_losing_a_case(tmp_path):
     sim = {"name": "tiny", "catenary": str(MODELS / "catenaries" / "tram-trolley-30m.yaml"),
            "pantographs": [{"name": "p", "model": str(MODELS / "pantographs" / "benchmark-3mass-two-strips-pneumatic.yaml"),

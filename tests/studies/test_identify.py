@@ -18,6 +18,7 @@ def run(tmp_path_factory):
     return out, frf_command(str(MB_FILE), str(out), identify=True)
 
 
+@pytest.mark.extended
 def test_command_writes_its_files(run):
     out, summary = run
     assert {p.name for p in out.iterdir()} == {"frf.csv", "frf.png", "equivalent-3mass.yaml"}
@@ -25,6 +26,7 @@ def test_command_writes_its_files(run):
     print(f"3-mass fit error {summary['fit_error_percent']:.2f} %: {summary['equivalent']}")
 
 
+@pytest.mark.extended
 def test_identified_yaml_loads_with_provenance(run):
     out, summary = run
     m = load_pantograph(out / "equivalent-3mass.yaml")
@@ -35,6 +37,7 @@ def test_identified_yaml_loads_with_provenance(run):
     assert [s.name for s in m.strips] == ["front", "rear"]
 
 
+@pytest.mark.extended
 def test_identified_model_matches_multibody_within_ten_percent(run):
     # recompute the error from the written files, not from the optimiser's own number
     out, summary = run

@@ -61,6 +61,7 @@ def test_grid_runs_every_combination_and_writes_sweep_json(tmp_path):
     assert len(set(round(v, 6) for v in sig.values())) == 4  # every parameter reaches the physics
 
 
+@pytest.mark.extended
 def test_the_head_suspension_case_study_runs_on_a_short_stretch(tmp_path):
     study = load_sweep(STUDIES / "head-suspension-cases.yaml")
     assert [c.name.split("-")[0] for c in study.cases_] == ["1", "2", "3", "4", "5", "6"]

@@ -1,4 +1,5 @@
 """An interrupted validation study resumes: finished cases are neither lost nor run again."""
+import pytest
 import yaml
 
 import pantocat.studies.run as run_module
@@ -39,6 +40,7 @@ def test_interrupted_study_resumes_without_repeating_finished_cases(tmp_path, mo
     assert len(calls) == 1 and abs(calls[0] * 3.6 - 40) < 1e-9
 
 
+@pytest.mark.extended
 def test_validation_on_the_dask_engine_gives_the_in_process_results(tmp_path):
     from pantocat.studies.engine import Engine
 
