@@ -109,8 +109,8 @@ SOLVERS: dict[str, SolverSpec] = {
     "fast_cosim": SolverSpec(
         "fast_cosim", "pantocat.solver.fast_cosim",
         "any pantograph (Exudyn, its own system) co-simulated with the fast solver's linearised catenary",
-        SolverCost({2: 2}, 160.0, 5.0e3, 3.0e-7, s_per_pantograph_step=6e-4, influence_columns=True),
-        friction=False, wire_models=("tensioned_beam",), default_wire_model="tensioned_beam", solution_file=False,
+        SolverCost({2: 2, 3: 4}, 160.0, 5.0e3, 3.0e-7, s_per_pantograph_step=6e-4, influence_columns=True),
+        dimensions=(2, 3), friction=False, wire_models=("tensioned_beam",), default_wire_model="tensioned_beam", solution_file=False,
         own_pantograph_system=True),
 }
 # names files written before a solver was renamed may still use

@@ -55,8 +55,8 @@ from ..contact.moving_contact import FLAT, contact_force
 from ..pantograph import PantographHandles, StripHandles, build_pantograph, own_system_dimensions
 from ..pantograph.head3d import HeadProfile
 from .coupling import PantographSide, PantographStrip, extrapolate_motion, head_contact
-from .monolithic import StripSeries3D, dynamic_settings, head_profiles, set_initial_state, touch_height
-from .result import RunResult, StripSeries
+from .monolithic import dynamic_settings, head_profiles, set_initial_state, touch_height
+from .result import RunResult
 from .drawing import describe_system, unloaded_heights
 from .scaffold import RunScaffold
 from .start import StaticStart, static_start
@@ -146,17 +146,6 @@ class CoupledStrip(PantographStrip):
             return out
         return out + (r[2], v[2] + self.speed * r1[2] / r1[0], v[2])
 
-    def series(self) -> StripSeries:
-        """What is recorded of the strip: in 3D also where the wire ran on the head."""
-        args = (self.pantograph.name, self.strip.name, self.strip.x_offset, np.array(self.forces),
-                np.array(self.heights))
-        if not self.spatial:
-            return StripSeries(*args)
-        rows = np.array(self.rows3d, dtype=float).reshape(-1, 3)
-        return StripSeries3D(*args, lateral=rows[:, 0], zone=rows[:, 1].astype(int), lateral_force=rows[:, 2],
-                             head=self.head)
-
-
 @dataclass
 class CosimSystems:
     """The two Exudyn systems of a co-simulation and the strips that couple them."""
@@ -224,11 +213,8 @@ class _Coupler:
     def __init__(self, c: CosimSystems, cfg: SimulationConfig, scaffold: RunScaffold):
         self.c, self.cfg, self.scaffold = c, cfg, scaffold
         self.h = cfg.solver.time_step
-        # the interface elements at the start state before the MB solver is initialised: an implicit
-        # MB side computes its initial accelerations there, with the contact force against them
-        for st in c.strips:
-            st.interface.start(0.0, *st.wire_under_strip(c.fe, 0.0))
-        self.mb = PantographSide(c.mb, c.pantographs, c.strips, cfg.solver, cfg.duration)
+        self.mb = PantographSide(c.mb, c.pantographs, c.strips, cfg.solver, cfg.duration,
+                                 [st.wire_under_strip(c.fe, 0.0) for st in c.strips])
         self.support_nodes = [sa.node for sa in c.catenary.steady_arms]
         self.times: list[float] = []
         self.uplift: list[np.ndarray] = []

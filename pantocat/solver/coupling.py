@@ -31,7 +31,8 @@ from ..contact.moving_contact import FLAT, contact_force
 from ..exudyn_settings import quiet_settings
 from ..pantograph import PantographHandles, StripHandles
 from ..pantograph.head3d import OFF_BOW, HeadProfile
-from .monolithic import dynamic_settings
+from .monolithic import StripSeries3D, dynamic_settings
+from .result import StripSeries
 from .scaffold import SignalRecorder
 
 _Q = exu.OutputVariableType.Coordinates
@@ -227,6 +228,16 @@ class PantographStrip:
             hc = self.head_contact(t, *self.strip_state(mb))
             self.rows3d.append((hc.u, hc.zone, hc.lateral))
 
+    def series(self) -> StripSeries:
+        """What is recorded of the strip: in 3D also where the wire ran on the head."""
+        args = (self.pantograph.name, self.strip.name, self.strip.x_offset, np.array(self.forces),
+                np.array(self.heights))
+        if not self.spatial:
+            return StripSeries(*args)
+        rows = np.array(self.rows3d, dtype=float).reshape(-1, 3)
+        return StripSeries3D(*args, lateral=rows[:, 0], zone=rows[:, 1].astype(int), lateral_force=rows[:, 2],
+                             head=self.head)
+
 
 def mb_settings(solver: SolverSettings, end_time: float) -> exu.SimulationSettings:
     """Explicit DOPRI5 with automatic step size, at most ``mb_max_step``."""
@@ -287,9 +298,15 @@ class PantographSide:
     strips (``PantographStrip``), the controllers' hooks, the signals, the mismatch record."""
 
     def __init__(self, mb: exu.MainSystem, pantographs: list[PantographHandles], strips: list[PantographStrip],
-                 solver: SolverSettings, duration: float):
+                 solver: SolverSettings, duration: float, wire_at_start: list[tuple[float, ...]]):
         self.mb, self.strips, self.settings = mb, strips, solver
         self.steps = 0
+        # ``wire_at_start``: per strip the wire under it at t = 0 (``InterfaceElement.start``'s
+        # arguments). The interface elements start there before the MB solver is initialised: an
+        # implicit MB side computes its initial accelerations with the contact force against them
+        # (started after, a linkage saw the wire at y = 0 and began 35 N off the monolithic run)
+        for st, wire in zip(strips, wire_at_start, strict=True):
+            st.interface.start(0.0, *wire)
         mb.SetPreStepUserFunction(self._count_step)
         self.solver, self.ss, self.method = pantograph_solver(mb, solver, duration)
         self.solver.InitializeSolver(mb, self.ss)

@@ -8,9 +8,10 @@ import pytest
 from pantocat.catenary.cable3d import cable_element
 from pantocat.catenary.static_cache import cached_static_equilibrium
 from pantocat.config.simulation import load_simulation, with_mode
-from pantocat.config.solvers import SOLVERS
+from pantocat.config.solvers import SOLVERS, SolverCost, SolverSpec
 from pantocat.errors import ConfigError
 from pantocat.solver.cost import check_cost, estimate_cost
+from pantocat.solver.registry import check, register_solver
 from tests.conftest import STUDIES
 
 
@@ -64,16 +65,31 @@ def test_every_solver_costs_its_dimensions_and_the_cable_elements_agree():
         assert all(per_node[d] == cable_element(d).per_node for d in per_node), name
 
 
-def test_a_solver_without_a_3d_model_is_refused_by_name():
-    """The refusal names the solver and every solver of the table that does run 3D, none other."""
-    two_d_only = [s for s in SOLVERS.values() if 3 not in s.dimensions]
-    if not two_d_only:
-        pytest.skip("every registered solver runs 3D: no refusal left to check")
-    spec = two_d_only[0]
-    cfg = load_simulation(STUDIES / "en50318-300kmh-multibody-fast.yaml")
-    with pytest.raises(ConfigError) as err:
-        estimate_cost(replace(cfg, dimensions=3, solver=with_mode(cfg.solver, spec.name)))
-    message = str(err.value)
-    assert f"mode '{spec.name}' has no 3D model" in message
-    named = set(re.findall(r"the (\w+) solver", message))
-    assert named == {s.name for s in SOLVERS.values() if 3 in s.dimensions}
+@pytest.fixture
+def planar_only():
+    """A toy solver with a planar model only, registered as a plug-in would be
+    (tests/architecture/test_extension_points.py); the table as it was afterwards. Every shipped
+    solver runs 3D, so without it the refusal would have nothing to refuse."""
+    saved = dict(SOLVERS)
+    spec = SolverSpec("planar_only", "", "a toy with a planar model only",
+                      SolverCost({2: 2}, 150.0, 5e3, 1e-7), dimensions=(2,), friction=False, solution_file=False)
+    register_solver(spec, planar=object())
+    yield spec
+    SOLVERS.clear()
+    SOLVERS.update(saved)
+
+
+def test_a_solver_without_a_3d_model_is_refused_by_name(planar_only):
+    """The refusal, by the cost estimate and by the configuration check before a run, names the
+    solver and every solver of the table that does run 3D, none other; the same run in 2D is taken."""
+    cfg = replace(load_simulation(STUDIES / "en50318-300kmh-fast.yaml"), dimensions=2)
+    cfg = replace(cfg, solver=with_mode(cfg.solver, planar_only.name))
+    assert estimate_cost(cfg).coordinates > 0
+    check(cfg)  # the planar run is accepted
+    for refuse in (estimate_cost, check):
+        with pytest.raises(ConfigError) as err:
+            refuse(replace(cfg, dimensions=3))
+        message = str(err.value)
+        assert f"mode '{planar_only.name}' has no 3D model" in message and "solver.mode" in message
+        named = set(re.findall(r"the (\w+) solver", message))
+        assert named == {s.name for s in SOLVERS.values() if 3 in s.dimensions} and planar_only.name not in named

@@ -135,3 +135,9 @@ def cached_linear_line(cfg: SimulationConfig) -> LinearLine:
         return build()
     key = static_key(cfg.catenary, el, dimensions=3)[0]
     return _kept(_LIVE_LINE, key, f"{key}.line-v{LINE_LAYOUT}.pkl", LinearLine, build)
+
+
+def cached_line(cfg: SimulationConfig) -> FastCatenary | LinearLine:
+    """What the fast solver's model of a run is assembled from, from the cache: the planar
+    matrices, or the 3D linear line."""
+    return cached_linear_line(cfg) if cfg.dimensions == 3 else cached_fast_catenary(cfg)
