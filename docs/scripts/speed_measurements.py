@@ -20,7 +20,7 @@ from pantocat.config.simulation import PantographPlacement, load_simulation
 from pantocat.post.compare import statistics_table
 from pantocat.solver.fast import banded, case, elements, records
 from pantocat.solver.fast import step as fk
-from pantocat.solver.fast.catenary import cached_fast_catenary
+from pantocat.solver.fast.catenary import cached_linear_line
 from pantocat.solver.fast.model import LinearModel
 from pantocat.solver.registry import simulate
 from pantocat.solver.scaffold import RunScaffold
@@ -66,7 +66,7 @@ def _repeat(n, which, k, c, b, t):
 
 def _case(cfg):
     """The model, its strips and the kernel of a case at its start state."""
-    model = LinearModel(cfg, cached_fast_catenary(cfg))
+    model = LinearModel(cfg, cached_linear_line(cfg))
     strips = [case.StripOnWire(idx[0], ref, pl.start + s.x_offset) for pl, idx, ref in model.pantographs
               for s in pl.model.strips]
     return model, strips, case.prepared_kernel(cfg, model, strips)[1]

@@ -16,7 +16,8 @@ wire. What it holds:
   (y, z) plane, which couples height and lateral position where the dropper is inclined, and the
   pendulum stiffness F_s / l across it (F_s its static force, l its length). The dropper's tilt
   along the track (mm over a metre) is ignored, as in the planar model. They are taut in K and D;
-  ``LineDroppers.stretch`` is the u whose force k u a solver takes back out where u <= 0 (slack).
+  ``LineDroppers.stretch`` is the u whose force k u a solver takes back out where u <= 0 (slack):
+  at q_s F_s / k for a taut dropper, the geometric slack for one slack at rest.
 - supports and lateral holds: every coordinate spring to ground the builder made (steady arms and
   messenger supports vertically with their preloads; in 3D the registration arms' and messenger
   clamps' lateral springs), read back from the built system with the coordinate it acts on.
@@ -54,7 +55,7 @@ class LineDroppers:
     direction: np.ndarray     # (dropper, field): unit vector from the CW clamp to the MW clamp, static
     stiffness: np.ndarray     # N/m
     damping: np.ndarray       # N s/m
-    u0: np.ndarray            # m: the model's stretch at q_s is static_force / stiffness
+    u0: np.ndarray            # m: the model's stretch at q_s is static_force / stiffness (taut)
     static_force: np.ndarray  # N, in the cross-section plane
     length: np.ndarray        # m, static length in the cross-section plane
 
@@ -225,8 +226,15 @@ def _droppers(parts: _Parts, static: StaticSolution, line: LinearLine,
     _pair(parts, "D", top, bottom, c[:, None, None] * nn)
     np.add.at(parts.static_force, top, -force[:, None] * n)      # the tension pulls the clamps together
     np.add.at(parts.static_force, bottom, force[:, None] * n)
-    # a broken dropper (k = 0, catenary/defects.py) carries no force and has no stretch to take out
-    stretch = np.divide(force, k, out=np.zeros_like(force), where=k > 0)
+    # the stretch at q_s: a taut dropper's F / k, so that its force in the model k u falls to zero
+    # where the step takes it out (at the geometric free length a slack dropper would keep pulling
+    # with k times the along-track tilt's share of its length, 0.3 N on the EN line); a dropper slack
+    # at rest (too long, catenary/defects.py) its geometric slack along the cross-section, so it
+    # stays slack until that is taken up; a broken one (k = 0) has none to take out
+    free = np.array([mbs.GetObject(x.connector)["referenceLength"] for x in h.droppers], dtype=float)
+    stretch = np.where(force > 0.0, np.divide(force, k, out=np.zeros_like(force), where=k > 0),
+                       np.minimum(full - free, 0.0) * length / full)
+    stretch[k <= 0] = 0.0
     u0 = np.sum(n * (line.q_static[top] - line.q_static[bottom]), axis=1) - stretch
     return LineDroppers(top, bottom, n, k, c, u0, force, length)
 

@@ -104,7 +104,7 @@ def describe_linear(cfg: SimulationConfig, model) -> tuple[dict, np.ndarray]:
         if w is None:
             continue
         natural = model.height_dofs(w.name, np.arange(len(w.nodes)))
-        static_y = (np.concatenate(cat.blocks.reference) + np.concatenate(cat.blocks.q_s))[natural]
+        static_y = (cat.reference + cat.q_static)[natural]
         idx = model.new[natural]
         wires.append({"name": w.name, "kind": "height2d", "columns": list(range(len(sel), len(sel) + len(idx))),
                       "reference": [[float(x), float(y)] for x, y in zip(w.node_x, model.reference[idx])],

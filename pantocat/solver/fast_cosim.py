@@ -45,7 +45,7 @@ from ..pantograph import build_pantograph, own_system_dimensions
 from .coupling import PantographSide, PantographStrip, extrapolate_motion
 from .fast import records, step
 from .fast.case import StripOnWire, failure, line_model, load_kernel, prepared_kernel
-from .fast.catenary import FastCatenary, cached_line
+from .fast.catenary import cached_linear_line
 from .result import RunResult
 from .scaffold import RunScaffold
 
@@ -53,7 +53,7 @@ from .scaffold import RunScaffold
 class _Sides:
     """The FE side (linear catenary, kernel records) and the MB side (Exudyn pantographs)."""
 
-    def __init__(self, cfg: SimulationConfig, static: StaticSolution | FastCatenary | LinearLine):
+    def __init__(self, cfg: SimulationConfig, static: StaticSolution | LinearLine):
         self.cfg = cfg
         self.spatial = cfg.dimensions == 3
         self.model = model = line_model(cfg, static, chains=False)
@@ -147,7 +147,7 @@ def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | N
     """Run one simulation: the fast catenary (planar, or linearised about the 3D statics) co-simulated
     with the Exudyn pantographs."""
     t0 = _time.perf_counter()
-    line = cached_line(cfg) if static is None else static
+    line = cached_linear_line(cfg) if static is None else static
     t1 = _time.perf_counter()
     sides = _Sides(cfg, line)
     coupler = _Coupler(sides, scaffold)

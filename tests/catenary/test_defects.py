@@ -129,27 +129,24 @@ def test_defects_in_3d_stagger_error_and_point_mass(line):
 
 
 def test_the_fast_solver_catenary_carries_the_defects(line, design):
-    """The fast solver's own assembly (``solver/fast/catenary.py``): the point mass on the CW's
-    lumped masses, the broken dropper without stiffness, the worn elements lighter."""
-    from pantocat.config.simulation import load_simulation
-    from pantocat.solver.fast.catenary import fast_catenary
-    from tests.conftest import STUDIES
+    """The fast solver's line (``catenary/linear_line.py``): the point mass on the CW's lumped
+    masses, the broken dropper without stiffness, the worn elements lighter."""
+    from pantocat.catenary.linear_line import linear_line
 
-    cfg = load_simulation(STUDIES / "en50318-300kmh-fast.yaml")
     defects = (Defect("point_mass", position=HARD_SPOT_X, mass=5.0), Defect("dropper_missing", span=6, dropper=5),
                Defect("wear", position=320.0, end=326.0, remaining_section=0.5))
     sick = replace(line, defects=defects)
     sol = find_static_equilibrium(sick, n_probes=1)
-    fc, fh = fast_catenary(replace(cfg, catenary=sick), sol), fast_catenary(cfg, find_static_equilibrium(line, n_probes=1))
-    V = len(sol.handles.contact_wire.cable.vertical)
+    fc, fh = linear_line(sol), linear_line(find_static_equilibrium(line, n_probes=1))
     node = int(np.argmin(np.abs(sol.geometry.node_x - HARD_SPOT_X)))
     healthy_node = int(np.argmin(np.abs(design.geometry.node_x - HARD_SPOT_X)))
-    extra = fc.blocks.M[0].diagonal()[V * node] - fh.blocks.M[0].diagonal()[V * healthy_node]
+    y = lambda f, nodes: f.dofs("contact_wire", nodes, f.cable.Y)  # noqa: E731
+    extra = fc.mass.diagonal()[y(fc, node)] - fh.mass.diagonal()[y(fh, healthy_node)]
     assert extra == pytest.approx(5.0, rel=0.02)  # the consistent wire mass differs with the mesh
-    assert fc.dropper_stiffness[dropper_index(line, 6, 5)] == 0.0
-    assert np.count_nonzero(fc.dropper_stiffness == 0.0) == 1
+    assert fc.droppers.stiffness[dropper_index(line, 6, 5)] == 0.0
+    assert np.count_nonzero(fc.droppers.stiffness == 0.0) == 1
     # the height coordinates' entries of the (consistent + lumped) mass add up to the wire's mass
-    cw_mass = lambda f: f.blocks.M[0].tocsr()[::V, ::V].sum()
+    cw_mass = lambda f: f.mass.tocsr()[y(f, np.arange(len(f.contact_wire.nodes)))][:, y(f, np.arange(len(f.contact_wire.nodes)))].sum()  # noqa: E731
     worn = 0.5 * line.contact_wire.mass_per_length * 6.0
     assert cw_mass(fc) - cw_mass(fh) == pytest.approx(5.0 - worn, abs=0.02)
 
@@ -167,6 +164,16 @@ def test_a_dropper_slack_in_the_static_state_leaves_the_fast_line_at_rest(line):
                   analysis=replace(cfg.analysis, section=(15.0, 30.0)))
     static = find_static_equilibrium(sick, n_probes=1)
     assert static.dropper_forces()[dropper_index(line, 6, 1)] == 0.0  # slack at rest
+    # the linear line keeps its slack (the wires must close it before it pulls again), the others taut
+    from pantocat.catenary.linear_line import linear_line
+
+    lin, i = linear_line(static), dropper_index(line, 6, 1)
+    u = lin.droppers.stretch(lin.q_static)
+    d = lin.droppers
+    y = lin.reference + lin.q_static
+    gap = y[d.top[i, 0]] - y[d.bottom[i, 0]] - static.form.dropper_lengths[i]  # its length less its free length
+    assert gap < -1e-3 and u[i] == pytest.approx(gap, rel=1e-3)
+    assert np.all(np.delete(u, i) > 0.0)
     r = simulate(cfg, static=static)
     k = list(np.asarray(r.support_x)).index(300.0)
     uplift = np.asarray(r.support_uplift)[:, k] if np.ndim(r.support_uplift) == 2 else np.asarray(r.support_uplift[k])

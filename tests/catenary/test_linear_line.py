@@ -1,5 +1,6 @@
 """The line linearised about its static state (catenary/linear_line.py), planar and 3D: the static
-state is its equilibrium, the planar line is the fast solver's model, a 3D line without stagger
+state is its equilibrium, the planar line holds the configured supports and droppers and is the
+fast solver's model, a 3D line without stagger
 has the planar line's vertical spectrum, a tensioned wire bends laterally as the closed forms say,
 and point forces deflect it as the non-linear ANCF statics do."""
 from dataclasses import replace
@@ -99,18 +100,44 @@ def test_a_dropper_pulled_apart_stretches_by_the_pull_along_its_direction(stagge
     assert d.stretch(q)[0] == pytest.approx(d.stretch(line.q_static)[0], abs=1e-15)
 
 
-def test_planar_line_is_the_fast_solvers_model(planar):
-    """On the planar statics the line's M, D, K are the ones the fast solver assembles itself."""
+def test_planar_line_holds_the_configured_supports_and_droppers(planar):
+    """The springs the line reads back from the built system are the configuration's: a tensioned
+    beam does not resist a rigid vertical shift, so K and D times a unit shift of every height are
+    the support springs alone (the steady arms' and messenger supports' stiffness and damping,
+    nothing elsewhere); each dropper couples the wires by -k and -c of the form-found line."""
+    from pantocat.catenary.defects import steady_arm_stiffness
+
+    static, line = planar
+    cat, geo = static.model, line.geometry
+    shift = np.zeros(line.size)
+    for wire in ("contact_wire", "messenger_wire"):
+        shift[line.dofs(wire, np.arange(len(getattr(line, wire).nodes)), line.cable.Y)] = 1.0
+    for matrix, cw, mw in ((line.stiffness, steady_arm_stiffness(cat), cat.messenger_supports.stiffness),
+                           (line.damping, cat.steady_arms.damping, cat.messenger_supports.damping)):
+        expected = np.zeros(line.size)
+        expected[line.dofs("contact_wire", geo.support_nodes, line.cable.Y)] = cw
+        expected[line.dofs("messenger_wire", geo.support_nodes, line.cable.Y)] = mw
+        scale = abs(matrix).max()
+        np.testing.assert_allclose(matrix @ shift, expected, rtol=1e-9, atol=1e-10 * scale)
+    d = line.droppers
+    top, bottom = d.top[:, 0], d.bottom[:, 0]
+    np.testing.assert_array_equal(d.direction, 1.0)  # planar: straight up, the pendulum term nil
+    np.testing.assert_allclose(np.asarray(line.stiffness[top, bottom]).ravel(), -np.asarray(static.form.dropper_stiffness))
+    np.testing.assert_allclose(np.asarray(line.damping[top, bottom]).ravel(), -cat.droppers.damping)
+
+
+def test_the_fast_solvers_planar_model_is_the_line_renumbered(planar):
+    """The fast solver assembles its planar model from the line: the same M, D, K, renumbered."""
     from pantocat.config.simulation import load_simulation
     from pantocat.solver.fast.model import LinearModel
     from tests.conftest import STUDIES
 
     static, line = planar
     cfg = load_simulation(STUDIES / "en50318-300kmh-fast.yaml")
-    fast = LinearModel(replace(cfg, catenary=static.model), static, chains=False)
+    fast = LinearModel(replace(cfg, catenary=static.model), line, chains=False)
     for mine, theirs in ((line.stiffness, fast.K), (line.mass, fast.M), (line.damping, fast.D)):
         natural = theirs[fast.new][:, fast.new]
-        assert abs(mine - natural).max() <= 1e-12 * abs(natural).max()
+        assert abs(mine - natural).max() == 0.0
 
 
 # -- spectra ---------------------------------------------------------------------------------------

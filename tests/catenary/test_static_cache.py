@@ -34,7 +34,7 @@ def _no_live_solutions():
 
 def _forget():
     static_cache._LIVE.clear()
-    fast_catenary._LIVE_FAST.clear()
+    fast_catenary._LIVE_LINE.clear()
 
 
 def _run(cfg):
@@ -110,10 +110,10 @@ def test_a_corrupt_cache_file_is_rebuilt_not_trusted(short, tmp_path, monkeypatc
     assert static_cache._load(tmp_path, key) is not None  # rewritten
 
 
-def test_a_corrupt_fast_catenary_file_is_rebuilt(short, tmp_path, monkeypatch):
+def test_a_corrupt_linear_line_file_is_rebuilt(short, tmp_path, monkeypatch):
     monkeypatch.setenv("PANTOCAT_CACHE", str(tmp_path))
     r0, s0 = _run(short)
-    (pkl,) = tmp_path.glob("*.fast-v*.pkl")
+    (pkl,) = tmp_path.glob("*.line-v*.pkl")
     good = pkl.read_bytes()
     pkl.write_bytes(good[:len(good) // 2])
     _forget()

@@ -13,7 +13,7 @@ from scipy.linalg.lapack import dgesv
 from scipy.sparse.linalg import splu
 
 from pantocat.catenary.cable2d import hermite
-from pantocat.solver.fast.catenary import cached_fast_catenary
+from pantocat.solver.fast.catenary import cached_linear_line
 from pantocat.solver.fast.integrator import Integrator
 from pantocat.solver.fast.model import LinearModel
 from pantocat.solver.scaffold import divergence_error
@@ -176,7 +176,7 @@ class ReferenceStepper:
 def reference_run(cfg, static=None) -> SimpleNamespace:
     """The fast solver's run of ``cfg`` stepped in numpy: what ``RunResult`` has that the
     comparison needs (steps, Newton iterations, strips' force and height, support uplift)."""
-    model = LinearModel(cfg, cached_fast_catenary(cfg) if static is None else static)
+    model = LinearModel(cfg, cached_linear_line(cfg) if static is None else static)
     contacts = [Contact(model, cfg.contact, idx[0], ref, p.start + s.x_offset, cfg.speed)
                 for p, idx, ref in model.pantographs for s in p.model.strips]
     r = ReferenceStepper(cfg, model, contacts)

@@ -17,11 +17,11 @@ from dataclasses import replace
 from pantocat.config.simulation import load_simulation
 from pantocat.config.registry import KINDS
 from pantocat.solver.fast import case, records
-from pantocat.solver.fast.catenary import cached_fast_catenary
+from pantocat.solver.fast.catenary import cached_linear_line
 from pantocat.solver.fast.model import LinearModel
 import numba
 cfg = load_simulation(KINDS["study"] / "en50318-300kmh-fast.yaml")
-model = LinearModel(cfg, cached_fast_catenary(cfg))
+model = LinearModel(cfg, cached_linear_line(cfg))
 strips = [case.StripOnWire(idx[0], ref, p.start + s.x_offset)
           for p, idx, ref in model.pantographs for s in p.model.strips]
 integ, k = case.prepared_kernel(cfg, model, strips)

@@ -22,7 +22,7 @@ from ..monolithic import StripSeries3D
 from ..result import RunResult, StripSeries
 from ..scaffold import RunScaffold, divergence_error
 from . import records, step
-from .catenary import FastCatenary, cached_fast_catenary, cached_linear_line
+from .catenary import cached_linear_line
 from .integrator import Integrator, start
 from .model import LinearModel
 from .model3d import LineModel3D
@@ -41,14 +41,12 @@ class StripOnWire:
     lateral: LateralInput | None = None
 
 
-def line_model(cfg: SimulationConfig, static: StaticSolution | FastCatenary | LinearLine | None,
-               chains: bool = True) -> LinearModel:
-    """The model of a run in its dimensions: planar on the fast catenary, 3D on the linear line."""
-    if cfg.dimensions == 3:
-        line = static if isinstance(static, LinearLine) else \
-            linear_line(static) if isinstance(static, StaticSolution) else cached_linear_line(cfg)
-        return LineModel3D(cfg, line, chains)
-    return LinearModel(cfg, cached_fast_catenary(cfg) if static is None else static, chains)
+def line_model(cfg: SimulationConfig, static: StaticSolution | LinearLine | None, chains: bool = True) -> LinearModel:
+    """The model of a run in its dimensions on the linear line (planar, or linearised about the 3D
+    statics), from the cache when ``static`` is None."""
+    line = static if isinstance(static, LinearLine) else \
+        linear_line(static) if isinstance(static, StaticSolution) else cached_linear_line(cfg)
+    return LineModel3D(cfg, line, chains) if cfg.dimensions == 3 else LinearModel(cfg, line, chains)
 
 
 def prepared_kernel(cfg: SimulationConfig, model: LinearModel, strips: list[StripOnWire]
@@ -144,7 +142,7 @@ def step_all(integ: Integrator, k: records.Kernel, run_steps: Callable, steps: i
     return rec
 
 
-def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | FastCatenary | None = None
+def run(cfg: SimulationConfig, scaffold: RunScaffold, static: StaticSolution | LinearLine | None = None
         ) -> RunResult:
     """Run one simulation with the fast solver (no Exudyn solution file: with ``output:
     solution_file`` on, the node heights are recorded every write period for pictures instead)."""

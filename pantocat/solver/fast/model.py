@@ -1,5 +1,5 @@
-"""The fast solver's model: the matrices M, D, K of the catenary (``catenary.py``) and the lumped
-pantograph chains, vertical coordinates only, with the non-linear elements' data (droppers, bump
+"""The fast solver's model: the matrices M, D, K of the line linearised about its static state
+(``catenary.linear_line``, cached by ``catenary.py``) and the lumped pantograph chains, vertical coordinates only, with the non-linear elements' data (droppers, bump
 stops) and the start state; numbered so that S is banded.
 
 Linearised about the unloaded static state q_s of the ANCF catenary, where gravity, tensions,
@@ -17,29 +17,27 @@ from scipy.sparse.csgraph import reverse_cuthill_mckee
 from scipy.sparse.linalg import splu
 
 from ...catenary.cable2d import hermite
-from ...catenary.defects import steady_arm_stiffness
+from ...catenary.linear_line import LinearLine, linear_line
 from ...catenary.statics import StaticSolution
 from ...config.pantograph import LumpedPantograph
 from ...config.simulation import SimulationConfig
 from ...contact.moving_contact import static_penetration
 from ...pantograph import mean_contact_force
 from ...pantograph.lumped import chain_links, static_deflections
-from .catenary import FastCatenary, fast_catenary
 
 
 @dataclass
 class OneSided:
-    """Tension-only springs (droppers, ``laws.tension_only``) between coordinates i and j,
-    u = q_i - q_j - u0: the taut spring is in K and D; where u <= 0 the compiled step takes its
-    force back out (``elements.nonlinear``)."""
+    """Tension-only springs (droppers, ``laws.tension_only``) between coordinates i and j (the
+    line's ``LineDroppers``): the taut spring is in K and D; where u <= 0 the compiled step takes
+    its force back out (``elements.nonlinear``)."""
 
-    i: np.ndarray         # coordinate of the first end
-    j: np.ndarray         # coordinate of the second end (-1: ground)
+    i: np.ndarray         # (dropper, field): coordinate of each field's value at the first end
+    j: np.ndarray         # (dropper, field): the same at the second end
     k: np.ndarray
     c: np.ndarray
-    u0: np.ndarray        # u = q_i - q_j - u0
-    # 3D: i, j (dropper, field) and u = sum over fields of direction (q_i - q_j) - u0
-    direction: np.ndarray | None = None
+    u0: np.ndarray        # u = sum over fields of direction (q_i - q_j) - u0
+    direction: np.ndarray | None = None  # (dropper, field); planar: one field, +1
 
 
 def spring_matrix(size: int, i, j, k) -> sparse.csr_matrix:
@@ -57,47 +55,47 @@ class LinearModel:
     docstring).
 
     Layout: of each cable node the fast solver keeps the vertical field (``cable.vertical``: height
-    and slope), so a wire of n nodes has ``V * n`` coordinates, V = 2.
+    and slope), so a wire of n nodes has ``V * n`` coordinates, V = 2; the line's part is
+    ``catenary.linear_line``'s (the wires, supports and droppers, taut), the pantograph chains are
+    added here.
 
     ``chains=False``: the catenary alone, the pantographs elsewhere (``solver/fast_cosim.py``);
     ``pantographs`` then gives each one's strip height at the start, and no coordinates."""
 
-    def __init__(self, cfg: SimulationConfig, static: StaticSolution | FastCatenary, chains: bool = True):
-        cat = static if isinstance(static, FastCatenary) else fast_catenary(cfg, static)
-        self.cfg, self.catenary, self.chains = cfg, cat, chains
-        self.cable = cat.contact_wire.cable
-        self.V = len(self.cable.vertical)
-        self.cw = cat.contact_wire
-        self.node_x = [float(v) for v in cat.contact_wire.node_x]  # floats: read every step
-        blocks = cat.blocks
-        self.offset, self.n_catenary = cat.offset, cat.n_catenary
-        q_s = np.concatenate(blocks.q_s)
-        self.reference = np.concatenate(blocks.reference)
+    def __init__(self, cfg: SimulationConfig, static: StaticSolution | LinearLine, chains: bool = True):
+        line = static if isinstance(static, LinearLine) else linear_line(static)
+        self.cfg, self.catenary, self.line, self.chains = cfg, line, line, chains
+        self.cable = line.cable
+        self.V = len(line.kept)
+        self.cw = line.contact_wire
+        self.node_x = [float(v) for v in line.contact_wire.node_x]  # floats: read every step
+        self.offset, self.n_catenary = line.offset, line.size
+        self.reference = line.reference.copy()
         m_p, links, stops, fp, qp = self._pantograph_chains()
         n, N = self.n_catenary, self.size
-        M = self._pad(blocks.M) + sparse.diags(np.concatenate([np.zeros(n), m_p]))
-        K, D = self._pad(blocks.K), self._pad(blocks.D)
-        K = K + spring_matrix(N, *links[:2], links[2])
-        D = D + spring_matrix(N, *links[:2], links[3])
-        K, D = self._supports(K, D)
-        K, D = self._droppers(K, D)
+        M = self._pad([line.mass]) + sparse.diags(np.concatenate([np.zeros(n), m_p]))
+        K = self._pad([line.stiffness]) + spring_matrix(N, *links[:2], links[2])
+        D = self._pad([line.damping]) + spring_matrix(N, *links[:2], links[3])
         self.stops = None
         if stops:
             st = np.array(stops, dtype=float)
             self.stops = (st[:, 0].astype(int), st[:, 1].astype(int), st[:, 2], st[:, 3], st[:, 4])
+        d = line.droppers
+        self.droppers = None if d is None else OneSided(d.top, d.bottom, d.stiffness, d.damping, d.u0, d.direction)
+        self.uplift_dofs = self.height_dofs("contact_wire", line.geometry.support_nodes)
         # the catenary balances itself at q_s; the pantographs carry their uplift
-        q_static = np.concatenate([q_s, np.zeros(N - n)])
+        q_static = np.concatenate([line.q_static, np.zeros(N - n)])
         self.f = K @ q_static
         self._slack_at_rest(q_static)
         self.f[n:] = fp
         self._start_state(K, q_static, qp)
-        self.support_y_static = (self.reference + q_s)[self.uplift_dofs]
+        self.support_y_static = (self.reference + line.q_static)[self.uplift_dofs]
         self._renumber(M, K, D)
 
     # -- assembly, in named steps ------------------------------------------------------------
     def height_dofs(self, wire: str, nodes: np.ndarray | int):
         """Coordinates of the heights at these node indices of a wire."""
-        return self.offset[wire] + self.V * nodes + list(self.cable.vertical).index(self.cable.Y)
+        return self.line.dofs(wire, nodes, self.cable.Y)
 
     def _pantograph_chains(self):
         """One coordinate per mass, head first: masses, links (i, j, k, c), bump stops, loads and
@@ -134,36 +132,6 @@ class LinearModel:
         N, n = self.size, self.n_catenary
         return sparse.block_diag(blocks + [sparse.csr_matrix((N - n, N - n))], format="csr")
 
-    def _supports(self, K, D):
-        """Supports: vertical springs to ground (their preload is part of the static balance)."""
-        cat, geo, fc = self.cfg.catenary, self.catenary.geometry, self.catenary
-        sup_i, sup_k, sup_c = [], [], []
-        for w, support in ((fc.contact_wire, cat.steady_arms), (fc.messenger_wire, cat.messenger_supports)):
-            if w is not None:
-                dofs = self.height_dofs(w.name, geo.support_nodes)
-                sup_i.append(dofs)
-                # per support: a steady-arm defect may change one arm's stiffness
-                sup_k.append(steady_arm_stiffness(cat) if w is fc.contact_wire else np.full(len(dofs), support.stiffness))
-                sup_c.append(np.full(len(dofs), support.damping))
-        sup_i = np.concatenate(sup_i)
-        K = K + spring_matrix(self.size, sup_i, -np.ones_like(sup_i), np.concatenate(sup_k))
-        D = D + spring_matrix(self.size, sup_i, -np.ones_like(sup_i), np.concatenate(sup_c))
-        self.uplift_dofs = self.height_dofs("contact_wire", geo.support_nodes)
-        return K, D
-
-    def _droppers(self, K, D):
-        """Droppers: taut springs in K and D, u = length - free length; slack is a correction."""
-        fc, geo = self.catenary, self.catenary.geometry
-        self.droppers = None
-        if fc.messenger_wire is None:
-            return K, D
-        top = self.height_dofs("messenger_wire", geo.dropper_nodes)
-        bot = self.height_dofs("contact_wire", geo.dropper_nodes)
-        k = fc.dropper_stiffness
-        u0 = fc.dropper_lengths - (self.reference[top] - self.reference[bot])
-        self.droppers = OneSided(top, bot, k, np.full_like(k, self.cfg.catenary.droppers.damping), u0)
-        return K + spring_matrix(self.size, top, bot, k), D + spring_matrix(self.size, top, bot, self.droppers.c)
-
     def _slack_at_rest(self, q_static: np.ndarray) -> None:
         """A dropper slack in the static state (a dropper too long, catenary/defects.py) carries no
         force there, but the step takes its taut spring k u back out wherever u <= 0: the balance
@@ -171,9 +139,9 @@ class LinearModel:
         d = self.droppers
         if d is None:
             return
-        u = q_static[d.i] - q_static[d.j] - d.u0
+        u = np.sum(d.direction * (q_static[d.i] - q_static[d.j]), axis=1) - d.u0
         if np.any(u <= 0.0):
-            fs = np.where(u <= 0.0, d.k * u, 0.0)
+            fs = np.where(u <= 0.0, d.k * u, 0.0)[:, None] * d.direction
             np.add.at(self.f, d.i, -fs)
             np.add.at(self.f, d.j, fs)
 

@@ -51,6 +51,7 @@ class LineModel3D(LinearModel):
         # the line balances itself at q_s with its droppers taut; the pantographs carry their uplift
         q_static = np.concatenate([line.q_static, np.zeros(N - n)])
         self.f = K @ q_static
+        self._slack_at_rest(q_static)
         self.f[n:] = fp
         self._start_state(K, q_static, qp)
         self.support_y_static = (self.reference + line.q_static)[self.uplift_dofs]
