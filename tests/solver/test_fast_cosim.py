@@ -1,6 +1,6 @@
-"""Any pantograph on the fast catenary (mode: fast_cosim): against the fast solver's own lumped
-chain on the same linear catenary, and against the monolithic ANCF run with the multibody
-pantograph."""
+"""Any pantograph on the fast catenary (mode: fast_cosim), planar and 3D: against the fast solver's
+own lumped chain on the same linear catenary, and against the monolithic ANCF run with the
+multibody pantograph."""
 from dataclasses import replace
 
 import numpy as np
@@ -8,6 +8,8 @@ import pytest
 
 from pantocat.config.simulation import ContactLaw, load_simulation, with_mode
 from pantocat.config.solvers import SOLVERS
+from pantocat.config.three_d import LateralInput
+from pantocat.pantograph.head3d import ON_HORN, ON_STRIP
 from pantocat.post.compare import force_difference_rms, statistics_table
 from pantocat.solver.registry import simulate
 from tests.conftest import STUDIES
@@ -86,3 +88,61 @@ def test_a_pantograph_with_strip_bushings_runs_in_both_cosimulations_as_monolith
         assert abs(rel["mean_N"]) < 0.01 and abs(rel["std_N"]) < 0.01
         assert abs(rel["max_N"]) < 0.03 and abs(rel["min_N"]) < 0.03
         assert {"front_bushing_stroke_m", "rear_bushing_stroke_m"} <= set(run.signals["multibody"])
+
+
+# -- in 3D -----------------------------------------------------------------------------------------
+def _short3d(study: str, start: float, distance: float, offset: float, spans: int | None = None):
+    """A 3D study from ``start`` over ``distance``, the pantograph's centre line ``offset`` (m) off the
+    track's; ``spans``: the first spans of the line only (their stagger with them)."""
+    cfg = load_simulation(STUDIES / study)
+    cat = cfg.catenary
+    if spans is not None:
+        lat = replace(cat.lateral, contact_wire=cat.lateral.contact_wire[:spans + 1],
+                      messenger_wire=cat.lateral.messenger_wire[:spans + 1])
+        cat = replace(cat, span_lengths=cat.span_lengths[:spans], dropper_positions=cat.dropper_positions[:spans],
+                      presag_at_droppers=cat.presag_at_droppers[:spans], lateral=lat)
+    pl = replace(cfg.pantographs[0], start=start, lateral=LateralInput(offset))
+    return replace(cfg, catenary=cat, pantographs=(pl,), distance=distance, output=replace(cfg.output, solution_file=False),
+                   analysis=replace(cfg.analysis, section=(start, start + distance)))
+
+
+def test_in_3d_a_lumped_pantograph_in_exudyn_on_the_fast_catenary_matches_the_fast_solvers_own_chain():
+    """The 3D fast line (one staggered span), the lumped EN pantograph's centre line 0.68 m off the
+    track's so that the wire runs from the strip onto the horn: once the fast solver's own chain,
+    once an Exudyn system coupled each step, the head surface on both sides. Measured: zones the same
+    step by step, lateral position within 1.4e-5 m, horn force 46.5 against 45.1 N; the force differs
+    by 4.9 N in the first steps (the same in the planar case: the two chains' start) and by at most
+    1.2 N (2.1 %) after 10 ms."""
+    cfg = _short3d("en50318-300kmh-3d-fast.yaml", 10.0, 4.0, 0.68, spans=1)
+    own = simulate(cfg)
+    cosim = simulate(replace(cfg, solver=with_mode(cfg.solver, "fast_cosim")))
+    assert cosim.info["dimensions"] == 3 and cosim.info["force_mismatch_rms_N"] < 0.05
+    a, b = own.strips[0], cosim.strips[0]
+    assert np.array_equal(a.zone, b.zone) and set(a.zone) == {ON_STRIP, ON_HORN}  # both parts of the head
+    assert np.max(np.abs(a.lateral - b.lateral)) < 1e-4
+    assert np.max(np.abs(b.lateral_force)) == pytest.approx(np.max(np.abs(a.lateral_force)), rel=0.05)
+    assert np.max(np.abs(a.lateral_force)) > 10.0  # the horn pushes the wire sideways: the check has teeth
+    mean = float(np.mean(a.force))
+    after = own.time >= 0.01
+    assert np.max(np.abs(a.force - b.force)[after]) < 0.03 * mean
+    assert np.max(np.abs(own.support_uplift - cosim.support_uplift)) < 1e-4
+
+
+@pytest.mark.extended
+def test_in_3d_the_multibody_pantograph_on_the_fast_catenary_matches_the_monolithic_3d_run():
+    """The shipped 3D study on the fast catenary against the 3D monolithic ANCF run, 20 m past the
+    support at 60 m (stagger -0.2 m there): the figures asked of the whole run (mean 1 %, sigma
+    3 %, max/min 5 %, lateral contact position 5 mm); the whole run's are in
+    docs/multibody-pantograph.md."""
+    fast = _short3d("en50318-300kmh-multibody-3d-fast.yaml", 50.0, 20.0, 0.0)
+    assert fast.solver.mode == "fast_cosim"
+    on_fast = simulate(fast)
+    mono = simulate(replace(fast, solver=with_mode(fast.solver, "monolithic")))
+    rel = _rel(on_fast, mono)
+    print(f"\n3D multibody on the fast catenary vs monolithic 3D ANCF: {rel}")
+    assert abs(rel["mean_N"]) < 0.01 and abs(rel["std_N"]) < 0.03
+    assert abs(rel["max_N"]) < 0.05 and abs(rel["min_N"]) < 0.05
+    for a, b in zip(on_fast.strips, mono.strips):
+        assert np.max(np.abs(a.lateral - b.lateral)) < 5e-3 and np.array_equal(a.zone, b.zone)
+        assert np.min(b.lateral) == pytest.approx(-0.2, abs=5e-3)  # it passes the support: the zig-zag's turn
+    assert set(on_fast.signals) == set(mono.signals)
