@@ -90,8 +90,8 @@ def test_strip_without_length_in_3d(tmp_path):
 
 def test_bad_dimensions_and_3d_refusals(tmp_path):
     assert "sim.yaml: dimensions: got 4; allowed values: 2" in error(tmp_path, sim=lambda d: d.update(dimensions=4))
-    msg = error(tmp_path, sim=lambda d: d["solver"].update(mode="fast_cosim"))
-    assert "dimensions: 3 runs with solver mode 'monolithic' or 'cosim' or 'fast' only; mode 'fast_cosim'" in msg
+    # every shipped solver has a 3D model (a planar-only one is refused: the test below)
+    assert load_simulation(files(tmp_path, sim=lambda d: d["solver"].update(mode="fast_cosim"))).dimensions == 3
 
 
 def test_multibody_strip_without_length_in_3d_is_refused(tmp_path):
@@ -109,17 +109,35 @@ def test_multibody_strip_without_length_in_3d_is_refused(tmp_path):
     assert load_simulation(STUDIES / "en50318-300kmh-multibody-3d.yaml").dimensions == 3
 
 
-@pytest.mark.parametrize("mode", ["fast_cosim"])  # cosim has a 3D model (tests/solver/test_cosim3d.py)
-def test_multibody_in_3d_with_a_vertical_only_solver_is_refused(tmp_path, mode):
+@pytest.fixture
+def planar_only_solver():
+    """A solver with a planar model only, registered as a plug-in would be: every shipped solver runs
+    3D, so without it the refusal would have nothing to refuse. The table as it was afterwards."""
+    from pantocat.config.solvers import SOLVERS, SolverCost, SolverSpec
+    from pantocat.solver.registry import register_solver
+
+    saved = dict(SOLVERS)
+    register_solver(SolverSpec("planar_only", "", "a toy with a planar model only", SolverCost({2: 2}, 150.0, 5e3, 1e-7),
+                               dimensions=(2,), friction=False, solution_file=False), planar=object())
+    yield "planar_only"
+    SOLVERS.clear()
+    SOLVERS.update(saved)
+
+
+def test_multibody_in_3d_with_a_planar_only_solver_is_refused(tmp_path, planar_only_solver):
+    from pantocat.config.solvers import SOLVERS
+
     d = yaml.safe_load((STUDIES / "en50318-300kmh-multibody-3d.yaml").read_text())
     d["catenary"] = str(MODELS / "catenaries" / "en50318-2002.yaml")
     d["pantographs"][0]["model"] = str(MODELS / "pantographs" / "generic-highspeed-multibody.yaml")
-    d["solver"]["mode"] = mode
+    d["solver"]["mode"] = planar_only_solver
     f = tmp_path / "mb.yaml"
     f.write_text(yaml.safe_dump(d))
     with pytest.raises(ConfigError) as exc:
         load_simulation(f)
-    assert f"dimensions: 3 runs with solver mode 'monolithic' or 'cosim' or 'fast' only; mode '{mode}' keeps the planar model" \
+    with_3d = " or ".join(f"'{s.name}'" for s in SOLVERS.values() if 3 in s.dimensions)
+    assert "'fast_cosim'" in with_3d and "'planar_only'" not in with_3d
+    assert f"dimensions: 3 runs with solver mode {with_3d} only; mode 'planar_only' keeps the planar model" \
         in str(exc.value)
 
 
