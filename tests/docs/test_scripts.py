@@ -77,3 +77,11 @@ def test_switch_measurements_script_compares_step_mesh_and_mirror(tmp_path):
         assert abs(data[case]["switch"]["peak_horn_normal_N"] / ref - 1) <= 0.05, case
     assert data["mirrored"]["switch"]["peak_horn_normal_N"] == pytest.approx(ref, rel=0.01)
     assert "reference" in out
+
+
+@pytest.mark.extended
+def test_multibody_3d_fast_script_prints_its_table(tmp_path):
+    out = run_script("multibody_3d_fast.py", cwd=tmp_path)
+    rows = re.findall(r"\| (mean_N|std_N) \| ([\d.]+) \| ([\d.]+) \| ([-+][\d.]+) % \|", out)
+    assert [r[0] for r in rows] == ["mean_N", "std_N"] and all(abs(float(r[3])) < 3.0 for r in rows), out
+    assert "zones the same: True" in out

@@ -130,19 +130,29 @@ def test_in_3d_a_lumped_pantograph_in_exudyn_on_the_fast_catenary_matches_the_fa
 
 @pytest.mark.extended
 def test_in_3d_the_multibody_pantograph_on_the_fast_catenary_matches_the_monolithic_3d_run():
-    """The shipped 3D study on the fast catenary against the 3D monolithic ANCF run, 20 m past the
-    support at 60 m (stagger -0.2 m there): the figures asked of the whole run (mean 1 %, sigma
-    3 %, max/min 5 %, lateral contact position 5 mm); the whole run's are in
-    docs/multibody-pantograph.md."""
-    fast = _short3d("en50318-300kmh-multibody-3d-fast.yaml", 50.0, 20.0, 0.0)
-    assert fast.solver.mode == "fast_cosim"
-    on_fast = simulate(fast)
-    mono = simulate(replace(fast, solver=with_mode(fast.solver, "monolithic")))
+    """The shipped 3D study on the fast catenary against the 3D monolithic ANCF run over its first
+    170 m (the supports at 60, 120 and 180 m, stagger -0.2, +0.2, -0.2 m; two spans analysed): the
+    figures asked of the whole run (mean 1 %, sigma 3 %, max/min 5 %, lateral contact position 5 mm
+    at every support). The whole run's: docs/multibody-pantograph.md (mean +0.02 %, sigma +0.29 %,
+    max +0.57 %, min -1.04 %, lateral within 0.001 mm at the supports)."""
+    cfg = load_simulation(STUDIES / "en50318-300kmh-multibody-3d-fast.yaml")
+    assert cfg.solver.mode == "fast_cosim" and cfg.dimensions == 3
+    cfg = replace(cfg, distance=170.0, output=replace(cfg.output, solution_file=False),
+                  analysis=replace(cfg.analysis, section=(60.0, 180.0)))
+    on_fast = simulate(cfg)
+    mono = simulate(replace(cfg, solver=with_mode(cfg.solver, "monolithic")))
     rel = _rel(on_fast, mono)
-    print(f"\n3D multibody on the fast catenary vs monolithic 3D ANCF: {rel}")
+    print(f"\n3D multibody on the fast catenary vs monolithic 3D ANCF, 170 m: {rel}")
     assert abs(rel["mean_N"]) < 0.01 and abs(rel["std_N"]) < 0.03
     assert abs(rel["max_N"]) < 0.05 and abs(rel["min_N"]) < 0.05
+    supports = [x for x in cfg.catenary.support_x if 10.0 < x <= 180.0]
+    assert len(supports) == 3
     for a, b in zip(on_fast.strips, mono.strips):
-        assert np.max(np.abs(a.lateral - b.lateral)) < 5e-3 and np.array_equal(a.zone, b.zone)
-        assert np.min(b.lateral) == pytest.approx(-0.2, abs=5e-3)  # it passes the support: the zig-zag's turn
+        x = on_fast.positions[a.pantograph] + a.x_offset
+        at = [int(np.argmin(np.abs(x - s))) for s in supports]
+        print(f"{a.strip}: lateral at the supports {b.lateral[at]} m, largest difference "
+              f"{np.max(np.abs(a.lateral[at] - b.lateral[at])):.2e} m")
+        assert np.max(np.abs(a.lateral[at] - b.lateral[at])) < 5e-3
+        assert np.all(np.abs(np.abs(b.lateral[at]) - 0.2) < 5e-3)  # at the zig-zag's turns: the check has teeth
+        assert np.array_equal(a.zone, b.zone)
     assert set(on_fast.signals) == set(mono.signals)
