@@ -72,16 +72,23 @@ class Contact:
         out[idx] -= f * w
 
 
+def _one_field(d) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A planar model's droppers (one field: the height) as (top, bottom, direction) vectors."""
+    assert d.i.shape[1] == 1, "the numpy oracle is planar"
+    return d.i[:, 0], d.j[:, 0], d.direction[:, 0]
+
+
 def nonlinear(model: LinearModel, st: State, contacts: list[Contact], out: np.ndarray) -> np.ndarray:
     """Add the slack droppers' corrections, the bump stops and the contacts to ``out``; the slack
     droppers' indices."""
     d, slack = model.droppers, np.zeros(0, dtype=int)
     if d is not None:
-        u = st.q(d.i) - st.q(d.j) - d.u0
+        i, j, n = _one_field(d)
+        u = n * (st.q(i) - st.q(j)) - d.u0
         slack = np.flatnonzero(u <= 0.0)
-        fs = d.k[slack] * u[slack] + d.c[slack] * (st.v(d.i[slack]) - st.v(d.j[slack]))
-        out[d.i[slack]] += fs  # the taut spring in K, D pushes a slack dropper: take it back out
-        out[d.j[slack]] -= fs
+        fs = (d.k[slack] * u[slack] + d.c[slack] * n[slack] * (st.v(i[slack]) - st.v(j[slack]))) * n[slack]
+        out[i[slack]] += fs  # the taut spring in K, D pushes a slack dropper: take it back out
+        out[j[slack]] -= fs
     if model.stops is not None:
         i, j, k, limit, side = model.stops
         u = st.q(i) - np.where(j >= 0, st.q(np.maximum(j, 0)), 0.0)
@@ -135,10 +142,12 @@ class ReferenceStepper:
 
     def correction(self, x: np.ndarray, xt: np.ndarray, slack: np.ndarray):
         """Newton's update with J = S + W diag(kappa) W^T from the update ``xt`` with S alone."""
-        d = self.model.droppers
         terms = [(ct.w_index, ct.w_value, ct.kappa, ct.w_value @ ct.columns) for ct in self.contacts]
-        terms += [(np.array([d.i[j], d.j[j]]), np.array([1.0, -1.0]), -(d.k[j] * self.bq + d.c[j] * self.gv),
-                   self.column(d.i[j]) - self.column(d.j[j])) for j in slack]
+        if self.model.droppers is not None:
+            d = self.model.droppers
+            i, k, n = _one_field(d)
+            terms += [(np.array([i[j], k[j]]), np.array([n[j], -n[j]]), -(d.k[j] * self.bq + d.c[j] * self.gv),
+                       n[j] * (self.column(i[j]) - self.column(k[j]))) for j in slack]
         kd = np.array([kap for _, _, kap, _ in terms])
         if not kd.any():
             return xt, [], terms
