@@ -335,8 +335,36 @@ def _read_head(r: Reader, file: str, body_names: list[str], need_point) -> tuple
     if len(set(snames)) != len(snames):
         head.error("strips", f"strip names must be unique, got {snames}")
     horns = _read_horns(head, r, file)
+    _check_horns_continue_the_strips(head, horns, [s.length for s in strip_bodies if s.length])
     head.finish()
     return head_body, strip_bodies, horns
+
+
+HORN_GAP = 0.05  # m: a horn starting farther than this from the strips' end leaves a gap a wire falls into
+
+
+def _check_horns_continue_the_strips(head: Reader, horns: list[tuple], strip_lengths: list[float]) -> None:
+    """Each horn runs outward from the strips' end on one side and falls away (never rises): a horn
+    drawn inside the strips, with a gap, back and forth, or rising would catch a wire, not guide it."""
+    half = max(strip_lengths) / 2.0 if strip_lengths else None
+    for i, line in enumerate(horns):
+        if len(line) < 2:
+            continue
+        pts = sorted(line, key=lambda p: abs(p[2]))
+        lateral = [abs(p[2]) for p in line]
+        rising_out = all(b > a for a, b in zip(lateral, lateral[1:]))
+        falling_in = all(b < a for a, b in zip(lateral, lateral[1:]))
+        if not (rising_out or falling_in) or len({p[2] > 0 for p in line if p[2] != 0}) > 1:
+            head.error(f"horns[{i}]", "the horn's points must run outward on one side of the bow (lateral position "
+                                      f"|z| strictly monotonic, one sign), got z = {[p[2] for p in line]}")
+            continue
+        if any(b[1] > a[1] + 1e-9 for a, b in zip(pts, pts[1:])):
+            head.error(f"horns[{i}]", "the horn must fall away from the strips towards its tip (heights "
+                                      f"{[p[1] for p in pts]} m from the inner end out): a rising horn catches the wire")
+        if half is not None and abs(abs(pts[0][2]) - half) > HORN_GAP:
+            head.error(f"horns[{i}]", f"the horn starts at |z| = {abs(pts[0][2]):g} m, but the strips end at "
+                                      f"{half:g} m (half their length): a horn continues the strip within "
+                                      f"{HORN_GAP * 1e3:g} mm, neither inside it nor with a gap")
 
 
 def _read_actuation(r: Reader, body_names: list[str], joints: list[JointModel], base_name: str) -> Actuation | None:

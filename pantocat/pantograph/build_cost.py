@@ -19,13 +19,16 @@ from dataclasses import dataclass
 
 from ..config.flexible import FlexibleBody
 from ..errors import ConfigError, Problem
+from ..machine import MEMORY_SHARE, duration_text
 
 TETS_PER_VOLUME = 16.5          # tetrahedra per (V / h^3), measured (above)
 CURVATURE_SHARE = 0.45          # element size at most this share of a tube's outer radius (fitted below)
 SECONDS_PER_TET = 37.0 / 11639  # mesh + import + reduction, measured (above)
 BYTES_PER_TET = 30e3
 MAX_TETS = 500_000              # ~27 min and ~15 GB by the model: beyond, refused unless forced
-MEMORY_SHARE = 0.8
+DOFS_PER_TET = 4.4              # second-order tetrahedra: ~1.45 nodes per tetrahedron, 3 coordinates each
+MAX_MODES = 200                 # eigenmodes per body: beyond, the reduction's eigen solve and the step the
+                                # highest mode needs cost more than the body is worth (the shipped use 8)
 
 
 @dataclass(frozen=True)
@@ -35,7 +38,7 @@ class MeshEstimate:
     memory_MiB: float
 
     def text(self) -> str:
-        return (f"~{self.tetrahedra:,} tetrahedra, ~{_duration(self.build_time_s)} to mesh and reduce, "
+        return (f"~{self.tetrahedra:,} tetrahedra, ~{duration_text(self.build_time_s)} to mesh and reduce, "
                 f"~{self.memory_MiB / 1024:.1f} GiB of memory")
 
 
@@ -69,6 +72,7 @@ def check_bodies(model, available_MiB: float | None = None, cached=is_cached) ->
             continue
         est = estimate_mesh(flex)
         out.append(est)
+        problems += _modes_problems(model.file, body.name, flex, est)
         too_big = est.tetrahedra > MAX_TETS or (available_MiB is not None and est.memory_MiB > MEMORY_SHARE * available_MiB)
         if too_big:
             problems.append(Problem(model.file, f"bodies[{body.name}].flexible.mesh_size",
@@ -80,9 +84,14 @@ def check_bodies(model, available_MiB: float | None = None, cached=is_cached) ->
     return out
 
 
-def _duration(s: float) -> str:
-    if s >= 2 * 86400:
-        return f"{s / 86400:.0f} days"
-    if s >= 3600:
-        return f"{s / 3600:.1f} h"
-    return f"{s / 60:.1f} min" if s >= 60 else f"{s:.0f} s"
+def _modes_problems(file: str, name: str, flex: FlexibleBody, est: MeshEstimate) -> list[Problem]:
+    """A Craig-Bampton reduction asked for more eigenmodes than it can pay for, or than the mesh has
+    coordinates to give (a reduced body must be much smaller than the body it reduces)."""
+    dofs = int(DOFS_PER_TET * est.tetrahedra)
+    if flex.modes <= MAX_MODES and flex.modes <= dofs // 20:
+        return []
+    return [Problem(file, f"bodies[{name}].flexible.modes",
+                    f"{flex.modes} eigenmodes for body '{name}' (its mesh has ~{dofs:,} coordinates): at most "
+                    f"{min(MAX_MODES, max(dofs // 20, 1))}. The shipped bodies keep 8; the first modes above the "
+                    "pantograph's band (0-20 Hz) are what the contact force needs")]
+

@@ -17,7 +17,7 @@ from typing import Sequence
 from ..config.simulation import SimulationConfig
 from ..config.solvers import SOLVERS
 from ..errors import ConfigError, Problem, byte_size
-from .output import free_bytes
+from ..machine import free_bytes
 
 RESERVE_BYTES = 64 * 1024      # kept free beyond the estimate (directories, the lock, the study's own files)
 FIGURE_BYTES = 150e3

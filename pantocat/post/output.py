@@ -6,8 +6,6 @@ from __future__ import annotations
 import errno
 import json
 import os
-import shutil
-import sys
 import tempfile
 from pathlib import Path
 from typing import Any, Callable
@@ -15,6 +13,7 @@ from typing import Any, Callable
 import numpy as np
 
 from ..errors import DiskFullError
+from ..machine import free_bytes
 
 FULL = (errno.ENOSPC, errno.EDQUOT)
 
@@ -48,18 +47,6 @@ def _size_of(file: str | None) -> int:
         return os.path.getsize(file) if file else 0
     except OSError:
         return 0
-
-
-def free_bytes(folder: str | Path) -> int:
-    """Free bytes (for this user) on the file system that holds ``folder`` (or its nearest
-    existing parent: a folder not made yet)."""
-    p = Path(folder).absolute()
-    while not p.exists() and p != p.parent:
-        p = p.parent
-    try:
-        return shutil.disk_usage(p).free
-    except OSError:
-        return sys.maxsize  # unknown: nothing is refused for want of space
 
 
 def plain(obj: Any) -> Any:

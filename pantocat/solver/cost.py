@@ -12,15 +12,14 @@ constants are each solver's :class:`~pantocat.config.solvers.SolverCost` in
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import dataclass
 
 from ..config.simulation import SimulationConfig
 from ..config.solvers import SOLVERS
 from ..errors import ConfigError, Problem
+from ..machine import MEMORY_SHARE, available_memory_MiB, duration_text, size_text
 
 MAX_RUN_TIME_S = 24 * 3600.0  # a run estimated beyond a day is refused (--force runs it)
-MEMORY_SHARE = 0.8            # of the memory available now
 
 
 @dataclass(frozen=True)
@@ -31,7 +30,7 @@ class CostEstimate:
     steps: int
 
     def text(self) -> str:
-        return (f"{self.coordinates:,} coordinates, ~{_size(self.memory_MiB)} of memory, ~{_duration(self.run_time_s)} "
+        return (f"{self.coordinates:,} coordinates, ~{size_text(self.memory_MiB)} of memory, ~{duration_text(self.run_time_s)} "
                 f"of run time ({self.steps:,} steps)")
 
 
@@ -61,18 +60,6 @@ def estimate_cost(cfg: SimulationConfig) -> CostEstimate:
     return CostEstimate(int(coordinates), memory / 2**20, run_time, int(steps))
 
 
-def available_memory_MiB() -> float:
-    """Memory available to a new process now (MemAvailable), else the machine's total."""
-    try:
-        with open("/proc/meminfo") as fh:
-            for line in fh:
-                if line.startswith("MemAvailable:"):
-                    return float(line.split()[1]) / 1024.0
-    except OSError:
-        pass
-    return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2**20
-
-
 def check_cost(cfg: SimulationConfig) -> CostEstimate:
     """Refuse (ConfigError: exit 2, nothing written) a run that would not fit in memory or would run
     for more than a day, naming the estimate and the keys that change it."""
@@ -82,7 +69,7 @@ def check_cost(cfg: SimulationConfig) -> CostEstimate:
     h = cfg.solver.element_length or cfg.catenary.element_length
     if est.memory_MiB > limit:
         problems.append(Problem(cfg.file, "solver.element_length",
-                                f"the run would need {est.text()}; this machine has ~{_size(limit)} to spare. "
+                                f"the run would need {est.text()}; this machine has ~{size_text(limit)} to spare. "
                                 f"Use a longer solver.element_length (now {h:g} m), fewer spans in the catenary "
                                 f"file, or mode 'fast'; pantocat run --force runs it anyway"))
     elif est.run_time_s > MAX_RUN_TIME_S:
@@ -95,15 +82,3 @@ def check_cost(cfg: SimulationConfig) -> CostEstimate:
     if problems:
         raise ConfigError(problems)
     return est
-
-
-def _size(mib: float) -> str:
-    return f"{mib / 1024:.1f} GiB" if mib >= 1024 else f"{mib:.0f} MiB"
-
-
-def _duration(s: float) -> str:
-    if s >= 2 * 86400:
-        return f"{s / 86400:.0f} days"
-    if s >= 3600:
-        return f"{s / 3600:.1f} h"
-    return f"{s / 60:.1f} min" if s >= 60 else f"{s:.1f} s"

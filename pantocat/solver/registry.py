@@ -16,7 +16,8 @@ from ..config.simulation import SimulationConfig
 from ..config.solvers import SOLVERS, SolverSpec
 from ..errors import ConfigError, Problem
 from ..pantograph.build_cost import check_bodies
-from .cost import available_memory_MiB, check_cost
+from ..machine import available_memory_MiB
+from .cost import check_cost
 from .result import RunResult
 from .scaffold import RunScaffold
 

@@ -29,7 +29,7 @@ from ..pantograph.build_cost import check_bodies
 from ..pantograph.flexible_body import rigid_twin
 from ..pantograph.reduced_body import RIGID, ReducedModel, reduced_model
 from ..post.output import save_figure, write_json
-from ..solver.cost import available_memory_MiB
+from ..machine import available_memory_MiB
 
 SHOWN_MODES = 10       # frequencies listed per body and case
 PLOTTED_MODES = 3      # distinct mode shapes drawn per body (a round tube's two planes drawn once)

@@ -10,7 +10,7 @@ from typing import Sequence
 from ..config.simulation import SimulationConfig
 from ..errors import ConfigError, Problem, byte_size
 from ..post.disk import RESERVE_BYTES, run_bytes
-from ..post.output import free_bytes
+from ..machine import free_bytes
 from ..solver.cost import estimate_cost
 
 MAX_STUDY_TIME_S = 7 * 24 * 3600.0  # a study estimated beyond a week is refused

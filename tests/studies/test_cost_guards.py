@@ -63,3 +63,23 @@ def test_a_study_of_weeks_is_refused_naming_the_key_that_lists_its_cases(tmp_pat
         check_study([cfg], weeks, 1, tmp_path, "study.yaml", "grid", disk=False)
     assert "study.yaml: grid:" in str(err.value) and "more than a week" in str(err.value)
     assert check_study([cfg], weeks, 4, tmp_path, "study.yaml", "grid", disk=False) < MAX_STUDY_TIME_S  # 4 workers
+
+
+def test_a_reduction_with_more_modes_than_it_can_pay_for_is_refused_naming_the_key():
+    """The Craig-Bampton guard: the eigenmodes kept, against the limit and the mesh's coordinates."""
+    from dataclasses import replace
+
+    from pantocat.pantograph.build_cost import DOFS_PER_TET, MAX_MODES
+
+    model = load_pantograph(MODELS / "pantographs" / "generic-highspeed-multibody-flexible-partial.yaml")
+    body = next(b for b in model.bodies if b.flexible is not None)
+    dofs = DOFS_PER_TET * estimate_mesh(body.flexible).tetrahedra
+    for modes, refused in ((8, False), (MAX_MODES, dofs // 20 < MAX_MODES), (MAX_MODES + 1, True)):
+        bodies = [replace(b, flexible=replace(b.flexible, modes=modes)) if b is body else b for b in model.bodies]
+        probe = replace(model, bodies=tuple(bodies) if isinstance(model.bodies, tuple) else bodies)
+        if not refused:
+            check_bodies(probe, cached=lambda flex: False)
+            continue
+        with pytest.raises(ConfigError) as err:
+            check_bodies(probe, cached=lambda flex: False)
+        assert f"bodies[{body.name}].flexible.modes" in str(err.value) and f"{modes} eigenmodes" in str(err.value)
