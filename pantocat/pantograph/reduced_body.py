@@ -327,5 +327,8 @@ def reduced_model(flex: FlexibleBody, *, use_cache: bool = True) -> ReducedModel
                 return model
     model = build_reduced(flex, key)
     if use_cache:
-        reduced_cache.store(key, _to_arrays(model))
+        try:
+            reduced_cache.store(key, _to_arrays(model))
+        except OSError:  # a read-only or full disk costs the next run a rebuild, not this one its body
+            pass
     return model

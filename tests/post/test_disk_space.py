@@ -210,3 +210,28 @@ def test_a_real_1_mib_file_system(small_disk, tmp_path):
     fits = run("--out", str(small_disk / "c"), "--statistics-only")
     assert fits.returncode == 0, fits.stderr[-2000:]
     assert np.isfinite(json.loads((small_disk / "c" / "summary.json").read_text())["pantographs"][0]["stats"]["mean_N"])
+
+
+def test_a_full_disk_while_caching_a_reduced_body_costs_a_rebuild_not_the_run(monkeypatch, tmp_path):
+    """The reduced-body cache's write meets ENOSPC: the body built is returned, no part file is left."""
+    import errno
+
+    import numpy as np
+
+    from pantocat.config.pantograph import load_pantograph
+    from pantocat.pantograph import reduced_body, reduced_cache
+    from tests.conftest import MODELS
+
+    monkeypatch.setenv("PANTOCAT_CACHE", str(tmp_path))
+    built = object()
+    monkeypatch.setattr(reduced_body, "build_reduced", lambda flex, key: built)
+    monkeypatch.setattr(reduced_body, "_to_arrays", lambda model: {"a": np.zeros(4)})
+
+    def full(f, *args, **kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(reduced_cache.np, "savez", full)
+    flex = next(b.flexible for b in load_pantograph(MODELS / "pantographs" / "generic-highspeed-multibody-flexible-full.yaml").bodies if b.flexible is not None)
+    assert reduced_body.reduced_model(flex) is built
+    left = [p.name for p in reduced_cache.cache_dir().glob("*") if p.suffix == ".npz" or ".part" in p.name]
+    assert not left, f"a part file or a half-written body stayed: {left}"
