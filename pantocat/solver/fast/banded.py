@@ -22,11 +22,21 @@ from collections import namedtuple
 import numpy as np
 from numba import njit
 
-# the Newton matrix's factor and K, D as the step reads them: ``rows``, ``inv2`` (``factor_rows``),
-# and either ``half_band``'s G in ``k_band`` with ``d_band`` empty, or full bands by rows of K and D
-Band = namedtuple("Band", "rows inv2 k_band d_band")
-
 KD_FIXED = 8  # the band the register-window solve is written for (two wires: 8)
+
+# the Newton matrix's factor and K, D as the step reads them: ``rows``, ``inv2`` (``factor_rows``),
+# and either ``half_band``'s G in ``k_band`` with ``d_band`` empty, or full bands by rows of K and D;
+# ``lanes``: a 3D line's two lanes (``Lanes``; planar: empty, ``NO_LANES``)
+Band = namedtuple("Band", "rows inv2 k_band d_band lanes")
+# the lanes of a model numbered in two (index 2p: lane 0's p-th coordinate, 2p + 1: lane 1's): each
+# lane's factor (``factor_rows``, kd <= 8), the entries of S, K and D between the lanes (i, j and
+# their values s, k, d; both triangles), the block Jacobi sweeps that take S's up (-1: too strong a
+# coupling, the whole factor solves) and ``lane_band``'s G of K and D within the lanes
+Lanes = namedtuple("Lanes", "rows0 inv2_0 rows1 inv2_1 i j s k d sweeps g")
+NO_LANES = Lanes(np.zeros((0, 9)), np.zeros(0), np.zeros((0, 9)), np.zeros(0), np.zeros(0, np.int64),
+                 np.zeros(0, np.int64), np.zeros(0), np.zeros(0), np.zeros(0), 0, np.zeros((0, 0)))
+LANE_PAD = 2 * KD_FIXED  # q*, v* padding of a two-lane model (its K and D reach 16 off the diagonal)
+
 
 
 def factor_rows(ab: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -89,6 +99,69 @@ def _solve_any(rows, inv2, b):
         for m in range(min(kd, N - 1 - i), 0, -1):
             s -= rows[kd + i, m] * b[i + m]
         b[i] = s
+
+
+@njit(cache=True)
+def _solve8x2(r0, i0, r1, i1, b):
+    """_solve8 on both lanes of b at once (lane 0 at the even indices, lane 1 at the odd ones): the
+    same operations per lane, two independent recurrences interleaved (the latency of one hides
+    behind the other's)."""
+    N = i0.shape[0]
+    y1 = y2 = y3 = y4 = y5 = y6 = y7 = y8 = 0.0
+    z1 = z2 = z3 = z4 = z5 = z6 = z7 = z8 = 0.0
+    for j in range(N):
+        r = j + 8
+        s = b[2 * j] - (r0[r - 8, 8] * y8 + r0[r - 7, 7] * y7 + r0[r - 6, 6] * y6 + r0[r - 5, 5] * y5
+                        + r0[r - 4, 4] * y4 + r0[r - 3, 3] * y3 + r0[r - 2, 2] * y2)
+        t = b[2 * j + 1] - (r1[r - 8, 8] * z8 + r1[r - 7, 7] * z7 + r1[r - 6, 6] * z6 + r1[r - 5, 5] * z5
+                            + r1[r - 4, 4] * z4 + r1[r - 3, 3] * z3 + r1[r - 2, 2] * z2)
+        s -= r0[r - 1, 1] * y1
+        t -= r1[r - 1, 1] * z1
+        y8, y7, y6, y5, y4, y3, y2, y1 = y7, y6, y5, y4, y3, y2, y1, s
+        z8, z7, z6, z5, z4, z3, z2, z1 = z7, z6, z5, z4, z3, z2, z1, t
+        b[2 * j] = s * i0[j]
+        b[2 * j + 1] = t * i1[j]
+    y1 = y2 = y3 = y4 = y5 = y6 = y7 = y8 = 0.0
+    z1 = z2 = z3 = z4 = z5 = z6 = z7 = z8 = 0.0
+    for i in range(N - 1, -1, -1):
+        r = i + 8
+        s = b[2 * i] - (r0[r, 8] * y8 + r0[r, 7] * y7 + r0[r, 6] * y6 + r0[r, 5] * y5 + r0[r, 4] * y4
+                        + r0[r, 3] * y3 + r0[r, 2] * y2)
+        t = b[2 * i + 1] - (r1[r, 8] * z8 + r1[r, 7] * z7 + r1[r, 6] * z6 + r1[r, 5] * z5 + r1[r, 4] * z4
+                            + r1[r, 3] * z3 + r1[r, 2] * z2)
+        s -= r0[r, 1] * y1
+        t -= r1[r, 1] * z1
+        y8, y7, y6, y5, y4, y3, y2, y1 = y7, y6, y5, y4, y3, y2, y1, s
+        z8, z7, z6, z5, z4, z3, z2, z1 = z7, z6, z5, z4, z3, z2, z1, t
+        b[2 * i] = s
+        b[2 * i + 1] = t
+
+
+@njit(cache=True)
+def lane_solve(ln, b, r, u):
+    """Overwrite b with S^-1 b, S = B + E (B: the lanes apart, E: the entries between them), by
+    block Jacobi x_k+1 = B^-1 (b - E x_k) from x_0 = B^-1 b: its error falls by rho(B^-1 E) a sweep
+    (7e-9 on the EN line: one sweep leaves round-off); r, u: work vectors."""
+    for i in range(b.shape[0]):
+        r[i] = b[i]
+    _solve8x2(ln.rows0, ln.inv2_0, ln.rows1, ln.inv2_1, b)
+    for _ in range(ln.sweeps):
+        for i in range(b.shape[0]):
+            u[i] = r[i]
+        for e in range(ln.i.shape[0]):
+            u[ln.i[e]] -= ln.s[e] * b[ln.j[e]]
+        _solve8x2(ln.rows0, ln.inv2_0, ln.rows1, ln.inv2_1, u)
+        for i in range(b.shape[0]):
+            b[i] = u[i]
+
+
+@njit(cache=True)
+def solve(band, b, r, u):
+    """Overwrite b with S^-1 b: by lanes where the model has them (``lane_solve``), else whole."""
+    if band.lanes.inv2_0.shape[0] and band.lanes.sweeps >= 0:
+        lane_solve(band.lanes, b, r, u)
+    else:
+        band_solve(band.rows, band.inv2, b)
 
 
 @njit(cache=True)
@@ -196,10 +269,58 @@ def sym_products8(G, qp, vp, y):
     _sym_rows(G, qp, vp, y, 0, y.shape[0])
 
 
+def lane_band(K, D) -> np.ndarray:
+    """G[m, 16 + i] = K[i, i + 2m], G[9 + m, 16 + i] = D[i, i + 2m], m = 0..8, of a model numbered
+    in two lanes: ``half_band`` on every other diagonal (within a lane a coordinate's neighbours
+    are an even number of indices away, the odd diagonals are the few entries between the lanes:
+    ``Lanes.i``, ``j``); 16 zero columns in front."""
+    N = K.shape[0]
+    G = np.zeros((2 * (KD_FIXED + 1), N + LANE_PAD))
+    for base, A in ((0, K), (KD_FIXED + 1, D)):
+        P = A.tocoo()
+        m = P.col - P.row
+        up = (m >= 0) & (m % 2 == 0)
+        if up.any() and m[up].max() > LANE_PAD:
+            raise ValueError(f"lane_band: a lane's half-bandwidth {m[up].max() // 2} > {KD_FIXED}")
+        np.add.at(G, (base + m[up] // 2, LANE_PAD + P.row[up]), P.data[up])
+    return G
+
+
+@njit(cache=True, fastmath=True)
+def _lane_rows(G, qp, vp, y, i0, i1):
+    """Rows i0 .. i1 - 1 of K q + D v within the lanes (``_sym_rows`` with the offsets doubled)."""
+    for i in range(np.int64(np.uint32(i0)), np.int64(np.uint32(i1))):
+        r = i + 16
+        y[i] += (G[0, r] * qp[r] + G[1, r] * qp[r + 2] + G[2, r] * qp[r + 4] + G[3, r] * qp[r + 6]
+                 + G[4, r] * qp[r + 8] + G[5, r] * qp[r + 10] + G[6, r] * qp[r + 12] + G[7, r] * qp[r + 14]
+                 + G[8, r] * qp[r + 16]
+                 + G[1, r - 2] * qp[r - 2] + G[2, r - 4] * qp[r - 4] + G[3, r - 6] * qp[r - 6]
+                 + G[4, r - 8] * qp[r - 8] + G[5, r - 10] * qp[r - 10] + G[6, r - 12] * qp[r - 12]
+                 + G[7, r - 14] * qp[r - 14] + G[8, r - 16] * qp[r - 16]
+                 + G[9, r] * vp[r] + G[10, r] * vp[r + 2] + G[11, r] * vp[r + 4] + G[12, r] * vp[r + 6]
+                 + G[13, r] * vp[r + 8] + G[14, r] * vp[r + 10] + G[15, r] * vp[r + 12] + G[16, r] * vp[r + 14]
+                 + G[17, r] * vp[r + 16]
+                 + G[10, r - 2] * vp[r - 2] + G[11, r - 4] * vp[r - 4] + G[12, r - 6] * vp[r - 6]
+                 + G[13, r - 8] * vp[r - 8] + G[14, r - 10] * vp[r - 10] + G[15, r - 12] * vp[r - 12]
+                 + G[16, r - 14] * vp[r - 14] + G[17, r - 16] * vp[r - 16])
+
+
+@njit(cache=True)
+def lane_products(ln, qp, vp, y):
+    """y += K q + D v of a two-lane model: within the lanes, then the entries between them."""
+    _lane_rows(ln.g, qp, vp, y, 0, y.shape[0])
+    for e in range(ln.i.shape[0]):
+        j = ln.j[e] + LANE_PAD
+        y[ln.i[e]] += ln.k[e] * qp[j] + ln.d[e] * vp[j]
+
+
 @njit(cache=True)
 def products(band, qp, vp, y):
-    """y += K q + D v with the band's storage: ``half_band`` (d_band empty) or full rows."""
-    if band.d_band.shape[0] == 0:
+    """y += K q + D v with the band's storage: ``lane_band`` (a two-lane model), ``half_band``
+    (d_band empty) or full rows."""
+    if band.lanes.g.shape[0]:
+        lane_products(band.lanes, qp, vp, y)
+    elif band.d_band.shape[0] == 0:
         sym_products8(band.k_band, qp, vp, y)
     else:
         band_products(band.k_band, band.d_band, qp, vp, y)

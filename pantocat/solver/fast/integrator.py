@@ -42,6 +42,45 @@ class BandedCholesky:
         return dpbtrs(self.factor, b, lower=0, overwrite_b=1)[0]
 
 
+class LaneFactors:
+    """S of a model numbered in two lanes (``model3d``) split as S = B + E: each lane's factor (B),
+    the entries between the lanes (E), and the block Jacobi sweeps ``banded.lane_solve`` takes for
+    round-off: the error of x_k falls as rho(B^-1 E)^(k+1), rho estimated here by power iteration
+    (with a margin of 10); -1 where more than ``MOST`` sweeps would be needed (the whole factor
+    solves then)."""
+
+    MOST = 3
+    TARGET = 1e-13
+
+    def __init__(self, S: sparse.spmatrix):
+        S = sparse.csr_matrix(S)
+        self.factors = [BandedCholesky(S[lane::2, lane::2]) for lane in (0, 1)]
+        P = S.tocoo()
+        odd = (P.col - P.row) % 2 == 1
+        self.cross = sparse.csr_matrix((P.data[odd], (P.row[odd], P.col[odd])), shape=S.shape)
+        self.rho = self._spectral_radius() if self.cross.nnz else 0.0
+        rho = 10.0 * self.rho
+        sweeps = 0 if rho == 0.0 else int(np.ceil(np.log(self.TARGET) / np.log(rho))) - 1 if rho < 1.0 else self.MOST + 1
+        self.sweeps = max(sweeps, 0) if sweeps <= self.MOST else -1
+
+    def solve_apart(self, b: np.ndarray) -> np.ndarray:
+        """B^-1 b."""
+        x = np.empty_like(b)
+        for lane, lu in enumerate(self.factors):
+            x[lane::2] = lu.solve(np.ascontiguousarray(b[lane::2]))
+        return x
+
+    def _spectral_radius(self, iterations: int = 12) -> float:
+        """|largest eigenvalue| of B^-1 E (they come in pairs +-lambda: two products a step)."""
+        v = np.random.default_rng(0).standard_normal(self.cross.shape[0])
+        rho = 0.0
+        for _ in range(iterations):
+            v /= np.linalg.norm(v)
+            w = self.solve_apart(self.cross @ self.solve_apart(self.cross @ v))
+            rho, v = float(np.sqrt(np.linalg.norm(w))), w
+        return rho
+
+
 @njit(cache=True)
 def banded_cholesky(ab):
     """Overwrite ``ab`` (LAPACK's upper band storage, ``ab[kd + i - j, j] = S[i, j]``, i <= j) with
@@ -83,7 +122,9 @@ class Integrator:
         self.am, self.af, self.beta, self.gamma = parameters(cfg)
         self.coefficients = laws.alpha_coefficients(h, self.am, self.af, self.beta, self.gamma)
         self.ca, self.bq, self.gv = self.coefficients[-3:]
-        self.lu = BandedCholesky(model.M + self.gv * model.D + self.bq * model.K)
+        S = model.M + self.gv * model.D + self.bq * model.K
+        self.lu = BandedCholesky(S)
+        self.lanes = LaneFactors(S) if getattr(model, "lanes", False) else None
         scale = max(max(mean_contact_force(p.model, cfg.speed) for p in cfg.pantographs), 1.0)
         self.tol = cfg.solver.newton_tolerance * scale
         self.iterations = 0

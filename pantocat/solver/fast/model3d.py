@@ -2,7 +2,16 @@
 (``catenary.linear_line``: every wire's height and lateral position as tensioned beams, the
 registration arms' and messenger clamps' lateral springs, the droppers along their inclined static
 direction with their pendulum stiffness) and the lumped pantograph chains, vertical as in the
-planar model; numbered so that S is banded (``LinearModel._renumber``).
+planar model.
+
+Numbered in two lanes (``LineModel3D._renumber``): the heights (and the pantographs) in reverse
+Cuthill-McKee order at the even indices, each one's lateral twin (the same node's z for y, z' for
+y') at the next odd index. The fields couple only where a dropper is inclined (K_yz = (k - F/l)
+n_y n_z: 2.6 N/m on the EN line against 2e7 on the diagonal), so each lane alone is as banded as
+the planar line (half-bandwidth <= 8) and the step solves the lanes apart (``banded.lane_solve``),
+the coupling taken up by block Jacobi sweeps; the whole S stays banded too (17), for the
+columns of S^-1 the contacts and droppers need. A pantograph coordinate has no lateral twin: a
+spare coordinate (unit mass, no stiffness, no force: it stays at rest) takes its odd index.
 
 The strips have a width: each contact reads where the wire runs on its head (``records.Strips.head``,
 ``elements._on_head``); the pantographs' lateral motion is prescribed (their centre line), so their
@@ -12,6 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 from scipy import sparse
+from scipy.sparse.csgraph import reverse_cuthill_mckee
 from scipy.sparse.linalg import splu
 
 from ...catenary.linear_line import LinearLine
@@ -19,6 +29,7 @@ from ...config.simulation import SimulationConfig
 from ...contact.moving_contact import static_penetration
 from ...pantograph import mean_contact_force
 from ...pantograph.head3d import HeadProfile
+from .banded import KD_FIXED
 from .model import LinearModel, OneSided, spring_matrix
 
 
@@ -28,6 +39,8 @@ class LineModel3D(LinearModel):
     the droppers' fields and directions."""
 
     lateral = True
+    lanes = False  # numbered in two lanes (True once _renumber has done so)
+    padding = 0    # spare coordinates of the lateral lane (the pantographs' twins)
 
     def __init__(self, cfg: SimulationConfig, line: LinearLine, chains: bool = True):
         self.cfg, self.catenary, self.chains, self.line = cfg, line, chains, line
@@ -93,3 +106,49 @@ class LineModel3D(LinearModel):
     def cw_z_dofs(self, element: int) -> np.ndarray:
         """Coordinates (z0, z0', z1, z1') of a contact-wire element, in the solver's numbering."""
         return self.new[self.line.element_dofs("contact_wire", element, self.cable.lateral)]
+
+    def _twins(self) -> tuple[np.ndarray, np.ndarray]:
+        """(the height lane's coordinates, each one's lateral twin or -1), natural numbering."""
+        n, kept, (vertical, lateral) = self.n_catenary, self.line.kept, self.line.fields
+        local = np.arange(n)
+        for w in self.offset.values():  # position within its node
+            local[w:] = np.arange(n - w) % len(kept)
+        shift = np.zeros(len(kept), dtype=np.int64)
+        for a, b in zip(vertical, lateral):
+            shift[kept.index(a)] = kept.index(b) - kept.index(a)
+        height = np.isin(np.asarray(kept)[local], vertical)
+        first = np.concatenate([np.flatnonzero(height), np.arange(n, self.size)])
+        twin = np.concatenate([first[:height.sum()] + shift[local[height]], -np.ones(self.size - n, dtype=np.int64)])
+        return first, twin
+
+    def _renumber(self, M, K, D) -> None:
+        """Two lanes (module docstring); where a lane's band would be wider than 8 (a line this
+        layout is not written for), the planar model's one reverse Cuthill-McKee order instead."""
+        first, twin = self._twins()
+        A = abs(M) + abs(K) + abs(D)
+        order = first[reverse_cuthill_mckee(A.tocsr()[first][:, first].tocsr(), symmetric_mode=True)]
+        second = twin[np.searchsorted(first, order)]  # first is sorted
+        spare = second < 0
+        N = self.size
+        second[spare] = N + np.arange(spare.sum())
+        perm = np.column_stack([order, second]).ravel()  # perm[new] = old
+        P = sparse.csr_matrix(A)[perm[::2]][:, perm[::2]].tocoo()
+        if P.nnz and np.max(np.abs(P.row - P.col)) > KD_FIXED:
+            return LinearModel._renumber(self, M, K, D)
+        n_s = int(spare.sum())
+        grow = lambda X, d: sparse.block_diag([X, sparse.diags(np.full(n_s, d))], format="csr")  # noqa: E731
+        M, K, D = grow(M, 1.0), grow(K, 0.0), grow(D, 0.0)
+        self.size, self.padding, self.lanes = N + n_s, n_s, True
+        self.new = np.empty_like(perm)
+        self.new[perm] = np.arange(len(perm))
+        self.M, self.K, self.D = (X.tocsr()[perm][:, perm].tocsr() for X in (M, K, D))
+        pad = lambda v: np.concatenate([v, np.zeros(self.size - len(v))])[perm]  # noqa: E731
+        self.reference, self.f, self.q0 = pad(self.reference), pad(self.f), pad(self.q0)
+        self.uplift_dofs = self.new[self.uplift_dofs]
+        self.pantographs = [(p, [int(self.new[i]) for i in idx], ref) for p, idx, ref in self.pantographs]
+        if self.droppers is not None:
+            d = self.droppers
+            self.droppers = OneSided(self.new[d.i], self.new[d.j], d.k, d.c, d.u0, d.direction)
+        if self.stops is not None:
+            i, j, k, limit, side = self.stops
+            self.stops = (self.new[i], np.where(j >= 0, self.new[np.maximum(j, 0)], -1), k, limit, side)

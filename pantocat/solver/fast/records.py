@@ -9,7 +9,7 @@ from collections import namedtuple
 import numpy as np
 from scipy import sparse
 
-from .banded import KD_FIXED, Band, band_rows, factor_rows, half_band
+from .banded import KD_FIXED, LANE_PAD, NO_LANES, Band, Lanes, band_rows, factor_rows, half_band, lane_band
 
 # the time step, generalized-alpha's update constants (laws.alpha_coefficients), the Newton
 # tolerance (N) and the contact law
@@ -38,7 +38,7 @@ Droppers = namedtuple("Droppers", "top bottom k c u0 direction")
 # per dropper: slack now, its column known, S^-1 (e_top - e_bottom), that column's window
 DropperState = namedtuple("DropperState", "slack known column window")
 Stops = namedtuple("Stops", "i j k limit side")                # j = -1: ground
-Work = namedtuple("Work", "f f_new xt x c")
+Work = namedtuple("Work", "f f_new xt x c r u")  # r, u: banded.lane_solve's (empty without lanes)
 # per step: (steps, strips/supports); lateral (steps, strips, 3): u, zone, lateral force (3D)
 Records = namedtuple("Records", "force height uplift lateral")
 Kernel = namedtuple("Kernel", "params state band f0 strips wire contacts droppers dropper_state stops "
@@ -56,18 +56,37 @@ def kernel(integ, model, strips: list) -> Kernel:
     (``StripOnWire``), the state zero."""
     N = model.size
     kd = _bandwidth(model.K + model.D)
-    if kd <= KD_FIXED:  # symmetric half bands (banded.sym_products8), padded to 8
+    none = np.zeros((0, 0))
+    if integ.lanes is not None:  # two lanes (model3d): banded.lane_solve, lane_products
+        kd = LANE_PAD
+        band = Band(*factor_rows(integ.lu.factor), none, none, _lanes(integ, model))
+    elif kd <= KD_FIXED:  # symmetric half bands (banded.sym_products8), padded to 8
         kd = KD_FIXED
-        band = Band(*factor_rows(integ.lu.factor), half_band(model.K, model.D), np.zeros((0, 0)))
+        band = Band(*factor_rows(integ.lu.factor), half_band(model.K, model.D), none, NO_LANES)
     else:
-        band = Band(*factor_rows(integ.lu.factor), band_rows(model.K, kd), band_rows(model.D, kd))
+        band = Band(*factor_rows(integ.lu.factor), band_rows(model.K, kd), band_rows(model.D, kd), NO_LANES)
+    n_work = N if integ.lanes is not None else 0
     qp, vp = np.zeros(N + 2 * kd), np.zeros(N + 2 * kd)  # q*, v* padded for the band products
     state = State(np.zeros(N), np.zeros(N), np.zeros(N), np.zeros(N), qp[kd:kd + N], vp[kd:kd + N], np.zeros(N),
                   qp, vp)  # at rest: integrator.start sets it
     st, wire, cs = _contacts(integ, model, strips)
     dr, ds = _droppers(model)
     return Kernel(params(integ, integ.cfg.contact), state, band, np.ascontiguousarray(model.f, dtype=float), st, wire,
-                  cs, dr, ds, _stops(model), _ints(model.uplift_dofs), Work(*(np.zeros(N) for _ in range(5))))
+                  cs, dr, ds, _stops(model), _ints(model.uplift_dofs),
+                  Work(*(np.zeros(N) for _ in range(5)), np.zeros(n_work), np.zeros(n_work)))
+
+
+def _lanes(integ, model) -> Lanes:
+    """The two lanes' factors, the entries between them (of S, K and D) and K, D within them."""
+    lf = integ.lanes
+    S = lf.cross
+    pattern = sparse.coo_matrix(abs(S) + abs(model.K) + abs(model.D))
+    keep = (pattern.col - pattern.row) % 2 == 1
+    i, j = _ints(pattern.row[keep]), _ints(pattern.col[keep])
+    value = lambda A: np.asarray(sparse.csr_matrix(A)[i, j], dtype=float).ravel()  # noqa: E731
+    (r0, v0), (r1, v1) = (factor_rows(f.factor) for f in lf.factors)
+    return Lanes(r0, v0, r1, v1, i, j, value(S), value(model.K), value(model.D), int(lf.sweeps),
+                 lane_band(model.K, model.D))
 
 
 def _contacts(integ, model, strips: list) -> tuple[Strips, Wire, Contacts]:

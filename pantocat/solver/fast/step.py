@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .banded import band_solve, products
+from .banded import products, solve
 from .elements import nonlinear, place, term_at, term_axpy, terms
 
 OK, NEWTON_FAILED, NOT_FINITE = 0, 1, 2
@@ -148,7 +148,7 @@ def newton(k, c):
     for it in range(MAX_NEWTON):
         for i in range(N):
             xt[i] = f[i] - c[i]
-        band_solve(rows, inv2, xt)
+        solve(band, xt, w.r, w.u)
         idx, val, kd, src = terms(p, cs, dr, ds, rows, inv2)
         g = low_rank_correction(x, xt, idx, val, kd, src, cs, ds)
         x, xt = xt, x  # the new iterate; the old one's buffer is free
