@@ -29,9 +29,10 @@ class BandedCholesky:
         ab = np.zeros((self.bandwidth + 1, S.shape[0]))
         upper = P.col >= P.row
         np.add.at(ab, (self.bandwidth + P.row[upper] - P.col[upper], P.col[upper]), P.data[upper])
-        if self.bandwidth <= KD_FIXED:
+        if self.bandwidth <= 2 * KD_FIXED:  # the planar lines, and a 3D line in two lanes (16)
             self.factor, info = dpbtrf(ab, lower=0)
-        else:  # wider bands (3D): LAPACK's dpbtrf took 2.2 s on the EN line's S, this loop 0.06 s (shared machine)
+        else:  # wider bands: LAPACK's dpbtrf took 0.29 s on the EN line's S at kd = 18 against 2 ms
+            # at kd = 16 (same process), this loop 0.01 s (but its first call loads numba: 0.25 s)
             info = banded_cholesky(ab)
             self.factor = ab
         if info != 0:
@@ -70,14 +71,18 @@ class LaneFactors:
             x[lane::2] = lu.solve(np.ascontiguousarray(b[lane::2]))
         return x
 
-    def _spectral_radius(self, iterations: int = 12) -> float:
+    def _spectral_radius(self, iterations: int = 6) -> float:
         """|largest eigenvalue| of B^-1 E (they come in pairs +-lambda: two products a step)."""
         v = np.random.default_rng(0).standard_normal(self.cross.shape[0])
         rho = 0.0
         for _ in range(iterations):
-            v /= np.linalg.norm(v)
             w = self.solve_apart(self.cross @ self.solve_apart(self.cross @ v))
-            rho, v = float(np.sqrt(np.linalg.norm(w))), w
+            size = np.abs(w).max()
+            if size == 0.0:
+                return 0.0
+            rho = float(np.sqrt(size / np.abs(v).max()))
+            # values far from the droppers fall below 1e-300: subnormals made each pass 50x slower
+            v = np.where(np.abs(w) > 1e-200 * size, w / size, 0.0)
         return rho
 
 
