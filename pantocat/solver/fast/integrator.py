@@ -46,12 +46,14 @@ class BandedCholesky:
 class LaneFactors:
     """S of a model numbered in two lanes (``model3d``) split as S = B + E: each lane's factor (B),
     the entries between the lanes (E), and the block Jacobi sweeps ``banded.lane_solve`` takes for
-    round-off: the error of x_k falls as rho(B^-1 E)^(k+1), rho estimated here by power iteration
-    (with a margin of 10); -1 where more than ``MOST`` sweeps would be needed (the whole factor
-    solves then)."""
+    its error below ``TARGET`` in its worst direction: the error of x_k falls as rho(B^-1 E)^(k+1),
+    rho estimated here by power iteration (with a margin of 10); -1 where more than ``MOST`` sweeps
+    would be needed (the whole factor solves then). On the EN line rho = 2.2e-6: one sweep (bound
+    4.9e-10); the whole EN run then moved by 6e-13 of its largest force from the whole factor's,
+    as with two sweeps, and by 4e-9 in the lateral series with none (docs/performance.md)."""
 
     MOST = 3
-    TARGET = 1e-13
+    TARGET = 1e-9
 
     def __init__(self, S: sparse.spmatrix):
         S = sparse.csr_matrix(S)
