@@ -96,6 +96,10 @@ def target_lines(figures: dict) -> list[str]:
             met = f["value"] >= f["target"] if at_least else f["value"] <= f["target"]
             lines.append(f"target {name}: {f['value']:.3f} (target {'>=' if at_least else '<='} {f['target']}): "
                          f"{'met' if met else 'missed'}")
+    step = figures.get("fast_3d_dynamics_ms_per_step", {})
+    if "ratio" in step:
+        lines.append(f"fast 3D / planar dynamics per step: {step['ms_3d']:.3f} / {step['planar']:.3f} ms = "
+                     f"{step['ratio']:.2f}x (same run)")
     mb = figures.get("multibody", {})
     if "rel_diff" in mb:
         diffs = ", ".join(f"{k} {100 * v:+.2f} %" for k, v in mb["rel_diff"].items())

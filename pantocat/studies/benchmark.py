@@ -128,6 +128,8 @@ SPANS_FAST = (5, 10, 20, 50)  # the fast solver also runs the 3 km line (its cos
 # the shipped study each solver's whole `pantocat run` process is timed on (EN 50318, 300 km/h)
 PROCESS_STUDIES = {"monolithic": "en50318-300kmh", "fast": "en50318-300kmh-fast",
                    "fast_cosim": "en50318-300kmh-multibody-fast"}  # fast_cosim: the multibody pantograph
+# timed beside the solver's study (alternated with it): the fast solver in 3D, against planar
+PROCESS_STUDIES_3D = {"fast": "en50318-300kmh-3d-fast"}
 
 
 PROCESS_REPEATS = 5  # each whole process is timed this often: a shared machine's single timings spread by 2x
@@ -137,22 +139,41 @@ def time_process(study: str, statistics_only: bool = False, repeats: int = PROCE
     """Wall time of the whole ``pantocat run STUDY`` process, timed from outside ``repeats`` times:
     interpreter start, imports, statics, dynamics, statistics, files (``statistics_only``:
     summary.json only). The median is the figure; min and max beside it."""
-    cfg = load_simulation(KINDS["study"] / f"{study}.yaml")
-    walls, cpus, loads = [], [], []
+    return time_processes((study,), statistics_only, repeats)[study]
+
+
+def time_processes(studies: tuple[str, ...], statistics_only: bool = False, repeats: int = PROCESS_REPEATS) -> dict:
+    """``time_process`` of several studies, their runs alternated (A, B, A, B, ...: a neighbour's
+    load, which shifts within minutes, falls on each alike, so their ratio holds); per study."""
+    runs: dict[str, dict] = {s: {"walls": [], "cpus": [], "loads": []} for s in studies}
+    failed: dict[str, dict] = {}
     for _ in range(repeats):
-        with tempfile.TemporaryDirectory(prefix="pantocat-bench-") as tmp:
-            cmd = [sys.executable, "-m", "pantocat", "run", study, "--out", tmp] + (["--statistics-only"] if statistics_only else [])
-            run = _timed(cmd)
-            if "error" in run:
-                return {"study": study, **run}
-            mean = json.loads((Path(tmp) / "summary.json").read_text())["pantographs"][0]["stats"]["mean_N"]
-        walls.append(run["wall_s"])
-        cpus.append(run["cpu_s"])
-        loads.append(run["load_average"])
-    wall = float(np.median(walls))
-    return {"study": study, "statistics_only": statistics_only, "process_wall_s": wall, "process_wall_all_s": walls,
-            "process_cpu_s": float(np.median(cpus)), "load_average": max(loads), "simulated_s": cfg.duration,
-            "process_rtf": wall / cfg.duration, "process_rtf_min": min(walls) / cfg.duration, "mean_force_N": mean}
+        for study in studies:
+            if study in failed:
+                continue
+            with tempfile.TemporaryDirectory(prefix="pantocat-bench-") as tmp:
+                cmd = [sys.executable, "-m", "pantocat", "run", study, "--out", tmp] + \
+                    (["--statistics-only"] if statistics_only else [])
+                run = _timed(cmd)
+                if "error" in run:
+                    failed[study] = {"study": study, **run}
+                    continue
+                runs[study]["mean"] = json.loads((Path(tmp) / "summary.json").read_text())["pantographs"][0]["stats"]["mean_N"]
+            for key, name in (("walls", "wall_s"), ("cpus", "cpu_s"), ("loads", "load_average")):
+                runs[study][key].append(run[name])
+    out = dict(failed)
+    for study, r in runs.items():
+        if study in failed:
+            continue
+        cfg = load_simulation(KINDS["study"] / f"{study}.yaml")
+        wall = float(np.median(r["walls"]))
+        out[study] = {"study": study, "statistics_only": statistics_only, "process_wall_s": wall,
+                      "process_wall_all_s": r["walls"], "process_cpu_s": float(np.median(r["cpus"])),
+                      "process_cpu_all_s": r["cpus"], "load_average": max(r["loads"]),
+                      "load_average_all": r["loads"], "simulated_s": cfg.duration,
+                      "process_rtf": wall / cfg.duration, "process_rtf_min": min(r["walls"]) / cfg.duration,
+                      "mean_force_N": r["mean"]}
+    return out
 
 
 def _timed(cmd: list[str]) -> dict:
@@ -178,6 +199,23 @@ def _long_line(base: SimulationConfig, quick: bool) -> list[tuple[str, Simulatio
     m = base.pantographs[0].model
     four = tuple(PantographPlacement(f"p{i}", m, 10.0 + 200.0 * i) for i in range(4))
     return [("spans_50", line), ("spans_50_four_pantographs", replace(line, pantographs=four))]
+
+
+def _processes(solvers: tuple[str, ...], progress, n_jobs: int) -> dict:
+    """Each solver's study (and its 3D one) as whole ``pantocat run`` processes, with every file and
+    statistics only, keyed ``solver/study[ --statistics-only]``."""
+    processes = {}
+    for solver in solvers:
+        if solver not in PROCESS_STUDIES:
+            continue
+        studies = (PROCESS_STUDIES[solver],) + ((PROCESS_STUDIES_3D[solver],) if solver in PROCESS_STUDIES_3D else ())
+        for stats_only in (False, True):
+            flag = " --statistics-only" if stats_only else ""
+            if progress:
+                progress(n_jobs, n_jobs, f"process {solver}/{' + '.join(studies)}{flag}")
+            for study, timed in time_processes(studies, stats_only).items():
+                processes[f"{solver}/{study}{flag}"] = timed
+    return processes
 
 
 def _warm_up(base: SimulationConfig, solvers: tuple[str, ...]) -> dict:
@@ -215,10 +253,12 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
             for solver in solvers for name, cfg in cases.items()]
     if "fast" in solvers:  # the 3 km line, alone and with four pantographs 200 m apart: the fast solver only
         jobs += [("fast", name, replace(cfg, solver=with_mode(cfg.solver, "fast"))) for name, cfg in _long_line(base, quick)]
-    if "monolithic" in solvers:  # 3D: the monolithic solver only
-        c3 = load_simulation(KINDS["study"] / "en50318-300kmh-3d.yaml")
-        c3 = replace(c3, output=replace(c3.output, solution_file=False), distance=cases["en50318_300kmh"].distance)
-        jobs.insert(solvers.index("monolithic") * len(cases) + 1, ("monolithic", "en50318_300kmh_3d", c3))
+    for solver, study in (("monolithic", "en50318-300kmh-3d"), ("fast", "en50318-300kmh-3d-fast")):
+        if solver in solvers:  # the EN case in 3D beside the planar one (each solver's 3D study)
+            c3 = load_simulation(KINDS["study"] / f"{study}.yaml")
+            c3 = replace(c3, output=replace(c3.output, solution_file=False), distance=cases["en50318_300kmh"].distance)
+            at = [j[:2] for j in jobs].index((solver, "en50318_300kmh")) + 1
+            jobs.insert(at, (solver, "en50318_300kmh_3d", c3))
     if only:
         jobs = [j for j in jobs if j[1] in only]
     results: dict[str, dict] = {}
@@ -229,14 +269,7 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
             progress(i, len(jobs), key)
         results[key] = best_of(cfg, 1 if quick else CASE_REPEATS.get(solver, 1))
         results[key].update(solver=solver, spans=len(cfg.catenary.span_lengths), pantographs=len(cfg.pantographs))
-    processes = {}
-    for solver in solvers:
-        if solver in PROCESS_STUDIES and not quick:
-            for stats_only in (False, True):
-                key = f"{solver}/{PROCESS_STUDIES[solver]}" + (" --statistics-only" if stats_only else "")
-                if progress:
-                    progress(len(jobs), len(jobs), f"process {key}")
-                processes[key] = time_process(PROCESS_STUDIES[solver], stats_only)
+    processes = {} if quick else _processes(solvers, progress, len(jobs))
     ns = np.array([5, 10, 20], dtype=float)
     exponent, scaling = {}, {}
     planar, three_d = results.get("monolithic/en50318_300kmh", {}), results.get("monolithic/en50318_300kmh_3d", {})
@@ -327,6 +360,25 @@ def time_sweep(cases: int = 100, workers: int = 2, study: str = "en50318-300kmh-
     return {"cases": cases, "workers": workers, "study": study, **run, "cases_per_hour": 3600.0 * cases / run["wall_s"]}
 
 
+def three_d_figures(results: dict, processes: dict) -> dict:
+    """The fast solver in 3D against planar, each ratio of two numbers measured in this run: the
+    whole process's CPU time (statistics only, the runs alternated), the 3D process's real-time
+    factor, and the dynamics per step of the two cases."""
+    out: dict = {}
+    planar, spatial = (processes.get(f"fast/{s} --statistics-only", {}) for s in
+                       (PROCESS_STUDIES["fast"], PROCESS_STUDIES_3D["fast"]))
+    if "process_cpu_s" in planar and "process_cpu_s" in spatial:
+        out["fast_3d_over_planar_process_cpu"] = {"value": spatial["process_cpu_s"] / planar["process_cpu_s"],
+                                                  "target": 1.5}
+        out["fast_3d_process_rtf_statistics_only"] = {"value": spatial["process_rtf"], "target": 0.6}
+    a, b = results.get("fast/en50318_300kmh", {}), results.get("fast/en50318_300kmh_3d", {})
+    if "dynamics_ms_per_step" in a and "dynamics_ms_per_step" in b:
+        out["fast_3d_dynamics_ms_per_step"] = {"ms_3d": b["dynamics_ms_per_step"],
+                                               "planar": a["dynamics_ms_per_step"],
+                                               "ratio": b["dynamics_ms_per_step"] / a["dynamics_ms_per_step"]}
+    return out
+
+
 def target_figures(results: dict, processes: dict, quick: bool, progress=None,
                   solvers: tuple[str, ...] = ("fast", "fast_cosim"), extras: bool = True) -> dict:
     """The fast solvers' figures against their targets from this run's cases, processes and (``extras``) two more measurements:
@@ -341,6 +393,7 @@ def target_figures(results: dict, processes: dict, quick: bool, progress=None,
                         ("fast_cosim/en50318-300kmh-multibody-fast --statistics-only", 1.0)):
         if "process_rtf" in processes.get(key, {}):
             out[f"process_rtf {key}"] = {"value": processes[key]["process_rtf"], "target": target}
+    out.update(three_d_figures(results, processes))
     ns = [n for n in SPANS_FAST if f"fast/spans_{n}" in results and "rtf_dynamics" in results[f"fast/spans_{n}"]]
     if len(ns) >= 2:
         cost = [results[f"fast/spans_{n}"]["rtf_dynamics"] for n in ns]
