@@ -83,7 +83,7 @@ def _lanes(integ, model) -> Lanes:
     pattern = sparse.coo_matrix(abs(S) + abs(model.K) + abs(model.D))
     keep = (pattern.col - pattern.row) % 2 == 1
     i, j = _ints(pattern.row[keep]), _ints(pattern.col[keep])
-    value = lambda A: np.asarray(sparse.csr_matrix(A)[i, j], dtype=float).ravel()  # noqa: E731
+    value = lambda A: np.asarray(sparse.csr_matrix(A)[i, j], dtype=float).ravel() if i.size else np.zeros(0)  # noqa: E731
     (r0, v0), (r1, v1) = (factor_rows(f.factor) for f in lf.factors)
     return Lanes(r0, v0, r1, v1, i, j, value(S), value(model.K), value(model.D), int(lf.sweeps),
                  lane_band(model.K, model.D))
