@@ -151,5 +151,9 @@ def start(k: Kernel, model: LinearModel) -> None:
     place(0.0, k.strips, k.wire, k.contacts, k.band.rows, k.band.inv2)
     fnl = np.zeros(model.size)
     nonlinear(k.params, s.q, s.v, np.zeros(model.size), k.strips, k.contacts, k.droppers, k.dropper_state, k.stops, fnl)
-    s.acc[:] = splu(model.M.tocsc()).solve(model.f + fnl - model.K @ s.q - model.D @ s.v)
+    rhs = model.f + fnl - model.K @ s.q - model.D @ s.v
+    if getattr(model, "lanes", False):  # M banded (16) in a 3D line's numbering: LAPACK 2 ms, splu 50
+        s.acc[:] = BandedCholesky(model.M).solve(rhs)
+    else:
+        s.acc[:] = splu(model.M.tocsc()).solve(rhs)
     s.a[:] = s.acc
