@@ -94,7 +94,7 @@ def _contacts(integ, model, strips: list) -> tuple[Strips, Wire, Contacts]:
     cw = model.cw
     n_el = len(cw.node_x) - 1
     elem = np.array([model.cw_dofs(e) for e in range(n_el)], dtype=np.int64)
-    chord = np.array([cw.segment_at(0.5 * (cw.node_x[e] + cw.node_x[e + 1]))[2] for e in range(n_el)])
+    chord = np.asarray(cw.chords(), dtype=float)  # each element's, as segment_at gives it
     lateral = getattr(model, "lateral", False)
     zel = (np.array([model.cw_z_dofs(e) for e in range(n_el)], dtype=np.int64) if lateral
            else np.zeros((n_el, 0), dtype=np.int64))
