@@ -13,7 +13,8 @@ def test_quick_benchmark_reports_every_case():
     r = benchmark(quick=True)
     names = {"en50318_300kmh", "spans_5", "spans_10", "spans_20", "two_pantographs"}
     assert set(r["cases"]) == ({f"{s}/{n}" for s in ("monolithic", "fast") for n in names}
-                               | {"monolithic/en50318_300kmh_3d", "fast/spans_50", "fast/spans_50_four_pantographs"})
+                               | {"monolithic/en50318_300kmh_3d", "fast/en50318_300kmh_3d", "fast/spans_50",
+                                  "fast/spans_50_four_pantographs"})
     assert r["cost_3d_over_planar"]["wall_s"] > 0
     for name, c in r["cases"].items():
         assert "error" not in c, (name, c)
@@ -29,8 +30,23 @@ def test_quick_benchmark_reports_every_case():
     assert targets["fast_dynamics_ms_per_step"]["value"] == pytest.approx(
         1e3 * r["cases"]["fast/en50318_300kmh"]["dynamics_s"] / r["cases"]["fast/en50318_300kmh"]["steps"])
     # the fast solver runs the same physics: the same mean force within 1 %
-    for n in names:
+    for n in names | {"en50318_300kmh_3d"}:
         assert r["cases"][f"fast/{n}"]["mean_force_N"] == pytest.approx(r["cases"][f"monolithic/{n}"]["mean_force_N"], rel=0.01)
+    step = targets["fast_3d_dynamics_ms_per_step"]  # 3D against planar, both from this run
+    assert step["ratio"] == pytest.approx(step["ms_3d"] / step["planar"])
+
+
+def test_the_3d_figures_are_ratios_of_numbers_measured_in_the_same_run():
+    from pantocat.studies.benchmark import three_d_figures
+
+    processes = {"fast/en50318-300kmh-fast --statistics-only": {"process_cpu_s": 2.0, "process_rtf": 0.3},
+                 "fast/en50318-300kmh-3d-fast --statistics-only": {"process_cpu_s": 3.2, "process_rtf": 0.7}}
+    cases = {"fast/en50318_300kmh": {"dynamics_ms_per_step": 0.08}, "fast/en50318_300kmh_3d": {"dynamics_ms_per_step": 0.2}}
+    f = three_d_figures(cases, processes)
+    assert f["fast_3d_over_planar_process_cpu"] == {"value": pytest.approx(1.6), "target": 1.5}
+    assert f["fast_3d_process_rtf_statistics_only"] == {"value": 0.7, "target": 0.6}
+    assert f["fast_3d_dynamics_ms_per_step"]["ratio"] == pytest.approx(2.5)
+    assert three_d_figures(cases, {}).keys() == {"fast_3d_dynamics_ms_per_step"}  # no process timed: no ratio
 
 
 def test_the_whole_run_process_is_timed_from_outside():
