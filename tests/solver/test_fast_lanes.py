@@ -87,6 +87,9 @@ def test_the_jacobi_sweeps_solve_the_coupled_matrix_to_round_off():
     banded.solve(_band(lanes, S), got, r, u)
     scale = np.max(np.abs(x))
     assert np.max(np.abs(got - x)) <= (10 * exact ** 2 + 1e-14) * scale
+    twice = b.copy()  # a second sweep: round-off
+    banded.lane_solve(lanes._replace(sweeps=2), twice, r, u)
+    assert np.max(np.abs(twice - x)) <= 1e-14 * scale
     apart = b.copy()
     banded.lane_solve(lanes._replace(sweeps=0), apart, r, u)
     assert np.max(np.abs(apart - x)) > 0.01 * exact * scale

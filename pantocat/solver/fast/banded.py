@@ -138,21 +138,30 @@ def _solve8x2(r0, i0, r1, i1, b):
 
 
 @njit(cache=True)
+def _minus_cross(ln, b, x):
+    """b -= E x (E: the entries of S between the lanes)."""
+    for e in range(ln.i.shape[0]):
+        b[ln.i[e]] -= ln.s[e] * x[ln.j[e]]
+
+
+@njit(cache=True)
 def lane_solve(ln, b, r, u):
     """Overwrite b with S^-1 b, S = B + E (B: the lanes apart, E: the entries between them), by
     block Jacobi x_k+1 = B^-1 (b - E x_k) from x_0 = B^-1 b: its error falls by rho(B^-1 E) a sweep
-    (7e-9 on the EN line: one sweep leaves round-off); r, u: work vectors."""
-    for i in range(b.shape[0]):
-        r[i] = b[i]
-    _solve8x2(ln.rows0, ln.inv2_0, ln.rows1, ln.inv2_1, b)
-    for _ in range(ln.sweeps):
-        for i in range(b.shape[0]):
-            u[i] = r[i]
-        for e in range(ln.i.shape[0]):
-            u[ln.i[e]] -= ln.s[e] * b[ln.j[e]]
+    (2.2e-6 on the EN line: one sweep, ``integrator.LaneFactors``); r, u: work vectors. The last
+    sweep runs in b itself, which holds the right-hand side until then: one copy for one sweep."""
+    if ln.sweeps == 0:
+        _solve8x2(ln.rows0, ln.inv2_0, ln.rows1, ln.inv2_1, b)
+        return
+    r[:] = b
+    _solve8x2(ln.rows0, ln.inv2_0, ln.rows1, ln.inv2_1, r)
+    for _ in range(ln.sweeps - 1):
+        u[:] = b
+        _minus_cross(ln, u, r)
         _solve8x2(ln.rows0, ln.inv2_0, ln.rows1, ln.inv2_1, u)
-        for i in range(b.shape[0]):
-            b[i] = u[i]
+        r[:] = u
+    _minus_cross(ln, b, r)
+    _solve8x2(ln.rows0, ln.inv2_0, ln.rows1, ln.inv2_1, b)
 
 
 @njit(cache=True)
