@@ -101,11 +101,19 @@ class LineModel3D(LinearModel):
 
     def cw_dofs(self, element: int) -> np.ndarray:
         """Coordinates (y0, y0', y1, y1') of a contact-wire element, in the solver's numbering."""
-        return self.new[self.line.element_dofs("contact_wire", element, self.cable.vertical)]
+        return self._element_table(self.cable.vertical)[element]
 
     def cw_z_dofs(self, element: int) -> np.ndarray:
         """Coordinates (z0, z0', z1, z1') of a contact-wire element, in the solver's numbering."""
-        return self.new[self.line.element_dofs("contact_wire", element, self.cable.lateral)]
+        return self._element_table(self.cable.lateral)[element]
+
+    def _element_table(self, field: tuple[int, int]) -> np.ndarray:
+        """Every contact-wire element's coordinates of a field (built once: asked per element)."""
+        tables = self.__dict__.setdefault("_tables", {})
+        if field not in tables:
+            elements = np.arange(len(self.node_x) - 1)[:, None]
+            tables[field] = self.new[self.line.element_dofs("contact_wire", elements, field)]
+        return tables[field]
 
     def _twins(self) -> tuple[np.ndarray, np.ndarray]:
         """(the height lane's coordinates, each one's lateral twin or -1), natural numbering."""
