@@ -4,7 +4,7 @@ registration arms' and messenger clamps' lateral springs, the droppers along the
 direction with their pendulum stiffness) and the lumped pantograph chains, vertical as in the
 planar model.
 
-Numbered in two lanes (``LineModel3D._renumber``): the heights (and the pantographs) in reverse
+Numbered in two lanes (``LineModel3D._number_in_lanes``): the heights (and the pantographs) in reverse
 Cuthill-McKee order at the even indices, each one's lateral twin (the same node's z for y, z' for
 y') at the next odd index. The fields couple only where a dropper is inclined (K_yz = (k - F/l)
 n_y n_z: 2.6 N/m on the EN line against 2e7 on the diagonal), so each lane alone is as banded as
@@ -39,7 +39,7 @@ class LineModel3D(LinearModel):
     the droppers' fields and directions."""
 
     lateral = True
-    lanes = False  # numbered in two lanes (True once _renumber has done so)
+    lanes = False  # numbered in two lanes (True once _number_in_lanes has done so)
     padding = 0    # spare coordinates of the lateral lane (the pantographs' twins)
 
     def __init__(self, cfg: SimulationConfig, line: LinearLine, chains: bool = True):
@@ -67,7 +67,8 @@ class LineModel3D(LinearModel):
         self.f[n:] = fp
         self._start_state(K, q_static, qp)
         self.support_y_static = (self.reference + line.q_static)[self.uplift_dofs]
-        self._renumber(M, K, D)
+        if not self._number_in_lanes(M, K, D):
+            self._renumber(M, K, D)  # the planar model's one order
 
     def heads(self, pl) -> list[HeadProfile]:
         """The surface of each strip of a placement across the track: working length, crown, horns."""
@@ -129,9 +130,10 @@ class LineModel3D(LinearModel):
         twin = np.concatenate([first[:height.sum()] + shift[local[height]], -np.ones(self.size - n, dtype=np.int64)])
         return first, twin
 
-    def _renumber(self, M, K, D) -> None:
-        """Two lanes (module docstring); where a lane's band would be wider than 8 (a line this
-        layout is not written for), the planar model's one reverse Cuthill-McKee order instead."""
+    def _number_in_lanes(self, M, K, D) -> bool:
+        """Two lanes (module docstring); False, and nothing done, where a lane's band would be wider
+        than 8 (a line this layout is not written for: the planar model's one reverse Cuthill-McKee
+        order then)."""
         first, twin = self._twins()
         A = abs(M) + abs(K) + abs(D)
         order = first[reverse_cuthill_mckee(A.tocsr()[first][:, first].tocsr(), symmetric_mode=True)]
@@ -142,7 +144,7 @@ class LineModel3D(LinearModel):
         perm = np.column_stack([order, second]).ravel()  # perm[new] = old
         P = sparse.csr_matrix(A)[perm[::2]][:, perm[::2]].tocoo()
         if P.nnz and np.max(np.abs(P.row - P.col)) > KD_FIXED:
-            return LinearModel._renumber(self, M, K, D)
+            return False
         n_s = int(spare.sum())
         grow = lambda X, d: sparse.block_diag([X, sparse.diags(np.full(n_s, d))], format="csr")  # noqa: E731
         M, K, D = grow(M, 1.0), grow(K, 0.0), grow(D, 0.0)
@@ -160,3 +162,4 @@ class LineModel3D(LinearModel):
         if self.stops is not None:
             i, j, k, limit, side = self.stops
             self.stops = (self.new[i], np.where(j >= 0, self.new[np.maximum(j, 0)], -1), k, limit, side)
+        return True
