@@ -62,9 +62,16 @@ class LaneFactors:
         odd = (P.col - P.row) % 2 == 1
         self.cross = sparse.csr_matrix((P.data[odd], (P.row[odd], P.col[odd])), shape=S.shape)
         self.rho = self._spectral_radius() if self.cross.nnz else 0.0
-        rho = 10.0 * self.rho
-        sweeps = 0 if rho == 0.0 else int(np.ceil(np.log(self.TARGET) / np.log(rho))) - 1 if rho < 1.0 else self.MOST + 1
-        self.sweeps = max(sweeps, 0) if sweeps <= self.MOST else -1
+        self.sweeps = self._sweeps(10.0 * self.rho)
+
+    def _sweeps(self, rho: float) -> int:
+        """The fewest k >= 0 with rho^(k+1) <= TARGET; -1 above MOST."""
+        if rho == 0.0:
+            return 0
+        if rho >= 1.0:
+            return -1
+        k = max(int(np.ceil(np.log(self.TARGET) / np.log(rho))) - 1, 0)
+        return k if k <= self.MOST else -1
 
     def solve_apart(self, b: np.ndarray) -> np.ndarray:
         """B^-1 b."""

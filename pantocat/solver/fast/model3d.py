@@ -9,7 +9,7 @@ Cuthill-McKee order at the even indices, each one's lateral twin (the same node'
 y') at the next odd index. The fields couple only where a dropper is inclined (K_yz = (k - F/l)
 n_y n_z: 2.6 N/m on the EN line against 2e7 on the diagonal), so each lane alone is as banded as
 the planar line (half-bandwidth <= 8) and the step solves the lanes apart (``banded.lane_solve``),
-the coupling taken up by block Jacobi sweeps; the whole S stays banded too (17), for the
+the coupling taken up by block Jacobi sweeps; the whole S stays banded too (16), for the
 columns of S^-1 the contacts and droppers need. A pantograph coordinate has no lateral twin: a
 spare coordinate (unit mass, no stiffness, no force: it stays at rest) takes its odd index.
 
