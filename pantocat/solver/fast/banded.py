@@ -13,7 +13,9 @@ and the K q* + D v* products.
   cache on long lines), multiplied with q*, v* held in arrays padded by 8 zeros at each end (``qp``,
   ``vp``; q*, v* are views into them): all 34 terms of a row in one expression, which LLVM
   vectorises across rows (``sym_products8``). Wider bands: full bands by rows, one dot product per
-  row (``band_rows``, ``band_products``).
+  row (``band_rows``, ``band_products``);
+- S's banded Cholesky factor itself for the wide bands of 3D lines (``banded_cholesky``: LAPACK's
+  ``dpbtrf`` is slow there), called from Python by ``integrator.BandedCholesky``.
 """
 from __future__ import annotations
 
@@ -205,3 +207,25 @@ def products(band, qp, vp, y):
         band_products(band.k_band, band.d_band, qp, vp, y)
 
 
+@njit(cache=True)
+def banded_cholesky(ab):
+    """Overwrite ``ab`` (LAPACK's upper band storage, ``ab[kd + i - j, j] = S[i, j]``, i <= j) with
+    S's Cholesky factor U (S = U^T U) in the same storage, as ``dpbtrf(ab, lower=0)`` does; returns
+    0, or the 1-based column where S is not positive definite (tests/solver/test_fast3d.py binds
+    the two)."""
+    kd, N = ab.shape[0] - 1, ab.shape[1]
+    for j in range(N):
+        s = ab[kd, j]
+        for k in range(max(0, j - kd), j):
+            u = ab[kd + k - j, j]
+            s -= u * u
+        if s <= 0.0:
+            return j + 1
+        d = np.sqrt(s)
+        ab[kd, j] = d
+        for i in range(j + 1, min(N, j + kd + 1)):
+            v = ab[kd + j - i, i]
+            for k in range(max(0, i - kd), j):
+                v -= ab[kd + k - j, j] * ab[kd + k - i, i]
+            ab[kd + j - i, i] = v / d
+    return 0

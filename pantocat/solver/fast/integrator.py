@@ -5,7 +5,6 @@ The steps themselves run compiled (``step.run_steps``)."""
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 from scipy import sparse
 from scipy.linalg.lapack import dpbtrf, dpbtrs
 from scipy.sparse.linalg import splu
@@ -13,7 +12,7 @@ from scipy.sparse.linalg import splu
 from ... import laws
 from ...config.simulation import SimulationConfig
 from ...pantograph import mean_contact_force
-from .banded import KD_FIXED
+from .banded import KD_FIXED, banded_cholesky
 from .elements import nonlinear, place
 from .model import LinearModel
 from .records import Kernel
@@ -40,30 +39,6 @@ class BandedCholesky:
     def solve(self, b: np.ndarray) -> np.ndarray:
         """Overwrites ``b``."""
         return dpbtrs(self.factor, b, lower=0, overwrite_b=1)[0]
-
-
-@njit(cache=True)
-def banded_cholesky(ab):
-    """Overwrite ``ab`` (LAPACK's upper band storage, ``ab[kd + i - j, j] = S[i, j]``, i <= j) with
-    S's Cholesky factor U (S = U^T U) in the same storage, as ``dpbtrf(ab, lower=0)`` does; returns
-    0, or the 1-based column where S is not positive definite (tests/solver/test_fast3d.py binds
-    the two)."""
-    kd, N = ab.shape[0] - 1, ab.shape[1]
-    for j in range(N):
-        s = ab[kd, j]
-        for k in range(max(0, j - kd), j):
-            u = ab[kd + k - j, j]
-            s -= u * u
-        if s <= 0.0:
-            return j + 1
-        d = np.sqrt(s)
-        ab[kd, j] = d
-        for i in range(j + 1, min(N, j + kd + 1)):
-            v = ab[kd + j - i, i]
-            for k in range(max(0, i - kd), j):
-                v -= ab[kd + k - j, j] * ab[kd + k - i, i]
-            ab[kd + j - i, i] = v / d
-    return 0
 
 
 def parameters(cfg: SimulationConfig) -> tuple[float, float, float, float]:
