@@ -49,7 +49,7 @@ def _tension_only(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, forc
 
 def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: float, profile: np.ndarray | None,
                 cable: PlanarCable = PLANAR, z: np.ndarray | None = None, with_elements: bool = True,
-                sections: WireSections | None = None) -> WireHandles:
+                sections: WireSections | None = None, reduced_integration: bool = False) -> WireHandles:
     """Nodes are placed on ``height + profile`` (the expected static shape; laterally on ``z`` where
     the cable has a lateral field), with element lengths equal to the chords, so the wire starts at
     tension T with droppers vertical: a straight reference would shorten the sagging messenger by
@@ -66,6 +66,8 @@ def _build_wire(mbs, name: str, wire: WireModel, node_x: np.ndarray, height: flo
                       axialDamping=wire.axial_damping,
                       # unstretched length shorter: the wire starts at tension T
                       referenceAxialStrain=-wire.tension / wire.axial_stiffness)
+    if reduced_integration:  # Exudyn's reduced Gauss rule of the axial strain (docs/performance.md: sigma 7e-7)
+        properties["useReducedOrderIntegration"] = 1
     changed = sections.changed() if sections is not None else np.zeros(len(nodes) - 1, dtype=bool)
     handles.elements.extend(cable.add_element(mbs, [nodes[i], nodes[i + 1]], length,
                                               _section(wire, properties, sections, i) if changed[i] else properties,
@@ -236,7 +238,8 @@ def add_droppers(mbs, model: CatenaryModel, geo: LineGeometry, form: FormFinding
 def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry, form: FormFinding,
                    cw_profile: np.ndarray | None = None, mw_profile: np.ndarray | None = None,
                    symbolic_droppers: bool = True, n_probes: int = 1,
-                   tangents: dict[str, WireTangent] | None = None, cable: PlanarCable = PLANAR) -> CatenaryHandles:
+                   tangents: dict[str, WireTangent] | None = None, cable: PlanarCable = PLANAR,
+                   reduced_integration: bool = False) -> CatenaryHandles:
     """Add the catenary to ``mbs`` (not assembled); wires are laid on the given profiles (m, from support level).
 
     ``cable``: the wires' element (:data:`~pantocat.catenary.cable2d.PLANAR`, or
@@ -244,7 +247,9 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
     arms and messenger clamps hold them laterally; ``form.dropper_lengths`` are then the inclined
     lengths, :func:`~pantocat.catenary.lateral.inclined_form`). ``tangents`` (wire name ->
     :class:`WireTangent`) builds the linearised wire model instead of cable elements; such a
-    catenary has no elements, so it takes no probes."""
+    catenary has no elements, so it takes no probes. ``reduced_integration``: the cable elements
+    with Exudyn's reduced-order Gauss rule (``useReducedOrderIntegration = 1``; the dynamics use it,
+    the statics keep the full rule)."""
     tangents = tangents or {}
     mbs.AddObject(eii.ObjectGround())
     gnode = mbs.AddNode(eii.NodePointGround())
@@ -255,7 +260,7 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
 
     cw = _build_wire(mbs, "contact_wire", model.contact_wire, geo.node_x, 0.0, cw_profile, cable,
                      lateral_layout(installed, geo, "contact_wire") if lateral else None, "contact_wire" not in tangents,
-                     wire_sections(model, geo) if model.defects else None)
+                     wire_sections(model, geo) if model.defects else None, reduced_integration)
     add_tensioning(mbs, model.contact_wire, cw, gmarker, cw.nodes[mid_node])
     steady = add_supports(mbs, model.steady_arms, cw, geo, form.steady_arm_preloads, gmarker,
                           steady_arm_stiffness(model) if model.defects else None)
@@ -266,7 +271,7 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
     if model.has_messenger:
         mw = _build_wire(mbs, "messenger_wire", model.messenger_wire, geo.node_x, model.encumbrance, mw_profile,
                          cable, lateral_layout(model, geo, "messenger_wire") if lateral else None,
-                         "messenger_wire" not in tangents)
+                         "messenger_wire" not in tangents, reduced_integration=reduced_integration)
         add_tensioning(mbs, model.messenger_wire, mw, gmarker, mw.nodes[mid_node])
         ms = model.messenger_supports
         msup = add_supports(mbs, ms, mw, geo, form.messenger_support_preloads, gmarker)

@@ -45,8 +45,11 @@ class SolverSettings:
     integrator: str = "generalized_alpha"
     spectral_radius: float = 0.5      # rho_inf of generalized-alpha: damps stiff axial modes
     element_length: float | None = None  # m, overrides the catenary file
-    newton_tolerance: float = 1e-5  # sigma moves 0.02 % from 1e-6 (accuracy study)
+    # relative; a file's default is its solver's (config/solvers.py: 1e-4 on ANCF wires, 1e-5 else)
+    newton_tolerance: float = 1e-5
     modified_newton: bool = True
+    # the ANCF cables of the dynamics with Exudyn's reduced-order Gauss rule (sigma 7e-7 relative)
+    reduced_integration: bool = True
     # wires in dynamics: non-linear ANCF cables, or tensioned beams linearised about the static
     # state (catenary/linearised.py: ~3x faster, sigma within 1 %); statics always uses ANCF
     wire_model: str = "ancf"
@@ -182,7 +185,7 @@ def _read_contact(r: Reader) -> ContactLaw:
 def _read_solver(r: Reader, placements: list[PantographPlacement], contact: ContactLaw) -> SolverSettings:
     s = r.section("solver", required=False)
     if s is None:
-        return SolverSettings()
+        return SolverSettings(newton_tolerance=SOLVERS["monolithic"].default_newton_tolerance("ancf"))
     if s.has("mode") and s.data["mode"] in ALIASES:   # an older name of a solver
         s.data["mode"] = ALIASES[s.data["mode"]]
     mode = s.choice("mode", tuple(SOLVERS), default="monolithic")  # solvers registered since import too
@@ -193,12 +196,14 @@ def _read_solver(r: Reader, placements: list[PantographPlacement], contact: Cont
         integrator=s.choice("integrator", INTEGRATORS, default="generalized_alpha"),
         spectral_radius=s.number("spectral_radius", default=0.5, minimum=0.0, maximum=1.0),
         element_length=s.quantity("element_length", "m", default=None, positive=True),
-        newton_tolerance=s.number("newton_tolerance", default=1e-5, positive=True),
         modified_newton=s.flag("modified_newton", default=True),
         wire_model=s.choice("wire_model", WIRE_MODELS, default=spec.default_wire_model),
+        reduced_integration=s.flag("reduced_integration", default=True),
         mb_max_step=s.quantity("mb_max_step", "s", default=None, positive=True),
         mb_tolerance=s.number("mb_tolerance", default=1e-6, positive=True),
         interpolation=s.choice("interpolation", INTERPOLATIONS, default="hermite"))
+    solver = replace(solver, newton_tolerance=s.number(
+        "newton_tolerance", default=spec.default_newton_tolerance(solver.wire_model), positive=True))
     if mode in SOLVERS:
         for key, message in spec.problems(placements, contact, solver.wire_model):
             s.error(key, message)

@@ -40,6 +40,9 @@ class SolverSpec:
     head_suspensions: bool = True                 # does it build a lumped model's head suspensions?
     wire_models: tuple[str, ...] = WIRE_MODELS    # dynamic wire models it integrates
     default_wire_model: str = "ancf"
+    # Newton's relative tolerance with ANCF wires (1e-4: 36 % fewer iterations than 1e-5, sigma
+    # -0.21 %, docs/performance.md); the linear wires keep 1e-5
+    ancf_newton_tolerance: float = 1e-5
     solution_file: bool = True                    # does it write Exudyn's solution file for the viewer?
     # does it build the pantographs in a system of their own, meeting the line at the strips only?
     # (then a flexible pantograph is built in 3D on a planar line: pantograph.own_system_dimensions)
@@ -78,6 +81,10 @@ class SolverSpec:
         with_it = " or ".join(f"the {s.name} solver" for s in SOLVERS.values() if dimensions in s.dimensions)
         return f"mode '{self.name}' has no {dimensions}D model (dimensions: {dimensions} runs with {with_it or 'none'})"
 
+    def default_newton_tolerance(self, wire_model: str) -> float:
+        """Newton's relative tolerance when the file names none."""
+        return self.ancf_newton_tolerance if wire_model == "ancf" else 1e-5
+
     def settings_wire_model(self, wire_model: str) -> str:
         """The wire model a run with this solver uses when the settings name ``wire_model``."""
         return wire_model if wire_model in self.wire_models else self.default_wire_model
@@ -94,12 +101,12 @@ SOLVERS: dict[str, SolverSpec] = {
     "monolithic": SolverSpec(
         "monolithic", "pantocat.solver.monolithic",
         "Exudyn, catenary, pantographs and contacts in one system; ANCF or tensioned-beam wires, any pantograph",
-        SolverCost({2: 4, 3: 6}, 160.0, 5.0e3, 2.0e-6), dimensions=(2, 3)),
+        SolverCost({2: 4, 3: 6}, 160.0, 5.0e3, 2.0e-6), dimensions=(2, 3), ancf_newton_tolerance=1e-4),
     "cosim": SolverSpec(
         "cosim", "pantocat.solver.cosim",
         "FE-MB co-simulation: catenary and pantographs in two Exudyn systems (docs/cosimulation.md)",
         SolverCost({2: 4, 3: 6}, 170.0, 5.5e3, 2.5e-6, s_per_pantograph_step=6e-4), dimensions=(2, 3),
-        wire_models=("ancf",), own_pantograph_system=True),
+        wire_models=("ancf",), own_pantograph_system=True, ancf_newton_tolerance=1e-4),
     "fast": SolverSpec(
         "fast", "pantocat.solver.fast.case",
         "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",

@@ -181,7 +181,8 @@ def build_cosim(cfg: SimulationConfig, static: StaticSolution | None, coupling: 
     mb = SC.AddSystem()
     cat: CatenaryHandles = build_catenary(fe, cfg.catenary, start.static.geometry, start.static.form,
                                           start.static.cw_profile, start.static.mw_profile, n_probes=0,
-                                          cable=cable_element(cfg.dimensions))
+                                          cable=cable_element(cfg.dimensions),
+                                          reduced_integration=cfg.solver.reduced_integration)
     set_initial_state(fe, cat, start.static, start.state)
     keep = list(cat.keep_alive)
     pantos: list[PantographHandles] = []

@@ -176,7 +176,8 @@ def build_monolithic(cfg: SimulationConfig, static: StaticSolution | None = None
     # about the loaded start state: an exact equilibrium of the linear wires from the first step
     tangents = static_tangents(static, state) if cfg.solver.wire_model == "tensioned_beam" else None
     cat = build_catenary(mbs, cfg.catenary, static.geometry, static.form, static.cw_profile, static.mw_profile,
-                         n_probes=0, tangents=tangents, cable=cable_element(cfg.dimensions))
+                         n_probes=0, tangents=tangents, cable=cable_element(cfg.dimensions),
+                         reduced_integration=cfg.solver.reduced_integration)
     set_initial_state(mbs, cat, static, state)
     keep = list(cat.keep_alive)
     pantos, strips = _add_pantographs(mbs, cfg, cat, start, keep)
