@@ -14,7 +14,7 @@ class BuildWithKernels(build_py):
 
     def run(self):
         super().run()
-        if self.editable_mode:  # the sources' own __pycache__ fills on the first run
+        if getattr(self, "editable_mode", False):  # the sources' own __pycache__ fills on the first run
             return
         env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
         env["PYTHONPATH"] = os.path.abspath(self.build_lib)
