@@ -81,7 +81,8 @@ def bench_table(result: dict) -> str:
         lines.append(f"{solver}: cost exponent 5 -> 20 spans (dynamics per simulated second): {e:.2f}")
     if result["cost_3d_over_planar"]:
         c = result["cost_3d_over_planar"]
-        lines.append(f"exudyn: 3D / planar EN 50318 run: wall {c['wall_s']:.2f}x, dynamics {c['dynamics_s']:.2f}x")
+        cpu = f", CPU {c['cpu_s']:.2f}x" if "cpu_s" in c else ""
+        lines.append(f"exudyn: 3D / planar EN 50318 run: wall {c['wall_s']:.2f}x, dynamics {c['dynamics_s']:.2f}x{cpu}")
     lines += target_lines(result.get("targets", {}))
     return "\n".join(lines)
 

@@ -240,7 +240,9 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
     ns = np.array([5, 10, 20], dtype=float)
     exponent, scaling = {}, {}
     planar, three_d = results.get("monolithic/en50318_300kmh", {}), results.get("monolithic/en50318_300kmh_3d", {})
-    cost_3d = {k: three_d[k] / planar[k] for k in ("wall_s", "dynamics_s") if k in planar and k in three_d}
+    # CPU time beside wall time: on a machine shared by more processes than cores the wall times measure
+    # the scheduler; a case's CPU seconds (all its threads) measure its work
+    cost_3d = {k: three_d[k] / planar[k] for k in ("wall_s", "dynamics_s", "cpu_s") if k in planar and k in three_d}
     for solver in solvers:
         if only and not all(f"spans_{n}" in only for n in (5, 10, 20)):
             continue
