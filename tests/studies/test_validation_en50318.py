@@ -18,7 +18,7 @@ STUDY = load_validation(resolve("validation-en50318", "study"))
 # (see docs/validation.md). "monolithic": Exudyn's monolithic solver with ANCF wires (the default);
 # "fast": the fast solver, tensioned-beam wires.
 KNOWN_MISSES: dict[tuple[str, int, str], str] = {
-    ("monolithic", 300, "min_N"): "actual minimum 21.6 N at 300 km/h against 30-55 N: one near-loss event between "
+    ("monolithic", 300, "min_N"): "actual minimum 21.8 N at 300 km/h against 30-55 N: one near-loss event between "
                               "two droppers at x = 260.7 m (raw force down to 3 N); the value is not converged in "
                               "the time step (32.1 N at 0.5 ms) - see docs/validation.md",
     ("fast", 300, "min_N"): "actual minimum 22.7 N against 30-55 N: the same near-loss event as the ANCF model",
