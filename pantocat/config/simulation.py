@@ -45,8 +45,8 @@ class SolverSettings:
     integrator: str = "generalized_alpha"
     spectral_radius: float = 0.5      # rho_inf of generalized-alpha: damps stiff axial modes
     element_length: float | None = None  # m, overrides the catenary file
-    # relative; a file's default is its solver's (config/solvers.py: 1e-4 on ANCF wires, 1e-5 else)
-    newton_tolerance: float = 1e-5
+    # relative; None: the solver's own (``relative_tolerance``), so it follows a change of mode
+    newton_tolerance: float | None = None
     modified_newton: bool = True
     # the ANCF cables of the dynamics with Exudyn's reduced-order Gauss rule (sigma 7e-7 relative)
     reduced_integration: bool = True
@@ -57,6 +57,13 @@ class SolverSettings:
     mb_max_step: float | None = None  # s, largest RK step on the MB side (default h_FE / 4)
     mb_tolerance: float = 1e-6
     interpolation: str = "hermite"
+
+    def relative_tolerance(self) -> float:
+        """Newton's relative tolerance: the one set, else the solver's for its wires
+        (``SolverSpec.default_newton_tolerance``: 1e-4 on ANCF wires, 1e-5 on linear ones)."""
+        if self.newton_tolerance is not None:
+            return self.newton_tolerance
+        return SOLVERS.get(self.mode, SOLVERS["monolithic"]).default_newton_tolerance(self.wire_model)
 
 
 @dataclass(frozen=True)
@@ -185,7 +192,7 @@ def _read_contact(r: Reader) -> ContactLaw:
 def _read_solver(r: Reader, placements: list[PantographPlacement], contact: ContactLaw) -> SolverSettings:
     s = r.section("solver", required=False)
     if s is None:
-        return SolverSettings(newton_tolerance=SOLVERS["monolithic"].default_newton_tolerance("ancf"))
+        return SolverSettings()
     if s.has("mode") and s.data["mode"] in ALIASES:   # an older name of a solver
         s.data["mode"] = ALIASES[s.data["mode"]]
     mode = s.choice("mode", tuple(SOLVERS), default="monolithic")  # solvers registered since import too
@@ -196,14 +203,13 @@ def _read_solver(r: Reader, placements: list[PantographPlacement], contact: Cont
         integrator=s.choice("integrator", INTEGRATORS, default="generalized_alpha"),
         spectral_radius=s.number("spectral_radius", default=0.5, minimum=0.0, maximum=1.0),
         element_length=s.quantity("element_length", "m", default=None, positive=True),
+        newton_tolerance=s.number("newton_tolerance", default=None, positive=True),
         modified_newton=s.flag("modified_newton", default=True),
         wire_model=s.choice("wire_model", WIRE_MODELS, default=spec.default_wire_model),
         reduced_integration=s.flag("reduced_integration", default=True),
         mb_max_step=s.quantity("mb_max_step", "s", default=None, positive=True),
         mb_tolerance=s.number("mb_tolerance", default=1e-6, positive=True),
         interpolation=s.choice("interpolation", INTERPOLATIONS, default="hermite"))
-    solver = replace(solver, newton_tolerance=s.number(
-        "newton_tolerance", default=spec.default_newton_tolerance(solver.wire_model), positive=True))
     if mode in SOLVERS:
         for key, message in spec.problems(placements, contact, solver.wire_model):
             s.error(key, message)

@@ -40,7 +40,7 @@ def dynamic_settings(solver: SolverSettings, end_time: float, start_time: float 
     ti.adaptiveStep = True  # a step that fails Newton is retried at a smaller size, not fatal
     ti.minimumStepSize = solver.time_step / 8  # ...but a diverging model fails fast, not in tiny steps
     ti.newton.useModifiedNewton = solver.modified_newton
-    ti.newton.relativeTolerance = solver.newton_tolerance
+    ti.newton.relativeTolerance = solver.relative_tolerance()
     ti.newton.absoluteTolerance = 1e-8
     ti.newton.maxIterations = 12  # converging steps take 2-4; more only delays a divergence report
     ti.generalizedAlpha.spectralRadius = solver.spectral_radius

@@ -109,7 +109,7 @@ def run(study: SwitchStudy, record) -> dict:
         return True
 
     system.mbs.SetPreStepUserFunction(pre_step)
-    solver = SolverSettings(time_step=study.time_step)
+    solver = SolverSettings(time_step=study.time_step, newton_tolerance=1e-5)  # its recorded setting
     ss = dynamic_settings(solver, duration)
     ss.solution.sensors.writePeriod = duration
     system.mbs.SolveDynamic(ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)

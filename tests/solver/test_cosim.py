@@ -141,10 +141,13 @@ def short_cosim_1ms(short55, static55):
 
 @pytest.fixture(scope="module")
 def coupled_and_monolithic(static55):
-    """Co-simulation and monolithic runs over 20 m at h, h/2, h/4: {(mode, k): result}."""
+    """Co-simulation and monolithic runs over 20 m at h, h/2, h/4: {(mode, k): result}. Newton at
+    1e-5, where the figures below were measured: at the ANCF default 1e-4 Newton's own error is of
+    the size of the coupling error at h/4 (0.0036 N RMS) and the fitted order no longer measures
+    the coupling."""
     cfg = replace(no_files(load_simulation(MONO_FILE)), distance=20.0)
     h = cfg.solver.time_step
-    return {(mode, k): simulate(with_solver(cfg, mode=mode, time_step=h / k), static=static55)
+    return {(mode, k): simulate(with_solver(cfg, mode=mode, time_step=h / k, newton_tolerance=1e-5), static=static55)
             for mode in ("cosim", "monolithic") for k in (1, 2, 4)}
 
 

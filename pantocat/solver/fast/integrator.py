@@ -60,7 +60,7 @@ class Integrator:
         self.ca, self.bq, self.gv = self.coefficients[-3:]
         self.lu = BandedCholesky(model.M + self.gv * model.D + self.bq * model.K)
         scale = max(max(mean_contact_force(p.model, cfg.speed) for p in cfg.pantographs), 1.0)
-        self.tol = cfg.solver.newton_tolerance * scale
+        self.tol = cfg.solver.relative_tolerance() * scale
         self.iterations = 0
 
     def column(self, j: int) -> np.ndarray:
