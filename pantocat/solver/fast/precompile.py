@@ -38,7 +38,7 @@ def example_kernel(n: int = 4 * KD_FIXED) -> records.Kernel:
     kd = KD_FIXED
     qp, vp = _f(n + 2 * kd), _f(n + 2 * kd)
     state = records.State(_f(n), _f(n), _f(n), _f(n), qp[kd:kd + n], vp[kd:kd + n], _f(n), qp, vp)
-    params = records.Params(*(0.0 for _ in records.Params._fields))
+    params = records.Params(*[0.0] * 14)  # h, the 9 update constants, tol, the contact law's k, e, c
     band = Band(_f(n + kd, kd + 1), _f(n), _f(2 * (kd + 1), n + kd), _f(0, 0))
     strips = records.Strips(_i(1), _f(1), 0.0, _f(1), _f(1), _f(1, 2), _f(1, 4), _f(1, 3))
     wire = records.Wire(_f(3), _f(2), _i(2, 4), _f(2, 4), _i(2, 0), _f(2, 0))
@@ -49,7 +49,7 @@ def example_kernel(n: int = 4 * KD_FIXED) -> records.Kernel:
                                          _i(1, 2))
     stops = records.Stops(_i(0), _i(0), _f(0), _f(0), _f(0))
     return records.Kernel(params, state, band, _f(n), strips, wire, contacts, droppers, dropper_state, stops,
-                          _i(1), records.Work(*(_f(n) for _ in records.Work._fields)))
+                          _i(1), records.Work(*(_f(n) for _ in range(5))))
 
 
 def example_args(k: records.Kernel | None = None) -> dict:
