@@ -40,7 +40,7 @@ def dynamic_settings(solver: SolverSettings, end_time: float, start_time: float 
     ti.adaptiveStep = True  # a step that fails Newton is retried at a smaller size, not fatal
     ti.minimumStepSize = solver.time_step / 8  # ...but a diverging model fails fast, not in tiny steps
     ti.newton.useModifiedNewton = solver.modified_newton
-    ti.newton.relativeTolerance = solver.newton_tolerance
+    ti.newton.relativeTolerance = solver.relative_tolerance()
     ti.newton.absoluteTolerance = 1e-8
     ti.newton.maxIterations = 12  # converging steps take 2-4; more only delays a divergence report
     ti.generalizedAlpha.spectralRadius = solver.spectral_radius
@@ -176,7 +176,8 @@ def build_monolithic(cfg: SimulationConfig, static: StaticSolution | None = None
     # about the loaded start state: an exact equilibrium of the linear wires from the first step
     tangents = static_tangents(static, state) if cfg.solver.wire_model == "tensioned_beam" else None
     cat = build_catenary(mbs, cfg.catenary, static.geometry, static.form, static.cw_profile, static.mw_profile,
-                         n_probes=0, tangents=tangents, cable=cable_element(cfg.dimensions))
+                         n_probes=0, tangents=tangents, cable=cable_element(cfg.dimensions),
+                         reduced_integration=cfg.solver.reduced_integration)
     set_initial_state(mbs, cat, static, state)
     keep = list(cat.keep_alive)
     pantos, strips = _add_pantographs(mbs, cfg, cat, start, keep)
