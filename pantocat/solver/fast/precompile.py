@@ -19,7 +19,7 @@ import numba
 import numpy as np
 
 from . import records
-from .banded import KD_FIXED, Band, banded_cholesky
+from .banded import KD_FIXED, NO_LANES, Band, banded_cholesky
 from .elements import nonlinear, place
 from .step import run_steps
 
@@ -39,7 +39,7 @@ def example_kernel(n: int = 4 * KD_FIXED) -> records.Kernel:
     qp, vp = _f(n + 2 * kd), _f(n + 2 * kd)
     state = records.State(_f(n), _f(n), _f(n), _f(n), qp[kd:kd + n], vp[kd:kd + n], _f(n), qp, vp)
     params = records.Params(*[0.0] * 14)  # h, the 9 update constants, tol, the contact law's k, e, c
-    band = Band(_f(n + kd, kd + 1), _f(n), _f(2 * (kd + 1), n + kd), _f(0, 0))
+    band = Band(_f(n + kd, kd + 1), _f(n), _f(2 * (kd + 1), n + kd), _f(0, 0), NO_LANES)
     strips = records.Strips(_i(1), _f(1), 0.0, _f(1), _f(1), _f(1, 2), _f(1, 4), _f(1, 3))
     wire = records.Wire(_f(3), _f(2), _i(2, 4), _f(2, 4), _i(2, 0), _f(2, 0))
     contacts = records.Contacts(_i(1, 5), _f(1, 5, n), _i(1), _f(1, 5), _f(1), _i(1, 5, 2), _f(1), _f(1), _i(1, 5),
@@ -49,7 +49,7 @@ def example_kernel(n: int = 4 * KD_FIXED) -> records.Kernel:
                                          _i(1, 2))
     stops = records.Stops(_i(0), _i(0), _f(0), _f(0), _f(0))
     return records.Kernel(params, state, band, _f(n), strips, wire, contacts, droppers, dropper_state, stops,
-                          _i(1), records.Work(*(_f(n) for _ in range(5))))
+                          _i(1), records.Work(*(_f(n) for _ in range(5)), _f(0), _f(0)))
 
 
 def example_args(k: records.Kernel | None = None) -> dict:
