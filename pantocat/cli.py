@@ -1,4 +1,4 @@
-"""Command line: ``pantocat static|run|validate|sweep|tolerance|optimise|head-curve|switch|bench|frf|static-force|
+"""Command line: ``pantocat static|run|validate|sweep|tolerance|locate|optimise|head-curve|switch|bench|frf|static-force|
 modes|view|render|export|check|schema|new``. User errors exit with code 2, a full disk with code 3."""
 from __future__ import annotations
 
@@ -198,6 +198,25 @@ def _engine(args: argparse.Namespace):
         return
     with Engine(args.scheduler, args.workers) as engine:
         yield engine
+
+
+def cmd_locate(args: argparse.Namespace) -> int:
+    from .config.registry import resolve
+    from .post.output import save_figure
+    from .studies.locate import base_simulation, locate, locate_figure
+
+    base = base_simulation(resolve(args.line, "catenary"), resolve(args.pantograph, "pantograph"), args.speed,
+                           solver=args.mode)
+    out = Path(args.out or f"out/locate-{Path(args.record).stem}")
+    with _engine(args) as engine:
+        result = locate(args.record, base, out, engine, log=lambda m: print(m, file=sys.stderr, flush=True))
+    save_figure(locate_figure(result), out / "locate.png")
+    for i, r in enumerate(result["ranking"], start=1):
+        print(f"{i}. {r['label']} at {r['speed_kmh']:.1f} km/h: misfit {r['misfit_N']:.2f} N")
+    print(f"healthy line: misfit {result['misfit_healthy_N']:.2f} N; {result['runs']} runs in "
+          f"{result['wall_time_s']:.0f} s")
+    print(f"wrote {out / 'locate.json'}, {out / 'locate.png'} and one folder per run")
+    return 0
 
 
 def cmd_optimise(args: argparse.Namespace) -> int:
@@ -450,6 +469,18 @@ def _study_commands(sub) -> None:
     tl.add_argument("--cases", type=int, default=None, help="number of cases (default: the study's)")
     _engine_options(tl)
     tl.set_defaults(func=cmd_tolerance)
+
+    lc = sub.add_parser("locate", help="which defect (type, position, size) best explains a contact-force record: "
+                                       "a search over candidate defects of the healthy line (resumes)")
+    lc.add_argument("record", help="CSV with position,force (m, N), or a run's timeseries.csv")
+    lc.add_argument("--line", required=True, help="the healthy line: catenary YAML file or shipped name")
+    lc.add_argument("--pantograph", required=True, help="pantograph YAML file or shipped name")
+    lc.add_argument("--speed", required=True, help="the record's speed with its unit, e.g. '300 km/h' "
+                                                  "(searched within +-2 %%)")
+    lc.add_argument("--mode", default="fast", choices=tuple(SOLVERS), help="solver of the runs (default: fast)")
+    lc.add_argument("--out", default=None, help="output folder (default: out/locate-<record name>)")
+    _engine_options(lc)
+    lc.set_defaults(func=cmd_locate)
 
     o = sub.add_parser("optimise", help="design optimisation (differential evolution) of parameters by path")
     o.add_argument("study", help="optimisation study YAML file or shipped name")
