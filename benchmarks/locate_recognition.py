@@ -7,6 +7,11 @@ interval and whose type is found, and each search's wall time.
     python benchmarks/locate_recognition.py [--records 20] [--seed 1] [--workers 2] [--out DIR]
         [--line en50318-2002] [--pantograph en50318-2mass] [--speed '300 km/h'] [--section LO HI]
 
+    python benchmarks/locate_recognition.py --example studies/locate/en50318-300kmh-record.csv --seed 11
+
+makes the shipped recognition example instead (record 0 of that seed, cut to the analysis section
+± 10 m, every third sample) and prints its defect, which the file does not hold.
+
 The defect positions are drawn in the analysis section less 10 m at either end (the search looks
 at the record in the analysis section). A dropper too long by more than its stretch under load
 hangs slack: that line is a broken dropper's, so ``dropper_missing`` found for it counts as the
@@ -69,10 +74,13 @@ def main() -> None:
     p.add_argument("--pantograph", default="en50318-2mass")
     p.add_argument("--speed", default="300 km/h")
     p.add_argument("--section", type=float, nargs=2, default=None)
+    p.add_argument("--example", default=None, help="write the recognition example's record here, search nothing")
     args = p.parse_args()
     base = base_simulation(resolve(args.line, "catenary"), resolve(args.pantograph, "pantograph"), args.speed)
     if args.section:
         base = replace(base, analysis=replace(base.analysis, section=tuple(args.section)))
+    if args.example:
+        return example(args, base, Path(args.example))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     from pantocat.studies.engine import Engine
@@ -82,6 +90,23 @@ def main() -> None:
     summary = summarise(rows)
     (out / "recognition.json").write_text(json.dumps({"summary": summary, "rows": rows}, indent=1))
     print(json.dumps(summary, indent=1))
+
+
+def example(args, base, path: Path) -> None:
+    """Record 0 of the seed as a small CSV (the section ± 10 m, every third sample)."""
+    import tempfile
+
+    rng = np.random.default_rng([args.seed, 0])
+    lo, hi = base.section()
+    defect = draw_defect(base.catenary, rng, lo + 10.0, hi - 10.0)
+    speed = base.speed * (1.0 + float(rng.uniform(-0.02, 0.02)))
+    with tempfile.TemporaryDirectory() as tmp:
+        full = make_record(base, defect, speed, 0.05, rng, Path(tmp) / "record.csv", every=3)
+        rows = full.read_text().splitlines()
+    keep = [r for r in rows[1:] if lo - 10.0 <= float(r.split(",")[0]) <= hi + 10.0]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("\n".join([rows[0], *keep]) + "\n")
+    print(f"wrote {path}: {len(keep)} rows; made with {defect} at {speed * 3.6:.2f} km/h")
 
 
 def summarise(rows: list[dict]) -> dict:

@@ -203,8 +203,9 @@ def _engine(args: argparse.Namespace):
 def cmd_locate(args: argparse.Namespace) -> int:
     from .config.registry import resolve
     from .post.output import save_figure
-    from .studies.locate import base_simulation, locate, locate_figure
+    from .studies.locate import base_simulation, locate, locate_figure, read_record
 
+    read_record(args.record)  # a bad record is refused before the line is built
     base = base_simulation(resolve(args.line, "catenary"), resolve(args.pantograph, "pantograph"), args.speed,
                            solver=args.mode)
     out = Path(args.out or f"out/locate-{Path(args.record).stem}")

@@ -14,10 +14,11 @@ the simulation, the fast solver by default) and ranks them by the misfit of the 
 3. coarse scan: one run per (type, slot) at a reference size; the force's change is nearly linear
    in the size, so each candidate's best size is the least-squares scale of its change onto the
    record's (within the size range), and a defect not tied to a dropper or support (a mass, a
-   kink, a worn range) is also shifted along the line by up to ±1.6 m; its misfit is the remainder's;
-4. refine: the best five (type, slot) run at their fitted sizes and positions; the best two of
-   them are run at the given speed ±2 % again (their own best speed: a strong defect pulls the
-   healthy line's), their size fitted once more there, and ranked by their own misfit.
+   kink, a worn range: scanned at the mid-intervals) is also shifted along the line by up to
+   ±3.3 m; its misfit is the remainder's;
+4. refine: the best four (type, slot) run at their fitted sizes and positions; the best two of
+   them are run at ±1 % of the scan's speed as well (their own best speed: a strong defect pulls
+   the healthy line's), their size fitted once more there, and ranked by their own misfit.
 
 Each run is written into its own folder under the output folder (``force.npz`` and the resolved
 configuration); a folder holding the run of the same configuration is read back, so an interrupted
@@ -44,7 +45,7 @@ from ..post.statistics import lowpass
 
 SPEED_STEPS = (-0.02, -0.01, 0.0, 0.01, 0.02)   # relative, the healthy runs of stage 1
 GRID_STEP_M = 0.1                               # the common position grid of the misfit
-REFINE = 5                                      # (type, slot) pairs run at their fitted size
+REFINE = 4                                      # (type, slot) pairs run at their fitted size
 WEAR_LENGTH_M = 10.0                            # a candidate worn range's length
 
 
@@ -73,9 +74,11 @@ SIZES = {
     "steady_arm": SizeRange("error", 0.010, 0.040, 0.020, True, "mm", 1e3),
     "height_step": SizeRange("angle", 0.005, 0.020, 0.010, True, "mrad", 1e3),
 }
-SLOT_TYPES = {"dropper": ("dropper_missing", "dropper_length", "point_mass", "wear", "height_step"),
+# A defect not tied to a dropper or support is scanned at the mid-intervals and shifted along the
+# line from there (``fitted``): half an interval either way reaches the droppers too.
+SLOT_TYPES = {"dropper": ("dropper_missing", "dropper_length"),
               "mid": ("point_mass", "wear", "height_step"),
-              "support": ("steady_arm", "point_mass")}
+              "support": ("steady_arm",)}
 
 
 @dataclass(frozen=True)
@@ -298,7 +301,7 @@ def where(grid: np.ndarray, residual: np.ndarray, model: CatenaryModel) -> tuple
 
 
 FREE_POSITION = ("point_mass", "wear", "height_step")   # not tied to a dropper or support
-SHIFT_M = 1.6                                           # ± shift scanned: about half a slot spacing
+SHIFT_M = 3.3                                           # ± shift scanned: half the longest interval
 
 
 def _scale(cand: Candidate, signature: np.ndarray, residual: np.ndarray) -> tuple[float, float]:
@@ -352,14 +355,17 @@ class Search:
         fc = self.base.analysis.filter_hz
         return [filtered_on(self.grid, x, f, v, fc) for (x, f), (_, v) in zip(self.runner.run(cases), runs)]
 
-    def speeds(self, cands: list[Candidate | None], given: float) -> list[tuple[float, list[dict]]]:
-        """The speed (m/s) at which each candidate fits the record best, given ±2 %: a parabola
-        through the misfits' minimum; and the scan, per candidate (one batch of runs)."""
-        speeds = [given * (1 + e) for e in SPEED_STEPS]
-        forces = self.forces("speed", [(c, v) for c in cands for v in speeds])
+    def speeds(self, cands: list[Candidate | None], given: float, steps=SPEED_STEPS,
+               known: list[np.ndarray] | None = None) -> list[tuple[float, list[dict]]]:
+        """The speed (m/s) at which each candidate fits the record best, ``given`` × (1 + steps): a
+        parabola through the misfits' minimum; and the scan, per candidate (one batch of runs).
+        ``known``: each candidate's force at ``given`` already run (step 0 is then not run again)."""
+        speeds = [given * (1 + e) for e in steps]
+        todo = [(c, v) for k, c in enumerate(cands) for e, v in zip(steps, speeds) if not (known and e == 0.0)]
+        forces = iter(self.forces("speed", todo))
         out = []
         for k in range(len(cands)):
-            m = np.array([misfit(self.record, f) for f in forces[k * len(speeds):(k + 1) * len(speeds)]])
+            m = np.array([misfit(self.record, known[k] if known and e == 0.0 else next(forces)) for e in steps])
             i = int(np.clip(np.argmin(m), 1, len(m) - 2))
             c = np.polyfit(speeds[i - 1:i + 2], m[i - 1:i + 2], 2)
             best = float(-c[1] / (2 * c[0])) if c[0] > 0 else speeds[int(np.argmin(m))]
@@ -367,11 +373,11 @@ class Search:
                         [{"speed_kmh": v * 3.6, "misfit_N": float(e)} for v, e in zip(speeds, m)]))
         return out
 
-    def final(self, ranking: list[tuple[float, Candidate]], given: float, keep: int = 2) -> list[tuple]:
-        """The best ``keep`` candidates at their own best speed, their size fitted again there:
-        (misfit, candidate, speed m/s, the speed scan), best first."""
-        cands = [c for _, c in ranking[:keep]]
-        found = self.speeds(cands, given)
+    def final(self, ranking: list[tuple], speed: float, keep: int = 2) -> list[tuple]:
+        """The best ``keep`` candidates of ``refine`` at their own best speed (``speed`` ± 1 %),
+        their size fitted again there: (misfit, candidate, speed m/s, the speed scan), best first."""
+        cands = [c for _, c, _ in ranking[:keep]]
+        found = self.speeds(cands, speed, (-0.01, 0.0, 0.01), known=[f for _, _, f in ranking[:keep]])
         pairs = self.forces("final", [run for c, (v, _) in zip(cands, found) for run in ((None, v), (c, v))])
         fits = []
         for k, cand in enumerate(cands):
@@ -395,12 +401,10 @@ class Search:
             rows.append((m, fit, f - healthy))
         return sorted(rows, key=lambda r: r[0])
 
-    def refine(self, coarse: list[tuple], speed: float) -> list[tuple[float, Candidate]]:
-        """The best (type, slot) pairs run at their fitted sizes: (misfit, candidate), best first."""
-        top = [c for _, c, _ in coarse[:REFINE]]
-        runs = [c for c in top if c.size != 0.0]
-        forces = dict(zip(runs, self.forces("refine", [(c, speed) for c in runs])))
-        out = [(misfit(self.record, forces[c]), c) for c in runs]
+    def refine(self, coarse: list[tuple], speed: float) -> list[tuple[float, Candidate, np.ndarray]]:
+        """The best (type, slot) pairs run at their fitted sizes: (misfit, candidate, force), best first."""
+        runs = [c for _, c, _ in coarse[:REFINE] if c.size != 0.0 or not SIZES[c.type].field]
+        out = [(misfit(self.record, f), c, f) for c, f in zip(runs, self.forces("refine", [(c, speed) for c in runs]))]
         return sorted(out, key=lambda r: r[0])
 
 
@@ -428,7 +432,7 @@ def locate(record: str | Path, base: SimulationConfig, out: str | Path, engine=N
         region = where(grid, search.record - healthy, model)
         log(f"healthy line fits best at {speed * 3.6:.2f} km/h; looking between {region[0]:.1f} and {region[1]:.1f} m")
         coarse = search.coarse(model, *region, speed, healthy)
-        final = search.final(search.refine(coarse, speed), base.speed)
+        final = search.final(search.refine(coarse, speed), speed)
         log(f"best: {final[0][1].label()} at {final[0][2] * 3.6:.2f} km/h" if final else "no candidate")
         best = search.forces("final", [(final[0][1], final[0][2])])[0] if final else healthy
     result = _result(record, base, region, coarse, final, misfit(search.record, healthy))
