@@ -8,9 +8,9 @@ the simulation, the fast solver by default) and ranks them by the misfit of the 
 1. speed: the healthy line at the given speed ±2 % (the record's speed is a nuisance parameter:
    an odometer's or a train's speed is known to a few percent); the misfit's minimum over the
    five, refined by a parabola, is the speed of the scan;
-2. where: the difference record − healthy, its RMS over one dropper interval; the candidates sit at
-   the droppers, mid-intervals and supports from one interval before the difference first rises to
-   a third of its peak (at most three intervals before the peak) to one interval past the peak;
+2. where: the difference record − healthy, its energy over one dropper interval; the candidates
+   sit at the droppers, mid-intervals and supports around the shortest stretch holding half of it,
+   one interval added either side (3 to 7 intervals in all);
 3. coarse scan: one run per (type, slot) at a reference size; the force's change is nearly linear
    in the size, so each candidate's best size is the least-squares scale of its change onto the
    record's (within the size range), and a defect not tied to a dropper or support (a mass, a
@@ -289,15 +289,22 @@ def dropper_interval(model: CatenaryModel, x: float) -> float:
 
 
 def where(grid: np.ndarray, residual: np.ndarray, model: CatenaryModel) -> tuple[float, float]:
-    """The range (m) the defect is looked for in: from one dropper interval before the residual's
-    moving RMS first reaches a third of its peak to one interval past the peak."""
+    """The range (m) the defect is looked for in: around the shortest stretch holding half of the
+    residual's energy (its square, averaged over one dropper interval), one interval added either
+    side, 3 to 7 intervals long. A heavy defect acts well before the pantograph reaches it (the
+    wire's waves run ahead of it), so the residual's peak alone may lie 25 m before the defect."""
     interval = float(np.median(np.diff([p.x for p in slots(model, grid[0], grid[-1]) if p.kind != "mid"])))
     n = max(int(round(interval / GRID_STEP_M)), 1)
-    rms = np.sqrt(np.convolve(residual ** 2, np.ones(n) / n, mode="same"))
-    peak = int(np.argmax(rms))
-    onset = int(np.argmax(rms[:peak + 1] >= rms[peak] / 3.0))
-    start = max(grid[onset], grid[peak] - 3 * interval)  # the peak follows the defect within a few intervals
-    return float(start - interval), float(grid[peak] + interval)
+    energy = np.convolve(residual ** 2, np.ones(n) / n, mode="same")
+    c = np.concatenate([[0.0], np.cumsum(energy)]) / max(float(np.sum(energy)), 1e-300)
+    ends = np.searchsorted(c, c[:-1] + 0.5)            # for each start, where half the energy is reached
+    ok = ends < len(c)
+    starts = np.flatnonzero(ok)
+    i = int(starts[np.argmin(ends[ok] - starts)])
+    a, b = grid[i], grid[min(int(ends[i]), len(grid) - 1)]
+    half = float(np.clip(0.5 * (b - a) + interval, 1.5 * interval, 3.5 * interval))
+    centre = 0.5 * (a + b)
+    return float(centre - half), float(centre + half)
 
 
 FREE_POSITION = ("point_mass", "wear", "height_step")   # not tied to a dropper or support
