@@ -39,7 +39,7 @@ import numpy as np
 
 from ..config.catenary import CatenaryModel, Defect
 from ..config.simulation import SimulationConfig, read_simulation
-from ..errors import ConfigError, Problem
+from ..errors import ConfigError, Problem, SolverError
 from ..post.output import atomic_path, plain, write_json
 from ..post.statistics import lowpass
 
@@ -176,6 +176,8 @@ def read_record(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
 def filtered_on(grid: np.ndarray, x: np.ndarray, force: np.ndarray, speed: float, cutoff_hz: float) -> np.ndarray:
     """The force low-passed at ``cutoff_hz`` (EN 50317's filter, in time at ``speed``) on ``grid``:
     filtered on a uniform grid of the series' own spacing first, so nothing aliases."""
+    if not np.all(np.isfinite(force)):
+        return np.full(grid.shape, np.nan)
     dx = float(np.median(np.diff(x)))
     uniform = np.arange(x[0], x[-1], dx)
     f = lowpass(np.interp(uniform, x, force), dx / speed, cutoff_hz)
@@ -183,8 +185,9 @@ def filtered_on(grid: np.ndarray, x: np.ndarray, force: np.ndarray, speed: float
 
 
 def misfit(a: np.ndarray, b: np.ndarray) -> float:
-    """RMS difference (N) of two filtered forces on the same grid."""
-    return float(np.sqrt(np.mean((a - b) ** 2)))
+    """RMS difference (N) of two filtered forces on the same grid (inf for a run that failed)."""
+    m = float(np.sqrt(np.mean((a - b) ** 2)))
+    return m if np.isfinite(m) else float("inf")
 
 
 # --- the simulations ------------------------------------------------------------------------
@@ -221,9 +224,14 @@ def run_candidate(cfg: SimulationConfig, folder: str) -> str:
     if _cached(cfg, out):
         return folder
     out.mkdir(parents=True, exist_ok=True)
-    result = simulate(cfg)
     name = cfg.pantographs[0].name
-    atomic_path(out / "force.npz", lambda p: _save(p, result.positions[name], result.total_force(name)))
+    try:
+        result = simulate(cfg)
+        x, force = result.positions[name], result.total_force(name)
+    except SolverError as exc:  # a candidate that does not run is no explanation: recorded, not fatal
+        (out / "failed.txt").write_text(str(exc))
+        x, force = np.array([0.0, cfg.catenary.length]), np.full(2, np.nan)
+    atomic_path(out / "force.npz", lambda p: _save(p, x, force))
     write_json(out / "resolved_config.json", _resolved(cfg))  # written last: the run is complete
     return folder
 
@@ -507,7 +515,9 @@ def draw_defect(model: CatenaryModel, rng: np.random.Generator, lo: float, hi: f
     r = SIZES[kind]
     size = float(rng.uniform(r.low, r.high)) * (float(rng.choice([-1.0, 1.0])) if r.signed or kind == "dropper_length"
                                                  else 1.0)
-    places = [s for s in slots(model, lo, hi) if s.kind == {"steady_arm": "support"}.get(kind, "dropper")]
+    kind_of_slot = {"steady_arm": "support"}.get(kind, "dropper")
+    places = [s for s in slots(model, lo, hi) if s.kind == kind_of_slot] or [
+        min((s for s in slots(model, -np.inf, np.inf) if s.kind == kind_of_slot), key=lambda s: abs(s.x - (lo + hi) / 2))]
     slot = places[int(rng.integers(len(places)))]
     x = float(rng.uniform(lo, hi))
     if kind == "wear":
