@@ -74,11 +74,19 @@ def main() -> None:
     p.add_argument("--pantograph", default="en50318-2mass")
     p.add_argument("--speed", default="300 km/h")
     p.add_argument("--section", type=float, nargs=2, default=None)
+    p.add_argument("--table", default=None, help="print the rows of this recognition.json (or a log of rows) as markdown")
     p.add_argument("--example", default=None, help="write the recognition example's record here, search nothing")
     args = p.parse_args()
     base = base_simulation(resolve(args.line, "catenary"), resolve(args.pantograph, "pantograph"), args.speed)
     if args.section:
         base = replace(base, analysis=replace(base.analysis, section=tuple(args.section)))
+    if args.table:
+        text = Path(args.table).read_text()
+        rows = json.loads(text)["rows"] if text.lstrip().startswith("{\"summary") else [
+            json.loads(line) for line in text.splitlines() if line.startswith("{\"record")]
+        print(table(rows))
+        print(json.dumps(summarise(rows), indent=1))
+        return None
     if args.example:
         return example(args, base, Path(args.example))
     out = Path(args.out)
@@ -107,6 +115,20 @@ def example(args, base, path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join([rows[0], *keep]) + "\n")
     print(f"wrote {path}: {len(keep)} rows; made with {defect} at {speed * 3.6:.2f} km/h")
+
+
+def table(rows: list[dict]) -> str:
+    """The rows as the markdown table of docs/defects.md."""
+    out = ["| # | defect (drawn) | at | speed | found | position error | type | search |",
+           "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        d = {k: v for k, v in r["defect"].items() if k not in ("type", "position", "end", "span", "dropper", "support")}
+        size = ", ".join(f"{k} {v:.4g}" for k, v in d.items())
+        out.append(f"| {r['record']} | {r['defect']['type']} {size} | {r['true_position_m']:.1f} m | "
+                   f"{r['true_speed_kmh']:.1f} km/h | {r['found']} at {r['found_speed_kmh']:.1f} km/h | "
+                   f"{r['position_error_m']:+.1f} m | {'yes' if r['type_found_strict'] else ('slack = broken' if r['type_found'] else 'no')} | "
+                   f"{r['search_s']:.0f} s |")
+    return "\n".join(out)
 
 
 def summarise(rows: list[dict]) -> dict:
