@@ -485,12 +485,12 @@ def locate_figure(result: dict):
     against the healthy line and the best candidate."""
     import matplotlib.pyplot as plt
 
-    fig, (ax, bx) = plt.subplots(2, 1, figsize=(11, 7), sharex=True)
+    fig, (ax, bx) = plt.subplots(2, 1, figsize=(11, 7), sharex=True, layout="constrained")
     types = list(SIZES)
     rows = result["coarse"]
     sc = ax.scatter([r["position_m"] for r in rows], [types.index(r["type"]) for r in rows],
                     c=[r["misfit_N"] for r in rows], cmap="viridis_r", s=60, marker="s")
-    fig.colorbar(sc, ax=ax, label="misfit of the filtered force [N]")
+    fig.colorbar(sc, ax=[ax, bx], label="misfit of the filtered force [N]")  # both panels the same width
     if result["best"]:
         ax.plot(result["best"]["position_m"], types.index(result["best"]["type"]), "r*", ms=16, label="best")
         ax.legend(loc="upper right")
@@ -505,7 +505,6 @@ def locate_figure(result: dict):
     bx.set_xlabel("position along the line [m]")
     bx.set_ylabel("contact force [N]")
     bx.legend(loc="upper right", fontsize=8)
-    fig.tight_layout()
     return fig
 
 
