@@ -298,8 +298,8 @@ def dropper_interval(model: CatenaryModel, x: float) -> float:
 
 def where(grid: np.ndarray, residual: np.ndarray, model: CatenaryModel) -> tuple[float, float]:
     """The range (m) the defect is looked for in: around the shortest stretch holding half of the
-    residual's energy (its square, averaged over one dropper interval), one interval added either
-    side, 3 to 7 intervals long. A heavy defect acts well before the pantograph reaches it (the
+    residual's energy (its square, averaged over one dropper interval), 1.5 intervals added before
+    and one after, 3 to 8 intervals long. A heavy defect acts well before the pantograph reaches it (the
     wire's waves run ahead of it), so the residual's peak alone may lie 25 m before the defect."""
     interval = float(np.median(np.diff([p.x for p in slots(model, grid[0], grid[-1]) if p.kind != "mid"])))
     n = max(int(round(interval / GRID_STEP_M)), 1)
@@ -310,9 +310,10 @@ def where(grid: np.ndarray, residual: np.ndarray, model: CatenaryModel) -> tuple
     starts = np.flatnonzero(ok)
     i = int(starts[np.argmin(ends[ok] - starts)])
     a, b = grid[i], grid[min(int(ends[i]), len(grid) - 1)]
-    half = float(np.clip(0.5 * (b - a) + interval, 1.5 * interval, 3.5 * interval))
-    centre = 0.5 * (a + b)
-    return float(centre - half), float(centre + half)
+    # a dropper's or an arm's change follows the pantograph past it: more margin before than after
+    a, b = a - 1.5 * interval, b + interval
+    extra = max(3.0 * interval - (b - a), 0.0) - max((b - a) - 8.0 * interval, 0.0)
+    return float(a - extra / 2), float(b + extra / 2)
 
 
 FREE_POSITION = ("point_mass", "wear", "height_step")   # not tied to a dropper or support

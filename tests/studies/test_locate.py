@@ -86,7 +86,7 @@ def test_search_range_covers_the_defect_and_not_the_whole_window():
     residual = 30.0 * _bump(grid, 303.0, 3.0) + rng.normal(0.0, 1.0, grid.size)
     lo, hi = L.where(grid, residual, model)
     assert lo < 300.0 and hi > 303.0
-    assert hi - lo <= 7 * 6.5 + 1e-9
+    assert hi - lo <= 8 * 6.5 + 1e-9
 
 
 def test_drawn_defects_lie_in_the_range_with_sizes_in_the_shipped_ranges():
