@@ -136,12 +136,13 @@ def test_the_shipped_example_record_is_recognised(tmp_path):
     """studies/locate/en50318-300kmh-record.csv was made by
     ``python benchmarks/locate_recognition.py --example ... --seed 11``: a dropper (span 6,
     dropper 2, x = 310.5 m) cut 25 mm short, at 295.8 km/h, 5 % noise. The search is told 300 km/h."""
+    from pantocat.cli import main
     from tests.conftest import ROOT
 
     record = ROOT / "studies" / "locate" / "en50318-300kmh-record.csv"
-    r = run_cli("locate", str(record), "--line", "en50318-2002", "--pantograph", "en50318-2mass",
-                "--speed", "300 km/h", "--workers", "2", "--out", str(tmp_path / "o"), cwd=tmp_path)
-    assert r.returncode == 0, r.stderr
+    # in this process: the CLI helper's 120 s limit is less than the 45 runs take on a loaded machine
+    assert main(["locate", str(record), "--line", "en50318-2002", "--pantograph", "en50318-2mass",
+                 "--speed", "300 km/h", "--workers", "2", "--out", str(tmp_path / "o")]) == 0
     best = yaml.safe_load((tmp_path / "o" / "locate.json").read_text())["best"]
     assert best["type"] == "dropper_length"
     assert abs(best["position_m"] - 310.5) <= best["dropper_interval_m"]
