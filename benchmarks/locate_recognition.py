@@ -82,8 +82,10 @@ def main() -> None:
         base = replace(base, analysis=replace(base.analysis, section=tuple(args.section)))
     if args.table:
         text = Path(args.table).read_text()
-        rows = json.loads(text)["rows"] if text.lstrip().startswith("{\"summary") else [
-            json.loads(line) for line in text.splitlines() if line.startswith("{\"record")]
+        try:
+            rows = json.loads(text)["rows"]
+        except ValueError:  # the benchmark's log: one row per line
+            rows = [json.loads(line) for line in text.splitlines() if line.startswith("{\"record")]
         print(table(rows))
         print(json.dumps(summarise(rows), indent=1))
         return None
