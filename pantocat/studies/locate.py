@@ -408,8 +408,8 @@ class Search:
     def coarse(self, model: CatenaryModel, lo: float, hi: float, speed: float, healthy: np.ndarray) -> list[tuple]:
         """Every (type, slot) in [lo, hi] at its reference size, fitted in size: (misfit, candidate,
         force change at the reference size), best first."""
-        # every support of the window, not only of the range: an arm's change of the force is small
-        # beside a speed error's, so the residual may not point at it (three runs on a 60 m line)
+        # every support of the window, not only of the range: an arm changes the force by a few
+        # newtons, so the residual a speed error leaves may not point at it (three runs here)
         places = slots(model, lo, hi) + [s for s in slots(model, self.grid[0], self.grid[-1])
                                           if s.kind == "support" and not lo <= s.x <= hi]
         cands = [Candidate(t, s, SIZES[t].reference) for s in places for t in SLOT_TYPES[s.kind]
