@@ -264,7 +264,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
                        only=tuple(args.case) if args.case else None)
     write_json(out / "bench.json", result)
     print(bench_table(result))
-    from .studies.benchmark import timer_table  # Exudyn's timer shares per case, the first fast run
+    from .post.tables import timer_table  # Exudyn's timer shares per case, the first fast run
     for line in timer_table(result):
         print(line)
     print(f"wrote {out / 'bench.json'}")

@@ -64,6 +64,38 @@ class ContactState(NamedTuple):
     zone: int       # pantograph.head3d: ON_STRIP, ON_HORN, OFF_BOW
 
 
+class HeadContact(NamedTuple):
+    """The contact of a strip's head surface with the wire: forces on the wire (N), where it runs."""
+
+    normal: float
+    vertical: float
+    lateral: float
+    gap: float  # m, normal to the head surface (nan off the bow)
+    u: float    # m, on the strip from the pantograph's centre line
+    zone: int   # pantograph.head3d: ON_STRIP, ON_HORN, OFF_BOW
+
+
+def head_contact(law: ContactLaw, head: HeadProfile, ys: float, vs: float, yw: float, zw: float,
+                 vyw: float, vzw: float, zc: float, vzc: float) -> HeadContact:
+    """The contact law on the head (the module's docstring) on given states: strip height ys and
+    velocity vs, wire height yw, lateral position zw and their material velocities vyw, vzw,
+    centre line zc, vzc. The gap normal to the head surface h(u) at u = zw - zc, its force along
+    the surface normal, nothing off the bow. The one home of the law: the monolithic contact and
+    both sides of the co-simulations call it."""
+    u = zw - zc
+    h, dh, zone = head.surface(u)
+    if zone == OFF_BOW:
+        return HeadContact(0.0, 0.0, 0.0, float("nan"), u, zone)
+    if dh == 0.0:  # on the strip (and every planar contact): the vertical gap, bit for bit
+        gap = ys + h - yw
+        fn = contact_force(law, gap, vs - vyw)
+        return HeadContact(fn, fn, 0.0, gap, u, zone)
+    norm = math.sqrt(1.0 + dh * dh)
+    gap = (ys + h - yw) / norm
+    fn = contact_force(law, gap, (vs + dh * (vzw - vzc) - vyw) / norm)
+    return HeadContact(fn, fn / norm, -fn * dh / norm, gap, u, zone)
+
+
 class MovingContact:
     """One strip on the contact wire; call :meth:`place` once per step, before it. ``head``: the
     strip's surface across the track (3D; default flat), ``lateral``: the pantograph's centre line."""
@@ -97,18 +129,8 @@ class MovingContact:
         if self._sc >= 0:  # a node with one coordinate returns a float
             q, v = q[self._sc], v[self._sc]
         ys = self._sref + q
-        u = zw - self.zc
-        h, dh, zone = self.head.surface(u)
-        if zone == OFF_BOW:
-            return ContactState(0.0, 0.0, 0.0, float("nan"), yw, ys, u, zone)
-        if dh == 0.0:
-            gap = ys + h - yw
-            fn = contact_force(self.law, gap, v - vyw)
-            return ContactState(fn, fn, 0.0, gap, yw, ys, u, zone)
-        norm = math.sqrt(1.0 + dh * dh)
-        gap = (ys + h - yw) / norm
-        fn = contact_force(self.law, gap, (v + dh * (vzw - self.vzc) - vyw) / norm)
-        return ContactState(fn, fn / norm, -fn * dh / norm, gap, yw, ys, u, zone)
+        c = head_contact(self.law, self.head, ys, v, yw, zw, vyw, vzw, self.zc, self.vzc)
+        return ContactState(c.normal, c.vertical, c.lateral, c.gap, yw, ys, c.u, c.zone)
 
     def _on_wire(self, mbs) -> tuple[float, float, float]:
         st = self.state(mbs)

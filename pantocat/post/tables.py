@@ -3,6 +3,7 @@ same dictionaries as their JSON files), one function per command, returning the 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Callable
 
 
 def static_table(d: dict) -> str:
@@ -58,25 +59,26 @@ def run_table(s: dict) -> str:
     return "\n".join(lines)
 
 
+def _row(label: str, case: dict, row: Callable[[dict], str]) -> str:
+    """A measured case's row, or ``<label> failed: <why>`` where it failed."""
+    return f"{label} failed: {case['error']}" if "error" in case else row(case)
+
+
 def bench_table(result: dict) -> str:
     """``pantocat bench``: one row per case, the processes timed from outside, the cost exponents
     and the figures against their targets."""
     lines = [f"{'case':<26} {'spans':>5} {'wall s':>8} {'dyn s':>8} {'sim s':>7} {'RTF':>6} {'RTF dyn':>8} "
              f"{'steps':>6} {'Newton/step':>11} {'peak MiB':>9}"]
     for name, c in result["cases"].items():
-        if "error" in c:
-            lines.append(f"{name:<26} failed: {c['error']}")
-            continue
-        lines.append(f"{name:<26} {c['spans']:5d} {c['wall_s']:8.2f} {c['dynamics_s']:8.2f} {c['simulated_s']:7.2f} "
-                     f"{c['rtf']:6.2f} {c['rtf_dynamics']:8.2f} {c['steps']:6d} {c['newton_per_step']:11.2f} "
-                     f"{c['peak_memory_MiB']:9.0f}")
+        lines.append(_row(f"{name:<26}", c, lambda c: (
+            f"{name:<26} {c['spans']:5d} {c['wall_s']:8.2f} {c['dynamics_s']:8.2f} {c['simulated_s']:7.2f} "
+            f"{c['rtf']:6.2f} {c['rtf_dynamics']:8.2f} {c['steps']:6d} {c['newton_per_step']:11.2f} "
+            f"{c['peak_memory_MiB']:9.0f}")))
     for name, c in result.get("processes", {}).items():
-        if "error" in c:
-            lines.append(f"process {name} failed: {c['error']}")
-        else:
-            lines.append(f"process {name}: median {c['process_wall_s']:.2f} s of {len(c['process_wall_all_s'])} for "
-                         f"{c['simulated_s']:.2f} s simulated, RTF {c['process_rtf']:.2f} "
-                         f"(min {c['process_rtf_min']:.2f}; timed from outside)")
+        lines.append(_row(f"process {name}", c, lambda c: (
+            f"process {name}: median {c['process_wall_s']:.2f} s of {len(c['process_wall_all_s'])} for "
+            f"{c['simulated_s']:.2f} s simulated, RTF {c['process_rtf']:.2f} "
+            f"(min {c['process_rtf_min']:.2f}; timed from outside)")))
     for solver, e in result["cost_exponent_5_to_20_spans"].items():
         lines.append(f"{solver}: cost exponent 5 -> 20 spans (dynamics per simulated second): {e:.2f}")
     if result["cost_3d_over_planar"]:
@@ -111,17 +113,35 @@ def target_lines(figures: dict) -> list[str]:
     return lines
 
 
+# Exudyn's timers as printed: the residual of the elements and the loads (ODE2RHS), the
+# back-substitution (newtonIncrement), the LU factorization, the Jacobian, the Python user functions
+TIMER_KEYS = {"ODE2RHS": "ode2_rhs", "newtonIncrement": "newton_increment", "factorization": "factorization",
+              "jacobianODE2": "jacobian", "python": "python"}
+
+
+def timer_table(result: dict) -> list[str]:
+    """The printed lines of Exudyn's timer shares per case, and the first fast run's kernel load."""
+    lines = []
+    rows = {n: c["exudyn_timer_shares"] for n, c in result["cases"].items() if "exudyn_timer_shares" in c}
+    if rows:
+        lines.append(f"{'Exudyn timers (% of total)':<34}" + "".join(f"{k:>17}" for k in TIMER_KEYS))
+        for name, sh in rows.items():
+            lines.append(f"{name:<34}" + "".join(f"{100 * sh[k]:17.1f}" for k in TIMER_KEYS.values()))
+    w = result.get("warm_up", {})
+    if "kernel_load_s" in w:
+        lines.append(f"first fast run (warm-up, {w['wall_s']:.1f} s): kernel load {w['kernel_load_s']:.1f} s "
+                     f"(the numba compile when its cache was empty, else the load from the cache)")
+    return lines
+
+
 def flexible_bench_table(result: dict) -> str:
     """``pantocat bench --flexible``: each run of the fully flexible and the rigid pantograph, the ratio."""
     lines = []
     for kind, runs in result["runs"].items():
-        for r in runs:
-            if "error" in r:
-                lines.append(f"{kind}: failed: {r['error']}")
-            else:
-                lines.append(f"{kind:<9} dynamics {r['dynamics_s']:7.2f} s  CPU {r['cpu_s']:7.2f} s  "
-                             f"Newton/step {r['newton_per_step']:.2f}  mean {r['mean_force_N']:.2f} N  "
-                             f"load {r['load_average']:.1f}")
+        lines += [_row(f"{kind}:", r, lambda r: (
+            f"{kind:<9} dynamics {r['dynamics_s']:7.2f} s  CPU {r['cpu_s']:7.2f} s  "
+            f"Newton/step {r['newton_per_step']:.2f}  mean {r['mean_force_N']:.2f} N  load {r['load_average']:.1f}"))
+            for r in runs]
     d = result["dynamics_ratio"]
     lines.append(f"flexible / rigid dynamics, best of each over {result['distance_m']:g} m: {d['value']:.2f}x "
                  f"(target <= {d['target']:g}x); CPU {result['cpu_ratio']:.2f}x")

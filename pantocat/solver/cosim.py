@@ -1,6 +1,6 @@
 """Split-solver co-simulation: the catenary (FE) and the pantographs (MB) in two Exudyn systems,
 planar or 3D (the 3D ANCF catenary, the 3D pantograph, the head-surface contact on both sides:
-``coupling.head_contact``; the interface element carries the wire's lateral position too).
+``contact.moving_contact.head_contact``; the interface element carries the wire's lateral position too).
 
 FE side: the catenary, implicit Newmark / generalized-alpha (as ``solver.integrator`` says) at a
 fixed step h = ``solver.time_step`` (no adaptive retry: a retried step would need the MB window
@@ -51,10 +51,10 @@ from ..catenary.handles import CatenaryHandles, WireHandles
 from ..catenary.statics import StaticSolution
 from ..config.simulation import ContactLaw, SimulationConfig
 from ..config.three_d import LateralInput
-from ..contact.moving_contact import FLAT, contact_force
+from ..contact.moving_contact import FLAT, contact_force, head_contact
 from ..pantograph import PantographHandles, StripHandles, build_pantograph, own_system_dimensions
 from ..pantograph.head3d import HeadProfile
-from .coupling import PantographSide, PantographStrip, extrapolate_motion, head_contact
+from .coupling import PantographSide, PantographStrip, extrapolate_motion
 from .monolithic import dynamic_settings, head_profiles, set_initial_state, touch_height
 from .result import RunResult
 from .drawing import describe_system, unloaded_heights

@@ -12,14 +12,13 @@ t_n+1 is recorded, with its mismatch to the FE step's end load (``Mismatch``).
 
 In 3D the interface element also carries the wire's lateral position (``InterfaceElement.lateral``)
 and both sides evaluate the contact of the strip's head surface (width, crown, horns) with the
-wire, ``head_contact``: the law of the monolithic 3D contact on given states.
+wire, ``contact.moving_contact.head_contact``: the law of the monolithic contact, one function.
 """
 from __future__ import annotations
 
 import math
 import time as _time
 from dataclasses import dataclass, replace
-from typing import NamedTuple
 
 import exudyn as exu
 import exudyn.itemInterface as eii
@@ -27,16 +26,26 @@ import numpy as np
 
 from ..config.simulation import ContactLaw, SolverSettings
 from ..config.three_d import LateralInput
-from ..contact.moving_contact import FLAT, contact_force
+from ..contact.moving_contact import FLAT, HeadContact, contact_force, head_contact
 from ..exudyn_settings import quiet_settings
 from ..pantograph import PantographHandles, StripHandles
-from ..pantograph.head3d import OFF_BOW, HeadProfile
+from ..pantograph.head3d import HeadProfile
 from .monolithic import StripSeries3D, dynamic_settings
 from .result import StripSeries
 from .scaffold import SignalRecorder
 
 _Q = exu.OutputVariableType.Coordinates
 _QT = exu.OutputVariableType.Coordinates_t
+
+
+def _hermite(s: float, h: float, a0: float, d0: float, a1: float, d1: float) -> float:
+    """The cubic Hermite through (a0, rate d0) at s = 0 and (a1, d1) at s = 1 over a window of h
+    seconds: the cable's shape functions (catenary/cable2d.hermite) on time, written out in the
+    order the co-simulation was validated with (hermite() itself moves the trailing minimum by
+    3e-9 relative: round-off at the edge of contact loss)."""
+    s2, s3 = s * s, s * s * s
+    return ((2 * s3 - 3 * s2 + 1) * a0 + (s3 - 2 * s2 + s) * h * d0
+            + (-2 * s3 + 3 * s2) * a1 + (s3 - s2) * h * d1)
 
 
 class InterfaceElement:
@@ -77,34 +86,22 @@ class InterfaceElement:
     def lateral(self, t: float) -> tuple[float, float]:
         """Wire lateral position (m) and material lateral velocity (m/s) at t in the window: the
         same interpolation as the height."""
-        h = self.t1 - self.t0
-        if h <= 0.0:
-            return self.z1, self.vz1
-        s = min(max((t - self.t0) / h, 0.0), 1.0)
-        vz = self.vz0 + s * (self.vz1 - self.vz0)
-        if not self.hermite:
-            return self.z0 + s * (self.z1 - self.z0), vz
-        s2, s3 = s * s, s * s * s
-        z = ((2 * s3 - 3 * s2 + 1) * self.z0 + (s3 - 2 * s2 + s) * h * self.dz0
-             + (-2 * s3 + 3 * s2) * self.z1 + (s3 - s2) * h * self.dz1)
-        return z, vz
+        return self._at(t, self.z0, self.dz0, self.z1, self.dz1, self.vz0, self.vz1)
 
     def height(self, t: float) -> tuple[float, float]:
         """Wire height (m) and material vertical velocity (m/s) at t in the window."""
+        return self._at(t, self.y0, self.d0, self.y1, self.d1, self.v0, self.v1)
+
+    def _at(self, t: float, a0: float, d0: float, a1: float, d1: float, v0: float, v1: float) -> tuple[float, float]:
+        """A position (its total derivative d) and material velocity v, given at the window's ends, at t."""
         h = self.t1 - self.t0
         if h <= 0.0:
-            return self.y1, self.v1
+            return a1, v1
         s = min(max((t - self.t0) / h, 0.0), 1.0)
-        v = self.v0 + s * (self.v1 - self.v0)
+        v = v0 + s * (v1 - v0)
         if not self.hermite:
-            return self.y0 + s * (self.y1 - self.y0), v
-        # the cable's Hermite shape functions (catenary/cable2d.hermite) on time, written out in the
-        # order the co-simulation was validated with: hermite() itself moves the trailing minimum
-        # by 3e-9 relative (round-off at the edge of contact loss)
-        s2, s3 = s * s, s * s * s
-        y = ((2 * s3 - 3 * s2 + 1) * self.y0 + (s3 - 2 * s2 + s) * h * self.d0
-             + (-2 * s3 + 3 * s2) * self.y1 + (s3 - s2) * h * self.d1)
-        return y, v
+            return a0 + s * (a1 - a0), v
+        return _hermite(s, h, a0, d0, a1, d1), v
 
 
 def extrapolate_motion(history: list[tuple[float, float, float]], t: float) -> tuple[float, float]:
@@ -117,37 +114,9 @@ def extrapolate_motion(history: list[tuple[float, float, float]], t: float) -> t
     t0, y0, v0 = history[-2]
     h = t1 - t0
     s = (t - t0) / h
-    s2, s3 = s * s, s * s * s  # the Hermite basis as in InterfaceElement.height
-    y = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * h * v0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * h * v1
+    s2 = s * s
     v = (6 * s2 - 6 * s) * (y0 - y1) / h + (3 * s2 - 4 * s + 1) * v0 + (3 * s2 - 2 * s) * v1
-    return y, v
-
-
-class HeadContact(NamedTuple):
-    """The contact of a strip's head surface with the wire: forces on the wire (N), where it runs."""
-
-    normal: float
-    vertical: float
-    lateral: float
-    u: float    # m, on the strip from the pantograph's centre line
-    zone: int   # pantograph.head3d: ON_STRIP, ON_HORN, OFF_BOW
-
-
-def head_contact(law: ContactLaw, head: HeadProfile, ys: float, vs: float, yw: float, zw: float,
-                 vyw: float, vzw: float, zc: float, vzc: float) -> HeadContact:
-    """The 3D contact law of :meth:`pantocat.contact.moving_contact.MovingContact.state` on given
-    states (strip ys, vs; wire yw, zw, vyw, vzw; centre line zc, vzc): the gap normal to the head
-    surface h(u) at u = zw - zc, its force along the surface normal, nothing off the bow."""
-    u = zw - zc
-    h, dh, zone = head.surface(u)
-    if zone == OFF_BOW:
-        return HeadContact(0.0, 0.0, 0.0, u, zone)
-    if dh == 0.0:
-        fn = contact_force(law, ys + h - yw, vs - vyw)
-        return HeadContact(fn, fn, 0.0, u, zone)
-    norm = math.sqrt(1.0 + dh * dh)
-    fn = contact_force(law, (ys + h - yw) / norm, (vs + dh * (vzw - vzc) - vyw) / norm)
-    return HeadContact(fn, fn / norm, -fn * dh / norm, u, zone)
+    return _hermite(s, h, y0, v0, y1, v1), v
 
 
 class PantographStrip:

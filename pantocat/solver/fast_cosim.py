@@ -26,7 +26,7 @@ In 3D (``dimensions: 3``) the FE side is the line linearised about its 3D static
 each strip's head surface (working length, crown, horns) with the wire where it runs across the
 track, as the monolithic 3D run does: the FE step in the compiled kernel (``elements._on_head``,
 the horn's lateral force on the wire's lateral field), the MB side against the interface element,
-which then carries the wire's lateral position too (``coupling.head_contact``).
+which then carries the wire's lateral position too (``contact.moving_contact.head_contact``).
 """
 from __future__ import annotations
 

@@ -23,6 +23,7 @@ import numpy as np
 from ..config.catenary import CatenaryModel
 from ..config.registry import KINDS
 from ..config.simulation import PantographPlacement, SimulationConfig, load_simulation, with_mode
+from ..post.tables import TIMER_KEYS
 from .run import simulate
 
 
@@ -57,12 +58,6 @@ def _case(cfg: SimulationConfig, queue) -> None:
     })
 
 
-# Exudyn's timers as printed: the residual of the elements and the loads (ODE2RHS), the
-# back-substitution (newtonIncrement), the LU factorization, the Jacobian, the Python user functions
-TIMER_KEYS = {"ODE2RHS": "ode2_rhs", "newtonIncrement": "newton_increment", "factorization": "factorization",
-              "jacobianODE2": "jacobian", "python": "python"}
-
-
 def _timer_shares(timers: dict | None) -> dict:
     """Exudyn's timer breakdown of one run (s), and each timer's share of Exudyn's total."""
     if not timers or timers.get("total", 0.0) <= 0.0:
@@ -70,21 +65,6 @@ def _timer_shares(timers: dict | None) -> dict:
     total = timers["total"]
     return {"exudyn_timers_s": timers,
             "exudyn_timer_shares": {key: timers[name] / total for name, key in TIMER_KEYS.items()}}
-
-
-def timer_table(result: dict) -> list[str]:
-    """The printed lines of Exudyn's timer shares per case, and the first fast run's kernel load."""
-    lines = []
-    rows = {n: c["exudyn_timer_shares"] for n, c in result["cases"].items() if "exudyn_timer_shares" in c}
-    if rows:
-        lines.append(f"{'Exudyn timers (% of total)':<34}" + "".join(f"{k:>17}" for k in TIMER_KEYS))
-        for name, sh in rows.items():
-            lines.append(f"{name:<34}" + "".join(f"{100 * sh[k]:17.1f}" for k in TIMER_KEYS.values()))
-    w = result.get("warm_up", {})
-    if "kernel_load_s" in w:
-        lines.append(f"first fast run (warm-up, {w['wall_s']:.1f} s): kernel load {w['kernel_load_s']:.1f} s "
-                     f"(the numba compile when its cache was empty, else the load from the cache)")
-    return lines
 
 
 def run_case(cfg: SimulationConfig) -> dict:

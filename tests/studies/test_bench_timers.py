@@ -1,5 +1,6 @@
 """`pantocat bench`'s cases carry Exudyn's timer shares (monolithic solver), run in their own process."""
-from pantocat.studies.benchmark import TIMER_KEYS, run_case, timer_table
+from pantocat.post.tables import TIMER_KEYS, timer_table
+from pantocat.studies.benchmark import run_case
 from tests.solver.test_exudyn_timers import _short_run
 
 
