@@ -26,6 +26,30 @@ class MechanicalHead:
     stop_stiffness: float   # N/m, added beyond either stop
     type: str = "mechanical"
 
+    # what studies ask of a head suspension of any type (the pneumatic head answers the same)
+    @property
+    def travel(self) -> float:
+        """m: the farther stop from the static position."""
+        return max(self.travel_up, self.travel_down)
+
+    @property
+    def hard_stop(self) -> float | None:
+        """m, |u| of a hard stop the strip must not reach (None: its stops are springs)."""
+        return None
+
+    def rig_force(self, static_force: float) -> float:
+        """The static force (N) a test rig loads it with: the pantograph's."""
+        return static_force
+
+    def curve_zones(self) -> dict[str, tuple[float, float]]:
+        """Stroke intervals (m) of its force-displacement curve's slopes, by name."""
+        return {"lower_stop": (-self.travel_down - 0.005, -self.travel_down),
+                "working_zone": (-self.travel_down, self.travel_up),
+                "upper_stop": (self.travel_up, self.travel_up + 0.005)}
+
+    def check(self, r: Reader, prefix: str = "") -> None:
+        """Problems of a changed value, as the reader would name them (a spring box has none across fields)."""
+
 
 @dataclass(frozen=True)
 class PneumaticHead:
@@ -58,6 +82,26 @@ class PneumaticHead:
     def supply_force(self) -> float:
         """Net pneumatic force (N, up) with both chambers at the supply pressure: p_s * A_rod."""
         return self.supply_pressure * self.rod_area
+
+    @property
+    def travel(self) -> float:
+        return self.stroke
+
+    @property
+    def hard_stop(self) -> float | None:
+        return self.stroke
+
+    def rig_force(self, static_force: float) -> float:
+        # centred on its working zone: loaded by p_s A_rod, whatever the pantograph's static load
+        return self.supply_force
+
+    def curve_zones(self) -> dict[str, tuple[float, float]]:
+        half, s = 0.5 * self.working_zone, self.stroke
+        return {"lower_stop": (-s - 0.005, -s), "lower_spring": (-s, -half), "working_zone": (-half, half),
+                "upper_spring": (half, s), "upper_stop": (s, s + 0.005)}
+
+    def check(self, r: Reader, prefix: str = "") -> None:
+        problems_of_pneumatic(self, r, prefix)
 
 
 def read_head_suspension(r: Reader) -> MechanicalHead | PneumaticHead:

@@ -167,6 +167,10 @@ class MultibodyPantograph:
         width = 2.0 * max(abs(tip[2]) for _, tip in ends)
         return HornModel(width, float(np.mean([inner[1] - tip[1] for inner, tip in ends])))
 
+    def parts_3d_only(self) -> tuple[str, ...]:
+        # Exudyn's reduced-order (Craig-Bampton) body sits on a 3D rigid-body node
+        return tuple(flexible_bodies(self))
+
     def aerodynamic_force(self, speed: float) -> float:
         """Aerodynamic uplift (N) on the bow at a train speed in m/s."""
         return self.aero_v2 * speed ** 2 + self.aero_v1 * speed

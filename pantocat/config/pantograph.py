@@ -55,6 +55,9 @@ class LumpedPantograph:
         """The horns as contact geometry (3D), as for every kind (``PantographModel``)."""
         return self.horns
 
+    def parts_3d_only(self) -> tuple[str, ...]:
+        return ()  # masses on vertical coordinates: planar and 3D alike
+
     def aerodynamic_force(self, speed: float) -> float:
         """Aerodynamic uplift (N) at a train speed in m/s."""
         return self.aero_v2 * speed ** 2 + self.aero_v1 * speed

@@ -31,6 +31,9 @@ class PantographModel(Protocol):
     def horn_profile(self) -> "HornModel | None":
         """The horns as contact geometry of a 3D head (None: the bow ends with the strips)."""
 
+    def parts_3d_only(self) -> tuple[str, ...]:
+        """The parts a planar builder cannot carry (flexible bodies), by name; empty: none."""
+
 
 @dataclass(frozen=True)
 class StripModel:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from .catenary import CatenaryModel, load_catenary
 from .fields import Provenance, Reader, load_yaml_file
-from .multibody import NEEDS_3D, flexible_bodies
+from .multibody import NEEDS_3D
 from .pantograph import PantographModel, load_pantograph
 from .registry import resolve
 from .solvers import ALIASES, SOLVERS, WIRE_MODELS
@@ -128,7 +128,7 @@ def _refuse_flexible_in_2d(r: Reader, dimensions: int, placements: list[Pantogra
     if SOLVERS[solver.mode].own_pantograph_system:
         return
     for i, pl in enumerate(placements):
-        flexible = flexible_bodies(pl.model) if getattr(pl.model, "type", "") == "multibody" else []
+        flexible = pl.model.parts_3d_only() if pl.model is not None else ()  # None: its file's problems are named
         if flexible and dimensions != 3:
             r.error(f"pantographs[{i}].model", f"{pl.model.file}: " + NEEDS_3D.format(bodies=", ".join(flexible)))
 

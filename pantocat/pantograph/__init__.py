@@ -23,12 +23,13 @@ from .multibody import MultibodyHandles
 @dataclass(frozen=True)
 class HeadSeat:
     """A strip's head suspension as a study sees it: the suspension, the static force it carries
-    (N) and where the model file gives it (the prefix of its keys)."""
+    (N), where the model file gives it (the prefix of its keys) and where its record does."""
 
     strip: str
     suspension: MechanicalHead | PneumaticHead
     static_force: float
     key: str
+    path: str  # its record's path, as a study varies it (``pantograph.<path>.stiffness``)
 
 
 @runtime_checkable
@@ -59,53 +60,87 @@ class PantographKind(Protocol):
     def head_suspensions(self, model: PantographModel) -> tuple[HeadSeat, ...]:
         """The head suspension of each strip, where the model has them (empty: none)."""
 
+    def summary(self, model: PantographModel) -> list[str]:
+        """What ``pantocat check`` says of the model's make-up (masses, bodies, ...), one line each."""
 
-class _Lumped:
-    linkage = False
-    draws_own_head = False
-    build = staticmethod(lumped.build_lumped)
-    mean_contact_force = staticmethod(lumped.mean_contact_force)
-
-    @staticmethod
-    def nominal_height(model) -> float:
-        return 5.3  # a lumped chain has no working height of its own: the EN 50318 contact wire height
-
-    @staticmethod
-    def own_system_dimensions(model) -> int:
-        return 2  # masses on vertical coordinates
-
-    @staticmethod
-    def head_suspensions(model) -> tuple[HeadSeat, ...]:
-        if model.head_suspension is None:
-            return ()
-        share = model.static_uplift / len(model.strips)  # the bow's uplift shared equally by the strips
-        return tuple(HeadSeat(s.name, model.head_suspension, share, "head_suspension") for s in model.strips)
+    def file_keys(self, model: PantographModel, fields: list[str]) -> list[str]:
+        """The keys, in the model's file, of the value at the record's ``fields`` (a study's
+        parameter path after ``pantograph.``): where an optimised design is written back."""
 
 
-class _Multibody:
-    linkage = True
-    draws_own_head = True
-    build = staticmethod(multibody.build_multibody)
-    mean_contact_force = staticmethod(multibody.mean_contact_force)
+@dataclass(frozen=True)
+class Kind:
+    """A :class:`PantographKind` made of its answers (the shipped kinds; a plug-in may use any
+    object with them)."""
 
-    @staticmethod
-    def nominal_height(model) -> float:
-        return model.roof_height + model.nominal_working_height
-
-    @staticmethod
-    def own_system_dimensions(model) -> int:
-        # flexible (Craig-Bampton) bodies exist in the 3D linkage only
-        return 3 if any(b.flexible is not None for b in model.bodies) else 2
-
-    @staticmethod
-    def head_suspensions(model) -> tuple[HeadSeat, ...]:
-        share = model.static_uplift / len(model.strip_bodies)
-        # a suspension also carries its strip's weight (and the carrier's, on a bushing)
-        return tuple(HeadSeat(s.name, s.suspension, share + s.moving_mass * 9.81, f"head.strips[{i}].suspension")
-                     for i, s in enumerate(model.strip_bodies))
+    build: Callable[..., PantographHandles]
+    mean_contact_force: Callable[[PantographModel, float], float]
+    nominal_height: Callable[[PantographModel], float]
+    own_system_dimensions: Callable[[PantographModel], int]
+    head_suspensions: Callable[[PantographModel], tuple[HeadSeat, ...]]
+    summary: Callable[[PantographModel], list[str]]
+    file_keys: Callable[[PantographModel, list[str]], list[str]]
+    linkage: bool = False
+    draws_own_head: bool = False
 
 
-KINDS: dict[str, PantographKind] = {"lumped": _Lumped(), "multibody": _Multibody()}
+_AERO_KEYS = {"aero_v2": ["aerodynamic", "v2_coefficient"], "aero_v1": ["aerodynamic", "v1_coefficient"]}
+
+
+def _lumped_seats(model) -> tuple[HeadSeat, ...]:
+    if model.head_suspension is None:
+        return ()
+    share = model.static_uplift / len(model.strips)  # the bow's uplift shared equally by the strips
+    return tuple(HeadSeat(s.name, model.head_suspension, share, "head_suspension", "head_suspension")
+                 for s in model.strips)
+
+
+def _lumped_summary(model) -> list[str]:
+    lines = ["masses " + ", ".join(f"{m.name} {m.mass:g} kg" for m in model.masses)
+             + f" (total {sum(m.mass for m in model.masses):g} kg)"]
+    if model.head_suspension is not None:
+        lines.append(f"head suspension: {type(model.head_suspension).__name__}")
+    return lines
+
+
+def _multibody_seats(model) -> tuple[HeadSeat, ...]:
+    share = model.static_uplift / len(model.strip_bodies)
+    # a suspension also carries its strip's weight (and the carrier's, on a bushing)
+    return tuple(HeadSeat(s.name, s.suspension, share + s.moving_mass * 9.81, f"head.strips[{i}].suspension",
+                          f"strip_bodies.{s.name}.suspension") for i, s in enumerate(model.strip_bodies))
+
+
+def _multibody_summary(model) -> list[str]:
+    flexible = [b.name for b in model.bodies if b.flexible is not None]
+    return [f"{len(model.bodies)} bodies ({sum(b.mass for b in model.bodies):.1f} kg), {len(model.joints)} "
+            f"joints" + (f"; flexible: {', '.join(flexible)} (3D)" if flexible else "")]
+
+
+def _record_keys(model, fields: list[str]) -> list[str]:
+    """The file's keys are the record's fields but for the aerodynamic coefficients."""
+    return _AERO_KEYS.get(fields[0], fields[:1]) + fields[1:]
+
+
+def _multibody_keys(model, fields: list[str]) -> list[str]:
+    if fields[:1] == ["strip_bodies"]:  # the record's strip bodies are the file's head.strips
+        return ["head", "strips"] + fields[1:]
+    return _record_keys(model, fields)
+
+
+KINDS: dict[str, PantographKind] = {
+    "lumped": Kind(lumped.build_lumped, lumped.mean_contact_force,
+                   # a lumped chain has no working height of its own: the EN 50318 contact wire height
+                   nominal_height=lambda model: 5.3,
+                   own_system_dimensions=lambda model: 2,  # masses on vertical coordinates
+                   head_suspensions=_lumped_seats, summary=_lumped_summary,
+                   file_keys=_record_keys),
+    "multibody": Kind(multibody.build_multibody, multibody.mean_contact_force,
+                      nominal_height=lambda model: model.roof_height + model.nominal_working_height,
+                      # flexible (Craig-Bampton) bodies exist in the 3D linkage only
+                      own_system_dimensions=lambda model: 3 if model.parts_3d_only() else 2,
+                      head_suspensions=_multibody_seats, summary=_multibody_summary, file_keys=_multibody_keys,
+                      linkage=True, draws_own_head=True),
+}
 
 
 def register_kind(name: str, kind: PantographKind, reader: Callable[[dict, str], PantographModel]) -> None:
@@ -113,7 +148,8 @@ def register_kind(name: str, kind: PantographKind, reader: Callable[[dict, str],
     record satisfying :class:`~pantocat.config.pantograph.PantographModel`, its ``type`` ``name``)
     and built and asked by ``kind``. Every solver whose ``SolverSpec`` takes any kind runs it."""
     missing = [m for m in ("linkage", "draws_own_head", "build", "mean_contact_force", "nominal_height",
-                           "own_system_dimensions", "head_suspensions") if not hasattr(kind, m)]
+                           "own_system_dimensions", "head_suspensions", "summary", "file_keys")
+               if not hasattr(kind, m)]
     if missing:
         raise TypeError(f"pantograph kind {name!r} lacks {', '.join(missing)} (see PantographKind)")
     register_reader(name, reader)
@@ -150,5 +186,5 @@ def build_pantograph(mbs: exu.MainSystem, model: PantographModel, *, name: str, 
                                 rail_level=rail_level, dimensions=dimensions)
 
 
-__all__ = ["HeadSeat", "KINDS", "MultibodyHandles", "PantographHandles", "PantographKind", "StripHandles",
+__all__ = ["HeadSeat", "KINDS", "Kind", "MultibodyHandles", "PantographHandles", "PantographKind", "StripHandles",
            "build_pantograph", "kind_of", "mean_contact_force", "own_system_dimensions", "register_kind"]

@@ -164,22 +164,26 @@ def add_head_suspension(mbs: exu.MainSystem, model: MechanicalHead | PneumaticHe
     state). ``relative(mbs)`` returns that relative displacement and its rate (m, m/s), zero in the
     static state. ``static_force``: what the suspension carries up in the static state (N).
     ``quasi_static``: pneumatic chambers held at the supply pressure (for a static solve)."""
-    if model.type == "mechanical":
-        law = CreateSymbolicUserFunction(mbs, _mechanical_law(static_force, model), 'springForceUserFunction',
-                                         itemTypeName='ObjectConnectorCoordinateSpringDamper' if kind == "coordinate"
-                                         else 'ObjectConnectorSpringDamper')
-        keep.append(law)
-        con = _connector(mbs, markers, kind, reference_length, law)
-        h = model
+    return _BUILDERS[model.type](mbs, model, markers, relative, static_force, keep, kind, reference_length,
+                                 quasi_static)
 
-        def force_m(mbs_):
-            u, u_t = relative(mbs_)
-            f = static_force - h.stiffness * u - h.damping * u_t
-            f -= bump_stop(h.stop_stiffness, u, h.travel_up, 1.0)
-            return f - bump_stop(h.stop_stiffness, u, -h.travel_down, -1.0)
 
-        return HeadItems(con, 0.0, static_force, lambda mbs_: relative(mbs_)[0], force_m)
-    return _add_pneumatic(mbs, model, markers, relative, static_force, keep, kind, reference_length, quasi_static)
+def _add_mechanical(mbs, model: MechanicalHead, markers, relative: Relative, static_force: float, keep: list,
+                    kind: str, reference_length, quasi_static: bool) -> HeadItems:
+    law = CreateSymbolicUserFunction(mbs, _mechanical_law(static_force, model), 'springForceUserFunction',
+                                     itemTypeName='ObjectConnectorCoordinateSpringDamper' if kind == "coordinate"
+                                     else 'ObjectConnectorSpringDamper')
+    keep.append(law)
+    con = _connector(mbs, markers, kind, reference_length, law)
+    h = model
+
+    def force_m(mbs_):
+        u, u_t = relative(mbs_)
+        f = static_force - h.stiffness * u - h.damping * u_t
+        f -= bump_stop(h.stop_stiffness, u, h.travel_up, 1.0)
+        return f - bump_stop(h.stop_stiffness, u, -h.travel_down, -1.0)
+
+    return HeadItems(con, 0.0, static_force, lambda mbs_: relative(mbs_)[0], force_m)
 
 
 def _add_pneumatic(mbs, h: PneumaticHead, markers, relative: Relative, static_force: float, keep: list, kind: str,
@@ -223,3 +227,7 @@ def _add_pneumatic(mbs, h: PneumaticHead, markers, relative: Relative, static_fo
 
     return HeadItems(con, u0, static_force, lambda mbs_: u0 + relative(mbs_)[0], force,
                      state["node"], pressures)
+
+
+# the builder of each head-suspension type (by its ``type``)
+_BUILDERS = {"mechanical": _add_mechanical, "pneumatic": _add_pneumatic}

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Mapping
 
 from ..config.fields import load_yaml_file
+from ..config.pantograph import PANTOGRAPH_READERS
 from ..errors import ConfigError, Problem
 
 if TYPE_CHECKING:
@@ -58,16 +59,9 @@ def pantograph_summary(model: PantographModel, chain: tuple[str, ...] = ()) -> l
              f"static uplift {model.static_uplift:g} N"]
     if len(chain) > 1:
         lines.append("variant of " + " -> ".join(Path(c).name for c in chain[1:]))
-    if model.type == "lumped":
-        lines.append("masses " + ", ".join(f"{m.name} {m.mass:g} kg" for m in model.masses)
-                     + f" (total {sum(m.mass for m in model.masses):g} kg)")
-        head = model.head_suspension
-        if head is not None:
-            lines.append(f"head suspension: {type(head).__name__}")
-    else:
-        flexible = [b.name for b in model.bodies if b.flexible is not None]
-        lines.append(f"{len(model.bodies)} bodies ({sum(b.mass for b in model.bodies):.1f} kg), {len(model.joints)} "
-                     f"joints" + (f"; flexible: {', '.join(flexible)} (3D)" if flexible else ""))
+    from ..pantograph import kind_of as pantograph_kind  # Exudyn: imported when a pantograph is checked
+
+    lines += pantograph_kind(model).summary(model)
     lines.append(f"provenance: {_provenance(model.provenance)}")
     return lines
 
@@ -165,7 +159,7 @@ _STUDY_LOADERS = {"sweep": _loader("sweep", "load_sweep"), "optimisation": _load
 
 def kind_of(data: Mapping) -> str:
     """The file kind of a mapping, from the keys only that kind has."""
-    if "variant_of" in data or data.get("type") in ("lumped", "multibody") or "masses" in data or "bodies" in data:
+    if "variant_of" in data or data.get("type") in PANTOGRAPH_READERS or "masses" in data or "bodies" in data:
         return "pantograph"
     if "spans" in data or "contact_wire" in data or data.get("type") == "switch":
         return "catenary"

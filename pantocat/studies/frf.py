@@ -216,19 +216,25 @@ class FRFMethod:
 
     compute: object   # (model, frequencies Hz or None, **options) -> FRFResult
     identify: bool
+    # does it integrate the model in time (its cost: time steps, checked before it runs)?
+    time_domain: Callable[[PantographModel], bool] = lambda model: True
 
 
 # per pantograph kind (the ``type`` of its file)
 def _frf_of_chain(model: LumpedPantograph, frequencies_hz: np.ndarray | None = None, **kwargs) -> FRFResult:
     """Analytic for a plain chain; by time integration when its strips sit on head suspensions
     (a pneumatic one has no linear chain to write down)."""
-    if model.head_suspension is not None:
+    if _chain_in_time(model):
         return frf_time_domain(model, frequencies_hz, **kwargs)
     return frf_lumped(model, frequencies_hz)  # analytic: instantaneous, no progress to show
 
 
+def _chain_in_time(model: LumpedPantograph) -> bool:
+    return model.head_suspension is not None
+
+
 FRF_METHODS: dict[str, FRFMethod] = {
-    "lumped": FRFMethod(_frf_of_chain, identify=False),
+    "lumped": FRFMethod(_frf_of_chain, identify=False, time_domain=_chain_in_time),
     "multibody": FRFMethod(frf_time_domain, identify=True),
 }
 # a kind without a method of its own: its builder on the time-domain rig (any builder runs there)

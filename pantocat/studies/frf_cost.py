@@ -27,9 +27,11 @@ def frf_steps(frequencies_hz: np.ndarray, settle_time: float = 1.0, fit_periods:
 def check_frf(model, frequencies_hz: np.ndarray) -> float:
     """Refuse (ConfigError naming the pantograph file and ``--points`` / ``--min-frequency``) a
     time-domain FRF estimated beyond a day; returns the estimated seconds."""
-    if model.type != "multibody":
-        return 0.0  # lumped: analytic, costs nothing
-    flexible = any(getattr(b, "flexible", None) is not None for b in getattr(model, "bodies", ()))
+    from .frf import frf_method
+
+    if not frf_method(model).time_domain(model):
+        return 0.0  # analytic (a plain chain): costs nothing
+    flexible = bool(model.parts_3d_only())
     steps = frf_steps(frequencies_hz)
     seconds = steps * SECONDS_PER_STEP["flexible" if flexible else "rigid"]
     if seconds > MAX_RUN_TIME_S:

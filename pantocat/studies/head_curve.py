@@ -95,14 +95,7 @@ def run_rig(model: MechanicalHead | PneumaticHead, static_force: float, amplitud
 
 def zones(model: MechanicalHead | PneumaticHead) -> dict[str, tuple[float, float]]:
     """Stroke intervals (m) of the curve's slopes, shrunk by 10 % of their width at each end."""
-    if model.type == "pneumatic":
-        half, s = 0.5 * model.working_zone, model.stroke
-        raw = {"lower_stop": (-s - 0.005, -s), "lower_spring": (-s, -half), "working_zone": (-half, half),
-               "upper_spring": (half, s), "upper_stop": (s, s + 0.005)}
-    else:
-        raw = {"lower_stop": (-model.travel_down - 0.005, -model.travel_down),
-               "working_zone": (-model.travel_down, model.travel_up),
-               "upper_stop": (model.travel_up, model.travel_up + 0.005)}
+    raw = model.curve_zones()
     return {k: (a + 0.1 * (b - a), b - 0.1 * (b - a)) for k, (a, b) in raw.items() if b - a > 1e-6}
 
 
@@ -156,17 +149,25 @@ def head_curve(model) -> tuple[dict, dict]:
     centred on its working zone: loaded by p_s A_rod, whatever the pantograph's static load
     (which depends on the speed through the aerodynamic force)."""
     head, f0, strip = head_of(model)
-    if head.type == "pneumatic":
-        f0 = head.supply_force
-    amplitude = (head.stroke if head.type == "pneumatic" else max(head.travel_up, head.travel_down)) + 0.005
+    f0 = head.rig_force(f0)
+    amplitude = head.travel + 0.005
     curve = run_rig(head, f0, amplitude)
     report = {"pantograph": model.name, "file": model.file, "strip": strip, "type": head.type,
               "static_force_N": f0, "amplitude_m": amplitude, **analyse(head, curve)}
-    if head.type == "pneumatic":
-        report["working_zone_m"] = head.working_zone
-        report["static_stroke_m"] = float(curve["u0_m"][0])
-        report["polytropic_check"] = closed_form_check(head, f0, min(head.stroke, 0.5 * head.working_zone + 0.02))
+    extra = _REPORT_EXTRAS.get(head.type)
+    if extra is not None:
+        report.update(extra(head, f0, curve))
     return curve, report
+
+
+def _pneumatic_extras(head: PneumaticHead, f0: float, curve: dict) -> dict:
+    """A pneumatic head's working zone, static stroke and the chambers against the polytropic closed form."""
+    return {"working_zone_m": head.working_zone, "static_stroke_m": float(curve["u0_m"][0]),
+            "polytropic_check": closed_form_check(head, f0, min(head.stroke, 0.5 * head.working_zone + 0.02))}
+
+
+# what a head-suspension type adds to the curve's report (by its ``type``)
+_REPORT_EXTRAS = {"pneumatic": _pneumatic_extras}
 
 
 def head_curve_figure(curves: list[tuple[str, dict]]):

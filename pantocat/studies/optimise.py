@@ -37,6 +37,7 @@ from ..config.registry import resolve
 from ..config.simulation import SimulationConfig, load_simulation
 from ..units import UnitError, parse_quantity
 from ..errors import ConfigError
+from ..pantograph import kind_of
 from .parameters import apply_all, check_path, unit_of
 
 OBJECTIVES = ("std_N", "max_N", "stat_max_N", "en50367")
@@ -190,16 +191,21 @@ def objective_value(opt: Optimisation, summary: dict, design: dict[str, float]) 
     if c.piston_range is not None:
         violations["piston_range_mm"] = max(0.0, umax - c.piston_range) * 1e3
     if c.hard_stop:
-        head = getattr(opt.base.pantographs[0].model, "head_suspension", None)
-        stop = getattr(head, "stroke", None)
-        if stop is not None:
-            stop = design.get("pantograph.head_suspension.stroke", stop)
-            violations["hard_stop_mm"] = max(0.0, umax - stop) * 1e3
+        stops = _hard_stops(opt.base.pantographs[0].model, design)
+        if stops:
+            violations["hard_stop_mm"] = max(0.0, umax - min(stops)) * 1e3
     if opt.objective == "en50367":
         violations["en50367_max_N"] = max(0.0, st["max_N"] - EN50367_AC_MAX_N)
         violations["en50367_stat_min_N"] = max(0.0, -st["stat_min_N"])
     total = f + opt.penalty * sum(violations.values())
     return float(total), {"raw_objective": float(f), "violations": violations, "max_head_stroke_m": umax}
+
+
+def _hard_stops(model, design: dict[str, float]) -> list[float]:
+    """The hard stop (m) of each head suspension that has one, as the design sets it."""
+    seats = kind_of(model).head_suspensions(model)
+    return [design.get(f"pantograph.{seat.path}.stroke", seat.suspension.hard_stop)
+            for seat in seats if seat.suspension.hard_stop is not None]
 
 
 def optimise(opt: Optimisation, out: str | Path, engine=None, log=None) -> dict:
@@ -271,10 +277,12 @@ def best_pantograph_yaml(opt: Optimisation, result: dict) -> str:
     model = opt.base.pantographs[0].model
     data = pantograph_mapping(model.file)
     source = f"optimised by {Path(opt.file).name} ({result['optimisation']})"
+    kind = kind_of(model)
     for path, value in result["best"]["parameters"].items():
         parts = path.split(".")
         if parts[0] != "pantograph":
             continue
+        parts = ["pantograph"] + kind.file_keys(model, parts[1:])
         node = data
         for k in parts[1:-1]:
             if isinstance(node, list):

@@ -19,7 +19,6 @@ import dataclasses
 from pathlib import Path
 from typing import Any
 
-from ..config.head_suspension import PneumaticHead, problems_of_pneumatic
 from ..config.fields import Reader
 from ..config.simulation import SimulationConfig
 from ..errors import ConfigError, Problem
@@ -157,8 +156,7 @@ def _check_model(model, file: str, key: str) -> None:
     """A changed value checked as the model file's reader would (a pneumatic head's consistency)."""
     r = Reader(file, {}, key)
     for seat in {s.key: s for s in kind_of(model).head_suspensions(model)}.values():  # a shared head once
-        if isinstance(seat.suspension, PneumaticHead):
-            problems_of_pneumatic(seat.suspension, r, f"{seat.key}.")
+        seat.suspension.check(r, f"{seat.key}.")
     r.raise_if_problems()
 
 

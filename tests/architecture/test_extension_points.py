@@ -26,6 +26,7 @@ from pantocat.pantograph import KINDS, PantographHandles, PantographKind, StripH
 from pantocat.solver.registry import register_solver
 from pantocat.solver.result import StripSeries
 from pantocat.solver.start import static_start
+from pantocat.studies.optimise import best_pantograph_yaml, load_optimisation
 from tests.conftest import MODELS
 
 AERO = 0.002  # N/(m/s)^2 of the toy's head
@@ -49,6 +50,9 @@ class Pogo:
 
     def aerodynamic_force(self, speed: float) -> float:
         return self.aero_v2 * speed ** 2
+
+    def parts_3d_only(self) -> tuple[str, ...]:
+        return ()
 
 
 def read_pogo(data: dict, file: str) -> Pogo:
@@ -93,6 +97,13 @@ class PogoKind:
 
     def head_suspensions(self, model: Pogo) -> tuple:
         return ()
+
+    def summary(self, model: Pogo) -> list[str]:
+        return [f"one mass of {model.mass:g} kg on a spring of {model.stiffness:g} N/m"]
+
+    def file_keys(self, model: Pogo, fields: list[str]) -> list[str]:
+        # the record's aero_v2 is the file's v2_coefficient, the rest as named
+        return ["v2_coefficient"] if fields == ["aero_v2"] else fields
 
 
 class QuasiStatic:
@@ -176,3 +187,23 @@ def test_a_solver_that_does_not_take_the_kind_refuses_it(registered, tmp_path):
     """The fast solver lists the kinds it integrates: the toy kind is refused with exit code 2."""
     sim, _ = _files(tmp_path, "fast")
     assert main(["run", str(sim), "--out", str(tmp_path / "run")]) == 2
+
+
+def test_pantocat_check_reads_the_outside_kind_and_says_what_the_kind_says(registered, tmp_path, capsys):
+    sim, _ = _files(tmp_path, "monolithic")
+    assert main(["check", str(tmp_path / "pogo.yaml")]) == 0
+    out = capsys.readouterr().out
+    assert "ok (pantograph)" in out and "one mass of 8 kg on a spring of 5000 N/m" in out, out
+
+
+def test_an_optimised_design_of_the_outside_kind_is_written_back_where_its_file_keeps_it(registered, tmp_path):
+    """The varied record field (aero_v2) sits under another key in the toy's file: the kind says which."""
+    sim, _ = _files(tmp_path, "quasi_static")
+    study = {"name": "toy optimisation", "simulation": str(sim), "budget": 2,
+             "variables": [{"path": "pantograph.aero_v2", "bounds": ["0.001 N*s**2/m**2", "0.004 N*s**2/m**2"]}]}
+    (tmp_path / "opt.yaml").write_text(yaml.safe_dump(study))
+    opt = load_optimisation(tmp_path / "opt.yaml")
+    result = {"optimisation": opt.name, "best": {"parameters": {"pantograph.aero_v2": "0.003 N*s**2/m**2"}}}
+    (tmp_path / "best.yaml").write_text(best_pantograph_yaml(opt, result))
+    best = PANTOGRAPH_READERS["pogo"](yaml.safe_load((tmp_path / "best.yaml").read_text()), str(tmp_path / "best.yaml"))
+    assert best.aero_v2 == pytest.approx(0.003) and best.stiffness == pytest.approx(5000.0)
