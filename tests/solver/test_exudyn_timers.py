@@ -9,7 +9,8 @@ from pantocat.config.pantograph import LumpedMass, LumpedPantograph, StripModel
 from pantocat.config.simulation import OutputSettings, PantographPlacement, SimulationConfig
 from pantocat.solver import monolithic
 from pantocat.solver.registry import simulate
-from pantocat.studies.benchmark import TIMER_KEYS, _timer_shares
+from pantocat.post.tables import TIMER_KEYS
+from pantocat.studies.benchmark import _timer_shares
 from tests.conftest import MODELS
 
 
