@@ -2,8 +2,9 @@
 
 A model's ``type`` (the names of the readers in :data:`pantocat.config.pantograph.PANTOGRAPH_READERS`)
 names its :class:`PantographKind` in :data:`KINDS`: its builder, its static force law, and the
-questions solvers and studies ask of a kind (its working height, its head suspensions, whether it
-is a linkage, in which dimensions it is built on its own, whether it draws its own 3D head).
+questions solvers and studies ask of a kind (its working height, its head suspensions, its summary,
+where its file keeps a record field, whether it is a linkage, in which dimensions it is built on its
+own, whether it draws its own 3D head).
 :func:`register_kind` adds a kind, reader and physics, from outside the package.
 """
 from __future__ import annotations

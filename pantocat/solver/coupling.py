@@ -16,7 +16,6 @@ wire, ``contact.moving_contact.head_contact``: the law of the monolithic contact
 """
 from __future__ import annotations
 
-import math
 import time as _time
 from dataclasses import dataclass, replace
 
