@@ -1,6 +1,7 @@
 """Optimisation of head-suspension parameters on a tiny problem: the budget is kept, every
 evaluation is stored and reused on a rerun, the best design is written as a pantograph file."""
 import json
+from types import SimpleNamespace
 
 import pytest
 import yaml
@@ -8,9 +9,9 @@ import yaml
 import pantocat.studies.run as run_module
 from pantocat.config.pantograph import load_pantograph
 from pantocat.studies.optimise import best_pantograph_yaml, figures, load_optimisation, optimise
-from tests.conftest import STUDIES
+from tests.conftest import MODELS, STUDIES
 from tests.conftest import tiny_simulation
-from pantocat.pantograph import mean_contact_force
+from pantocat.pantograph import kind_of, mean_contact_force
 
 
 def tiny_optimisation(tmp_path, budget=10, **extra):
@@ -76,3 +77,18 @@ def test_shipped_optimised_design_loads_and_keeps_its_sigma_record():
                                                            rel=1e-5)
     assert model.masses[0].mass == pytest.approx(float(best["pantograph.masses.head.mass"].split()[0]), rel=1e-5)
     assert mean_contact_force(model, 300 / 3.6) == pytest.approx(169.0, rel=1e-3)
+
+
+@pytest.mark.parametrize("name", ["generic-highspeed-multibody-pneumatic.yaml", "benchmark-3mass-two-strips-pneumatic.yaml"])
+def test_a_designed_head_suspension_is_written_back_where_the_kind_says_its_file_keeps_it(name, tmp_path):
+    """The multibody record's strip bodies are its file's head.strips: the kind maps the path, and
+    the file read back holds the designed stiffness and aerodynamic coefficient on every strip."""
+    model = load_pantograph(MODELS / "pantographs" / name)
+    seats = kind_of(model).head_suspensions(model)
+    params = {f"pantograph.{seat.path}.stiffness": "1234 N/m" for seat in seats}
+    params["pantograph.aero_v2"] = "0.0042 N*s**2/m**2"
+    opt = SimpleNamespace(base=SimpleNamespace(pantographs=[SimpleNamespace(model=model)]), file="opt.yaml")
+    (tmp_path / "best.yaml").write_text(best_pantograph_yaml(opt, {"optimisation": "t", "best": {"parameters": params}}))
+    best = load_pantograph(tmp_path / "best.yaml")
+    assert [s.suspension.stiffness for s in kind_of(best).head_suspensions(best)] == pytest.approx([1234.0] * len(seats))
+    assert best.aero_v2 == pytest.approx(0.0042)
