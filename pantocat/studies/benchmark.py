@@ -211,6 +211,51 @@ def _warm_up(base: SimulationConfig, solvers: tuple[str, ...]) -> dict:
     return {"wall_s": time.perf_counter() - t0, **({"kernel_load_s": r["kernel_load_s"]} if "error" not in r else {})}
 
 
+def _cases(base: SimulationConfig, quick: bool) -> dict[str, SimulationConfig]:
+    """The EN case, the 5/10/20-span lines (the same travel for every size: cost per simulated
+    second, not per line length) and two pantographs 200 m apart."""
+    cases = {"en50318_300kmh": base}
+    for n in (5, 10, 20):
+        cases[f"spans_{n}"] = replace(with_spans(base, n), distance=(100.0 if quick else 250.0))
+    cases["two_pantographs"] = replace(
+        base, distance=None, pantographs=(PantographPlacement("leading", base.pantographs[0].model, 210.0),
+                                          PantographPlacement("trailing", base.pantographs[0].model, 10.0)))
+    if quick:
+        cases["en50318_300kmh"] = replace(base, distance=60.0)
+        cases["two_pantographs"] = replace(cases["two_pantographs"], distance=60.0)
+    return cases
+
+
+def _jobs(base: SimulationConfig, cases: dict, solvers: tuple[str, ...], quick: bool) -> list[tuple]:
+    """(solver, case name, config) for every solver and case; the fast solver also on the 3 km line
+    (alone and with four pantographs 200 m apart); each solver's 3D EN study beside its planar one."""
+    jobs = [(solver, name, replace(cfg, solver=with_mode(cfg.solver, solver)))
+            for solver in solvers for name, cfg in cases.items()]
+    if "fast" in solvers:
+        jobs += [("fast", name, replace(cfg, solver=with_mode(cfg.solver, "fast"))) for name, cfg in _long_line(base, quick)]
+    for solver, study in (("monolithic", "en50318-300kmh-3d"), ("fast", "en50318-300kmh-3d-fast")):
+        if solver in solvers:
+            c3 = load_simulation(KINDS["study"] / f"{study}.yaml")
+            c3 = replace(c3, output=replace(c3.output, solution_file=False), distance=cases["en50318_300kmh"].distance)
+            at = [j[:2] for j in jobs].index((solver, "en50318_300kmh")) + 1
+            jobs.insert(at, (solver, "en50318_300kmh_3d", c3))
+    return jobs
+
+
+def _span_scaling(results: dict, solvers: tuple[str, ...], only) -> tuple[dict, dict]:
+    """Per solver, the exponent of the dynamics' cost in the line length (5 to 20 spans) and the
+    cost of each size relative to 5 spans."""
+    ns = np.array([5, 10, 20], dtype=float)
+    exponent, scaling = {}, {}
+    for solver in solvers:
+        if only and not all(f"spans_{n}" in only for n in (5, 10, 20)):
+            continue
+        cost = np.array([results[f"{solver}/spans_{n}"].get("rtf_dynamics", np.nan) for n in (5, 10, 20)])
+        exponent[solver] = float(np.polyfit(np.log(ns), np.log(cost), 1)[0]) if np.all(np.isfinite(cost)) else float("nan")
+        scaling[solver] = {n: float(c / cost[0]) for n, c in zip((5, 10, 20), cost)}
+    return exponent, scaling
+
+
 def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEFAULT_SOLVERS,
               only: tuple[str, ...] | None = None) -> dict:
     """All cases for each solver; ``quick`` shortens the runs (for a smoke test, not for the figures).
@@ -218,27 +263,7 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
     files with ``dimensions: 3``) beside the planar one. ``only``: run just these case names."""
     base = load_simulation(KINDS["study"] / "en50318-300kmh.yaml")
     base = replace(base, output=replace(base.output, solution_file=False))
-    cases = {"en50318_300kmh": base}
-    for n in (5, 10, 20):
-        c = with_spans(base, n)
-        # same travel for every size: cost per simulated second, not per line length
-        cases[f"spans_{n}"] = replace(c, distance=(100.0 if quick else 250.0))
-    cases["two_pantographs"] = replace(
-        base, distance=None, pantographs=(PantographPlacement("leading", base.pantographs[0].model, 210.0),
-                                          PantographPlacement("trailing", base.pantographs[0].model, 10.0)))
-    if quick:
-        cases["en50318_300kmh"] = replace(base, distance=60.0)
-        cases["two_pantographs"] = replace(cases["two_pantographs"], distance=60.0)
-    jobs = [(solver, name, replace(cfg, solver=with_mode(cfg.solver, solver)))
-            for solver in solvers for name, cfg in cases.items()]
-    if "fast" in solvers:  # the 3 km line, alone and with four pantographs 200 m apart: the fast solver only
-        jobs += [("fast", name, replace(cfg, solver=with_mode(cfg.solver, "fast"))) for name, cfg in _long_line(base, quick)]
-    for solver, study in (("monolithic", "en50318-300kmh-3d"), ("fast", "en50318-300kmh-3d-fast")):
-        if solver in solvers:  # the EN case in 3D beside the planar one (each solver's 3D study)
-            c3 = load_simulation(KINDS["study"] / f"{study}.yaml")
-            c3 = replace(c3, output=replace(c3.output, solution_file=False), distance=cases["en50318_300kmh"].distance)
-            at = [j[:2] for j in jobs].index((solver, "en50318_300kmh")) + 1
-            jobs.insert(at, (solver, "en50318_300kmh_3d", c3))
+    jobs = _jobs(base, _cases(base, quick), solvers, quick)
     if only:
         jobs = [j for j in jobs if j[1] in only]
     results: dict[str, dict] = {}
@@ -250,18 +275,11 @@ def benchmark(quick: bool = False, progress=None, solvers: tuple[str, ...] = DEF
         results[key] = best_of(cfg, 1 if quick else CASE_REPEATS.get(solver, 1))
         results[key].update(solver=solver, spans=len(cfg.catenary.span_lengths), pantographs=len(cfg.pantographs))
     processes = {} if quick else _processes(solvers, progress, len(jobs))
-    ns = np.array([5, 10, 20], dtype=float)
-    exponent, scaling = {}, {}
     planar, three_d = results.get("monolithic/en50318_300kmh", {}), results.get("monolithic/en50318_300kmh_3d", {})
     # CPU time beside wall time: on a machine shared by more processes than cores the wall times measure
     # the scheduler; a case's CPU seconds (all its threads) measure its work
     cost_3d = {k: three_d[k] / planar[k] for k in ("wall_s", "dynamics_s", "cpu_s") if k in planar and k in three_d}
-    for solver in solvers:
-        if only and not all(f"spans_{n}" in only for n in (5, 10, 20)):
-            continue
-        cost = np.array([results[f"{solver}/spans_{n}"].get("rtf_dynamics", np.nan) for n in (5, 10, 20)])
-        exponent[solver] = float(np.polyfit(np.log(ns), np.log(cost), 1)[0]) if np.all(np.isfinite(cost)) else float("nan")
-        scaling[solver] = {n: float(c / cost[0]) for n, c in zip((5, 10, 20), cost)}
+    exponent, scaling = _span_scaling(results, solvers, only)
     targets = target_figures(results, processes, quick, progress, solvers, extras=not only) \
         if {"fast", "fast_cosim"} & set(solvers) else {}
     return {
