@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from functools import lru_cache
 from types import ModuleType
 from typing import Callable
 
@@ -44,6 +45,7 @@ class MultibodyHandles(PantographHandles):
     layout: "Layout"
     built: "Built"
     static_strip_forces: list[float]   # N per strip at the static start
+    static_residual: float = 0.0       # the static solve's residual (Exudyn's Newton norm)
 
 
 @dataclass
@@ -79,6 +81,7 @@ class Built:
     piston: int = -1
     aero_load: int = -1
     sensor_arm: int = -1
+    arm_node: int = -1            # the node whose rotation coordinate the piston turns (arm or pivot hub)
     bushings: list[int] = field(default_factory=list)       # CartesianSpringDamper per bushing joint
     strips: list[StripItems] = field(default_factory=list)  # per strip: its bodies, suspension, bushing
 
@@ -300,6 +303,7 @@ class _Assembly:
             springForceUserFunction=piston_fn, visualization=_HIDDEN))
         mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
             markerNumbers=[out.ground_coordinate, arm_rot], springForceUserFunction=damper_fn, visualization=_HIDDEN))
+        out.arm_node = arm
         out.sensor_arm = mbs.AddSensor(eii.SensorNode(nodeNumber=arm, outputVariableType=exu.OutputVariableType.Coordinates,
                                                       storeInternal=True, writeToFile=False))
 
@@ -373,6 +377,8 @@ def _add_pantograph(mbs: exu.MainSystem, layout: Layout, keep: list, initial: li
 class StaticState:
     coordinates: list[np.ndarray]   # per node of Built.nodes: displacement from the reference
     strip_forces: list[float]       # N, contact force of each strip (pushing the wire up +)
+    residual: float = 0.0           # Exudyn's static residual at convergence (its Newton norm)
+    iterations: int = 0             # Newton iterations of the static solve
 
 
 def linkage_static_settings() -> exu.SimulationSettings:
@@ -383,19 +389,23 @@ def linkage_static_settings() -> exu.SimulationSettings:
     return ss
 
 
-def solve_static_state(layout: Layout) -> StaticState:
+def solve_static_state(layout: Layout, initial: list | None = None) -> StaticState:
     """Hold the strips at the head height in a private system and solve statics: gives the exact
-    equilibrium (bushing deflections, spring-box strokes) and the static contact force per strip."""
+    equilibrium (bushing deflections, spring-box strokes) and the static contact force per strip.
+    ``initial``: node coordinates to start Newton from (creation order, as ``_add_pantograph``
+    takes them), e.g. the rigid twin's equilibrium for a flexible pantograph."""
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     keep: list = []
-    built = _add_pantograph(mbs, layout, keep, None, quasi_static=True)
+    built = _add_pantograph(mbs, layout, keep, initial, quasi_static=True)
     holds = [mbs.AddObject(eii.ObjectConnectorCoordinate(markerNumbers=[built.ground_coordinate, mk],
                                                          visualization=_HIDDEN)) for mk in built.strip_markers]
     mbs.Assemble()
     ss = linkage_static_settings()
     ok = mbs.SolveStatic(ss)
-    residual = mbs.sys['staticSolver'].conv.residual if hasattr(mbs.sys['staticSolver'], 'conv') else 0.0
+    solver = mbs.sys['staticSolver']
+    residual = float(solver.conv.residual) if hasattr(solver, 'conv') else 0.0
+    iterations = int(solver.it.newtonStepsCount) if hasattr(solver, 'it') else 0
     if not ok:
         raise SolverError(f"static equilibrium of {layout.model.name} at {layout.head_height:.3f} m failed "
                           f"(residual {residual:.3g})")
@@ -403,7 +413,30 @@ def solve_static_state(layout: Layout) -> StaticState:
     # after a *static* solve a CoordinateConstraint's Force output is the force it applies to the
     # strip (up +); the strip pushes the wire with the opposite (after a dynamic solve the sign flips)
     forces = [-float(mbs.GetObjectOutput(h, exu.OutputVariableType.Force)) for h in holds]
-    return StaticState(coords, forces)
+    return StaticState(coords, forces, residual, iterations)
+
+
+def has_flexible_bodies(model: MultibodyPantograph) -> bool:
+    return any(b.flexible is not None for b in model.bodies)
+
+
+def static_states(layout: Layout) -> tuple[StaticState, StaticState]:
+    """(the rigid twin's equilibrium, the pantograph's own). A rigid linkage: the same state twice.
+    A flexible one is built at its rigid twin's pose (``flexible_body.rigid_twin``: the joints'
+    positions there are a consistent start, the bodies undeformed) and solved from it: the reduced
+    coordinates take their static deformation, so a run starts settled (measured: 5-6 Newton
+    steps, under 0.5 s, for the shipped flexible files; docs/flexible-bodies.md)."""
+    twin = solve_static_state(dataclasses.replace(layout, model=flexible_body.rigid_twin(layout.model)))
+    if not has_flexible_bodies(layout.model):
+        return twin, twin
+    return twin, solve_static_state(layout, initial=twin.coordinates)
+
+
+def _start_settled(mbs: exu.MainSystem, nodes: list[int], static: StaticState) -> None:
+    """Write a static state into the nodes' initial coordinates (nodes in creation order)."""
+    for node, q in zip(nodes, static.coordinates):
+        if len(q):
+            mbs.SetNodeParameter(node, "initialCoordinates", [float(v) for v in q])
 
 
 # -- the builder ----------------------------------------------------------------------------
@@ -421,17 +454,23 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
     pressure controller: call it once per step (or :func:`install_pre_step` for a plain run)."""
     layout = plan_layout(model, x0=x0, speed=speed, head_height=head_height, rail_level=rail_level,
                          dimensions=dimensions)
-    # flexible bodies start undeformed from the rigid twin's equilibrium (flexible_body.rigid_twin)
-    static = solve_static_state(dataclasses.replace(layout, model=flexible_body.rigid_twin(model)))
-    built = _add_pantograph(mbs, layout, keep, static.coordinates)
+    # flexible bodies are placed at the rigid twin's equilibrium, then start at their own (static_states)
+    twin, static = static_states(layout)
+    built = _add_pantograph(mbs, layout, keep, twin.coordinates)
+    if static is not twin:
+        _start_settled(mbs, built.nodes, static)
 
     strips = []
     for s_model, s_body, node, marker in zip(model.strips, model.strip_bodies, built.strip_nodes, built.strip_markers):
         ref_y = float(mbs.GetNodeParameter(node, 'referenceCoordinates')[1])
         strips.append(StripHandles(s_model.name, s_model.x_offset, node, 1, marker, ref_y))
 
+    # a flexible linkage's chamber starts at the settled arm's stroke: the controller's air spring saw
+    # the static deflection as a stroke in its first step (-1.5 % of the force after 0.1 s). A rigid
+    # one keeps the planned stroke (its static rotation differs by ~1e-8 rad: results unchanged)
+    arm_start = 0.0 if static is twin else static.coordinates[built.nodes.index(built.arm_node)][layout.bodies.ROTATION]
     controller = PressureController(model.control, model.actuation.piston_area, speed, pressure=layout.pressure,
-                                    stroke=layout.cam.stroke(layout.phi))
+                                    stroke=layout.cam.stroke(layout.phi + float(arm_start)))
     cam, phi_ref = layout.cam, layout.phi
     sensor, piston, aero_load = built.sensor_arm, built.piston, built.aero_load
     rotation = layout.bodies.ROTATION
@@ -473,7 +512,7 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
     return MultibodyHandles(
         name, x0, strips, float(sum(static.strip_forces)), list(built.nodes), [pressure_control], signals, probes,
         [reset_controller], list(built.heads), controller=controller, set_speed=set_speed, layout=layout, built=built,
-        static_strip_forces=static.strip_forces)
+        static_strip_forces=static.strip_forces, static_residual=static.residual)
 
 
 def body_local_point(body: BodyModel, p_draw: np.ndarray) -> list[float]:
@@ -487,9 +526,24 @@ def body_local_point(body: BodyModel, p_draw: np.ndarray) -> list[float]:
 
 def mean_contact_force(model: MultibodyPantograph, speed: float) -> float:
     """Static contact force (N) at the pressure set-point for this speed (m/s) plus the aerodynamic
-    uplift, at the nominal working height; the builder reports the exact value at its own height."""
+    uplift, at the nominal working height; the builder reports the exact value at its own height.
+    With flexible bodies: the settled linkage's (:func:`settled_contact_force`)."""
+    if has_flexible_bodies(model):
+        return settled_contact_force(model, float(speed))
     h = model.nominal_working_height
     return static_contact_force(model, h, model.control.setpoint(speed)) + model.aerodynamic_force(speed)
+
+
+@lru_cache(maxsize=64)   # asked at every catenary preload and build; a static solve of the 3D linkage
+def settled_contact_force(model: MultibodyPantograph, speed: float) -> float:
+    """N: the static force of a flexible pantograph at its nominal working height, from the static
+    solve of the linkage with its bodies deformed (:func:`static_states`). Why not the rigid force
+    balance: the bodies' static deformation changes the linkage's geometry, so the same piston
+    torque gives another force (full flexible file: -2.1 %), and a run preloaded with the rigid
+    estimate starts off its equilibrium."""
+    layout = plan_layout(model, x0=0.0, speed=speed, dimensions=3,
+                         head_height=model.roof_height + model.nominal_working_height)
+    return float(sum(static_states(layout)[1].strip_forces))
 
 
 def response_points(model: MultibodyPantograph) -> dict[str, tuple[str, np.ndarray]]:
