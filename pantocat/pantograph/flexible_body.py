@@ -94,6 +94,20 @@ def spread_nodes(points: np.ndarray, nodes: np.ndarray, count: int) -> np.ndarra
     return nodes[np.sort(chosen)]
 
 
+def point_marker(mbs: exu.MainSystem, obj: int, local: np.ndarray, nearest: int = 2 * MARKER_NODES) -> int:
+    """A position marker at any point of a flexible body (FE frame, m), e.g. an FRF drive between its
+    interfaces: on :data:`MARKER_NODES` of the ``nearest`` mesh nodes, spread over them, weighted so
+    that their mean is the point (around a tube's axis: a patch of its inner wall). Not an interface's
+    rigid ring: a load there deforms the wall locally, as a clamp of a test rig would."""
+    nodes = np.asarray(mbs.GetObjectParameter(obj, "referencePositions"), float).reshape(-1, 3)
+    local = np.asarray(local, float)
+    near = np.argsort(np.linalg.norm(nodes - local, axis=1))[:nearest]
+    chosen = spread_nodes(nodes, near, MARKER_NODES)
+    weights = exact_weights(nodes[chosen], local)
+    return mbs.AddMarker(eii.MarkerSuperElementPosition(bodyNumber=obj, meshNodeNumbers=[int(n) for n in chosen],
+                                                        weightingFactors=[float(w) for w in weights]))
+
+
 @dataclass
 class FlexibleItems:
     """What :func:`add_flexible_body` created; ``marker(interface, rigid)`` gives a joint marker

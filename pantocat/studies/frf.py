@@ -39,6 +39,7 @@ class FRFResult:
     responses: dict[str, np.ndarray] = field(default_factory=dict)  # complex displacement / strip displacement
     amplitude: float = 0.0                  # m
     fit_residual: np.ndarray | None = None  # rms residual / harmonic amplitude of the force fit
+    point: str = "strips"                   # where it is driven (studies/frf_points.py)
 
     @property
     def apparent_mass(self) -> np.ndarray:
