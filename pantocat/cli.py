@@ -283,7 +283,7 @@ def cmd_frf(args: argparse.Namespace) -> int:
             bar.update()
 
         summary = frf_command(str(path), args.out, identify=not args.no_identify, frequencies=frequencies,
-                              progress=progress)
+                              progress=progress, point=args.point)
     fit = summary.get("fit_error_percent")
     print(f"FRF of {path.name} written to {args.out}" + (f"; equivalent 3-mass fit error {fit:.2f} %" if fit is not None else ""))
     return 0
@@ -508,6 +508,10 @@ def _tool_commands(sub) -> None:
     f.add_argument("--max-frequency", default="20 Hz", help="highest frequency (default: 20 Hz; e.g. 40 Hz)")
     f.add_argument("--points", type=int, default=40, help="frequencies, log-spaced (default: 40)")
     f.add_argument("--no-identify", action="store_true", help="skip the equivalent 3-mass identification")
+    f.add_argument("--point", default="strips",
+                   help="where the pantograph is driven: strips (default), knee, upper_arm, a point of the "
+                        "pantograph file's points, or a lumped chain's mass; elsewhere than the strips writes "
+                        "frf-POINT.csv/png")
     f.set_defaults(func=cmd_frf)
 
     sf = sub.add_parser("static-force", help="static contact force of a multibody pantograph over its working range")

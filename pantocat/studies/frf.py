@@ -298,7 +298,8 @@ def write_frf(result: FRFResult, out_dir: str | Path, stem: str = "frf",
     for a in axes.flat:
         a.set_xlabel("frequency [Hz]")
         a.grid(True, which="both", alpha=0.3)
-    fig.suptitle(f"{result.name}: dynamic impedance at the strips")
+    where = "the strips" if result.point == "strips" else f"point {result.point!r}"
+    fig.suptitle(f"{result.name}: dynamic impedance at {where}")
     fig.tight_layout()
     png = save_figure(fig, out / f"{stem}.png", dpi=110)
     return [csv, png]
