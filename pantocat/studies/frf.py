@@ -66,7 +66,7 @@ def frf_lumped(model: LumpedPantograph, frequencies_hz: np.ndarray | None = None
 
 
 # -- multibody: time integration --------------------------------------------------------------
-def _harmonic_fit(t: np.ndarray, y: np.ndarray, w: float) -> tuple[complex, float]:
+def harmonic_fit(t: np.ndarray, y: np.ndarray, w: float) -> tuple[complex, float]:
     """Least-squares y = y0 + a sin(wt) + b cos(wt); returns the phasor a + ib (so that
     y - y0 = Im(phasor e^{iwt})) and the rms residual over the harmonic amplitude."""
     basis = np.column_stack([np.ones_like(t), np.sin(w * t), np.cos(w * t)])
@@ -103,7 +103,7 @@ def _point_sensor(mbs: exu.MainSystem, body: int, local: list[float]) -> int:
                                         outputVariableType=exu.OutputVariableType.Position, writeToFile=False))
 
 
-def _build_rig(model: PantographModel, head_height: float, speed: float, displacement) -> _Rig:
+def build_rig(model: PantographModel, head_height: float, speed: float, displacement) -> _Rig:
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     keep: list = []
@@ -136,7 +136,7 @@ def _build_rig(model: PantographModel, head_height: float, speed: float, displac
     return _Rig(mbs, drives, sensors, point_sensors, list(handles.reset), init, (sc, keep))
 
 
-def _rig_settings(t_end: float, dt: float) -> exu.SimulationSettings:
+def rig_settings(t_end: float, dt: float) -> exu.SimulationSettings:
     ss = quiet_settings()
     ss.solution.sensors.writePeriod = dt
     ss.timeIntegration.endTime = t_end
@@ -174,7 +174,7 @@ def frf_time_domain(model: PantographModel, frequencies_hz: np.ndarray | None = 
         ramp = 0.5 * (1 - math.cos(math.pi * t / drive["ramp"])) if t < drive["ramp"] else 1.0
         return amplitude * ramp * math.sin(drive["w"] * t)
 
-    rig = _build_rig(model, head_height, speed, displacement)
+    rig = build_rig(model, head_height, speed, displacement)
     kdyn = np.zeros(len(f_list), complex)
     resp = {k: np.zeros(len(f_list), complex) for k in rig.point_sensors}
     residual = np.zeros(len(f_list))
@@ -187,7 +187,7 @@ def frf_time_domain(model: PantographModel, frequencies_hz: np.ndarray | None = 
         t_end = t_fit0 + fit_periods * period
         _restart(rig)
         try:
-            rig.mbs.SolveDynamic(_rig_settings(t_end, dt))
+            rig.mbs.SolveDynamic(rig_settings(t_end, dt))
         except exu.SolverError as exc:   # one clear message, not Exudyn's traceback
             raise SolverError(f"{model.file}: the FRF rig's time integration failed at {fi:g} Hz ({exc}), "
                               f"{amplitude * 1e3:g} mm drive; check the model's static state (pantocat modes, "
@@ -197,13 +197,13 @@ def frf_time_domain(model: PantographModel, frequencies_hz: np.ndarray | None = 
         sel = t >= t_fit0 - 1e-12
         # after a dynamic solve the constraint's Force is minus the force it applies to the strip
         force = -sum(d[:, 1] for d in data)
-        f_ph, res = _harmonic_fit(t[sel], force[sel], drive["w"])
-        u_ph, _ = _harmonic_fit(t[sel], np.array([displacement(x) for x in t[sel]]), drive["w"])
+        f_ph, res = harmonic_fit(t[sel], force[sel], drive["w"])
+        u_ph, _ = harmonic_fit(t[sel], np.array([displacement(x) for x in t[sel]]), drive["w"])
         kdyn[i] = f_ph / u_ph
         residual[i] = res
         for key, s in rig.point_sensors.items():
             d = rig.mbs.GetSensorStoredData(s)
-            p_ph, _ = _harmonic_fit(d[sel, 0], d[sel, 2], drive["w"])
+            p_ph, _ = harmonic_fit(d[sel, 0], d[sel, 2], drive["w"])
             resp[key][i] = p_ph / u_ph
         if progress is not None:
             progress(float(fi))

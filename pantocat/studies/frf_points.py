@@ -28,7 +28,7 @@ from ..pantograph import build_pantograph, kind_of, own_system_dimensions
 from ..pantograph.flexible_body import point_marker
 from ..pantograph.lumped import chain_matrices
 from ..pantograph.multibody import body_local_point, response_points
-from .frf import DEFAULT_FREQUENCIES, FRFResult, _harmonic_fit, _rig_settings, frf
+from .frf import DEFAULT_FREQUENCIES, FRFResult, harmonic_fit, rig_settings, frf
 
 STRIPS = "strips"
 KNOWN = (STRIPS, "knee", "upper_arm")   # the procedure's three points
@@ -153,15 +153,15 @@ def _multibody_at(model, point: str, where: tuple[str, np.ndarray], f_list: np.n
         for reset in h.reset:
             reset(mbs)
         try:
-            mbs.SolveDynamic(_rig_settings(t_fit0 + fit_periods * period, min(period / steps_per_period, max_step)))
+            mbs.SolveDynamic(rig_settings(t_fit0 + fit_periods * period, min(period / steps_per_period, max_step)))
         except exu.SolverError as exc:
             raise SolverError(f"{model.file}: the FRF rig at point {point!r} failed at {fi:g} Hz ({exc})") from None
         data = mbs.GetSensorStoredData(sensor)
         t, y = data[:, 0], data[:, 2] - drive["y0"]
         sel = t >= t_fit0 - 1e-12
         force = -drive_stiffness * (y - np.array([u(x) for x in t]))   # what the spring applies to the point, up +
-        f_ph, residual[i] = _harmonic_fit(t[sel], force[sel], drive["w"])
-        y_ph, _ = _harmonic_fit(t[sel], y[sel], drive["w"])
+        f_ph, residual[i] = harmonic_fit(t[sel], force[sel], drive["w"])
+        y_ph, _ = harmonic_fit(t[sel], y[sel], drive["w"])
         kdyn[i] = f_ph / y_ph
         if progress is not None:
             progress(float(fi))

@@ -39,11 +39,11 @@ def _held_force(model, settled: bool = True) -> tuple[np.ndarray, np.ndarray]:
         twin_only = mb.static_states
         mb.static_states = lambda layout: (twin_only(layout)[0],) * 2
     try:
-        r = rig._build_rig(model, model.roof_height + model.nominal_working_height, 0.0, lambda t: 0.0)
+        r = rig.build_rig(model, model.roof_height + model.nominal_working_height, 0.0, lambda t: 0.0)
     finally:
         if not settled:
             mb.static_states = twin_only
-    r.mbs.SolveDynamic(rig._rig_settings(0.3, 0.002))
+    r.mbs.SolveDynamic(rig.rig_settings(0.3, 0.002))
     data = [r.mbs.GetSensorStoredData(s) for s in r.force_sensors]
     return data[0][:, 0], sum(d[:, 1] for d in data)   # after a dynamic solve: the strips' push
 

@@ -54,9 +54,16 @@ def short(cfg: SimulationConfig) -> SimulationConfig:
 
 def _tiered(path):
     """Studies with flexible (Craig-Bampton) bodies build finite-element models (about a minute per
-    body on a first run): the extended tier, like the other FE builds."""
-    flexible = any(b.get("kind") == "flexible" for p in yaml.safe_load(path.read_text()).get("pantographs", [])
-                   for b in _pantograph_bodies(path, p))
+    body on a first run): the extended tier, like the other FE builds. A sweep's pantographs are its
+    simulation file's and its cases' (``parameters: {pantograph: ...}``)."""
+    data = yaml.safe_load(path.read_text())
+    placements = [(path, p) for p in data.get("pantographs", [])]
+    if kind(path) == "sweep":
+        base = path.parent / data["simulation"]
+        placements += [(base, p) for p in yaml.safe_load(base.read_text()).get("pantographs", [])]
+        placements += [(path, {"model": c["parameters"]["pantograph"]}) for c in data.get("cases", [])
+                       if isinstance(c, dict) and "pantograph" in (c.get("parameters") or {})]
+    flexible = any(b.get("kind") == "flexible" for study, p in placements for b in _pantograph_bodies(study, p))
     return pytest.param(path, marks=pytest.mark.extended) if flexible else path
 
 
