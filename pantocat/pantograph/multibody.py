@@ -440,6 +440,17 @@ def _start_settled(mbs: exu.MainSystem, nodes: list[int], static: StaticState) -
 
 
 # -- the builder ----------------------------------------------------------------------------
+def _pressure_controller(layout: Layout, built: Built, settled: StaticState | None, speed: float) -> PressureController:
+    """The pressure loop at the set-point; its chamber at the piston stroke of the start. A settled
+    flexible linkage (``settled``): the settled arm's stroke, else the controller's air spring sees the
+    static deflection as a stroke in its first step (-1.5 % of the force after 0.1 s, measured). A
+    rigid one keeps the planned stroke (its static rotation differs by ~1e-8 rad: results unchanged)."""
+    m = layout.model
+    arm = 0.0 if settled is None else float(settled.coordinates[built.nodes.index(built.arm_node)][layout.bodies.ROTATION])
+    return PressureController(m.control, m.actuation.piston_area, speed, pressure=layout.pressure,
+                              stroke=layout.cam.stroke(layout.phi + arm))
+
+
 def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: str, x0: float, speed: float,
                     head_height: float, keep: list, rail_level: float = 0.0, dimensions: int = 2) -> MultibodyHandles:
     """Add the multibody pantograph to ``mbs`` in static equilibrium with its strips at
@@ -465,12 +476,7 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
         ref_y = float(mbs.GetNodeParameter(node, 'referenceCoordinates')[1])
         strips.append(StripHandles(s_model.name, s_model.x_offset, node, 1, marker, ref_y))
 
-    # a flexible linkage's chamber starts at the settled arm's stroke: the controller's air spring saw
-    # the static deflection as a stroke in its first step (-1.5 % of the force after 0.1 s). A rigid
-    # one keeps the planned stroke (its static rotation differs by ~1e-8 rad: results unchanged)
-    arm_start = 0.0 if static is twin else static.coordinates[built.nodes.index(built.arm_node)][layout.bodies.ROTATION]
-    controller = PressureController(model.control, model.actuation.piston_area, speed, pressure=layout.pressure,
-                                    stroke=layout.cam.stroke(layout.phi + float(arm_start)))
+    controller = _pressure_controller(layout, built, static if static is not twin else None, speed)
     cam, phi_ref = layout.cam, layout.phi
     sensor, piston, aero_load = built.sensor_arm, built.piston, built.aero_load
     rotation = layout.bodies.ROTATION
