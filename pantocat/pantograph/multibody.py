@@ -77,6 +77,7 @@ class Built:
     nodes: list[int] = field(default_factory=list)           # every node, in creation order
     body_nodes: dict[str, int] = field(default_factory=dict)
     bodies: dict[str, int] = field(default_factory=dict)
+    markers: dict[str, Callable[[np.ndarray, bool], int]] = field(default_factory=dict)  # per body: marker(point, rigid)
     ground_coordinate: int = -1
     piston: int = -1
     aero_load: int = -1
@@ -244,6 +245,7 @@ class _Assembly:
         self.out.nodes.extend(body.nodes)
         self.out.body_nodes[name] = body.node
         self.out.bodies[name] = body.obj
+        self.out.markers[name] = body.marker
 
     def base(self) -> None:
         """Ground, and the base frame held to the roof; its height may follow the car body."""

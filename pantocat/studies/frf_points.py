@@ -92,6 +92,16 @@ def _lumped_at(model: LumpedPantograph, index: int, f: np.ndarray, point: str) -
     return FRFResult(model.name, model.file, f, 1.0 / np.linalg.inv(z)[:, index, index], point=point)
 
 
+def _drive_marker(mbs, h, model, body: str, p_draw: np.ndarray) -> int:
+    """The body's own marker at the point, as its joints have (a flexible body's interface: its rigid
+    ring); a flexible body between its interfaces: a patch of mesh nodes (``point_marker``)."""
+    flex = model.body(body).flexible
+    if flex is None or any(np.linalg.norm(model.point_map[i] - p_draw) <= flex.interface_tolerance
+                           for i in flex.interfaces):
+        return h.built.markers[body](p_draw, False)
+    return point_marker(mbs, h.built.bodies[body], np.asarray(body_local_point(model.body(body), p_draw)))
+
+
 def _point_rig(model, body: str, p_draw: np.ndarray, head_height: float, speed: float):
     """The pantograph, its strips under their static contact force, a drive spring at the point."""
     sc = exu.SystemContainer()
@@ -101,11 +111,7 @@ def _point_rig(model, body: str, p_draw: np.ndarray, head_height: float, speed: 
                          dimensions=own_system_dimensions(model))
     for s, force in zip(h.strips, h.static_strip_forces):
         mbs.AddLoad(eii.LoadCoordinate(markerNumber=s.marker, load=-force))   # the wire's static share, pushing down
-    obj, local = h.built.bodies[body], body_local_point(model.body(body), p_draw)
-    if mbs.GetObject(obj)["objectType"] == "FFRFreducedOrder":
-        marker = point_marker(mbs, obj, np.asarray(local))
-    else:
-        marker = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=obj, localPosition=local))
+    marker = _drive_marker(mbs, h, model, body, p_draw)
     ground = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=mbs.AddObject(eii.ObjectGround()), localPosition=[0.0] * 3))
     spring = mbs.AddObject(eii.ObjectConnectorCartesianSpringDamper(markerNumbers=[ground, marker], stiffness=[0.0] * 3,
                                                                     damping=[0.0] * 3, offset=[0.0] * 3))
