@@ -32,7 +32,7 @@ from .frf import DEFAULT_FREQUENCIES, FRFResult, harmonic_fit, rig_settings, frf
 
 STRIPS = "strips"
 KNOWN = (STRIPS, "knee", "upper_arm")   # the procedure's three points
-DRIVE_STIFFNESS = 1.0e7   # N/m: the drive spring, stiff against the points' |K| (1e2-1e5 N/m in 0.5-40 Hz)
+DRIVE_STIFFNESS = 1.0e8   # N/m: the drive spring; above the points' |K| (the knee: 4e6 N/m at 40 Hz); K does not depend on it
 
 
 def _bodies_at(model, name: str) -> list[str]:
