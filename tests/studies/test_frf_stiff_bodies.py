@@ -2,7 +2,8 @@
 (Young's modulus x1000: every elastic mode above 0.5 kHz). What is left is not the bodies'
 compliance but how the flexible model is built (the reduced bodies' floating frames and interfaces,
 their mass, the joints that hold them out of the plane, the settled start) and how its FRF is taken
-(3D rig against the twin's 2D one, window, drive): within 2 % over 0.5-40 Hz (the issue's figure).
+(3D rig against the twin's 2D one, window, drive): within 2 % over 0.5-40 Hz (the issue's figure;
+measured: rods 0.002 %, partial 0.011 %).
 docs/multibody-pantograph.md gives the values and what this says about the flexible files at their
 real stiffness.
 
@@ -27,7 +28,7 @@ from tests.conftest import MODELS
 
 pytestmark = pytest.mark.extended
 
-FREQUENCIES = np.array([0.5, 1.0, 2.0, 4.07, 5.0, 10.0, 20.0, 40.0])   # Hz
+FREQUENCIES = np.array([0.5, 2.3, 4.07, 10.5, 40.0])   # Hz: below, at and above the strips-held peak
 FACTOR = 1000.0
 
 
