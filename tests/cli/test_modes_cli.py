@@ -52,8 +52,8 @@ def test_modes_writes_the_rod_frequencies_near_timoshenko_and_the_mode_shapes(on
           f"{np.round(modes['rigid_twin_Hz'][:8], 2)} Hz")
     assert modes["available"] is True and len(modes["flexible_Hz"]) > len(modes["rigid_twin_Hz"][:4])
     # the rigid twin is the flexible linkage with its modal coordinates held: each of its
-    # frequencies bounds the flexible one's of the same rank from above (Rayleigh-Ritz); 1 %: the
-    # flexible rods start undeformed at the twin's equilibrium, not at their own
+    # frequencies bounds the flexible one's of the same rank from above (Rayleigh-Ritz); 1 %: each
+    # linkage is linearised about its own equilibrium (the flexible one settled, deformed)
     n = len(modes["rigid_twin_Hz"])
     assert np.all(np.array(modes["flexible_Hz"][:n]) <= np.array(modes["rigid_twin_Hz"]) * 1.01)
     beam = timoshenko.tube(rod["length_m"], 0.030, 0.026, 210e9, 0.3, 7850.0)
