@@ -453,6 +453,24 @@ def _pressure_controller(layout: Layout, built: Built, settled: StaticState | No
                               stroke=layout.cam.stroke(layout.phi + arm))
 
 
+def _signals(model: MultibodyPantograph, built, controller, stroke, arm_rotation) -> dict:
+    """The recorded signals of a multibody pantograph: its pressure loop, piston and arm, and each
+    strip's head (and bushing) stroke."""
+    signals = {
+        "pressure": lambda mbs_: controller.pressure,
+        "pressure_setpoint": lambda mbs_: controller.setpoint(),
+        "valve_command": lambda mbs_: controller.command,
+        "piston_force": lambda mbs_: controller.force,
+        "piston_stroke": stroke,
+        "lower_arm_rotation": arm_rotation,
+    }
+    for s_model, strip in zip(model.strips, built.strips):
+        signals[f"{s_model.name}_head_stroke_m"] = strip.head.stroke
+        if strip.bushing_stroke is not None:
+            signals[f"{s_model.name}_bushing_stroke_m"] = strip.bushing_stroke
+    return signals
+
+
 def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: str, x0: float, speed: float,
                     head_height: float, keep: list, rail_level: float = 0.0, dimensions: int = 2) -> MultibodyHandles:
     """Add the multibody pantograph to ``mbs`` in static equilibrium with its strips at
@@ -495,18 +513,7 @@ def build_multibody(mbs: exu.MainSystem, model: MultibodyPantograph, *, name: st
         controller.speed = speed_m_s
         mbs_.SetLoadParameter(aero_load, 'loadVector', [0.0, model.aerodynamic_force(speed_m_s), 0.0])
 
-    signals = {
-        "pressure": lambda mbs_: controller.pressure,
-        "pressure_setpoint": lambda mbs_: controller.setpoint(),
-        "valve_command": lambda mbs_: controller.command,
-        "piston_force": lambda mbs_: controller.force,
-        "piston_stroke": lambda mbs_: cam.stroke(arm_rotation(mbs_)),
-        "lower_arm_rotation": arm_rotation,
-    }
-    for s_model, strip in zip(model.strips, built.strips):
-        signals[f"{s_model.name}_head_stroke_m"] = strip.head.stroke
-        if strip.bushing_stroke is not None:
-            signals[f"{s_model.name}_bushing_stroke_m"] = strip.bushing_stroke
+    signals = _signals(model, built, controller, lambda mbs_: cam.stroke(arm_rotation(mbs_)), arm_rotation)
     start_state = dataclasses.asdict(controller)
 
     def reset_controller(mbs_: exu.MainSystem) -> None:
