@@ -110,8 +110,36 @@ def cmd_run(args: argparse.Namespace) -> int:
 VALIDATIONS = {"en50318": "validation-en50318"}
 
 
+def cmd_validate_cosim(args: argparse.Namespace) -> int:
+    """The co-simulation's three-step validation (studies/cosim_validation.py)."""
+    from .config.registry import resolve
+    from .studies.cosim_validation import run_validation, setup, validation_table
+
+    if not args.pantograph:
+        raise PantocatError("validate cosim needs a pantograph file (with --line LINE.yaml) or a simulation file")
+    kind = "study" if args.line is None else "pantograph"
+    v = setup(str(resolve(args.pantograph, kind)), str(resolve(args.line, "catenary")) if args.line else None,
+              dimensions=args.dimensions)
+    cfg = v.simulation
+    print(f"{v.pantograph.name} on {cfg.catenary.name}: {cfg.speed * 3.6:.0f} km/h, section "
+          f"{cfg.section()[0]:g}-{cfg.section()[1]:g} m, {cfg.dimensions}D", file=sys.stderr)
+    with _progress(len(v.points) * len(v.frequencies), "FRFs", "frequency") as bar, \
+            _cases_progress("runs", [cfg.duration, cfg.duration]) as runs:
+        def frf_progress(point: str, f: float) -> None:
+            bar.set_postfix_str(f"{point}, {f:.2f} Hz", refresh=False)
+            bar.update()
+
+        result = run_validation(v, args.out, lambda text: print(text, file=sys.stderr), frf_progress, runs)
+    print(validation_table(result))
+    print(f"wrote {Path(args.out) / 'cosim-validation.json'}, cosim-validation.png, frf-<point>.csv/.png")
+    return 0
+
+
 def cmd_validate(args: argparse.Namespace) -> int:
     from .config.registry import resolve
+
+    if args.study == "cosim":
+        return cmd_validate_cosim(args)
     from .post.output import write_json
     from .studies.validation import load_validation, run_validation, validation_table, with_solver_mode
 
@@ -425,7 +453,13 @@ def _simulation_commands(sub) -> None:
     r.set_defaults(func=cmd_run)
 
     v = sub.add_parser("validate", help="run a validation study and compare with its acceptance ranges")
-    v.add_argument("study", help="en50318, or a validation study YAML file")
+    v.add_argument("study", help="en50318, a validation study YAML file, or cosim (the co-simulation's three-step "
+                                 "validation: FRFs at strips, upper arm and knee, an identified 3-mass chain, "
+                                 "co-simulation against its FE-only run)")
+    v.add_argument("pantograph", nargs="?", help="with cosim: the pantograph file (and --line), or a simulation file")
+    v.add_argument("--line", help="with cosim: the catenary file (at least 400 m and four spans long)")
+    v.add_argument("--dimensions", type=int, choices=(2, 3), default=3,
+                   help="with cosim and --line: planar or 3D runs (default 3)")
     v.add_argument("--out", default="out/validation", help="output folder (default: out/validation)")
     v.add_argument("--mode", choices=tuple(SOLVERS),
                    help="run every case with this solver (fast: the fast solver); default: as the study says")

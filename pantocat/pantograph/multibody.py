@@ -20,7 +20,7 @@ import numpy as np
 from exudyn.utilities import CreateSymbolicUserFunction
 
 from ..config.multibody import BodyModel, MultibodyPantograph, refuse_flexible_in_2d
-from ..errors import PantocatError, SolverError
+from ..errors import ConfigError, PantocatError, Problem, SolverError
 from ..exudyn_settings import quiet_settings
 from . import bodies2d, bodies3d, flexible_body
 from .base import PantographHandles, StripHandles
@@ -115,9 +115,12 @@ def plan_layout(model: MultibodyPantograph, *, x0: float, speed: float, head_hei
     h = head_height - roof
     lo, hi = model.actuation.working_range
     if not lo - 1e-9 <= h <= hi + 1e-9:
-        raise PantocatError(f"{model.file}: strips at y = {head_height:.3f} m are {h:.3f} m above the roof "
-                            f"datum (rail at y = {rail_level:g} m, roof {model.roof_height:g} m above it), "
-                            f"outside the working range {lo:.2f}-{hi:.2f} m")
+        # a file the linkage cannot be assembled for: its file and key, exit 2 (not a solver failure)
+        raise ConfigError([Problem(model.file, "actuation.working_range",
+                                   f"strips at y = {head_height:.3f} m are {h:.3f} m above the roof datum (rail at "
+                                   f"y = {rail_level:g} m, base.roof_height {model.roof_height:g} m above it), "
+                                   f"outside the working range {lo:.2f}-{hi:.2f} m: the pantograph cannot reach "
+                                   "the contact wire")])
     phi = link.phi_at_height(h)
     pose = link.pose(phi)
     centre = np.mean([link.body_point(pose.q, model.head_body, link.points[s.base_point])
