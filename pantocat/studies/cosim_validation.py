@@ -48,9 +48,11 @@ class CosimValidation:
 
 def _check_points(model: PantographModel, points: tuple[str, ...]) -> None:
     """Every asked point is one the pantograph file names (else its file and key, exit 2)."""
-    from ..pantograph.multibody import response_points
-
-    have = set(response_points(model)) if model.type == "multibody" else set()
+    # the names pantograph.multibody.response_points measures, read off the file (no Exudyn import)
+    have = set()
+    if model.type == "multibody":
+        have |= {"knee"} if any(j.name == "knee" for j in model.joints) else set()
+        have |= {"upper_arm"} if any(b.name == "upper_arm" for b in model.bodies) else set()
     problems = []
     for p in points:
         if p == "strips" or p in have:
@@ -115,11 +117,20 @@ def setup(path: str, line: str | None = None, *, section_length: float = 400.0, 
 def _check_buildable(cfg: SimulationConfig) -> None:
     """Build the pantograph as the co-simulation's MB side will, in a scratch system, so that a
     pantograph it cannot build is refused (its file and key) before the FRFs run."""
+    p = cfg.pantographs[0]
+    reach = getattr(getattr(p.model, "actuation", None), "working_range", None)
+    if reach is not None:  # the linkage's reach, before Exudyn is imported (seconds on a busy machine)
+        h = cfg.catenary.contact_wire_height - p.model.roof_height
+        if not reach[0] - 0.05 <= h <= reach[1] + 0.05:
+            raise ConfigError([Problem(p.model.file, "actuation.working_range",
+                                       f"the contact wire is {h:.3f} m above the roof datum (contact_wire_height "
+                                       f"{cfg.catenary.contact_wire_height:g} m, base.roof_height {p.model.roof_height:g} m), "
+                                       f"outside the working range {reach[0]:.2f}-{reach[1]:.2f} m: the pantograph "
+                                       "cannot reach the contact wire")])
     import exudyn as exu
 
     from ..pantograph import build_pantograph, own_system_dimensions
 
-    p = cfg.pantographs[0]
     sc = exu.SystemContainer()
     dims = 3 if cfg.dimensions == 3 else own_system_dimensions(p.model)
     build_pantograph(sc.AddSystem(), p.model, name=p.name, x0=p.start, speed=cfg.speed, head_height=0.0, keep=[],

@@ -24,7 +24,8 @@ from tests.conftest import ROOT
 
 BAD = ROOT / "tests" / "data" / "bad"
 TIME_LIMIT_S = 10.0
-ARGS = {"run": [], "static": [], "frf": [], "modes": [], "sweep": ["--workers", "0"], "optimise": ["--workers", "0"]}
+ARGS = {"run": [], "static": [], "frf": [], "modes": [], "sweep": ["--workers", "0"], "optimise": ["--workers", "0"],
+        "validate cosim": []}
 
 
 def header(path: Path) -> dict[str, str]:
@@ -59,7 +60,7 @@ def test_a_broken_file_is_refused_naming_file_and_key(path, tmp_path, capsys):
     h = header(path)
     out = tmp_path / "out"
     t0 = time.perf_counter()
-    rc = cli.main([h["command"], str(path), "--out", str(out), *ARGS[h["command"]]])
+    rc = cli.main([*h["command"].split(), str(path), "--out", str(out), *ARGS[h["command"]]])
     took = time.perf_counter() - t0
     err = capsys.readouterr().err
     named = h.get("names", path.name)

@@ -52,12 +52,22 @@ def short(cfg: SimulationConfig) -> SimulationConfig:
                    analysis=replace(cfg.analysis, section=(lead + 0.3 * STRETCH, lead + STRETCH)))
 
 
+def _long_line(path) -> bool:
+    """A study on a line of more than 1 km: its first static solve alone costs seconds."""
+    from pantocat.config.catenary import load_catenary
+
+    name = yaml.safe_load(path.read_text()).get("catenary")
+    line = (path.parent / name).resolve() if isinstance(name, str) else None
+    return line is not None and line.is_file() and load_catenary(line).length > 1000.0
+
+
 def _tiered(path):
     """Studies with flexible (Craig-Bampton) bodies build finite-element models (about a minute per
-    body on a first run): the extended tier, like the other FE builds."""
+    body on a first run), studies on the long lines solve a static state of 1 200 m: the extended
+    tier, like the other FE builds."""
     flexible = any(b.get("kind") == "flexible" for p in yaml.safe_load(path.read_text()).get("pantographs", [])
                    for b in _pantograph_bodies(path, p))
-    return pytest.param(path, marks=pytest.mark.extended) if flexible else path
+    return pytest.param(path, marks=pytest.mark.extended) if flexible or _long_line(path) else path
 
 
 def _pantograph_bodies(study, placement) -> list:

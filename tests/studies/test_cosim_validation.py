@@ -1,0 +1,87 @@
+"""The co-simulation's three-step validation (``pantocat validate cosim``): its pieces. The end-to-end
+figures on the long line are measured by the command itself (docs/cosimulation.md); the bad input
+is in the corpus (tests/data/bad/simulation-cosim-validation-*.yaml)."""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import yaml
+
+from pantocat.config.catenary import load_catenary
+from pantocat.config.pantograph import load_pantograph
+from pantocat.errors import ConfigError
+from pantocat.studies import cosim_validation as cv
+from pantocat.studies.frf import FRFResult, frf_lumped
+from pantocat.studies.identify_points import chain_point_stiffness, identify_from_points
+from tests.conftest import MODELS, STUDIES
+
+LONG_LINE = MODELS / "catenaries" / "highspeed-25kv-60m.yaml"
+RIGID = MODELS / "pantographs" / "generic-highspeed-multibody.yaml"
+
+
+def test_the_long_line_takes_a_400_m_section_after_two_entry_spans_and_the_en_line_does_not():
+    line = load_catenary(LONG_LINE)
+    assert len(line.span_lengths) == 20 and line.length == pytest.approx(1200.0)
+    assert cv._section(line, 400.0) == pytest.approx((120.0, 520.0))
+    with pytest.raises(ConfigError, match=r"en50318-2002.yaml: spans: .* 640 m needed"):
+        cv._section(load_catenary(MODELS / "catenaries" / "en50318-2002.yaml"), 400.0)
+
+
+def test_the_validation_runs_the_section_from_the_line_at_300_kmh_in_co_simulation():
+    cfg = cv._simulation(str(RIGID), str(LONG_LINE), 300.0, 2, (120.0, 520.0), str(RIGID))
+    assert cfg.solver.mode == "cosim" and cfg.speed == pytest.approx(300 / 3.6)
+    assert cfg.section() == (120.0, 520.0) and cfg.travel() == pytest.approx(520.0)
+    assert cfg.pantographs[0].start + cfg.travel() < cfg.catenary.length - 2 * 60.0
+
+
+def test_a_point_the_pantograph_file_does_not_name_is_refused_with_its_key():
+    with pytest.raises(ConfigError, match=r"benchmark-3mass.yaml: joints: the FRF point 'knee'"):
+        cv._check_points(load_pantograph(MODELS / "pantographs" / "benchmark-3mass.yaml"), ("strips", "knee"))
+    cv._check_points(load_pantograph(RIGID), cv.FRF_POINTS)   # the multibody file has all three
+
+
+def test_the_driving_point_stiffness_at_the_head_is_the_chains_frf():
+    model = load_pantograph(MODELS / "pantographs" / "benchmark-3mass.yaml")
+    f = np.geomspace(0.5, 20.0, 12)
+    np.testing.assert_allclose(chain_point_stiffness(model, f, 0), frf_lumped(model, f).dynamic_stiffness, rtol=1e-12)
+    # at the base (on the roof spring), quasi-statically: its own spring, the others riding along
+    k0 = chain_point_stiffness(model, np.array([1e-4]), 2)[0]
+    assert k0.real == pytest.approx(model.masses[2].stiffness, rel=1e-3)
+
+
+@pytest.mark.extended
+def test_the_three_point_fit_recovers_a_known_chain_and_its_ratios():
+    """FRFs of a known chain at its three masses, the frame and base points seen through ratios
+    0.7 and 0.3: the fit must find them and reproduce all three curves."""
+    model = load_pantograph(MODELS / "pantographs" / "benchmark-3mass.yaml")
+    model = replace(model, masses=tuple(replace(m, damping=d) for m, d in zip(model.masses, (30.0, 60.0, 100.0))))
+    f = np.geomspace(0.5, 20.0, 24)
+    ratios = {"upper_arm": 0.7, "knee": 0.3}
+    frfs = {p: FRFResult(p, "", f, chain_point_stiffness(model, f, i) / ratios.get(p, 1.0) ** 2)
+            for p, i in (("strips", 0), ("upper_arm", 1), ("knee", 2))}
+    ident = identify_from_points(frfs, model)
+    assert all(e["max_percent"] < 2.0 for e in ident.errors.values()), ident.errors
+    assert ident.ratios["upper_arm"] == pytest.approx(0.7, rel=0.05)
+    assert ident.ratios["knee"] == pytest.approx(0.3, rel=0.05)
+
+
+@pytest.mark.extended
+def test_the_point_drive_gives_the_same_stiffness_whatever_its_spring():
+    """K = k (U - Y) / Y does not depend on the drive spring k (a linear system): 2e6 and 2e7 N/m
+    agree at the knee and the upper arm (measured: within 0.07 %)."""
+    from pantocat.studies.frf_points import frf_at_point
+
+    model = load_pantograph(RIGID)
+    f = np.array([4.0, 12.0])
+    for point in ("knee", "upper_arm"):
+        soft, stiff = (frf_at_point(model, point, f, drive_stiffness=k).dynamic_stiffness for k in (2e6, 2e7))
+        np.testing.assert_allclose(soft, stiff, rtol=3e-3)
+        assert np.all(np.abs(stiff) > 1e4)   # a heavy frame point: tens of kg of apparent mass at 12 Hz
+
+
+def test_the_two_pantograph_pair_on_the_long_line_differs_only_in_solver_mode():
+    a = yaml.safe_load((STUDIES / "highspeed-two-pantographs.yaml").read_text())
+    b = yaml.safe_load((STUDIES / "highspeed-two-pantographs-cosim.yaml").read_text())
+    assert a["solver"].pop("mode") == "monolithic" and b["solver"].pop("mode") == "cosim"
+    a.pop("name"), b.pop("name")
+    assert a == b
