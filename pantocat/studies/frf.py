@@ -301,3 +301,8 @@ def write_frf(result: FRFResult, out_dir: str | Path, stem: str = "frf",
     fig.tight_layout()
     png = save_figure(fig, out / f"{stem}.png", dpi=110)
     return [csv, png]
+
+
+# the rig's pieces other FRF rigs share (frf_points: a frame point driven instead of the strips)
+harmonic_fit = _harmonic_fit
+rig_settings = _rig_settings

@@ -25,7 +25,7 @@ import numpy as np
 from ..config.pantograph import PantographModel
 from ..errors import SolverError
 from ..pantograph import build_pantograph, kind_of, own_system_dimensions
-from .frf import DEFAULT_FREQUENCIES, FRFResult, _harmonic_fit, _rig_settings
+from .frf import DEFAULT_FREQUENCIES, FRFResult, harmonic_fit, rig_settings
 
 _HIDDEN = {'show': False, 'drawSize': -1.0, 'color': [-1.0] * 4}
 STRIPS = "strips"   # the third point: the strips driven together (frf.frf)
@@ -112,13 +112,13 @@ def frf_at_point(model: PantographModel, point: str, frequencies_hz: np.ndarray 
         t_fit0 = drive["ramp"] + max(settle_time, period)
         rig.restart()
         try:
-            rig.mbs.SolveDynamic(_rig_settings(t_fit0 + fit_periods * period, min(period / steps_per_period, max_step)))
+            rig.mbs.SolveDynamic(rig_settings(t_fit0 + fit_periods * period, min(period / steps_per_period, max_step)))
         except exu.SolverError as exc:   # one clear message, not Exudyn's traceback
             raise SolverError(f"{model.file}: the FRF rig at the {point} failed at {fi:g} Hz ({exc})") from None
         d = rig.mbs.GetSensorStoredData(rig.sensor)
         sel = d[:, 0] >= t_fit0 - 1e-12
-        y_ph, res = _harmonic_fit(d[sel, 0], d[sel, 2] - rig.y0, drive["w"])
-        u_ph, _ = _harmonic_fit(d[sel, 0], np.array([u(x) for x in d[sel, 0]]), drive["w"])
+        y_ph, res = harmonic_fit(d[sel, 0], d[sel, 2] - rig.y0, drive["w"])
+        u_ph, _ = harmonic_fit(d[sel, 0], np.array([u(x) for x in d[sel, 0]]), drive["w"])
         kdyn[i] = drive_stiffness * (u_ph - y_ph) / y_ph
         ratio[i], residual[i] = y_ph / u_ph, res
         if progress is not None:

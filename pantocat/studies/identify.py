@@ -93,3 +93,8 @@ def write_lumped_yaml(ident: Identification, path: str | Path) -> Path:
     target = write_text(path, header + yaml.safe_dump(data, sort_keys=False, allow_unicode=True))
     load_pantograph(target)  # refuse to leave a file the reader would not accept
     return target
+
+
+# the chain and its search box, shared by the fit to several points (identify_points)
+SEARCH_BOUNDS = _BOUNDS
+chain_of = _chain

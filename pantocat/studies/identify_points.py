@@ -20,7 +20,7 @@ from ..config.pantograph import LumpedPantograph, PantographModel
 from ..pantograph import mean_contact_force
 from ..pantograph.lumped import chain_matrices
 from .frf import FRFResult
-from .identify import _BOUNDS, Identification, _chain, identify_three_mass
+from .identify import SEARCH_BOUNDS, Identification, chain_of, identify_three_mass
 
 # which mass of the chain each named point stands for
 POINT_MASS = {"strips": 0, "upper_arm": 1, "knee": 2}
@@ -50,7 +50,7 @@ class PointIdentification:
 
 
 def _model_k(x: np.ndarray, points: list[str], frfs: dict[str, FRFResult], ctx) -> dict[str, np.ndarray]:
-    chain = _chain(x[:9], *ctx)
+    chain = chain_of(x[:9], *ctx)
     ratios = dict(zip([p for p in points if p != "strips"], 10.0 ** x[9:]))
     return {p: chain_point_stiffness(chain, frfs[p].frequencies, POINT_MASS[p]) / ratios.get(p, 1.0) ** 2
             for p in points}
@@ -80,7 +80,7 @@ def identify_from_points(frfs: dict[str, FRFResult], source: PantographModel, *,
     r0 = [0.5 * np.mean(np.log10(np.abs(chain_point_stiffness(start.model, frfs[p].frequencies, POINT_MASS[p]))
                                  / np.abs(frfs[p].dynamic_stiffness))) for p in points if p != "strips"]
     # the strips-only search box for the chain, ratios within 1/1000-1000
-    bounds = _BOUNDS + [(-3.0, 3.0)] * len(r0)
+    bounds = SEARCH_BOUNDS + [(-3.0, 3.0)] * len(r0)
     x = np.clip(np.concatenate([x0, r0]), [b[0] for b in bounds], [b[1] for b in bounds])
     opt = minimize(_cost, x, args=(points, frfs, ctx), method="Nelder-Mead", bounds=bounds,
                    options={"maxfev": max_evaluations, "xatol": 1e-7, "fatol": 1e-10, "adaptive": True})
@@ -91,7 +91,7 @@ def identify_from_points(frfs: dict[str, FRFResult], source: PantographModel, *,
         e = np.abs(k[p]) / np.abs(t) - 1.0
         errors[p] = {"max_percent": float(np.max(np.abs(e)) * 100), "rms_percent": float(np.sqrt(np.mean(e ** 2)) * 100),
                      "max_phase_deg": float(np.max(np.abs(np.angle(k[p] / t, deg=True))))}
-    chain = _chain(opt.x[:9], *ctx, name=f"equivalent 3-mass of {source.name} (strips, upper arm, knee)")
+    chain = chain_of(opt.x[:9], *ctx, name=f"equivalent 3-mass of {source.name} (strips, upper arm, knee)")
     # the source's force balance at the run's speed (a multibody set-point may depend on it)
     chain = replace(chain, static_uplift=float(mean_contact_force(source, speed) - source.aerodynamic_force(speed)),
                     horns=source.horn_profile)
