@@ -124,7 +124,7 @@ def cmd_validate_cosim(args: argparse.Namespace) -> int:
     print(f"{v.pantograph.name} on {cfg.catenary.name}: {cfg.speed * 3.6:.0f} km/h, section "
           f"{cfg.section()[0]:g}-{cfg.section()[1]:g} m, {cfg.dimensions}D", file=sys.stderr)
     with _progress(len(v.points) * len(v.frequencies), "FRFs", "frequency") as bar, \
-            _cases_progress("runs", [cfg.duration, cfg.duration]) as runs:
+            _cases_progress("runs", [0.0, cfg.duration]) as runs:
         def frf_progress(point: str, f: float) -> None:
             bar.set_postfix_str(f"{point}, {f:.2f} Hz", refresh=False)
             bar.update()

@@ -196,33 +196,78 @@ def frf_summary(frfs: dict, ident) -> dict:
     return out
 
 
+def _frf_key(v: CosimValidation) -> str:
+    """What step 1 depends on: the model as read, the points, the frequencies."""
+    import hashlib
+
+    return hashlib.sha256(repr((v.pantograph, v.points, v.frequencies.tolist())).encode()).hexdigest()
+
+
+def _read_frf_csv(path: Path, name: str, file: str):
+    from .frf import FRFResult   # Exudyn: not imported before the input is checked
+
+    rows = np.genfromtxt(path, delimiter=",", names=True)
+    return FRFResult(name, file, np.atleast_1d(rows["frequency_Hz"]),
+                     np.atleast_1d(rows["K_re_N_per_m"]) + 1j * np.atleast_1d(rows["K_im_N_per_m"]))
+
+
+def step_frfs(v: CosimValidation, out: Path, progress=None) -> dict:
+    """Step 1, or its files from an earlier run of the same model, points and frequencies (the
+    FRFs of a flexible pantograph take tens of minutes: an interrupted validation resumes)."""
+    from ..post.output import write_json
+    from .frf import write_frf
+
+    key_file = out / "frf-key.json"
+    files = {p: out / f"frf-{p}.csv" for p in v.points}
+    if key_file.is_file() and all(f.is_file() for f in files.values()):
+        import json
+
+        if json.loads(key_file.read_text()).get("key") == _frf_key(v):
+            return {p: _read_frf_csv(f, p, v.pantograph.file) for p, f in files.items()}
+    frfs = point_frfs(v, progress)
+    for p, r in frfs.items():
+        write_frf(r, out, stem=f"frf-{p}")
+    write_json(key_file, {"key": _frf_key(v)})
+    return frfs
+
+
+def _simulate_apart(cfg: SimulationConfig):
+    """The FE-only run in a forked process, beside the co-simulation in this one (two cores)."""
+    import multiprocessing
+
+    from ..solver.registry import simulate
+
+    pool = multiprocessing.get_context("fork").Pool(1)
+    job = pool.apply_async(simulate, (cfg,))
+    pool.close()
+    return job, pool
+
+
 def run_validation(v: CosimValidation, out: str | Path, stage: Callable[[str], None] = lambda s: None,
                    frf_progress=None, run_progress=None) -> dict:
     """The three steps; writes ``cosim-validation.json``, ``cosim-validation.png`` and
-    ``frf-<point>.csv``/``.png`` into ``out``. ``stage(text)`` announces
-    each step, ``frf_progress(point, f)`` and ``run_progress(i, t, x)`` follow the long ones."""
+    ``frf-<point>.csv``/``.png`` into ``out``. ``stage(text)`` announces each step,
+    ``frf_progress(point, f)`` and ``run_progress(i, t, x)`` (the co-simulation) follow the long ones."""
     from ..post.output import save_figure, write_json
     from ..solver.registry import simulate
-    from .frf import write_frf
     from .identify_points import identify_from_points
 
     out = Path(out)
     stage(f"step 1: FRFs at {', '.join(v.points)} ({len(v.frequencies)} frequencies each)")
-    frfs = point_frfs(v, frf_progress)
-    stage("step 2: identifying the 3-mass chain (Nelder-Mead on all FRFs)")
+    frfs = step_frfs(v, out, frf_progress)
+    stage("step 2: identifying the 3-mass chain (differential evolution and Nelder-Mead on all FRFs)")
     ident = identify_from_points(frfs, v.pantograph, speed=v.simulation.speed)
-    for p, r in frfs.items():
-        write_frf(r, out, stem=f"frf-{p}")
-    stage("step 3: FE-only run of the identified chain, then the co-simulation of the full pantograph")
-    fe_only = simulate(identified_case(v, ident), (lambda t, x: run_progress(0, t, x)) if run_progress else None)
+    stage("step 3: FE-only run of the identified chain (forked) beside the co-simulation of the full pantograph")
+    job, pool = _simulate_apart(identified_case(v, ident))
     cosim = simulate(v.simulation, (lambda t, x: run_progress(1, t, x)) if run_progress else None)
+    fe_only = job.get()
+    pool.join()
     stats = compare_runs(cosim, fe_only)
     result = {"pantograph": v.pantograph.name, "file": v.pantograph.file, "line": v.simulation.catenary.file,
               "speed_kmh": v.simulation.speed * 3.6, "dimensions": v.simulation.dimensions,
               "section_m": list(v.simulation.section()), "frf": frf_summary(frfs, ident),
               "identified": {"parameters": ident.parameters, "ratios": ident.ratios, "fit_residual": ident.residual,
-                             "static_uplift_N": ident.model.static_uplift,
-                             "strips_only_fit_error_percent": ident.strips_only.max_error_percent},
+                             "static_uplift_N": ident.model.static_uplift},
               "statistics": stats, "acceptance": verdict(stats, ident),
               "force_mismatch_rms_N": cosim.info.get("force_mismatch_rms_N"),
               "wall_time_s": {"fe_only": fe_only.wall_time, "cosim": cosim.wall_time}}

@@ -85,3 +85,19 @@ def test_the_two_pantograph_pair_on_the_long_line_differs_only_in_solver_mode():
     assert a["solver"].pop("mode") == "monolithic" and b["solver"].pop("mode") == "cosim"
     a.pop("name"), b.pop("name")
     assert a == b
+
+
+def test_the_fits_own_chain_evaluation_is_the_chains():
+    """The fit's written-out 3x3 chain (its cost is evaluated tens of thousands of times) against
+    the model's own driving-point stiffness at all three masses."""
+    from pantocat.studies.identify_points import _model_k
+
+    model = load_pantograph(MODELS / "pantographs" / "benchmark-3mass.yaml")
+    model = replace(model, masses=tuple(replace(m, damping=d) for m, d in zip(model.masses, (30.0, 60.0, 100.0))))
+    f = np.geomspace(0.5, 20.0, 12)
+    x = np.log10([*(m.mass for m in model.masses), *(m.stiffness for m in model.masses),
+                  *(m.damping for m in model.masses), 0.7, 0.3])
+    points = ["strips", "upper_arm", "knee"]
+    k = _model_k(x, points, {p: FRFResult(p, "", f, f) for p in points})
+    for p, i, r in (("strips", 0, 1.0), ("upper_arm", 1, 0.7), ("knee", 2, 0.3)):
+        np.testing.assert_allclose(k[p], chain_point_stiffness(model, f, i) / r ** 2, rtol=1e-10)
