@@ -197,10 +197,12 @@ def frf_summary(frfs: dict, ident) -> dict:
 
 
 def _frf_key(v: CosimValidation) -> str:
-    """What step 1 depends on: the model as read, the points, the frequencies."""
+    """What step 1 depends on: the model's values as read (not the path it was reached by), the
+    points, the frequencies."""
     import hashlib
 
-    return hashlib.sha256(repr((v.pantograph, v.points, v.frequencies.tolist())).encode()).hexdigest()
+    model = replace(v.pantograph, file="")
+    return hashlib.sha256(repr((model, v.points, v.frequencies.tolist())).encode()).hexdigest()
 
 
 def _read_frf_csv(path: Path, name: str, file: str):
