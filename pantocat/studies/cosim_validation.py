@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
@@ -27,6 +27,10 @@ from ..config.fields import load_yaml_file
 from ..config.pantograph import PantographModel, load_pantograph
 from ..config.simulation import SimulationConfig, load_simulation, read_simulation, with_mode
 from ..errors import ConfigError, Problem
+
+if TYPE_CHECKING:   # Exudyn behind these: imported where the steps run, after the input is checked
+    from ..solver.result import RunResult
+    from .identify_points import PointIdentification
 
 FRF_POINTS = ("strips", "upper_arm", "knee")
 FREQUENCIES = np.geomspace(0.5, 20.0, 24)   # Hz
@@ -150,7 +154,7 @@ def point_frfs(v: CosimValidation, progress: Callable[[str, float], None] | None
     return out
 
 
-def identified_case(v: CosimValidation, ident) -> SimulationConfig:
+def identified_case(v: CosimValidation, ident: PointIdentification) -> SimulationConfig:
     """The FE-only (monolithic) run of the identified chain: the same simulation, the chain in place
     of the full pantograph."""
     p = v.simulation.pantographs[0]
@@ -158,7 +162,7 @@ def identified_case(v: CosimValidation, ident) -> SimulationConfig:
                    pantographs=(replace(p, model=ident.model),))
 
 
-def compare_runs(cosim, fe_only) -> dict:
+def compare_runs(cosim: RunResult, fe_only: RunResult) -> dict:
     """Mean, sigma, F_max, F_min (20 Hz filtered, over the section) of both runs and their differences."""
     from ..post.compare import COMPARED, statistics_table
 
@@ -168,7 +172,7 @@ def compare_runs(cosim, fe_only) -> dict:
             for r in rows if r["quantity"] in COMPARED}
 
 
-def verdict(stats: dict, ident) -> dict:
+def verdict(stats: dict, ident: PointIdentification) -> dict:
     """The procedure's three figures against their limits."""
     checks = {"std_percent": abs(stats["std_N"]["difference_percent"]),
               "mean_percent": abs(stats["mean_N"]["difference_percent"]),
@@ -176,7 +180,7 @@ def verdict(stats: dict, ident) -> dict:
     return {k: {"value": float(x), "limit": LIMITS[k], "met": bool(x <= LIMITS[k])} for k, x in checks.items()}
 
 
-def validation_figure(cosim, fe_only, title: str):
+def validation_figure(cosim: RunResult, fe_only: RunResult, title: str):
     """Both force traces, filtered at 20 Hz, over the run (the section shaded)."""
     from ..post.compare import overlay_figure
 
@@ -184,7 +188,7 @@ def validation_figure(cosim, fe_only, title: str):
                           cosim.config.analysis.filter_hz, title)
 
 
-def frf_summary(frfs: dict, ident) -> dict:
+def frf_summary(frfs: dict, ident: PointIdentification) -> dict:
     from .identify_points import POINT_MASS, chain_point_stiffness
 
     out = {}
@@ -213,7 +217,7 @@ def _read_frf_csv(path: Path, name: str, file: str):
                      np.atleast_1d(rows["K_re_N_per_m"]) + 1j * np.atleast_1d(rows["K_im_N_per_m"]))
 
 
-def step_frfs(v: CosimValidation, out: Path, progress=None) -> dict:
+def step_frfs(v: CosimValidation, out: Path, progress: Callable[[str, float], None] | None = None) -> dict:
     """Step 1, or its files from an earlier run of the same model, points and frequencies (the
     FRFs of a flexible pantograph take tens of minutes: an interrupted validation resumes)."""
     from ..post.output import write_json
@@ -246,7 +250,8 @@ def _simulate_apart(cfg: SimulationConfig):
 
 
 def run_validation(v: CosimValidation, out: str | Path, stage: Callable[[str], None] = lambda s: None,
-                   frf_progress=None, run_progress=None) -> dict:
+                   frf_progress: Callable[[str, float], None] | None = None,
+                   run_progress: Callable[[int, float, float], None] | None = None) -> dict:
     """The three steps; writes ``cosim-validation.json``, ``cosim-validation.png`` and
     ``frf-<point>.csv``/``.png`` into ``out``. ``stage(text)`` announces each step,
     ``frf_progress(point, f)`` and ``run_progress(i, t, x)`` (the co-simulation) follow the long ones."""
