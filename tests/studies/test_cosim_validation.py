@@ -101,3 +101,13 @@ def test_the_fits_own_chain_evaluation_is_the_chains():
     k = _model_k(x, points, {p: FRFResult(p, "", f, f) for p in points})
     for p, i, r in (("strips", 0, 1.0), ("upper_arm", 1, 0.7), ("knee", 2, 0.3)):
         np.testing.assert_allclose(k[p], chain_point_stiffness(model, f, i) / r ** 2, rtol=1e-10)
+
+
+def test_validate_cosim_without_its_files_says_what_it_needs(capsys):
+    from pantocat import cli
+
+    assert cli.main(["validate", "cosim"]) == 2
+    assert "needs a pantograph file" in capsys.readouterr().err
+    assert cli.main(["validate", "cosim", str(RIGID)]) == 2
+    err = capsys.readouterr().err
+    assert "generic-highspeed-multibody.yaml: a pantograph file needs the line: --line LINE.yaml" in err
