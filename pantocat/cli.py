@@ -124,12 +124,13 @@ def cmd_validate_cosim(args: argparse.Namespace) -> int:
     print(f"{v.pantograph.name} on {cfg.catenary.name}: {cfg.speed * 3.6:.0f} km/h, section "
           f"{cfg.section()[0]:g}-{cfg.section()[1]:g} m, {cfg.dimensions}D", file=sys.stderr)
     with _progress(len(v.points) * len(v.frequencies), "FRFs", "frequency") as bar, \
-            _cases_progress("runs", [0.0, cfg.duration]) as runs:
+            _progress(200, "3-mass fit", "generation") as fit, _cases_progress("runs", [0.0, cfg.duration]) as runs:
         def frf_progress(point: str, f: float) -> None:
             bar.set_postfix_str(f"{point}, {f:.2f} Hz", refresh=False)
             bar.update()
 
-        result = run_validation(v, args.out, lambda text: print(text, file=sys.stderr), frf_progress, runs)
+        result = run_validation(v, args.out, lambda text: print(text, file=sys.stderr), frf_progress, runs,
+                                lambda g: fit.update(g - fit.n))
     print(validation_table(result))
     print(f"wrote {Path(args.out) / 'cosim-validation.json'}, cosim-validation.png, frf-<point>.csv/.png")
     return 0

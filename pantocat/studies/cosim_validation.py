@@ -251,10 +251,12 @@ def _simulate_apart(cfg: SimulationConfig):
 
 def run_validation(v: CosimValidation, out: str | Path, stage: Callable[[str], None] = lambda s: None,
                    frf_progress: Callable[[str, float], None] | None = None,
-                   run_progress: Callable[[int, float, float], None] | None = None) -> dict:
+                   run_progress: Callable[[int, float, float], None] | None = None,
+                   fit_progress: Callable[[int], None] | None = None) -> dict:
     """The three steps; writes ``cosim-validation.json``, ``cosim-validation.png`` and
     ``frf-<point>.csv``/``.png`` into ``out``. ``stage(text)`` announces each step,
-    ``frf_progress(point, f)`` and ``run_progress(i, t, x)`` (the co-simulation) follow the long ones."""
+    ``frf_progress(point, f)``, ``fit_progress(generation)`` and ``run_progress(i, t, x)`` (the
+    co-simulation) follow the long ones."""
     from ..post.output import save_figure, write_json
     from ..solver.registry import simulate
     from .identify_points import identify_from_points
@@ -263,7 +265,7 @@ def run_validation(v: CosimValidation, out: str | Path, stage: Callable[[str], N
     stage(f"step 1: FRFs at {', '.join(v.points)} ({len(v.frequencies)} frequencies each)")
     frfs = step_frfs(v, out, frf_progress)
     stage("step 2: identifying the 3-mass chain (differential evolution and Nelder-Mead on all FRFs)")
-    ident = identify_from_points(frfs, v.pantograph, speed=v.simulation.speed)
+    ident = identify_from_points(frfs, v.pantograph, speed=v.simulation.speed, progress=fit_progress)
     stage("step 3: FE-only run of the identified chain (forked) beside the co-simulation of the full pantograph")
     job, pool = _simulate_apart(identified_case(v, ident))
     cosim = simulate(v.simulation, (lambda t, x: run_progress(1, t, x)) if run_progress else None)

@@ -12,6 +12,7 @@ stayed 19-126 % off a known chain (the strips alone do not fix the frame and bas
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import Callable
 
 import numpy as np
 from scipy.optimize import differential_evolution, minimize
@@ -79,17 +80,22 @@ def _cost(x, points, frfs, ctx) -> float:
 
 
 def identify_from_points(frfs: dict[str, FRFResult], source: PantographModel, *, speed: float = 0.0,
-                         seed: int = 1, maxiter: int = 200) -> PointIdentification:
+                         seed: int = 1, maxiter: int = 200,
+                         progress: Callable[[int], None] | None = None) -> PointIdentification:
     """Fit a head / frame / base chain to ``frfs`` (keys: ``strips`` and any of ``upper_arm``,
     ``knee``): differential evolution over the chain's log-parameters and the points' log-ratios,
     polished by Nelder-Mead (both non-gradient). The chain's static uplift is set so that its
-    mean force at ``speed`` (m/s) is the source's (force balance: the source's set-point there)."""
+    mean force at ``speed`` (m/s) is the source's (force balance: the source's set-point there).
+    ``progress(generation)`` after each generation of the evolution (at most ``maxiter``)."""
     points = [p for p in POINT_MASS if p in frfs]
     ctx = (float(mean_contact_force(source, 0.0)), source.aero_v2, source.aero_v1, tuple(source.strips))
     # the strips-only search box for the chain, ratios within 1/1000-1000
     bounds = SEARCH_BOUNDS + [(-3.0, 3.0)] * (len(points) - 1)
     args = (points, frfs, ctx)
-    de = differential_evolution(_cost, bounds, args=args, seed=seed, maxiter=maxiter, tol=1e-10, polish=False)
+    generation = iter(range(1, maxiter + 1))
+    step = (lambda *a, **k: progress(next(generation, maxiter))) if progress else None
+    de = differential_evolution(_cost, bounds, args=args, seed=seed, maxiter=maxiter, tol=1e-10, polish=False,
+                                callback=step)
     nm = minimize(_cost, de.x, args=args, method="Nelder-Mead", bounds=bounds,
                   options={"maxfev": 20000, "xatol": 1e-8, "fatol": 1e-12, "adaptive": True})
     x = nm.x if nm.fun < de.fun else de.x
