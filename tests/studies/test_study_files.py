@@ -52,10 +52,20 @@ def short(cfg: SimulationConfig) -> SimulationConfig:
                    analysis=replace(cfg.analysis, section=(lead + 0.3 * STRETCH, lead + STRETCH)))
 
 
+def _long_line(path) -> bool:
+    """A study on a line of more than 1 km: its first static solve alone costs seconds."""
+    from pantocat.config.catenary import load_catenary
+
+    name = yaml.safe_load(path.read_text()).get("catenary")
+    line = (path.parent / name).resolve() if isinstance(name, str) else None
+    return line is not None and line.is_file() and load_catenary(line).length > 1000.0
+
+
 def _tiered(path):
     """Studies with flexible (Craig-Bampton) bodies build finite-element models (about a minute per
-    body on a first run): the extended tier, like the other FE builds. A sweep's pantographs are its
-    simulation file's and its cases' (``parameters: {pantograph: ...}``)."""
+    body on a first run), studies on the long lines solve a static state of 1 200 m: the extended
+    tier, like the other FE builds. A sweep's pantographs are its simulation file's and its cases'
+    (``parameters: {pantograph: ...}``)."""
     data = yaml.safe_load(path.read_text())
     placements = [(path, p) for p in data.get("pantographs", [])]
     if kind(path) == "sweep":
@@ -64,7 +74,7 @@ def _tiered(path):
         placements += [(path, {"model": c["parameters"]["pantograph"]}) for c in data.get("cases", [])
                        if isinstance(c, dict) and "pantograph" in (c.get("parameters") or {})]
     flexible = any(b.get("kind") == "flexible" for study, p in placements for b in _pantograph_bodies(study, p))
-    return pytest.param(path, marks=pytest.mark.extended) if flexible else path
+    return pytest.param(path, marks=pytest.mark.extended) if flexible or _long_line(path) else path
 
 
 def _pantograph_bodies(study, placement) -> list:
