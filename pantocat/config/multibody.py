@@ -17,6 +17,7 @@ from .fields import Provenance, Reader
 from .head_suspension import MechanicalHead, PneumaticHead, read_head_suspension
 from .flexible import FlexibleBody, read_flexible
 from .pantograph_base import HornModel, StripModel, read_aerodynamic
+from .three_d import TubeContactLaw, read_tube_contact
 
 # "flexible": a Craig-Bampton body (config/flexible.py); it needs the 3D pantograph to be built
 BODY_KINDS = ("rigid", "flexible")
@@ -138,8 +139,11 @@ class MultibodyPantograph:
     nominal_working_height: float         # m, strip height above the roof datum of the nominal mean force
     aero_v2: float                        # N/(m/s)^2 on the bow
     aero_v1: float                        # N/(m/s)
+    horn_tube_radius: float | None = None  # m, each horn a tube around its polyline (a switch's contact)
+    horn_contact: TubeContactLaw | None = None  # the wire-on-horn penalty law
     type: str = "multibody"
     strips_key = "head.strips"            # where the file lists its strips (PantographModel)
+    horn_tube_keys = ("head.horn_tube.radius", "head.horn_tube.contact")  # where a switch study asks for them
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     @property
@@ -165,7 +169,8 @@ class MultibodyPantograph:
             return None
         ends = [(min(h, key=lambda p: abs(p[2])), max(h, key=lambda p: abs(p[2]))) for h in self.horns]
         width = 2.0 * max(abs(tip[2]) for _, tip in ends)
-        return HornModel(width, float(np.mean([inner[1] - tip[1] for inner, tip in ends])))
+        return HornModel(width, float(np.mean([inner[1] - tip[1] for inner, tip in ends])), self.horn_tube_radius,
+                         self.horn_contact)
 
     def aerodynamic_force(self, speed: float) -> float:
         """Aerodynamic uplift (N) on the bow at a train speed in m/s."""
@@ -309,11 +314,22 @@ def _read_horns(head: Reader, r: Reader, file: str) -> list[tuple]:
     return horns
 
 
+def _read_horn_tube(head: Reader) -> tuple[float | None, TubeContactLaw | None]:
+    """``horn_tube: {radius: ..., contact: {...}}``: the horns as tubes around their polylines, with
+    their own penalty law (a switch study needs both; absent: None, None)."""
+    t = head.section("horn_tube", required=False)
+    if t is None:
+        return None, None
+    radius, law = t.parameter("radius", "m", default=None, positive=True), read_tube_contact(t)
+    t.finish()
+    return radius, law
+
+
 def _read_head(r: Reader, file: str, body_names: list[str], need_point) -> tuple[str, list[StripBody], list]:
     """The bow, its strips on their spring boxes, and the horns."""
     head = r.section("head")
     if head is None:
-        return "", [], []
+        return "", [], ([], (None, None))
     head_body = head.string("body")
     if head_body and head_body not in body_names:
         head.error("body", f"body '{head_body}' does not exist")
@@ -335,8 +351,9 @@ def _read_head(r: Reader, file: str, body_names: list[str], need_point) -> tuple
     if len(set(snames)) != len(snames):
         head.error("strips", f"strip names must be unique, got {snames}")
     horns = _read_horns(head, r, file)
+    tube = _read_horn_tube(head)
     head.finish()
-    return head_body, strip_bodies, horns
+    return head_body, strip_bodies, (horns, tube)
 
 
 def _read_actuation(r: Reader, body_names: list[str], joints: list[JointModel], base_name: str) -> Actuation | None:
@@ -447,7 +464,7 @@ def read_multibody(data: dict, file: str) -> MultibodyPantograph:
     bodies = _read_bodies(r, base_name, points)
     body_names = [b.name for b in bodies]
     joints = _read_joints(r, set(body_names) | {base_name}, need_point, len(bodies))
-    head_body, strip_bodies, horns = _read_head(r, file, body_names, need_point)
+    head_body, strip_bodies, (horns, (tube_radius, horn_law)) = _read_head(r, file, body_names, need_point)
     actuation = _read_actuation(r, body_names, joints, base_name)
     control = _read_control(r)
     uplift = r.parameter("static_uplift", "N", positive=True)
@@ -464,4 +481,4 @@ def read_multibody(data: dict, file: str) -> MultibodyPantograph:
         base_name=base_name, roof_height=roof, excitation=exc, bodies=tuple(bodies), joints=tuple(joints),
         head_body=head_body, strip_bodies=tuple(strip_bodies), horns=tuple(horns), actuation=actuation,
         control=control, static_uplift=uplift, nominal_working_height=wh, aero_v2=a2, aero_v1=a1,
-        provenance=dict(r.provenance))
+        horn_tube_radius=tube_radius, horn_contact=horn_law, provenance=dict(r.provenance))

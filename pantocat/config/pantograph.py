@@ -48,6 +48,7 @@ class LumpedPantograph:
     type: str = "lumped"
     horns: HornModel | None = None  # 3D only
     strips_key = "strips"           # where the file lists its strips (PantographModel)
+    horn_tube_keys = ("horns.tube_radius", "horns.contact")  # where a switch study asks for the horn tube
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     @property

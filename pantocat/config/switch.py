@@ -139,17 +139,18 @@ def _check_horns(r: Reader, pantograph, strip_law: TubeContactLaw | None) -> Non
     horns = pantograph.horn_profile
     where = f"pantograph {Path(pantograph.file).name}"
     if horns is None:
-        r.error("pantograph", f"{where} has no horns: a switch study needs horns: {{tube_radius, contact}}")
+        r.error("pantograph", f"{where} has no horns: a switch study needs horns modelled as tubes")
         return
+    radius_key, law_key = getattr(pantograph, "horn_tube_keys", ("horns.tube_radius", "horns.contact"))
     if horns.tube_radius is None:
-        r.problems.append(Problem(pantograph.file, "horns.tube_radius",
-                                  "a switch study models the horn as a tube: give its radius, e.g. tube_radius: "
-                                  "{value: 12 mm, provenance: assumed, source: '...'}"))
+        r.problems.append(Problem(pantograph.file, radius_key,
+                                  "a switch study models the horn as a tube: give its radius, e.g. "
+                                  f"{radius_key.rsplit('.', 1)[1]}: {{value: 12 mm, provenance: assumed, source: '...'}}"))
     if horns.contact is None:
-        r.problems.append(Problem(pantograph.file, "horns.contact",
+        r.problems.append(Problem(pantograph.file, law_key,
                                   "a switch study needs the wire-on-horn penalty law: contact: {stiffness: ...}"))
     elif strip_law is not None and horns.contact.stiffness <= strip_law.stiffness:
-        r.problems.append(Problem(pantograph.file, "horns.contact.stiffness",
+        r.problems.append(Problem(pantograph.file, f"{law_key}.stiffness",
                                   f"{horns.contact.stiffness:g} N/m: the horn's penalty must be stiffer than the "
                                   f"strip's ({strip_law.stiffness:g} N/m in {Path(r.file).name}): a wire must not "
                                   "sink into the tube"))

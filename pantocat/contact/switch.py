@@ -56,9 +56,48 @@ class StripFrame:
         y, vy = self.handle.height(mbs)
         return np.array([self.x0 + self.speed * t, y, 0.0]), np.array([self.speed, vy, 0.0])
 
+    def place(self, surface: Tube, mbs, t: float):
+        """The surface where the strip is now, and the velocity (m/s) of its points (one for all)."""
+        origin, rate = self.origin(mbs, t)
+        return _moved(surface, origin), lambda p: rate
+
+
+@dataclass
+class BodyFrame:
+    """Surfaces fixed on a pantograph body (a horn on the bow): their points given in the frame of
+    an anchor (``anchor.pose(mbs)``: position, velocity, rotation matrix, angular velocity), the
+    pantograph at x = 0 of the system while the train moves at ``speed``: p = P + R p_local + v t e_x."""
+
+    speed: float
+    anchor: object        # pantograph.horns.HornAnchor
+    x0: float = 0.0       # m, the anchor's place on the track at t = 0 minus its system x
+
+    def place(self, surface: Tube, mbs, t: float):
+        pos, vel, rot, omega = self.anchor.pose(mbs)
+        shift = np.array([self.x0 + self.speed * t, 0.0, 0.0])
+        pts = tuple(tuple(pos + rot @ np.asarray(q) + shift) for q in surface.points)
+        base = pos + shift
+
+        def velocity(p):
+            return vel + np.cross(omega, np.asarray(p) - base) + np.array([self.speed, 0.0, 0.0])
+        return Tube(surface.name, pts, surface.radius, surface.law), velocity
+
+    def lever(self, mbs, t: float, point: np.ndarray) -> np.ndarray:
+        """From the anchor to a point (m): the torque arm of a force there."""
+        pos = self.anchor.pose(mbs)[0]
+        return np.asarray(point) - pos - np.array([self.x0 + self.speed * t, 0.0, 0.0])
+
 
 def _moved(tube: Tube, origin: np.ndarray) -> Tube:
     return Tube(tube.name, tuple(tuple(np.asarray(p) + origin) for p in tube.points), tube.radius, tube.law)
+
+
+def horn_tubes(anchor, horns) -> list[Tube]:
+    """The horn tubes of a multibody bow in the anchor's frame: each hangs ``tube_radius`` below its
+    polyline (the horn's top surface; the anchor's frame is the bow's, y up at the static start)."""
+    r = horns.tube_radius
+    return [Tube(name, tuple(tuple(p - np.array([0.0, r, 0.0])) for p in line), r, horns.contact)
+            for name, line in anchor.local.items()]
 
 
 @dataclass
@@ -120,10 +159,9 @@ class CableContact:
 
     def place(self, mbs, t: float) -> None:
         """Once per step: the closest element and parameter near the strip's plane."""
-        origin, _ = self.frame.origin(mbs, t)
-        tube = _moved(self.surface, origin)
+        tube, _ = self.frame.place(self.surface, mbs, t)
         state = self.wire.state(mbs)
-        e0 = self.wire.element_at(state[0], origin[0])
+        e0 = self.wire.element_at(state[0], float(np.mean([p[0] for p in tube.points])))
         best = None
         for e in range(max(0, e0 - 1), min(len(self.wire.elements), e0 + 2)):
             c = closest(self.wire.segment(mbs, e, state)[0], tube)
@@ -135,8 +173,7 @@ class CableContact:
 
     def evaluate(self, mbs, t: float) -> ContactRecord:
         """The contact from the current state, at this step's material point of the wire."""
-        origin, rate = self.frame.origin(mbs, t)
-        tube = _moved(self.surface, origin)
+        tube, velocity = self.frame.place(self.surface, mbs, t)
         seg, v0, v1 = self.wire.segment(mbs, self.element)
         r = seg.at(self.xi)[0]
         a, b = tube.segments()[self.segment]
@@ -144,7 +181,8 @@ class CableContact:
         c = a + s * (b - a)
         d = float(np.linalg.norm(r - c))
         where = Closest(self.xi, r, c, d, (r - c) / d if d > 0 else np.array([0.0, 1.0, 0.0]), self.segment, s)
-        f = tube_force(tube, self.wire.radius, where, self.wire.point_velocity(self.element, self.xi, v0, v1), rate)
+        f = tube_force(tube, self.wire.radius, where, self.wire.point_velocity(self.element, self.xi, v0, v1),
+                       velocity(c))
         self.now = ContactRecord(f.force, f.normal_force, f.gap, where)
         return self.now
 
@@ -166,9 +204,8 @@ class RigidWireContact:
     def evaluate(self, mbs, t: float) -> ContactRecord:
         """The wire is square to the head's plane x = x_s, where every surface lies: the closest
         pair is the wire's point in that plane and its projection on the nearest centreline."""
-        origin, rate = self.frame.origin(mbs, t)
-        tube = _moved(self.surface, origin)
-        p = np.array([origin[0], self.height, self.lateral])
+        tube, velocity = self.frame.place(self.surface, mbs, t)
+        p = np.array([tube.points[0][0], self.height, self.lateral])
         best = None
         for k, (a, b) in enumerate(tube.segments()):
             s = point_on_segment(p, a, b)
@@ -176,7 +213,7 @@ class RigidWireContact:
             d = float(np.linalg.norm(p - c))
             if best is None or d < best.distance:
                 best = Closest(0.5, p, c, d, (p - c) / d if d > 0 else np.array([0.0, 1.0, 0.0]), k, s)
-        f = tube_force(tube, self.radius, best, (0.0, 0.0, 0.0), rate)
+        f = tube_force(tube, self.radius, best, (0.0, 0.0, 0.0), velocity(best.centre))
         self.now = ContactRecord(f.force, f.normal_force, f.gap, best)
         return self.now
 
@@ -188,3 +225,22 @@ def add_strip_load(mbs, strip_marker: int, contacts: list) -> int:
         return -sum((c.evaluate(mbs_, t) if isinstance(c, RigidWireContact) else c.now).force[1] for c in contacts)
     return mbs.AddLoad(eii.LoadCoordinate(markerNumber=strip_marker, load=0.0, loadUserFunction=load,
                                           visualization={'show': False}))
+
+
+def add_body_load(mbs, frame: BodyFrame, contacts: list) -> tuple[int, int]:
+    """The body's share of its surfaces' contacts: minus the forces on the wires at the anchor, and
+    the torque of their levers from it (the contacts' forces of this residual, evaluated before)."""
+    def forces(mbs_, t):
+        f, m = np.zeros(3), np.zeros(3)
+        for c in contacts:
+            if c.now.normal_force > 0.0:
+                f -= c.now.force
+                m -= np.cross(frame.lever(mbs_, t, c.now.where.centre), c.now.force)
+        return f, m
+    force = mbs.AddLoad(eii.LoadForceVector(markerNumber=frame.anchor.marker, loadVector=[0.0, 0.0, 0.0],
+                                            loadVectorUserFunction=lambda m_, t, v: list(forces(m_, t)[0]),
+                                            visualization={'show': False}))
+    torque = mbs.AddLoad(eii.LoadTorqueVector(markerNumber=frame.anchor.marker, loadVector=[0.0, 0.0, 0.0],
+                                              loadVectorUserFunction=lambda m_, t, v: list(forces(m_, t)[1]),
+                                              visualization={'show': False}))
+    return force, torque

@@ -81,6 +81,7 @@ class Built:
     sensor_arm: int = -1
     bushings: list[int] = field(default_factory=list)       # CartesianSpringDamper per bushing joint
     strips: list[StripItems] = field(default_factory=list)  # per strip: its bodies, suspension, bushing
+    items: dict[str, BodyItems] = field(default_factory=dict)  # per body: what its builder made (markers)
 
     @property
     def strip_nodes(self) -> list[int]:
@@ -241,6 +242,7 @@ class _Assembly:
         self.out.nodes.extend(body.nodes)
         self.out.body_nodes[name] = body.node
         self.out.bodies[name] = body.obj
+        self.out.items[name] = body
 
     def base(self) -> None:
         """Ground, and the base frame held to the roof; its height may follow the car body."""

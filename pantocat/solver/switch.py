@@ -25,8 +25,11 @@ import numpy as np
 from ..catenary.cable3d import SPATIAL
 from ..config.simulation import SolverSettings
 from ..config.switch import SwitchStudy
-from ..contact.switch import CableContact, CableWire, RigidWireContact, StripFrame, add_strip_load, head_surfaces
-from ..pantograph import build_pantograph
+from ..contact.switch import (BodyFrame, CableContact, CableWire, RigidWireContact, StripFrame, add_body_load,
+                              add_strip_load, head_surfaces, horn_tubes)
+from ..contact.tube import Tube
+from ..pantograph import build_pantograph, kind_of
+from ..pantograph.horns import bind as bind_horns, horn_anchor
 from .monolithic import dynamic_settings
 
 
@@ -41,6 +44,7 @@ class SwitchSystem:
     frames: list[StripFrame]
     main_height: float         # m, centre of the rigid main wire
     keep: list = field(default_factory=list)
+    pantograph: object = None  # PantographHandles: its per-step hooks (a multibody's pressure control)
 
 
 def _turnout_wire(mbs, study: SwitchStudy, main_height: float) -> CableWire:
@@ -66,32 +70,67 @@ def _turnout_wire(mbs, study: SwitchStudy, main_height: float) -> CableWire:
     return CableWire(elements, nodes, lengths, study.line.wire_radius)
 
 
-def build(study: SwitchStudy) -> SwitchSystem:
-    """The switch, the pantograph and all contacts in one Exudyn system."""
-    sc = exu.SystemContainer()
-    mbs = sc.AddSystem()
-    keep: list = []
-    line, pan = study.line, study.pantograph
-    force = line.main_wire.static_force
-    model = dataclasses.replace(pan, static_uplift=force - pan.aerodynamic_force(study.speed))
-    handles = build_pantograph(mbs, model, name="pantograph", x0=study.start, speed=study.speed, head_height=0.0,
-                               keep=keep, dimensions=3)
-    # the rigid main wire sinks force / k into the strip at rest: the bow starts in equilibrium
-    main_height = line.wire_radius - force / study.strip_contact.stiffness
-    wire = _turnout_wire(mbs, study, main_height)
+def _pantograph(mbs, study: SwitchStudy, keep: list):
+    """The pantograph on the main wire at its static force: the lumped chain at its static uplift, a
+    multibody linkage at its nominal working height (the rail below so that the strips are at y = 0)
+    with the cam designed for that uplift at the set-point pressure."""
+    pan = study.pantograph
+    model = dataclasses.replace(pan, static_uplift=study.line.main_wire.static_force - pan.aerodynamic_force(study.speed))
+    rail = -(model.roof_height + model.nominal_working_height) if kind_of(pan).linkage else 0.0
+    return model, build_pantograph(mbs, model, name="pantograph", x0=study.start, speed=study.speed, head_height=0.0,
+                                   keep=keep, rail_level=rail, dimensions=3)
+
+
+def _strip_contacts(mbs, study: SwitchStudy, wire: CableWire, handles, main_height: float, with_horns: bool):
+    """Per strip: its capsule (and, on a lumped head, its horns) against both wires."""
+    pan, line = study.pantograph, study.line
     contacts, frames = [], []
     for strip_model, strip in zip(pan.strips, handles.strips):
         frame = StripFrame(study.start + strip.x_offset, study.speed, strip)
-        surfaces = head_surfaces(strip_model.length, study.strip_end_radius, study.strip_contact, pan.horn_profile)
+        surfaces = head_surfaces(strip_model.length, study.strip_end_radius, study.strip_contact,
+                                 pan.horn_profile if with_horns else None)
         mine = [CableContact(mbs, wire, s, frame, f"turnout/{strip.name}/{s.name}") for s in surfaces]
         mine.append(RigidWireContact(main_height, line.main_wire.lateral_position, line.wire_radius, surfaces[0],
                                      frame, f"main/{strip.name}/strip"))
         add_strip_load(mbs, strip.marker, mine)
         contacts.extend(mine)
         frames.append(frame)
+    return contacts, frames
+
+
+def _bow_horns(mbs, study: SwitchStudy, wire: CableWire, model, handles):
+    """A multibody bow's horns: tubes on an anchor of the bow (``pantograph/horns.py``), their
+    reaction on the bow. The surfaces are set after ``Assemble`` (:func:`_bind_horns`)."""
+    anchor = horn_anchor(mbs, model, handles.built)
+    frame = BodyFrame(study.speed, anchor)
+    law, r = model.horn_profile.contact, model.horn_profile.tube_radius
+    horns = [CableContact(mbs, wire, Tube(n, (), r, law), frame, f"turnout/{model.head_body}/{n}") for n in anchor.drawing]
+    add_body_load(mbs, frame, horns)
+    return horns, frame
+
+
+def build(study: SwitchStudy) -> SwitchSystem:
+    """The switch, the pantograph and all contacts in one Exudyn system."""
+    sc = exu.SystemContainer()
+    mbs = sc.AddSystem()
+    keep: list = []
+    model, handles = _pantograph(mbs, study, keep)
+    linkage = kind_of(model).linkage
+    # the rigid main wire sinks each strip's share / k into it at rest: the bow starts in equilibrium
+    share = study.line.main_wire.static_force / len(handles.strips)
+    main_height = study.line.wire_radius - share / study.strip_contact.stiffness
+    wire = _turnout_wire(mbs, study, main_height)
+    contacts, frames = _strip_contacts(mbs, study, wire, handles, main_height, with_horns=not linkage)
+    horns = _bow_horns(mbs, study, wire, model, handles) if linkage else None
     mbs.Assemble()
     wire.bind(mbs)
-    return SwitchSystem(sc, mbs, wire, contacts, frames, main_height, keep)
+    if horns is not None:
+        bind_horns(mbs, horns[1].anchor, model, handles.built)
+        tubes = {t.name: t for t in horn_tubes(horns[1].anchor, model.horn_profile)}
+        for c in horns[0]:
+            c.surface = tubes[c.surface.name]
+        contacts.extend(horns[0])
+    return SwitchSystem(sc, mbs, wire, contacts, frames, main_height, keep, handles)
 
 
 def run(study: SwitchStudy, record) -> dict:
@@ -102,7 +141,11 @@ def run(study: SwitchStudy, record) -> dict:
     t1 = _time.perf_counter()
     duration = (study.end - study.start) / study.speed
 
+    hooks = list(system.pantograph.pre_step)
+
     def pre_step(mbs, t):
+        for hook in hooks:
+            hook(mbs, t)
         for c in system.contacts:
             c.place(mbs, t)
         record(system, t)

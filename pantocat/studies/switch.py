@@ -52,17 +52,21 @@ class Recorder:
             self.rows[f"{c.name}:wire"].append(w.wire if w is not None else np.full(3, np.nan))
             self.rows[f"{c.name}:centre"].append(w.centre if w is not None else np.full(3, np.nan))
             self.rows[f"{c.name}:normal_dir"].append(w.normal if w is not None else np.full(3, np.nan))
-        self._tip_planes(system, origin)
+        self._tip_planes(system, t)
 
-    def _tip_planes(self, system, origin) -> None:
-        horns = self.study.pantograph.horn_profile
-        for side, name in ((-1.0, "horn_left"), (1.0, "horn_right")):
-            z = side * horns.bow_width / 2
-            hit = wire_at_lateral(system, z)
-            underside = origin[1] - horns.drop - 2.0 * horns.tube_radius
-            row = [np.nan, np.nan] if hit is None else [hit[0] - origin[0],
-                                                         hit[1] - system.wire.radius - underside]
-            self.tips.setdefault(name, []).append(row)
+    def _tip_planes(self, system, t: float) -> None:
+        """Each horn's tip plane (the lateral plane of its tip, whether the horn rides on a strip or
+        on the bow): where the wire passes it, its x from the tip's and its underside's height
+        above the tip's underside."""
+        for c in system.contacts:
+            if "/horn_" not in c.name or not c.name.startswith("turnout/"):
+                continue
+            tube = c.frame.place(c.surface, system.mbs, t)[0]
+            tip = max(tube.points, key=lambda p: abs(p[2]))
+            hit = wire_at_lateral(system, tip[2])
+            row = [np.nan, np.nan] if hit is None else [hit[0] - tip[0],
+                                                         hit[1] - system.wire.radius - (tip[1] - tube.radius)]
+            self.tips.setdefault(c.name.split("/", 1)[1], []).append(row)
 
     def arrays(self) -> dict[str, np.ndarray]:
         out = {k: np.asarray(v, float) for k, v in self.rows.items()}
@@ -125,14 +129,14 @@ def outcome(s: dict, study: SwitchStudy) -> dict:
 
     def on_top(n):  # after a contact, the wire over a strip inside its working length, from above
         return touched & (s[f"{n}:normal_dir"][:, 1] > 0.7) & (np.abs(s[f"{n}:wire"][:, 2]) < half) & \
-            (np.abs(s[f"{n}:wire"][:, 0] - s["x"]) < 0.05)
+            (np.abs(s[f"{n}:wire"][:, 0] - s[f"{n}:centre"][:, 0]) < 0.05)
 
     def under(n):   # the wire below a strip, within its length
         return (s[f"{n}:normal_dir"][:, 1] < 0) & (np.abs(s[f"{n}:wire"][:, 2]) < half) & (s[f"{n}:gap"] < 0.05)
     land = [(_first(on_top(n)), n) for n in strips]
     land = min(((i, n) for i, n in land if i is not None), default=(None, None))
     below = [_first(under(n)[:land[0]]) for n in strips]
-    clear = {h: _clearance(s, h, land[0]) for h in ("horn_left", "horn_right")}
+    clear = {k[4:]: _clearance(s, k[4:], land[0]) for k in s if k.startswith("tip:")}
     passed = [c for c in clear.values() if c is not None]
     straddle = any(b is not None for b in below) or any(c < 0 for c in passed)
     result = "straddled" if straddle else "guided" if land[0] is not None else \
