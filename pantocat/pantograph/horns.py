@@ -43,15 +43,18 @@ class HornAnchor:
                 np.asarray(mbs.GetMarkerOutput(m, _OUT.AngularVelocity), float))
 
 
-def _global_static(mbs: exu.MainSystem, model: MultibodyPantograph, obj: int, p: np.ndarray) -> np.ndarray:
-    """A drawing-pose point of the bow where the built (static) bow has it."""
+def _global_static(mbs: exu.MainSystem, model: MultibodyPantograph, built, p: np.ndarray) -> np.ndarray:
+    """A drawing-pose point of the bow where the built (static) bow has it: the body's frame node's
+    position and rotation (a flexible bow starts undeformed: its floating frame's point)."""
     body = model.body(model.head_body)
     if body.flexible is not None:
         local = flexible_body.drawing_to_local(body.flexible, p)
     else:
         local = np.array([p[0] - body.centre_of_mass[0], p[1] - body.centre_of_mass[1], p[2]])
-    return np.asarray(mbs.GetObjectOutputBody(obj, _OUT.Position, localPosition=[float(v) for v in local],
-                                              configuration=exu.ConfigurationType.Initial), float)
+    node, initial = built.body_nodes[model.head_body], exu.ConfigurationType.Initial
+    pos = np.asarray(mbs.GetNodeOutput(node, _OUT.Position, initial), float)
+    rot = np.asarray(mbs.GetNodeOutput(node, _OUT.RotationMatrix, initial), float).reshape(3, 3)
+    return pos + rot @ local
 
 
 def horn_anchor(mbs: exu.MainSystem, model: MultibodyPantograph, built) -> HornAnchor | None:
@@ -73,9 +76,8 @@ def horn_anchor(mbs: exu.MainSystem, model: MultibodyPantograph, built) -> HornA
 
 def bind(mbs: exu.MainSystem, anchor: HornAnchor, model: MultibodyPantograph, built) -> None:
     """After ``Assemble``: the horn polylines in the anchor's frame at the static start."""
-    obj = built.bodies[model.head_body]
     p0 = np.asarray(mbs.GetMarkerOutput(anchor.marker, _OUT.Position, exu.ConfigurationType.Initial), float)
     r0 = np.asarray(mbs.GetMarkerOutput(anchor.marker, _OUT.RotationMatrix, exu.ConfigurationType.Initial),
                     float).reshape(3, 3)
-    anchor.local = {n: np.array([r0.T @ (_global_static(mbs, model, obj, p) - p0) for p in line])
+    anchor.local = {n: np.array([r0.T @ (_global_static(mbs, model, built, p) - p0) for p in line])
                     for n, line in anchor.drawing.items()}
