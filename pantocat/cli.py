@@ -249,6 +249,25 @@ def cmd_switch(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_switch_map(args: argparse.Namespace) -> int:
+    from .config.switch import load_switch_map
+    from .post.output import save_figure
+    from .post.switch_plots import map_figure
+    from .studies.switch_map import run_map
+
+    m = load_switch_map(args.map)
+    out = Path(args.out or f"out/{Path(args.map).stem}")
+    with _engine(args) as engine:
+        result = run_map(m, out, engine)
+    save_figure(map_figure(result), out / "map.png")
+    for lim in result["limits"]:
+        where = "-" if lim["limit_deg"] is None else f"{lim['limit_deg']:.2f} deg"
+        print(f"{lim['pantograph']}, preload {lim['preload_N'] or 'static share'}, vertical {lim['vertical_deg']:g} deg, "
+              f"landing {lim['landing_height_m']:g} m: limit {where} (geometric {lim['geometric_limit_deg']:.2f} deg)")
+    print(f"wrote {out / 'map.json'}, map.png and one folder per case")
+    return 0
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     from .post.output import write_json
     from .post.tables import bench_table
@@ -468,6 +487,12 @@ def _study_commands(sub) -> None:
     sw.add_argument("--out", default=None, help="output folder (default: out/<study file name>)")
     sw.add_argument("--mirror", action="store_true", help="the mirrored switch: the turnout wire from the other side")
     sw.set_defaults(func=cmd_switch)
+    sm = sub.add_parser("switch-map", help="a switch study over incidence angles and landing heights: guided or "
+                                           "straddled per case, the limit angles (resumable, on Dask)")
+    sm.add_argument("map", help="switch map YAML file (study: switch-map)")
+    sm.add_argument("--out", default=None, help="output folder (default: out/<map file name>)")
+    _engine_options(sm)
+    sm.set_defaults(func=cmd_switch_map)
 
 
 def _bench_flexible(args: argparse.Namespace, out: Path, progress) -> int:

@@ -25,6 +25,9 @@ class MechanicalHead:
     travel_down: float      # m, free stroke down to the lower stop
     stop_stiffness: float   # N/m, added beyond either stop
     type: str = "mechanical"
+    # N, the spring box's force at mid stroke beyond the strip's weight (None: the strip's static
+    # contact share, so the strip sits at mid stroke at the static force); a study may vary it
+    preload: float | None = None
 
 
 @dataclass(frozen=True)

@@ -189,3 +189,73 @@ def read_switch_study(data: dict, file: str) -> SwitchStudy:
 def load_switch_study(path: str | Path) -> SwitchStudy:
     """Load and validate a switch study file."""
     return read_switch_study(dict(load_yaml_file(path)), str(path))
+
+
+MAP_AXES = {"horizontal_incidence": "rad", "vertical_incidence": "rad", "landing_height": "m"}
+
+
+@dataclass(frozen=True)
+class SwitchMap:
+    """``study: switch-map``: one switch study over a grid of incidence angles and landing heights,
+    for several pantographs and head-suspension preloads (every combination)."""
+
+    name: str
+    file: str
+    base: SwitchStudy
+    pantographs: tuple[tuple[str, object], ...]        # (label, PantographModel)
+    axes: tuple[tuple[str, tuple[float, ...]], ...]    # (switch line field, SI values)
+    preloads: tuple[float | None, ...]                 # N per strip's spring box; None: the static share
+
+
+def _map_axes(r: Reader) -> list[tuple[str, tuple[float, ...]]]:
+    g = r.section("grid")
+    axes = []
+    if g is None:
+        return axes
+    for key, unit in MAP_AXES.items():
+        values = g.quantity_list(key, unit, positive=unit == "rad") if g.has(key) else []
+        if unit == "rad" and any(not 0.0 < v < math.pi / 2 for v in values):
+            g.error(key, "an incidence angle lies strictly between 0 and 90 deg")
+        if values:
+            axes.append((key, tuple(values)))
+    if not axes:
+        g.error(None, f"give at least one of {', '.join(MAP_AXES)}")
+    g.finish()
+    return axes
+
+
+def read_switch_map(data: dict, file: str) -> SwitchMap:
+    """Validate a switch map mapping (paths relative to the file)."""
+    r = Reader(file, data)
+    name = r.string("name", default=Path(file).stem)
+    r.string("description", default="")
+    r.choice("study", ("switch-map",))
+    base_dir = Path(file).parent
+    study, pantographs = None, []
+    try:
+        study = load_switch_study(base_dir / r.string("switch"))
+    except ConfigError as exc:
+        r.problems.extend(exc.problems)
+    p = r.section("pantographs", required=False)
+    if p is not None:
+        for label in list(p.data):
+            try:
+                pantographs.append((str(label), load_pantograph(base_dir / p.string(str(label)))))
+            except ConfigError as exc:
+                r.problems.extend(exc.problems)
+        p.finish()
+    axes = _map_axes(r)
+    preloads = tuple(r.quantity_list("preloads", "N", positive=True)) if r.has("preloads") else ()
+    r.finish()
+    if study is not None:
+        for _, pan in pantographs:
+            _check_horns(r, pan, study.strip_contact)
+    r.raise_if_problems()
+    if not pantographs:
+        pantographs = [("study", study.pantograph)]
+    return SwitchMap(name, file, study, tuple(pantographs), tuple(axes), preloads or (None,))
+
+
+def load_switch_map(path: str | Path) -> SwitchMap:
+    """Load and validate a switch map file."""
+    return read_switch_map(dict(load_yaml_file(path)), str(path))

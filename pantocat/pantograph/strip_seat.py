@@ -93,9 +93,12 @@ def add_strip(mbs: exu.MainSystem, kind: ModuleType, s: StripBody, seat: StripSe
     head suspension, preloaded for ``contact_share`` (N, this strip's static contact force) plus the
     weights it carries. ``kind``: bodies2d or bodies3d; ``init(n)``: each new node's initial coordinates
     in creation order; ``quasi_static``: pneumatic chambers at the supply pressure (a static solve)."""
+    # a preload other than the share: the static solve moves the bow by (share - preload) / k
+    preload = getattr(s.suspension, "preload", None)
+    spring = contact_share if preload is None else preload
     if s.bushing is None:
         node, obj = _slider(mbs, kind, seat, seat.along, init, s.mass, s.inertia, s.length)
-        head = _suspension(mbs, kind, s, seat, obj, seat.along, contact_share + s.mass * GRAVITY, keep, quasi_static)
+        head = _suspension(mbs, kind, s, seat, obj, seat.along, spring + s.mass * GRAVITY, keep, quasi_static)
         return StripItems(node, [node], kind.coordinate_marker(mbs, node, kind.Y), head)
     b = s.bushing
     c_along = CARRIER_AT * seat.along
@@ -103,7 +106,7 @@ def add_strip(mbs: exu.MainSystem, kind: ModuleType, s: StripBody, seat: StripSe
     carrier_node, carrier = _slider(mbs, kind, seat, c_along, init, b.carrier_mass, CARRIER_INERTIA, graphics=plunger)
     node, obj = _slider(mbs, kind, seat, seat.along, init, s.mass, s.inertia, s.length)
     bushing_load = contact_share + s.mass * GRAVITY
-    head = _suspension(mbs, kind, s, seat, carrier, c_along, bushing_load + b.carrier_mass * GRAVITY, keep,
+    head = _suspension(mbs, kind, s, seat, carrier, c_along, spring + s.mass * GRAVITY + b.carrier_mass * GRAVITY, keep,
                        quasi_static)
     reference = float(seat.along - c_along)
     # Exudyn's ``force`` is a tension: the preloaded bushing pushes the strip up by F_b

@@ -159,3 +159,19 @@ def run(study: SwitchStudy, record) -> dict:
     t2 = _time.perf_counter()
     return {"build_s": t1 - t0, "dynamics_s": t2 - t1, "steps": int(round(duration / study.time_step)),
             "elements": len(system.wire.elements)}
+
+
+# Cost of a pass, measured on the shared 2-core machine (docs/railway-switch.md, "Cost"): the
+# 0.125 m turnout wire (192 elements) dominates, ~12 ms a 0.5 ms step with the lumped and the rigid
+# multibody pantograph alike; a flexible body adds its reduced-order body's evaluation.
+S_PER_ELEMENT_STEP = 6.4e-5
+S_PER_FLEXIBLE_BODY_STEP = 4e-3
+BUILD_S = 3.0
+
+
+def estimate_time_s(study: SwitchStudy) -> float:
+    """Wall time (s) of one pass: build plus steps x (wire elements + flexible bodies)."""
+    steps = (study.end - study.start) / study.speed / study.time_step
+    elements = max(2, math.ceil(study.line.line_length / study.line.element_length))
+    flexible = sum(1 for b in getattr(study.pantograph, "bodies", ()) if getattr(b, "flexible", None) is not None)
+    return BUILD_S + steps * (elements * S_PER_ELEMENT_STEP + flexible * S_PER_FLEXIBLE_BODY_STEP)

@@ -17,6 +17,7 @@ import logging
 import os
 import sys
 from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
@@ -40,6 +41,18 @@ def run_case(cfg, folder: str) -> tuple[dict, bool] | DiskFullError:
         return run_or_resume(cfg, folder)
     except DiskFullError as exc:  # returned, not raised: Dask would retry the task on the same full disk
         return exc
+
+
+@dataclass(frozen=True)
+class CaseKind:
+    """How the engine reads back and runs cases of one kind (default: simulation files,
+    ``studies/run.py``). ``cached(case, folder)``: the finished summary or None;
+    ``run(case, folder, progress)``: (summary, resumed) in this process; ``worker(case, folder)``:
+    what a Dask worker runs (a module-level function: it is pickled by name)."""
+
+    cached: Callable[[Any, Path], dict | None]
+    run: Callable[..., tuple[dict, bool]]
+    worker: Callable[[Any, str], Any]
 
 
 class Engine:
@@ -118,7 +131,8 @@ class Engine:
 
 def map_cases(cases: Sequence[tuple[Any, Path]], engine: Engine | None = None,
               progress: Callable[[int, float, float], None] | None = None,
-              on_done: Callable[[int, dict, bool], None] | None = None) -> list[tuple[dict, bool]]:
+              on_done: Callable[[int, dict, bool], None] | None = None,
+              kind: CaseKind | None = None) -> list[tuple[dict, bool]]:
     """(summary, resumed) per case, in order. Without an engine: in this process, one after the
     other (``progress(i, t, x)`` within each); with one: on its cluster (one bar over cases).
 
@@ -126,28 +140,35 @@ def map_cases(cases: Sequence[tuple[Any, Path]], engine: Engine | None = None,
     (``post.disk.check_disk``), then the folder's study lock is taken (``studies.lock``: a second
     study on the same folder is refused) and the finished cases are looked up again under it, so
     no case another study finished meanwhile is run twice. A case whose files do not fit stops
-    the study (:func:`_stopped_by_full_disk`)."""
+    the study (:func:`_stopped_by_full_disk`). ``kind``: cases other than simulation files (their
+    disk check is the caller's)."""
     from ..post.disk import check_disk
     from .lock import study_lock
 
+    kind = kind or _simulations()
     results: list = [None] * len(cases)
-    todo = _finished(cases, range(len(cases)), results, on_done)
+    todo = _finished(cases, range(len(cases)), results, on_done, kind)
     if not todo:
         return results
-    check_disk([cases[i] for i in todo])
+    if kind.worker is run_case:
+        check_disk([cases[i] for i in todo])
     with study_lock(Path(cases[todo[0]][1]).parent), _stopped_by_full_disk(cases, results):
-        todo = _finished(cases, todo, results, on_done)
-        _map_todo(cases, engine, progress, on_done, todo, results)
+        todo = _finished(cases, todo, results, on_done, kind)
+        _map_todo(cases, engine, progress, on_done, todo, results, kind)
     return results
 
 
-def _finished(cases: Sequence[tuple[Any, Path]], which, results: list, on_done) -> list[int]:
-    """Read back the finished cases among ``which`` into ``results``; the others' indices."""
-    from .run import cached_summary
+def _simulations() -> CaseKind:
+    from .run import cached_summary, run_or_resume
 
+    return CaseKind(cached_summary, run_or_resume, run_case)
+
+
+def _finished(cases: Sequence[tuple[Any, Path]], which, results: list, on_done, kind: CaseKind) -> list[int]:
+    """Read back the finished cases among ``which`` into ``results``; the others' indices."""
     todo = []
     for i in which:
-        cached = cached_summary(*cases[i])
+        cached = kind.cached(*cases[i])
         if cached is None:
             todo.append(i)
             continue
@@ -173,10 +194,8 @@ def _stopped_by_full_disk(cases: Sequence[tuple[Any, Path]], results: list) -> I
                             "again: it resumes with the cases not finished") from None
 
 
-def _map_todo(cases, engine, progress, on_done, todo: list[int], results: list) -> list:
+def _map_todo(cases, engine, progress, on_done, todo: list[int], results: list, kind: CaseKind) -> list:
     """Run the cases ``todo``, each one's result recorded when it ends."""
-    from .run import run_or_resume
-
     def finished(i: int, res) -> None:
         results[i] = res
         if on_done is not None:
@@ -185,7 +204,7 @@ def _map_todo(cases, engine, progress, on_done, todo: list[int], results: list) 
     if engine is None:
         for i in todo:
             cb = (lambda i: (lambda t, x: progress(i, t, x)))(i) if progress else None
-            finished(i, run_or_resume(cases[i][0], cases[i][1], cb))
+            finished(i, kind.run(cases[i][0], cases[i][1], cb))
         return results
     with _bar(len(cases), len(cases) - len(todo)) as bar:
         def done(k: int, res) -> None:
@@ -194,7 +213,7 @@ def _map_todo(cases, engine, progress, on_done, todo: list[int], results: list) 
             finished(todo[k], res)
             bar.update(1)
 
-        engine.map(run_case, [(cases[i][0], str(cases[i][1])) for i in todo], done)
+        engine.map(kind.worker, [(cases[i][0], str(cases[i][1])) for i in todo], done)
     return results
 
 

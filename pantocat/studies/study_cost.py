@@ -24,12 +24,8 @@ def check_study(cases: Sequence[SimulationConfig], count: int, workers: int, out
     if not cases or count <= 0:
         return 0.0
     per_case = sum(estimate_cost(c).run_time_s for c in cases) / len(cases)
-    total = per_case * count / max(1, workers)
-    if total > MAX_STUDY_TIME_S:
-        raise ConfigError([Problem(file, key, f"{count} cases of ~{_hours(per_case)} each on {workers} worker(s) would "
-                                              f"take ~{_hours(total)}: more than a week. Run fewer cases ({key}), "
-                                              "cheaper ones (solver.mode 'fast', a longer solver.time_step) or on "
-                                              "more workers (--scheduler)")])
+    total = refuse_long_study(per_case, count, workers, file, key,
+                              "cheaper ones (solver.mode 'fast', a longer solver.time_step)")
     if not disk:
         return total
     need = sum(run_bytes(c) for c in cases) / len(cases) * count
@@ -38,6 +34,19 @@ def check_study(cases: Sequence[SimulationConfig], count: int, workers: int, out
         raise ConfigError([Problem(file, key, f"{count} cases would write ~{byte_size(need)} into {out}; its file "
                                               f"system has {byte_size(free)} free. Write the statistics only "
                                               "(outputs: {files: statistics}) or run fewer cases")])
+    return total
+
+
+def refuse_long_study(per_case_s: float, count: int, workers: int, file: str, key: str, cheaper: str,
+                      limit_s: float = MAX_STUDY_TIME_S) -> float:
+    """The estimated wall time (s) of ``count`` cases of ``per_case_s`` on ``workers``; beyond
+    ``limit_s`` a ``ConfigError`` naming ``key`` with the estimate and what makes it cheaper."""
+    total = per_case_s * count / max(1, workers)
+    if total > limit_s:
+        limit = "a week" if limit_s == MAX_STUDY_TIME_S else _hours(limit_s)
+        raise ConfigError([Problem(file, key, f"{count} cases of ~{_hours(per_case_s)} each on {workers} worker(s) "
+                                              f"would take ~{_hours(total)}: more than {limit}. Run fewer "
+                                              f"cases ({key}), {cheaper} or on more workers (--scheduler)")])
     return total
 
 

@@ -25,6 +25,9 @@ from ..post.output import write_json
 from ..solver import switch as solver
 
 
+WINDOW = 20   # wire nodes each side of the bow recorded for the pictures (2.5 m at 0.125 m elements)
+
+
 class Recorder:
     """Every contact and the tip-plane passage of the turnout wire, each step."""
 
@@ -53,6 +56,7 @@ class Recorder:
             self.rows[f"{c.name}:centre"].append(w.centre if w is not None else np.full(3, np.nan))
             self.rows[f"{c.name}:normal_dir"].append(w.normal if w is not None else np.full(3, np.nan))
         self._tip_planes(system, t)
+        self._pictures(system, t, origin[0])
 
     def _tip_planes(self, system, t: float) -> None:
         """Each horn's tip plane (the lateral plane of its tip, whether the horn rides on a strip or
@@ -67,6 +71,16 @@ class Recorder:
             row = [np.nan, np.nan] if hit is None else [hit[0] - tip[0],
                                                          hit[1] - system.wire.radius - (tip[1] - tube.radius)]
             self.tips.setdefault(c.name.split("/", 1)[1], []).append(row)
+
+    def _pictures(self, system, t: float, x_bow: float) -> None:
+        """What the plots and stills draw: each turnout surface where it is now, and the wire's
+        nodes within WINDOW of the bow (positions)."""
+        for c in system.contacts:
+            if c.name.startswith("turnout/"):
+                self.rows.setdefault(f"{c.name}:tube", []).append(np.asarray(c.frame.place(c.surface, system.mbs, t)[0].points))
+        q = system.wire.state(system.mbs)[0][:, :3]
+        i = int(np.clip(np.searchsorted(q[:, 0], x_bow), WINDOW, len(q) - WINDOW - 1))
+        self.rows.setdefault("wire_window", []).append(q[i - WINDOW:i + WINDOW + 1])
 
     def arrays(self) -> dict[str, np.ndarray]:
         out = {k: np.asarray(v, float) for k, v in self.rows.items()}
@@ -182,18 +196,20 @@ def _warnings(s: dict, study: SwitchStudy, turnout: list[str], landed: int | Non
     return out
 
 
-def run_switch(study: SwitchStudy, out: str | Path | None = None, mirror: bool = False) -> dict:
-    """One pass; with ``out`` writes ``summary.json`` and ``series.npz`` there."""
+def run_switch(study: SwitchStudy, out: str | Path | None = None, mirror: bool = False,
+               extra: dict | None = None) -> dict:
+    """One pass; with ``out`` writes ``summary.json`` and ``series.npz`` there (``extra``: more
+    keys of the summary, e.g. what a map's case is)."""
     if mirror:
         study = dataclasses.replace(study, line=study.line.mirrored())
     rec = Recorder(study)
     info = solver.run(study, rec)
     series = rec.arrays()
     summary = {"name": study.name, "study": study.file, "speed_kmh": 3.6 * study.speed, "mirrored": mirror,
-               "time_step_s": study.time_step, "wall_time": info, "switch": outcome(series, study)}
+               "time_step_s": study.time_step, "wall_time": info, "switch": outcome(series, study), **(extra or {})}
     if out is not None:
         folder = Path(out)
         folder.mkdir(parents=True, exist_ok=True)
-        write_json(folder / "summary.json", summary)
         np.savez_compressed(folder / "series.npz", **{k.replace("/", "."): v for k, v in series.items()})
+        write_json(folder / "summary.json", summary)   # last: a folder with it is complete
     return summary
