@@ -18,7 +18,7 @@ VARIANT_OF = ("the base file this one varies (relative to this file, or a shippe
 # the choice keys that decide which other keys a mapping has (a head suspension's type, a body's kind)
 DISCRIMINATORS = ("type", "shape", "kind")
 # mappings whose keys the user names (segments of the path, '*' in the tree)
-FREE_NAMES: dict[str, tuple[tuple[str, ...], ...]] = {"multibody": (("points",),)}
+FREE_NAMES: dict[str, tuple[tuple[str, ...], ...]] = {"multibody": (("points",),), "switch-map": (("pantographs",),)}
 # a reader's internal key read as the value of its parent
 ALIASES: dict[str, dict[tuple[str, ...], tuple[str, ...]]] = {
     "multibody": {("head", "horns", "[]", "[]", "xy"): ("head", "horns", "[]", "[]")}}
@@ -58,9 +58,10 @@ DEFAULTS: dict[str, dict[str, str]] = {
                    "solver.mb_max_step": "time_step / 4", "dimensions": "`2`"},
     "optimisation": {"objective": "`std_N`"},
     "switch": {"end": "crossing.position + 2 m"},
+    "switch-map": {"pantographs": "the switch study's pantograph", "preloads": "each strip's static share"},
 }
 for _kind in ("catenary", "switch-line", "lumped", "multibody", "simulation", "sweep", "optimisation", "tolerance",
-              "switch"):
+              "switch", "switch-map"):
     DEFAULTS.setdefault(_kind, {})["name"] = "the file's name"
 
 COMMON: dict[str, str] = {
@@ -390,6 +391,17 @@ MEANINGS: dict[str, dict[str, str]] = {
         "strip_contact.end_radius": "radius of the strips' rounded ends (a strip is a capsule)",
         **{f"strip_contact.{k}": v for k, v in _TUBE_LAW.items()},
         "time_step": "time step of the run",
+    },
+    "switch-map": {
+        "study": "switch-map: a switch study over incidence angles and landing heights (pantocat switch-map, 3D)",
+        "switch": "the switch study (study: switch) whose pass each case repeats, relative to this file",
+        "pantographs": "label: pantograph file of each pantograph mapped (e.g. rigid and flexible bodies)",
+        "pantographs.<name>": "a pantograph file, relative to this file; its horns need tubes",
+        "grid": "the values of each axis mapped: every combination is a case",
+        "grid.horizontal_incidence": "horizontal incidence angles of the turnout wire (0 to 90 deg)",
+        "grid.vertical_incidence": "vertical incidence angles of the turnout wire (0 to 90 deg)",
+        "grid.landing_height": "landing heights of the turnout wire above the main wire at the crossing",
+        "preloads": "multibody only: each strip's spring-box force at mid stroke, one map per value",
     },
     "tolerance": {
         "cases": "number of Monte Carlo cases (at least 2), each a line with its own drawn installation errors",

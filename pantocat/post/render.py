@@ -151,7 +151,8 @@ def _pantograph_y(y: np.ndarray, rest: np.ndarray, wire_rest: float, ex: Exagger
     return head_drawn + ex.y(y - y[head], rest - rest[head])
 
 
-def _caption(img: np.ndarray, lines: list[str]) -> np.ndarray:
+def caption(img: np.ndarray, lines: list[str]) -> np.ndarray:
+    """The image with ``lines`` of text written at its top left."""
     from PIL import Image, ImageDraw, ImageFont
 
     im = Image.fromarray(img)
@@ -270,7 +271,7 @@ def render_run(folder: str | Path, out: str | Path, opt: RenderOptions = RenderO
         img = rt.image(g, cam)
         seconds = _time.perf_counter() - t0
         force = series.at(f"{name}_force_N", t)
-        img = _caption(img, [f"{label}", f"t = {t:.3f} s   x = {x:.2f} m ({name})   contact force {force:.1f} N",
+        img = caption(img, [f"{label}", f"t = {t:.3f} s   x = {x:.2f} m ({name})   contact force {force:.1f} N",
                              ex.label()])
         frames_meta.append({"frame": int(k), "time_s": t, "camera": asdict(cam), "head_drawn": drawn.get(name),
                             "render_s": seconds})
@@ -287,7 +288,7 @@ def render_run(folder: str | Path, out: str | Path, opt: RenderOptions = RenderO
             if writer is not None:
                 writer.append_data(img)
             if opt.keep_frames:
-                _save_png(img, tmp / "frames" / f"frame_{n:05d}.png")
+                save_png(img, tmp / "frames" / f"frame_{n:05d}.png")
             if progress is not None:
                 progress(n + 1, len(idx))
         if writer is not None:
@@ -295,7 +296,7 @@ def render_run(folder: str | Path, out: str | Path, opt: RenderOptions = RenderO
         wall_per_frame = (_time.perf_counter() - t_loop) / len(idx)
         t_max = max_force_time(series, name)
         k_max = int(np.argmin(np.abs(geo.time - t_max)))
-        _save_png(draw(k_max), tmp / "still_max_force.png")
+        save_png(draw(k_max), tmp / "still_max_force.png")
         seconds = [f["render_s"] for f in frames_meta]
         meta = {"run": str(Path(folder)), "pantograph": name, "renderer": "exudyn ray tracer (RedrawAndGetImage)",
                 "size_px": [opt.width_px, opt.height_px], "exaggeration": asdict(ex),
@@ -322,7 +323,8 @@ def _animation_writer(tmp: Path, opt: RenderOptions):
                               macro_block_size=8, ffmpeg_log_level="error")
 
 
-def _save_png(img: np.ndarray, path: Path) -> None:
+def save_png(img: np.ndarray, path: Path) -> None:
+    """An RGB array as a PNG file."""
     from PIL import Image
 
     Image.fromarray(img).save(path)

@@ -120,7 +120,7 @@ def pass_still(s: dict, summary: dict, i: int, label: str, path: str | Path, siz
     height, depth: along the track): the head's surfaces as tubes, the turnout wire near the bow."""
     import exudyn.graphics as gr
 
-    from .render import Camera, ExudynRayTracer, _caption, _save_png
+    from .render import Camera, ExudynRayTracer, caption, save_png
 
     g = []
     for n in _surfaces(s):
@@ -137,9 +137,9 @@ def pass_still(s: dict, summary: dict, i: int, label: str, path: str | Path, siz
     rt = ExudynRayTracer(*size)
     img = rt.image(g, cam)
     sw = summary["switch"]
-    img = _caption(img, [summary["name"], f"{label}: t = {s['t'][i]:.3f} s, bow at x = {s['x'][i]:.2f} m; "
+    img = caption(img, [summary["name"], f"{label}: t = {s['t'][i]:.3f} s, bow at x = {s['x'][i]:.2f} m; "
                                           f"outcome {sw['outcome']}", "looking along the track, true scale"])
-    _save_png(img, Path(path))
+    save_png(img, Path(path))
     return Path(path)
 
 

@@ -106,6 +106,19 @@ def switch_study_summary(study: SwitchStudy) -> list[str]:
             f"{study.pantograph.horn_profile.tube_radius * 1e3:g} mm"]
 
 
+def switch_map_summary(path: str) -> list[str]:
+    """A switch map: its cases and the cost guard's estimate (refused beyond the study limit)."""
+    from ..config.switch import load_switch_map
+    from .switch_map import check_map_cost, map_cases_of
+
+    m = load_switch_map(path)
+    cases = map_cases_of(m)
+    seconds = check_map_cost(m, cases, 1)
+    axes = "; ".join(f"{k} {len(v)} values" for k, v in m.axes)
+    return [f"{m.name}: {len(cases)} cases ({len(m.pantographs)} pantograph(s) x {len(m.preloads)} preload(s) x "
+            f"{axes}), ~{seconds / 3600:.2f} h on one worker (estimate)"] + switch_study_summary(m.base)[1:]
+
+
 def _study_summary(study) -> list[str]:
     if hasattr(study, "variables"):   # an optimisation
         lines = [f"{study.name}: from {Path(study.base.file).name}, budget {study.budget} runs, population "
@@ -133,6 +146,8 @@ def _read(kind: str, path: str) -> list[str]:
     if kind == "switch":
         from ..config.switch import load_switch_study
         return switch_study_summary(load_switch_study(path))
+    if kind == "switch-map":
+        return switch_map_summary(path)
     if kind == "pantograph":
         from ..config.pantograph import read_pantograph
         from ..config.registry import KINDS
@@ -171,6 +186,8 @@ def kind_of(data: Mapping) -> str:
         return "catenary"
     if data.get("study") == "switch":
         return "switch"
+    if data.get("study") == "switch-map":
+        return "switch-map"
     if "tolerances" in data:
         return "tolerance"
     if "variables" in data:

@@ -18,7 +18,7 @@ from ..config.fields import load_yaml_file
 from ..config.pantograph import load_pantograph, pantograph_mapping
 from ..config.registry import KINDS
 from ..config.simulation import load_simulation
-from ..config.switch import load_switch_line, load_switch_study
+from ..config.switch import load_switch_line, load_switch_map, load_switch_study
 from ..errors import ConfigError, Problem
 from .check import kind_of
 from .optimise import load_optimisation
@@ -68,6 +68,7 @@ FORMATS: tuple[Format, ...] = (
     Format("tolerance", "tolerance", "tolerance Monte Carlo study", load_tolerance,
            lambda: sorted(KINDS["study"].glob("tolerance/*.yaml"))),
     Format("switch", "switch", "switch study", load_switch_study, _studies("switch")),
+    Format("switch-map", "switch-map", "switch map study", load_switch_map, _studies("switch-map")),
 )
 BY_KIND = {f.kind: f for f in FORMATS}
 FILE_KINDS = tuple(dict.fromkeys(f.file_kind for f in FORMATS))
@@ -109,7 +110,8 @@ FULL_SHIPPED = {"multibody": ("pantograph", "generic-highspeed-multibody.yaml")}
 _WHERE = {"catenary": "models/catenaries/*.yaml", "pantograph": "models/pantographs/*.yaml",
           "simulation": "studies/*.yaml", "sweep": "studies/*.yaml", "optimisation": "studies/*.yaml",
           "validation": "studies/*.yaml", "tolerance": "studies/tolerance/*.yaml",
-          "switch-line": "models/catenaries/switch/*.yaml", "switch": "studies/*.yaml"}
+          "switch-line": "models/catenaries/switch/*.yaml", "switch": "studies/*.yaml",
+          "switch-map": "studies/*.yaml"}
 _INTRO = """# File reference
 
 Every key of every pantocat file, generated from the readers themselves by
