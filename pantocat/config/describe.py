@@ -401,6 +401,8 @@ MEANINGS: dict[str, dict[str, str]] = {
         "grid.horizontal_incidence": "horizontal incidence angles of the turnout wire (0 to 90 deg)",
         "grid.vertical_incidence": "vertical incidence angles of the turnout wire (0 to 90 deg)",
         "grid.landing_height": "landing heights of the turnout wire above the main wire at the crossing",
+        "grid.element_length": "lengths of the turnout wire's ANCF elements (a mesh convergence)",
+        "grid.time_step": "time steps of the pass (a step convergence)",
         "preloads": "multibody only: each strip's spring-box force at mid stroke, one map per value",
     },
     "tolerance": {

@@ -191,7 +191,9 @@ def load_switch_study(path: str | Path) -> SwitchStudy:
     return read_switch_study(dict(load_yaml_file(path)), str(path))
 
 
-MAP_AXES = {"horizontal_incidence": "rad", "vertical_incidence": "rad", "landing_height": "m"}
+# the axes a map may vary: the switch's (SwitchLine fields) and the pass's (SwitchStudy fields)
+MAP_AXES = {"horizontal_incidence": "rad", "vertical_incidence": "rad", "landing_height": "m", "element_length": "m"}
+MAP_STUDY_AXES = {"time_step": "s"}
 
 
 @dataclass(frozen=True)
@@ -212,14 +214,14 @@ def _map_axes(r: Reader) -> list[tuple[str, tuple[float, ...]]]:
     axes = []
     if g is None:
         return axes
-    for key, unit in MAP_AXES.items():
-        values = g.quantity_list(key, unit, positive=unit == "rad") if g.has(key) else []
+    for key, unit in {**MAP_AXES, **MAP_STUDY_AXES}.items():
+        values = g.quantity_list(key, unit, positive=key != "landing_height") if g.has(key) else []
         if unit == "rad" and any(not 0.0 < v < math.pi / 2 for v in values):
             g.error(key, "an incidence angle lies strictly between 0 and 90 deg")
         if values:
             axes.append((key, tuple(values)))
     if not axes:
-        g.error(None, f"give at least one of {', '.join(MAP_AXES)}")
+        g.error(None, f"give at least one of {', '.join([*MAP_AXES, *MAP_STUDY_AXES])}")
     g.finish()
     return axes
 

@@ -3,7 +3,7 @@ height, for several pantographs (rigid, flexible) and head-suspension preloads; 
 straddled per case, and the limit angles.
 
 Each case runs its own pass (``studies/switch.py``) over the stretch where the wire crosses the
-head (:func:`stretch`: from the wire 0.15 m outside the horn tips to 0.3 m past its reaching the
+head (:func:`stretch`: from the wire 0.05 m outside the horn tips to 0.3 m past its reaching the
 strips' ends), in its own folder through the general engine (``studies/engine.py``: in this
 process or on Dask, a finished case read back, not run again), after the cost guard
 (``solver/switch.py::estimate_time_s`` per case, ``study_cost.refuse_long_study``).
@@ -25,7 +25,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..config.switch import SwitchMap, SwitchStudy
+from ..config.switch import MAP_STUDY_AXES, SwitchMap, SwitchStudy
 from ..errors import ConfigError, Problem
 from ..post.output import write_json
 from ..solver.switch import estimate_time_s
@@ -33,7 +33,7 @@ from .engine import CaseKind, map_cases
 from .study_cost import refuse_long_study
 
 DEG = math.pi / 180.0
-APPROACH_MARGIN = 0.15   # m outside the horn tips where a pass starts
+APPROACH_MARGIN = 0.05   # m outside the horn tips where a pass starts (beyond wire and tube radii)
 PAST_STRIP_END = 0.3     # m of track past the wire reaching the strip ends where it ends
 
 
@@ -98,7 +98,9 @@ def long_enough(line, study: SwitchStudy):
 
 
 def _label(axis: str, v: float) -> str:
-    return f"{v / DEG:g} deg" if axis.endswith("incidence") else f"{v:g} m"
+    if axis.endswith("incidence"):
+        return f"{v / DEG:g} deg"
+    return f"{v * 1e3:g} ms" if axis == "time_step" else f"{v:g} m"
 
 
 def map_cases_of(m: SwitchMap) -> list[SwitchCase]:
@@ -108,9 +110,11 @@ def map_cases_of(m: SwitchMap) -> list[SwitchCase]:
     for (label, pan), preload in itertools.product(m.pantographs, m.preloads):
         model = with_preload(pan, preload)
         for values in itertools.product(*(v for _, v in m.axes)):
-            line = dataclasses.replace(m.base.line, **dict(zip(names, values)))
+            chosen = dict(zip(names, values))
+            on_study = {k: v for k, v in chosen.items() if k in MAP_STUDY_AXES}
+            line = dataclasses.replace(m.base.line, **{k: v for k, v in chosen.items() if k not in on_study})
             line = long_enough(line, dataclasses.replace(m.base, pantograph=model))
-            study = dataclasses.replace(m.base, line=line, pantograph=model)
+            study = dataclasses.replace(m.base, line=line, pantograph=model, **on_study)
             start, end = stretch(study)
             study = dataclasses.replace(study, start=start, end=end)
             params = {"pantograph": label, "preload_N": preload, **{a: _label(a, v) for a, v in zip(names, values)}}

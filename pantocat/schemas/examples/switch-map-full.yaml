@@ -12,3 +12,5 @@ grid:
   horizontal_incidence: [6 deg, 9 deg]
   vertical_incidence: [2 deg, 3 deg]
   landing_height: [0.1 m, 0.2 m]
+  element_length: [0.0625 m]
+  time_step: [0.25 ms]
