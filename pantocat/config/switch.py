@@ -216,7 +216,7 @@ def _map_axes(r: Reader) -> list[tuple[str, tuple[float, ...]]]:
         return axes
     for key, unit in {**MAP_AXES, **MAP_STUDY_AXES}.items():
         values = g.quantity_list(key, unit, positive=key != "landing_height") if g.has(key) else []
-        if unit == "rad" and any(not 0.0 < v < math.pi / 2 for v in values):
+        if unit == "rad" and any(v >= math.pi / 2 for v in values):   # 0 and below: refused as not positive
             g.error(key, "an incidence angle lies strictly between 0 and 90 deg")
         if values:
             axes.append((key, tuple(values)))
