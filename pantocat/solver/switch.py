@@ -25,6 +25,7 @@ import numpy as np
 from ..catenary.cable3d import SPATIAL
 from ..config.simulation import SolverSettings
 from ..config.switch import SwitchStudy
+from ..errors import SolverError
 from ..contact.switch import (BodyFrame, CableContact, CableWire, RigidWireContact, StripFrame, add_body_load,
                               add_strip_load, head_surfaces, horn_tubes)
 from ..contact.tube import Tube
@@ -142,6 +143,7 @@ def run(study: SwitchStudy, record) -> dict:
     duration = (study.end - study.start) / study.speed
 
     hooks = list(system.pantograph.pre_step)
+    reached = [0.0]   # the last step's time, for a divergence report
 
     def pre_step(mbs, t):
         for hook in hooks:
@@ -149,13 +151,19 @@ def run(study: SwitchStudy, record) -> dict:
         for c in system.contacts:
             c.place(mbs, t)
         record(system, t)
+        reached[0] = t
         return True
 
     system.mbs.SetPreStepUserFunction(pre_step)
     solver = SolverSettings(time_step=study.time_step)
     ss = dynamic_settings(solver, duration)
     ss.solution.sensors.writePeriod = duration
-    system.mbs.SolveDynamic(ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)
+    try:
+        system.mbs.SolveDynamic(ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)
+    except exu.SolverError:   # Exudyn's Newton gave up (step reductions exhausted): say when and where
+        t = reached[0]
+        raise SolverError(f"{study.name}: the dynamic solve failed at t = {t:.4f} s, bow at x = "
+                          f"{study.start + study.speed * t:.3f} m") from None
     t2 = _time.perf_counter()
     return {"build_s": t1 - t0, "dynamics_s": t2 - t1, "steps": int(round(duration / study.time_step)),
             "elements": len(system.wire.elements)}

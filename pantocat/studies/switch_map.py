@@ -215,5 +215,7 @@ def limits(rows: list[dict], m: SwitchMap) -> list[dict]:
                     "straddled_up_to_deg": lo, "guided_from_deg": hi,
                     "limit_deg": (lo + hi) / 2 if lo is not None and hi is not None else None,
                     "geometric_limit_deg": rs[0]["geometric_limit_deg"],
-                    "monotonic": all(r["outcome"] == "guided" for r in rs if hi is not None and r["horizontal_deg"] >= hi)})
+                    # above the limit every case guided, or missed: the wire passes over the whole head
+                    "monotonic": all(r["outcome"] in ("guided", "missed") for r in rs
+                                     if hi is not None and r["horizontal_deg"] >= hi)})
     return out
