@@ -120,7 +120,7 @@ def map_cases_of(m: SwitchMap) -> list[SwitchCase]:
             params = {"pantograph": label, "preload_N": preload, **{a: _label(a, v) for a, v in zip(names, values)}}
             name = "-".join([label] + ([f"{preload:g}N"] if preload is not None else []) +
                             [_label(a, v).replace(" ", "") for a, v in zip(names, values)])
-            out.append(SwitchCase(name, params, study))
+            out.append(SwitchCase(name, params, dataclasses.replace(study, name=f"{m.name}: {name}")))
     return out
 
 
