@@ -21,8 +21,8 @@ STRETCH = 30.0  # m per pantograph: past a dropper or two at 300 km/h
 
 def kind(path) -> str:
     data = yaml.safe_load(path.read_text())
-    if data.get("study") == "switch":
-        return "switch"
+    if data.get("study") in ("switch", "switch-map"):
+        return data["study"]
     if "variables" in data:
         return "optimisation"
     if "cases" in data and all(isinstance(c, dict) and "ranges" in c for c in data["cases"]):
@@ -67,18 +67,37 @@ def _pantograph_bodies(study, placement) -> list:
     return pantograph_mapping(model).get("bodies", []) or []   # a variant merged with its base
 
 
-SIMULATION_FILES = [p for p in sorted(STUDIES.glob("*.yaml")) if kind(p) != "switch"]
+SIMULATION_FILES = [p for p in sorted(STUDIES.glob("*.yaml")) if kind(p) not in ("switch", "switch-map")]
 SWITCH_FILES = [p for p in sorted(STUDIES.glob("*.yaml")) if kind(p) == "switch"]
+MAP_FILES = [p for p in sorted(STUDIES.glob("*.yaml")) if kind(p) == "switch-map"]
 
 
-@pytest.mark.parametrize("path", SWITCH_FILES, ids=lambda p: p.stem)
+def _switch_tiered(path):
+    """A multibody pantograph under the switch (a linkage of 3D bodies, flexible ones too): extended."""
+    multibody = "multibody" in yaml.safe_load(path.read_text())["pantograph"]
+    return pytest.param(path, marks=pytest.mark.extended) if multibody else path
+
+
+@pytest.mark.parametrize("path", [_switch_tiered(p) for p in SWITCH_FILES], ids=lambda p: p.stem)
 def test_switch_study_file_runs_the_first_contact_with_the_horn(path):
     from pantocat.config.switch import load_switch_study
+    from pantocat.pantograph import kind_of
     from pantocat.studies.switch import run_switch
     study = load_switch_study(path)
-    w = run_switch(replace(study, start=7.9, end=8.5))["switch"]   # the wire reaches the horn at x ~ 8.2 m
+    # the wire reaches the horn at x ~ 8.2 m on the lumped head, ~ 6.5 m on the multibody bow (its horns fall further)
+    start = 6.3 if kind_of(study.pantograph).linkage else 7.9
+    w = run_switch(replace(study, start=start, end=start + 0.6))["switch"]
     assert w["first_contact"] is not None and "horn" in w["first_contact"]["part"]
     assert w["warnings"] == []
+
+
+@pytest.mark.parametrize("path", MAP_FILES, ids=lambda p: p.stem)
+def test_switch_map_file_has_its_cases_within_the_cost_guard(path):
+    from pantocat.config.switch import load_switch_map
+    from pantocat.studies.switch_map import check_map_cost, map_cases_of
+    m = load_switch_map(path)
+    cases = map_cases_of(m)
+    assert len(cases) >= 20 and check_map_cost(m, cases, 2) > 0
 
 
 @pytest.mark.parametrize("path", [_tiered(p) for p in SIMULATION_FILES], ids=lambda p: p.stem)
