@@ -169,11 +169,13 @@ def run(study: SwitchStudy, record) -> dict:
             "elements": len(system.wire.elements)}
 
 
-# Cost of a pass, measured on the shared 2-core machine (docs/railway-switch.md, "Cost"): the
-# 0.125 m turnout wire (192 elements) dominates, ~12 ms a 0.5 ms step with the lumped and the rigid
-# multibody pantograph alike; a flexible body adds its reduced-order body's evaluation.
+# Cost of a pass, measured on the shared 2-core machine at a light load (docs/railway-switch.md,
+# "Cost"): the 0.125 m turnout wire (192 elements) dominates, ~12 ms a 0.5 ms step with the lumped
+# and the rigid multibody pantograph alike. A flexible body adds its reduced-order body: the
+# partially flexible pantograph (4 flexible bodies) took 1.5x the rigid one's time on the same
+# map case (the ratio; the machine's load then made both ~10x slower than these constants).
 S_PER_ELEMENT_STEP = 6.4e-5
-S_PER_FLEXIBLE_BODY_STEP = 4e-3
+S_PER_FLEXIBLE_BODY_STEP = 1.5e-3
 BUILD_S = 3.0
 
 
