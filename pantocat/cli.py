@@ -246,6 +246,10 @@ def cmd_switch(args: argparse.Namespace) -> int:
     for text in w["warnings"]:
         print(f"  warning: {text}")
     print(f"wrote {out / 'summary.json'}, series.npz")
+    if args.pictures:
+        from .post.switch_plots import pass_pictures
+
+        print("wrote " + ", ".join(p.name for p in pass_pictures(out)))
     return 0
 
 
@@ -486,6 +490,9 @@ def _study_commands(sub) -> None:
     sw.add_argument("study", help="switch study YAML file (study: switch)")
     sw.add_argument("--out", default=None, help="output folder (default: out/<study file name>)")
     sw.add_argument("--mirror", action="store_true", help="the mirrored switch: the turnout wire from the other side")
+    sw.add_argument("--pictures", action="store_true", help="also switch.png (the wire across the bow in plan and "
+                                                            "side view, forces per part, clearance) and ray-traced "
+                                                            "stills at first contact and landing or straddling")
     sw.set_defaults(func=cmd_switch)
     sm = sub.add_parser("switch-map", help="a switch study over incidence angles and landing heights: guided or "
                                            "straddled per case, the limit angles (resumable, on Dask)")
