@@ -86,8 +86,10 @@ def test_the_cli_writes_the_switch_block(tmp_path):
     study.update(catenary=str(ROOT / "models/catenaries/switch/turnout-7.5deg.yaml"),
                  pantograph=str(ROOT / "models/pantographs/en50318-2mass.yaml"), start="7.9 m", end="8.5 m")
     (tmp_path / "study.yaml").write_text(yaml.safe_dump(study))
-    r = _cli(["switch", "study.yaml", "--out", "out"], tmp_path)
+    r = _cli(["switch", "study.yaml", "--out", "out", "--pictures"], tmp_path)
     assert r.returncode == 0, r.stderr
+    assert (tmp_path / "out/switch.png").stat().st_size > 10_000
+    assert (tmp_path / "out/still_first_contact.png").stat().st_size > 5_000   # the ray-traced still
     block = json.loads((tmp_path / "out/summary.json").read_text())["switch"]
     assert block["first_contact"]["part"] == "head/horn_right"
     assert set(block) >= {"outcome", "landing", "min_horn_clearance_mm", "peak_horn_normal_N", "bow_lowest_mm"}
