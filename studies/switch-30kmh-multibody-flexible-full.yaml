@@ -14,4 +14,4 @@ strip_contact:
   stiffness: {value: 50 kN/m, provenance: assumed, source: "penalty stiffness commonly used (EN 50318 secondary)"}
   damping: {value: 50 N*s/m, provenance: assumed, source: "numerical damping of the penalty"}
   friction: {value: 0.3, provenance: assumed, source: "copper on carbon, dry"}
-time_step: 0.25 ms      # at 0.5 ms the dynamic solve failed at the horn's first contact (t = 0.306 s, x = 6.55 m): the flexible lower arm
+time_step: 0.25 ms      # at 0.5 ms the solve failed at the horn's first contact (t = 0.306 s, x = 6.55 m); the partially flexible one (rigid lower arm) runs at 0.5 ms
