@@ -16,7 +16,7 @@ pytestmark = pytest.mark.extended
 
 ROOT = Path(__file__).resolve().parents[2]
 STUDY = ROOT / "studies/switch-30kmh-multibody.yaml"
-STRETCH = {"start": 6.4, "end": 9.8}   # the wire meets the right horn at x ~ 6.8 m and lands at ~ 9.2 m
+STRETCH = {"start": 5.9, "end": 9.8}   # from outside the horn tip; the wire meets the right horn at x ~ 6.5 m, lands at ~ 9.2 m
 
 
 def _pass(path=STUDY, mirror=False, element_length=None, **study):
