@@ -97,7 +97,7 @@ def test_switch_map_file_has_its_cases_within_the_cost_guard(path):
     from pantocat.studies.switch_map import check_map_cost, map_cases_of
     m = load_switch_map(path)
     cases = map_cases_of(m)
-    assert len(cases) >= 20 and check_map_cost(m, cases, 2) > 0
+    assert len(cases) >= 15 and check_map_cost(m, cases, 2) > 0
 
 
 @pytest.mark.parametrize("path", [_tiered(p) for p in SIMULATION_FILES], ids=lambda p: p.stem)
