@@ -55,7 +55,9 @@ def test_halving_the_step_or_the_wire_elements_keeps_the_outcome_and_the_peak_ho
 
 
 def test_a_partially_flexible_bow_guides_the_wire_too():
-    w = _pass(ROOT / "studies/switch-30kmh-multibody-flexible-partial.yaml")
+    # from further back: started 0.02 s before the horn's first contact, the flexible bodies' start
+    # transient (they start undeformed, then sag) and the impact failed Newton at 0.5 ms
+    w = _pass(ROOT / "studies/switch-30kmh-multibody-flexible-partial.yaml", start=5.0)
     assert w["outcome"] == "guided" and w["first_contact"]["part"] == "bow/horn_right"
 
 
