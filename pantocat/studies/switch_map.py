@@ -14,7 +14,8 @@ horn-tip plane far from the crossing, low) to guided: reported as the bracket be
 straddled angle below the smallest guided one and its midpoint. The geometric limit beside it is
 where the wire's chord meets the tip plane with its underside exactly at the tip tube's underside,
 the bow at rest: the chord is h - dz tan(gamma) / sin(beta) high there (dz = z_tip - z_main), so
-sin(beta_g) = dz tan(gamma) / (h + d + 2 r_h - r_w) (d: the horn's drop; :func:`geometric_limit`).
+sin(beta_g) = dz tan(gamma) / (h + d + 2 r_h - r_w + (P - share) / k) (d: the horn's drop; the last
+term: a head-suspension preload P other than the strip's static share lowers the bow; :func:`geometric_limit`).
 """
 from __future__ import annotations
 
@@ -194,9 +195,18 @@ def geometric_limit(study: SwitchStudy) -> float:
     line, horns = study.line, study.pantograph.horn_profile
     dz = horns.bow_width / 2 - line.main_wire.lateral_position * line.side
     # chord height at the tip plane: h - dz tan(gamma) / sin(beta); tip underside: -drop - 2 r_h
-    room = line.landing_height + horns.drop + 2 * horns.tube_radius - line.wire_radius
+    room = line.landing_height + horns.drop + 2 * horns.tube_radius - line.wire_radius + _bow_drop(study)
     ratio = dz * math.tan(line.vertical_incidence) / room if room > 0 else math.inf
     return math.asin(ratio) if ratio < 1 else math.pi / 2
+
+
+def _bow_drop(study: SwitchStudy) -> float:
+    """m the bow (and its horn tips) sits lower under the strips held by the main wire than at a
+    preload equal to each strip's static share: (preload - share) / k of its spring box."""
+    share = study.line.main_wire.static_force / len(study.pantograph.strips)
+    drops = [(b.suspension.preload - share) / b.suspension.stiffness
+             for b in getattr(study.pantograph, "strip_bodies", ()) if getattr(b.suspension, "preload", None) is not None]
+    return float(sum(drops) / len(drops)) if drops else 0.0
 
 
 def limits(rows: list[dict], m: SwitchMap) -> list[dict]:
