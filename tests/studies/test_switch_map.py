@@ -91,7 +91,6 @@ def test_an_incidence_of_0_or_90_deg_in_a_map_is_refused_naming_file_and_key(tmp
     assert p.file == str(path) and p.path.startswith(where)
 
 
-@pytest.mark.extended   # two builds of the multibody pantograph with its static solve
 def test_the_head_suspension_preload_moves_the_bow_and_its_horns_by_share_minus_preload_over_k():
     from pantocat.solver import switch as solver
 
