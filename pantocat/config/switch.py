@@ -139,17 +139,18 @@ def _check_horns(r: Reader, pantograph, strip_law: TubeContactLaw | None) -> Non
     horns = pantograph.horn_profile
     where = f"pantograph {Path(pantograph.file).name}"
     if horns is None:
-        r.error("pantograph", f"{where} has no horns: a switch study needs horns: {{tube_radius, contact}}")
+        r.error("pantograph", f"{where} has no horns: a switch study needs horns modelled as tubes")
         return
+    radius_key, law_key = getattr(pantograph, "horn_tube_keys", ("horns.tube_radius", "horns.contact"))
     if horns.tube_radius is None:
-        r.problems.append(Problem(pantograph.file, "horns.tube_radius",
-                                  "a switch study models the horn as a tube: give its radius, e.g. tube_radius: "
-                                  "{value: 12 mm, provenance: assumed, source: '...'}"))
+        r.problems.append(Problem(pantograph.file, radius_key,
+                                  "a switch study models the horn as a tube: give its radius, e.g. "
+                                  f"{radius_key.rsplit('.', 1)[1]}: {{value: 12 mm, provenance: assumed, source: '...'}}"))
     if horns.contact is None:
-        r.problems.append(Problem(pantograph.file, "horns.contact",
+        r.problems.append(Problem(pantograph.file, law_key,
                                   "a switch study needs the wire-on-horn penalty law: contact: {stiffness: ...}"))
     elif strip_law is not None and horns.contact.stiffness <= strip_law.stiffness:
-        r.problems.append(Problem(pantograph.file, "horns.contact.stiffness",
+        r.problems.append(Problem(pantograph.file, f"{law_key}.stiffness",
                                   f"{horns.contact.stiffness:g} N/m: the horn's penalty must be stiffer than the "
                                   f"strip's ({strip_law.stiffness:g} N/m in {Path(r.file).name}): a wire must not "
                                   "sink into the tube"))
@@ -188,3 +189,75 @@ def read_switch_study(data: dict, file: str) -> SwitchStudy:
 def load_switch_study(path: str | Path) -> SwitchStudy:
     """Load and validate a switch study file."""
     return read_switch_study(dict(load_yaml_file(path)), str(path))
+
+
+# the axes a map may vary: the switch's (SwitchLine fields) and the pass's (SwitchStudy fields)
+MAP_AXES = {"horizontal_incidence": "rad", "vertical_incidence": "rad", "landing_height": "m", "element_length": "m"}
+MAP_STUDY_AXES = {"time_step": "s"}
+
+
+@dataclass(frozen=True)
+class SwitchMap:
+    """``study: switch-map``: one switch study over a grid of incidence angles and landing heights,
+    for several pantographs and head-suspension preloads (every combination)."""
+
+    name: str
+    file: str
+    base: SwitchStudy
+    pantographs: tuple[tuple[str, object], ...]        # (label, PantographModel)
+    axes: tuple[tuple[str, tuple[float, ...]], ...]    # (switch line field, SI values)
+    preloads: tuple[float | None, ...]                 # N per strip's spring box; None: the static share
+
+
+def _map_axes(r: Reader) -> list[tuple[str, tuple[float, ...]]]:
+    g = r.section("grid")
+    axes = []
+    if g is None:
+        return axes
+    for key, unit in {**MAP_AXES, **MAP_STUDY_AXES}.items():
+        values = g.quantity_list(key, unit, positive=key != "landing_height") if g.has(key) else []
+        if unit == "rad" and any(v >= math.pi / 2 for v in values):   # 0 and below: refused as not positive
+            g.error(key, "an incidence angle lies strictly between 0 and 90 deg")
+        if values:
+            axes.append((key, tuple(values)))
+    if not axes:
+        g.error(None, f"give at least one of {', '.join([*MAP_AXES, *MAP_STUDY_AXES])}")
+    g.finish()
+    return axes
+
+
+def read_switch_map(data: dict, file: str) -> SwitchMap:
+    """Validate a switch map mapping (paths relative to the file)."""
+    r = Reader(file, data)
+    name = r.string("name", default=Path(file).stem)
+    r.string("description", default="")
+    r.choice("study", ("switch-map",))
+    base_dir = Path(file).parent
+    study, pantographs = None, []
+    try:
+        study = load_switch_study(base_dir / r.string("switch"))
+    except ConfigError as exc:
+        r.problems.extend(exc.problems)
+    p = r.section("pantographs", required=False)
+    if p is not None:
+        for label in list(p.data):
+            try:
+                pantographs.append((str(label), load_pantograph(base_dir / p.string(str(label)))))
+            except ConfigError as exc:
+                r.problems.extend(exc.problems)
+        p.finish()
+    axes = _map_axes(r)
+    preloads = tuple(r.quantity_list("preloads", "N", positive=True)) if r.has("preloads") else ()
+    r.finish()
+    if study is not None:
+        for _, pan in pantographs:
+            _check_horns(r, pan, study.strip_contact)
+    r.raise_if_problems()
+    if not pantographs:
+        pantographs = [("study", study.pantograph)]
+    return SwitchMap(name, file, study, tuple(pantographs), tuple(axes), preloads or (None,))
+
+
+def load_switch_map(path: str | Path) -> SwitchMap:
+    """Load and validate a switch map file."""
+    return read_switch_map(dict(load_yaml_file(path)), str(path))

@@ -85,6 +85,7 @@ class Built:
     arm_node: int = -1            # the node whose rotation coordinate the piston turns (arm or pivot hub)
     bushings: list[int] = field(default_factory=list)       # CartesianSpringDamper per bushing joint
     strips: list[StripItems] = field(default_factory=list)  # per strip: its bodies, suspension, bushing
+    items: dict[str, BodyItems] = field(default_factory=dict)  # per body: what its builder made (markers)
 
     @property
     def strip_nodes(self) -> list[int]:
@@ -249,6 +250,7 @@ class _Assembly:
         self.out.body_nodes[name] = body.node
         self.out.bodies[name] = body.obj
         self.out.markers[name] = body.marker
+        self.out.items[name] = body
 
     def base(self) -> None:
         """Ground, and the base frame held to the roof; its height may follow the car body."""
