@@ -21,7 +21,7 @@ import numpy as np
 from exudyn.utilities import CreateSymbolicUserFunction
 
 from ..config.multibody import BodyModel, MultibodyPantograph, refuse_flexible_in_2d
-from ..errors import ConfigError, PantocatError, Problem, SolverError
+from ..errors import ConfigError, Problem, SolverError
 from ..exudyn_settings import quiet_settings
 from . import bodies2d, bodies3d, flexible_body
 from .base import PantographHandles, StripHandles
