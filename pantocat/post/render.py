@@ -281,19 +281,7 @@ def render_run(folder: str | Path, out: str | Path, opt: RenderOptions = RenderO
         idx = frames_to_render(geo, opt)
         if opt.keep_frames:
             (tmp / "frames").mkdir()
-        writer = _animation_writer(tmp, opt)
-        t_loop = _time.perf_counter()
-        for n, k in enumerate(idx):
-            img = draw(int(k))
-            if writer is not None:
-                writer.append_data(img)
-            if opt.keep_frames:
-                save_png(img, tmp / "frames" / f"frame_{n:05d}.png")
-            if progress is not None:
-                progress(n + 1, len(idx))
-        if writer is not None:
-            writer.close()
-        wall_per_frame = (_time.perf_counter() - t_loop) / len(idx)
+        wall_per_frame = _render_frames(draw, idx, tmp, opt, progress)
         t_max = max_force_time(series, name)
         k_max = int(np.argmin(np.abs(geo.time - t_max)))
         save_png(draw(k_max), tmp / "still_max_force.png")
@@ -310,6 +298,23 @@ def render_run(folder: str | Path, out: str | Path, opt: RenderOptions = RenderO
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return meta
+
+
+def _render_frames(draw, idx, tmp: Path, opt: RenderOptions, progress) -> float:
+    """Draw the frames ``idx`` into the animation (and PNGs if kept); the wall seconds per frame."""
+    writer = _animation_writer(tmp, opt)
+    t_loop = _time.perf_counter()
+    for n, k in enumerate(idx):
+        img = draw(int(k))
+        if writer is not None:
+            writer.append_data(img)
+        if opt.keep_frames:
+            save_png(img, tmp / "frames" / f"frame_{n:05d}.png")
+        if progress is not None:
+            progress(n + 1, len(idx))
+    if writer is not None:
+        writer.close()
+    return (_time.perf_counter() - t_loop) / len(idx)
 
 
 def _animation_writer(tmp: Path, opt: RenderOptions):

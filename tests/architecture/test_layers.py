@@ -11,7 +11,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[2] / "pantocat"
 # lowest first: a layer may import its own and lower layers only
 LAYERS = ["errors|units|machine|exudyn_settings|cache|laws", "config", "catenary|pantograph|contact", "solver", "post", "studies", "cli"]
-MAX_LINES = 80
+MAX_LINES = 60
 
 
 def _module_name(path: Path) -> str:
