@@ -182,3 +182,10 @@ def test_the_private_check_sees_relative_and_absolute_imports(tmp_path, monkeypa
     monkeypatch.setattr(__import__(__name__, fromlist=["PACKAGE"]), "PACKAGE", pkg)
     assert private_reads() == ["pantocat.solver.b:1: imports _y", "pantocat.solver.b:2: imports _y",
                                "pantocat.solver.b:6: ._y"]
+
+
+def test_no_solver_module_over_400_lines():
+    """The solvers stay a package of one-job modules: none grows past 400 lines."""
+    long = {name: len(path.read_text().splitlines()) for name, path in _modules().items()
+            if name.startswith("pantocat.solver")}
+    assert not {n: k for n, k in long.items() if k > 400}, long
