@@ -185,6 +185,10 @@ class LinearModel:
         self.M, self.K, self.D = (X.tocsr()[perm][:, perm].tocsr() for X in (M, K, D))
         self.reference = np.concatenate([self.reference, np.zeros(N - n)])[perm]  # pantographs: displacements
         self.f, self.q0 = self.f[perm], self.q0[perm]
+        self._renumber_items()
+
+    def _renumber_items(self) -> None:
+        """The uplift coordinates, pantograph chains, droppers and stops in the new numbering."""
         self.uplift_dofs = self.new[self.uplift_dofs]
         self.pantographs = [(p, [int(self.new[i]) for i in idx], ref) for p, idx, ref in self.pantographs]
         if self.droppers is not None:

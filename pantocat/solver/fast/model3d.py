@@ -155,12 +155,5 @@ class LineModel3D(LinearModel):
         self.M, self.K, self.D = (X.tocsr()[perm][:, perm].tocsr() for X in (M, K, D))
         pad = lambda v: np.concatenate([v, np.zeros(self.size - len(v))])[perm]  # noqa: E731
         self.reference, self.f, self.q0 = pad(self.reference), pad(self.f), pad(self.q0)
-        self.uplift_dofs = self.new[self.uplift_dofs]
-        self.pantographs = [(p, [int(self.new[i]) for i in idx], ref) for p, idx, ref in self.pantographs]
-        if self.droppers is not None:
-            d = self.droppers
-            self.droppers = OneSided(self.new[d.i], self.new[d.j], d.k, d.c, d.u0, d.direction)
-        if self.stops is not None:
-            i, j, k, limit, side = self.stops
-            self.stops = (self.new[i], np.where(j >= 0, self.new[np.maximum(j, 0)], -1), k, limit, side)
+        self._renumber_items()
         return True
