@@ -1,5 +1,5 @@
 """Command line: ``pantocat static|run|validate|sweep|tolerance|optimise|head-curve|switch|bench|frf|static-force|
-modes|view|render|export|check|schema|new``. User errors exit with code 2, a full disk with code 3."""
+modes|view|render|export|check|schema|new|realtime|rig-sim``. User errors exit with code 2, a full disk with code 3."""
 from __future__ import annotations
 
 import argparse
@@ -575,6 +575,45 @@ def cmd_new(args: argparse.Namespace) -> int:
     return new_command(args.kind, args.origin, args.out)
 
 
+def cmd_realtime(args: argparse.Namespace) -> int:
+    from .realtime.commands import realtime_command
+
+    return realtime_command(args.simulation, args.rig, args.out)
+
+
+def cmd_rig_sim(args: argparse.Namespace) -> int:
+    from .realtime.commands import rig_sim_command
+
+    return rig_sim_command(args.pantograph, args.connect, args.delay_ms * 1e-3, args.noise, args.drive, args.seed,
+                           args.contact_stiffness, args.idle_timeout)
+
+
+def _realtime_commands(sub) -> None:
+    """realtime, rig-sim: the fast catenary against a test rig, and a simulated rig (docs/realtime.md)."""
+    rt = sub.add_parser("realtime", help="the fast catenary in a real-time loop against a pantograph test rig "
+                                         "(the file's realtime: block; docs/realtime.md)")
+    rt.add_argument("simulation", help="simulation YAML file or shipped study name")
+    rt.add_argument("--rig", required=True, metavar="ADDRESS",
+                    help="the rig controller: udp://HOST:PORT, or shm://NAME (shared memory, same machine)")
+    rt.add_argument("--out", help="output folder (default: out/<study name>-realtime)")
+    rt.set_defaults(func=cmd_realtime)
+    rs = sub.add_parser("rig-sim", help="a simulated test rig: a lumped pantograph on a delayed, noisy actuator, "
+                                        "answering a realtime loop")
+    rs.add_argument("pantograph", help="lumped pantograph YAML file, or the name of a shipped model")
+    rs.add_argument("--connect", required=True, metavar="ADDRESS",
+                    help="where the loop's --rig points: udp://HOST:PORT (listened on) or shm://NAME (created)")
+    rs.add_argument("--drive", choices=("force", "displacement"), default="force",
+                    help="what the rig measures and sends: contact force (default) or strip height")
+    rs.add_argument("--delay-ms", type=float, default=0.0, help="actuator delay, ms (default 0)")
+    rs.add_argument("--noise", type=float, default=0.0, help="standard deviation of the force measurement, N (default 0)")
+    rs.add_argument("--seed", type=int, default=0, help="seed of the noise (default 0)")
+    rs.add_argument("--contact-stiffness", type=float, help="penalty stiffness of actuator and strip, N/m "
+                                                            "(default: the contact law's default, 50 kN/m)")
+    rs.add_argument("--idle-timeout", type=float, default=30.0,
+                    help="stop after this long without a message, s (default 30)")
+    rs.set_defaults(func=cmd_rig_sim)
+
+
 def _file_commands(sub) -> None:
     """check, schema, new: the files themselves."""
     c = sub.add_parser("check", help="read model, simulation or study files and report every problem at once "
@@ -597,7 +636,8 @@ def _file_commands(sub) -> None:
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pantocat", description="Pantograph-catenary interaction on Exudyn.")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
-    for add in (_simulation_commands, _study_commands, _tool_commands, _picture_commands, _file_commands):
+    for add in (_simulation_commands, _study_commands, _tool_commands, _picture_commands, _file_commands,
+                _realtime_commands):
         add(sub)
     return p
 

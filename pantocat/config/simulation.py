@@ -9,6 +9,7 @@ from .catenary import CatenaryModel, load_catenary
 from .fields import Provenance, Reader, load_yaml_file
 from .multibody import NEEDS_3D, flexible_bodies
 from .pantograph import PantographModel, load_pantograph
+from .realtime import RealtimeSettings, read_realtime
 from .registry import resolve
 from .solvers import ALIASES, SOLVERS, WIRE_MODELS
 from .three_d import LateralInput, check_dimensions, read_dimensions, read_lateral_input
@@ -86,6 +87,7 @@ class SimulationConfig:
     output: OutputSettings = OutputSettings()
     dimensions: int = 2               # 2: planar model; 3: 3D line and heads (config/three_d.py)
     notes: tuple[str, ...] = ()       # what the run ignored or assumed (resolved_config.json)
+    realtime: RealtimeSettings | None = None  # pantocat realtime's loop (config/realtime.py); offline: unused
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     def with_changes(self, **kw) -> "SimulationConfig":
@@ -268,6 +270,7 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
     solver = _read_solver(r, placements, contact)
     analysis = _read_analysis(r, catenary)
     output = _read_outputs(r)
+    realtime = read_realtime(r)
     dimensions = read_dimensions(r)
     notes = check_dimensions(r, dimensions, catenary, placements, solver)
     _refuse_flexible_in_2d(r, dimensions, placements, solver)
@@ -277,7 +280,7 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
     r.raise_if_problems()
     cfg = SimulationConfig(name=name, file=file, catenary=catenary, pantographs=tuple(placements), speed=speed,
                            distance=distance, contact=contact, solver=solver, analysis=analysis, output=output,
-                           dimensions=dimensions, notes=notes, provenance=dict(r.provenance))
+                           dimensions=dimensions, notes=notes, realtime=realtime, provenance=dict(r.provenance))
     _check_travel(cfg)
     return cfg
 

@@ -10,7 +10,7 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[2] / "pantocat"
 # lowest first: a layer may import its own and lower layers only
-LAYERS = ["errors|units|exudyn_settings|cache|laws", "config", "catenary|pantograph|contact", "solver", "post", "studies", "cli"]
+LAYERS = ["errors|units|exudyn_settings|cache|laws", "config", "catenary|pantograph|contact", "solver", "post", "studies|realtime", "cli"]
 MAX_LINES = 80
 
 
