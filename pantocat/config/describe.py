@@ -343,6 +343,17 @@ MEANINGS: dict[str, dict[str, str]] = {
         "outputs.write_period": "time between the solution file's frames",
         "outputs.files": "all (time series, plots) or statistics (summary.json only)",
         "dimensions": "2: planar model; 3: stagger, lateral contact position and horns",
+        "realtime": "pantocat realtime: the fast catenary in a loop against a test rig (docs/realtime.md); "
+                    "an offline run ignores it",
+        "realtime.rate": "loop rate: one catenary step per period (the time step becomes 1 / rate)",
+        "realtime.drive": "what the rig sends: force (measured contact force per strip) or displacement "
+                          "(strip height)",
+        "realtime.wait": "how long into a period the loop waits for the rig's message (absent: half the period)",
+        "realtime.bridge_steps": "missing rig messages bridged by extrapolation in a row before the loop stops "
+                                 "safely, the wire held still",
+        "realtime.compensation": "the rig's known delay (actuator and messages): the wire motion sent is "
+                                 "predicted this far ahead (0: off)",
+        "realtime.connect_timeout": "how long the rig may take to answer the first message",
     },
     "sweep": {
         "cases": "named cases, each with the parameters it changes",

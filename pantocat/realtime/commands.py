@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -17,9 +16,9 @@ from ..solver.result import RunResult, StripSeries
 from ..studies.run import write_result_folder
 from .loop import HOLD_FRACTION, Loop, Outcome, RigError, connect, estimate_step
 from .model import LoopCatenary, loop_config
-from .protocol import DRIVE_CODES, END, HELLO, HOLD, ProtocolError, RigMessage, pack_rig, unpack_wire
+from .protocol import DRIVE_CODES, ProtocolError
 from .report import loop_report
-from .rig import LumpedRig, check_model
+from .rig import LumpedRig, RigServer, check_model
 from .transport import Address, open_end, parse_address
 
 
@@ -137,36 +136,26 @@ def rig_sim_command(pantograph: str, connect_to: str, delay: float, noise: float
     print(f"rig-sim: {model.name} at {address} ({drive}-driven, delay {delay * 1e3:g} ms, noise {noise:g}); ready",
           file=sys.stderr, flush=True)
     try:
-        return _serve(end, rig, DRIVE_CODES[drive], address, idle_timeout)
+        return _serve(end, RigServer(rig, DRIVE_CODES[drive]), address, idle_timeout)
     finally:
         end.close()
 
 
-def _serve(end, rig: LumpedRig, drive: int, address: Address, idle_timeout: float) -> int:
+def _serve(end, server: RigServer, address: Address, idle_timeout: float) -> int:
     """Answer every catenary message until its end (0), a hold (0, said), silence (1) or an
     unreadable message (2)."""
-    sequence, started = 0, False
     while True:
         data = end.receive(idle_timeout)
         if data is None:
             print(f"rig-sim: no message from the catenary for {idle_timeout:g} s; stopping", file=sys.stderr)
             return 1
         try:
-            m = unpack_wire(data)
+            reply, over = server.answer(data)
         except ProtocolError as exc:
             print(f"pantocat: error: rig-sim at {address}: {exc}", file=sys.stderr)
             return 2
-        if m.status in (END, HOLD) and started:
-            print(f"rig-sim: {'end of the run' if m.status == END else 'hold: the catenary stopped safely'} "
-                  f"at t = {m.time:.3f} s", file=sys.stderr)
+        if reply is not None:
+            end.send(reply)
+        if over:
+            print(f"rig-sim: {over}", file=sys.stderr)
             return 0
-        if m.status == HELLO:
-            rig.start(m)
-            started = True
-        elif not started or m.time <= rig.t:
-            continue  # a repeated message, or one before the start
-        else:
-            rig.advance(m)
-        values, rates = rig.measured(drive)
-        end.send(pack_rig(RigMessage(drive, sequence, m.step, m.time, time.perf_counter(), values, rates)))
-        sequence += 1

@@ -13,6 +13,7 @@ the static penetration of that force, as the fast solver's strips start.
 from __future__ import annotations
 
 import bisect
+import time
 
 import numpy as np
 
@@ -22,7 +23,7 @@ from ..config.simulation import ContactLaw
 from ..contact.moving_contact import static_penetration
 from ..errors import ConfigError, Problem
 from ..pantograph.lumped import chain_matrices, mean_contact_force, static_deflections
-from .protocol import DISPLACEMENT, WireMessage
+from .protocol import DISPLACEMENT, END, HELLO, HOLD, RigMessage, WireMessage, pack_rig, unpack_wire
 
 SUBSTEPS = 10
 
@@ -135,3 +136,28 @@ class LumpedRig:
             return [y] * self.strips, [self.v[0]] * self.strips
         noise = self.rng.normal(0.0, self.noise, self.strips) if self.noise > 0 else np.zeros(self.strips)
         return [f + float(e) for f, e in zip(self.forces, noise)], [0.0] * self.strips
+
+
+class RigServer:
+    """The rig's side of the protocol: each catenary message answered at once."""
+
+    def __init__(self, rig: LumpedRig, drive: int):
+        self.rig, self.drive, self.sequence, self.started = rig, drive, 0, False
+
+    def answer(self, data: bytes) -> tuple[bytes | None, str]:
+        """(the reply or None, '' or why the run is over); ProtocolError for an unreadable message."""
+        m, rig = unpack_wire(data), self.rig
+        if m.status in (END, HOLD) and self.started:
+            return None, ("end of the run" if m.status == END else "hold: the catenary stopped safely") + \
+                f" at t = {m.time:.3f} s"
+        if m.status == HELLO:
+            rig.start(m)
+            self.started = True
+        elif not self.started or m.time <= rig.t:
+            return None, ""  # a repeated message, or one before the start
+        else:
+            rig.advance(m)
+        values, rates = rig.measured(self.drive)
+        reply = pack_rig(RigMessage(self.drive, self.sequence, m.step, m.time, time.perf_counter(), values, rates))
+        self.sequence += 1
+        return reply, ""
