@@ -1,9 +1,13 @@
 """A short EN 50318 loop file and an in-process rig for the loop's tests."""
 from __future__ import annotations
 
+import math
 from collections import deque
 
-from pantocat.realtime.rig import RigServer
+from pantocat.realtime.loop import Loop, connect
+from pantocat.realtime.model import LoopCatenary
+from pantocat.realtime.protocol import DRIVE_CODES, HOLD
+from pantocat.realtime.rig import LumpedRig, RigServer
 
 from tests.conftest import MODELS
 
@@ -41,3 +45,23 @@ class InProcessRig:
 
     def close(self) -> None:
         pass
+
+
+def lockstep(cfg, delay=0.0, silent_after=None):
+    """The loop of ``cfg`` slot by slot against an in-process rig (no deadline can pass)."""
+    cat = LoopCatenary(cfg)
+    rig = RigServer(LumpedRig(cfg.pantographs[0].model, cfg.contact, delay), DRIVE_CODES[cat.cfg.realtime.drive])
+    end = InProcessRig(rig)
+    steps = int(round(cfg.duration / cat.h))
+    loop = Loop(cat, end, "in-process", steps)
+    loop.start(connect(end, "in-process", cat, 1.0))
+    for n in range(1, steps + 1):
+        if silent_after is not None and n > silent_after:
+            end.server = None
+            end.send = end.sent.append  # the rig has gone: nothing answers
+        why = loop.slot(n, math.inf)
+        if why:
+            loop.out.stopped = why
+            loop.finish(HOLD)
+            break
+    return cat, loop, end

@@ -4,41 +4,19 @@ static start, the actuator's delay, the loop in lockstep against the offline run
 catenary as it was, bridging and the safe stop."""
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 
 from pantocat.config.simulation import load_simulation
 from pantocat.post.summary import summarize
 from pantocat.realtime.commands import run_result
-from pantocat.realtime.loop import Loop, connect, estimate_step
+from pantocat.realtime.loop import estimate_step
 from pantocat.realtime.model import LoopCatenary, loop_config
-from pantocat.realtime.protocol import DRIVE_CODES, HELLO, HOLD, RUN, WireMessage, unpack_wire
-from pantocat.realtime.rig import Actuator, LumpedRig, RigServer
+from pantocat.realtime.protocol import HELLO, HOLD, RUN, WireMessage, unpack_wire
+from pantocat.realtime.rig import Actuator, LumpedRig
 from pantocat.solver.registry import simulate
 
-from .conftest import InProcessRig, loop_file
-
-
-def lockstep(cfg, delay=0.0, silent_after=None):
-    """The loop of ``cfg`` slot by slot against an in-process rig (no deadline can pass)."""
-    cat = LoopCatenary(cfg)
-    rig = RigServer(LumpedRig(cfg.pantographs[0].model, cfg.contact, delay), DRIVE_CODES[cat.cfg.realtime.drive])
-    end = InProcessRig(rig)
-    steps = int(round(cfg.duration / cat.h))
-    loop = Loop(cat, end, "in-process", steps)
-    loop.start(connect(end, "in-process", cat, 1.0))
-    for n in range(1, steps + 1):
-        if silent_after is not None and n > silent_after:
-            end.server = None
-            end.send = end.sent.append  # the rig has gone: nothing answers
-        why = loop.slot(n, math.inf)
-        if why:
-            loop.out.stopped = why
-            loop.finish(HOLD)
-            break
-    return cat, loop, end
+from .conftest import lockstep, loop_file
 
 
 @pytest.fixture(scope="module")
