@@ -22,11 +22,6 @@ from .rig import LumpedRig, RigServer, check_model
 from .transport import Address, open_end, parse_address
 
 
-def _refuse(cfg: SimulationConfig) -> None:
-    if cfg.dimensions != 2:
-        raise ConfigError([Problem(cfg.file, "dimensions", "the real-time loop runs planar lines only (dimensions: 2)")])
-
-
 def check_rate(cfg: SimulationConfig, cost: np.ndarray) -> None:
     """Refuse a rate whose period the measured step would not fit in (exit 2)."""
     rt, median = cfg.realtime, float(np.median(cost))
@@ -42,7 +37,6 @@ def realtime_command(simulation: str, rig: str, out: str | None) -> int:
     address = parse_address(rig, "--rig")
     path = resolve(simulation, "study")
     cfg = loop_config(load_simulation(path))
-    _refuse(cfg)
     folder = Path(out or f"out/{Path(path).stem}-realtime")
     steps = int(round(cfg.duration * cfg.realtime.rate))
     print(f"{cfg.name}: {steps} steps at {cfg.realtime.rate:g} Hz against {address} ({cfg.realtime.drive}-driven); "

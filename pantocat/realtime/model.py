@@ -2,7 +2,8 @@
 without pantograph chains (``fast.model.LinearModel(..., chains=False)``, as the fast co-simulation
 uses it) and its compiled step (``fast.step.run_steps`` one step per call).
 
-What it takes from the fast solver, and nothing more: the model (``LinearModel``: ``pantographs``,
+What it takes from the fast solver, and nothing more: the model (``case.line_model(...,
+chains=False)``, a ``LinearModel`` or in 3D a ``LineModel3D``: ``pantographs``, ``heads``,
 ``uplift_dofs``, ``reference``, ``support_y_static``), the kernel records (``records.kernel``: the
 load vector ``f0``, the outside strips' ``strips.ext``, ``wire`` and ``state``), the start
 (``integrator.start``) and the loaded compiled step (``case.load_kernel``).
@@ -11,7 +12,8 @@ A force-driven rig: the measured force of each strip is a load on the contact wi
 element's Hermite shape functions at the strip (its virtual work), added to ``f0`` (the load at the
 end of the step) before each step; the kernel's own contacts are kept out of reach. A
 displacement-driven rig: the strip's height and rate go to ``strips.ext`` and the kernel's penalty
-contact gives the force, as in the fast co-simulation.
+contact gives the force, as in the fast co-simulation. In 3D the exchange is the same, vertical: the
+wire's height, rate and slope under each strip's centre (its lateral position is not sent).
 """
 from __future__ import annotations
 
@@ -26,8 +28,7 @@ from ..config.realtime import RealtimeSettings
 from ..config.simulation import SimulationConfig
 from ..pantograph import mean_contact_force
 from ..solver.fast import records, step
-from ..solver.fast.case import StripOnWire, failure, load_kernel
-from ..solver.fast.catenary import cached_fast_catenary
+from ..solver.fast.case import StripOnWire, failure, line_model, load_kernel
 from ..solver.fast.integrator import Integrator, start
 from ..solver.fast.model import LinearModel
 
@@ -58,13 +59,13 @@ class LoopCatenary:
     def __init__(self, cfg: SimulationConfig):
         self.cfg = cfg = loop_config(cfg)
         self.h, self.speed, self.drive = cfg.solver.time_step, cfg.speed, cfg.realtime.drive
-        self.model = model = LinearModel(cfg, cached_fast_catenary(cfg), chains=False)
+        self.model = model = line_model(cfg, None, chains=False)  # 3D: the linear line, heads across the track
         self.strips = [(p, s) for p, _, _ in model.pantographs for s in p.model.strips]
         self.x0 = [p.start + s.x_offset for p, s in self.strips]
         self.mean = [mean_contact_force(p.model, cfg.speed) / len(p.model.strips) for p, _ in self.strips]
         self.head0 = [head for p, _, head in model.pantographs for _ in p.model.strips]
         self.integrator = Integrator(cfg, model)
-        k = self.k = records.kernel(self.integrator, model, [StripOnWire(-1, 0.0, x) for x in self.x0])
+        k = self.k = records.kernel(self.integrator, model, self._outside_strips())
         self.base = k.f0.copy()
         wire = k.wire
         self._node_x, self._chord = wire.node_x.tolist(), wire.chord.tolist()
@@ -75,6 +76,14 @@ class LoopCatenary:
         self.run_steps = load_kernel(k)  # the compiled step loaded before the first deadline
         self.rec = records.records(1, len(self.x0), len(k.uplift_dofs))
         self.iterations = 0
+
+    def _outside_strips(self) -> list[StripOnWire]:
+        """The strips moved from outside; in 3D with their heads and centre lines (the vertical
+        exchange is the same: a displacement-driven rig's strip meets the wire where it runs on the head)."""
+        if self.cfg.dimensions != 3:
+            return [StripOnWire(-1, 0.0, x) for x in self.x0]
+        heads = [h for p, _, _ in self.model.pantographs for h in self.model.heads(p)]
+        return [StripOnWire(-1, 0.0, x, h, p.lateral) for x, h, (p, _) in zip(self.x0, heads, self.strips)]
 
     def _element(self, x: float) -> tuple[int, tuple, tuple, float]:
         e = min(max(bisect.bisect_right(self._node_x, x) - 1, 0), len(self._chord) - 1)

@@ -1,7 +1,8 @@
 """The loop's accuracy figures on the whole EN 50318 run at 300 km/h (studies/realtime-en50318-300kmh.yaml),
 the rig answering in lockstep (the numerics of the loop, apart from this machine's timing; the
 real-time loop's own figures are benchmarks/realtime_loop.py's): zero delay reproduces the offline
-run of the same file within 1 % on the mean and 3 % on sigma, force- or displacement-driven; with a
+run of the same file within 1 % on the mean and 3 % on sigma, force- or displacement-driven, planar
+and 3D (studies/en50318-300kmh-3d-fast.yaml); with a
 2 ms actuator delay and its compensation within 2 % and 5 %, and the compensation at least halves
 the RMS difference of the filtered forces that the uncompensated delay leaves."""
 from __future__ import annotations
@@ -66,3 +67,21 @@ def test_a_2_ms_delay_compensated_stays_near_the_offline_run_and_the_compensatio
     assert got["std_N"] == pytest.approx(want["std_N"], rel=0.05)
     uncompensated = _loop(study, 0.002)
     assert _rms(compensated, offline) < 0.5 * _rms(uncompensated, offline)
+
+
+@pytest.fixture(scope="module")
+def study3d():
+    return load_simulation(STUDIES / "en50318-300kmh-3d-fast.yaml")
+
+
+@pytest.fixture(scope="module")
+def offline3d(study3d):
+    return simulate(study3d)
+
+
+@pytest.mark.parametrize("drive", ["force", "displacement"])
+def test_zero_delay_reproduces_the_offline_run_in_3d(study3d, offline3d, drive):
+    """The 3D fast line (stagger, heads across the track): the same vertical exchange."""
+    got, want = _stats(_loop(study3d, drive=drive)), _stats(offline3d)
+    assert got["mean_N"] == pytest.approx(want["mean_N"], rel=0.01)
+    assert got["std_N"] == pytest.approx(want["std_N"], rel=0.03)
