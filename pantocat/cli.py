@@ -582,7 +582,7 @@ def cmd_realtime(args: argparse.Namespace) -> int:
 
 
 def cmd_rig_sim(args: argparse.Namespace) -> int:
-    from .realtime.commands import rig_sim_command
+    from .realtime.serve import rig_sim_command
 
     return rig_sim_command(args.pantograph, args.connect, args.delay_ms * 1e-3, args.noise, args.drive, args.seed,
                            args.contact_stiffness, args.idle_timeout)

@@ -9,7 +9,7 @@ One job per module:
 - ``loop``: the fixed-rate schedule, deadlines, bridging, the safe stop, the step-cost estimate;
 - ``report``: ``realtime.json``;
 - ``rig``: the simulated rig (a lumped pantograph on delayed actuators, with noise);
-- ``commands``: the two commands, the result folder.
+- ``commands``: ``pantocat realtime``, the result folder; ``serve``: ``pantocat rig-sim``.
 
 It sits beside ``studies`` (it writes a run's folder with ``studies.run``) and uses the fast solver
 through its model and one-step call only (``model`` says which names).

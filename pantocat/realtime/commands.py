@@ -1,5 +1,5 @@
-"""``pantocat realtime`` and ``pantocat rig-sim``: from the files and addresses to a finished loop
-(a run's result folder plus ``realtime.json``) and to a served rig."""
+"""``pantocat realtime``: from the simulation file and the rig's address to a finished loop (a run's
+result folder plus ``realtime.json``)."""
 from __future__ import annotations
 
 import sys
@@ -7,19 +7,16 @@ from pathlib import Path
 
 import numpy as np
 
-from ..config.pantograph import load_pantograph
 from ..config.registry import resolve
-from ..config.simulation import ContactLaw, SimulationConfig, load_simulation
+from ..config.simulation import SimulationConfig, load_simulation
 from ..errors import ConfigError, Problem
 from ..post.output import write_json
 from ..solver.result import RunResult, StripSeries
 from ..studies.run import write_result_folder
 from .loop import HOLD_FRACTION, Loop, Outcome, RigError, connect, estimate_step
 from .model import LoopCatenary, loop_config
-from .protocol import DRIVE_CODES, ProtocolError
 from .report import loop_report
-from .rig import LumpedRig, RigServer, check_model
-from .transport import Address, open_end, parse_address
+from .transport import open_end, parse_address
 
 
 def check_rate(cfg: SimulationConfig, cost: np.ndarray) -> None:
@@ -108,48 +105,3 @@ def _print(report: dict, folder: Path) -> None:
           f"max {lat['max_ms']:.3f}; overruns {report['overruns']} ({report['overrun_pct']:.3f} %), "
           f"bridged {report['bridged_steps']}, late {report['late_messages']}, lost {report['lost_messages']}")
     print(f"wrote {folder}/summary.json, realtime.json and the run's files")
-
-
-def rig_sim_command(pantograph: str, connect_to: str, delay: float, noise: float, drive: str, seed: int,
-                    contact_stiffness: float | None, idle_timeout: float) -> int:
-    """Serve one loop as the simulated rig (``rig.LumpedRig``) at ``connect_to``."""
-    address = parse_address(connect_to, "--connect")
-    for key, value in (("--delay-ms", delay), ("--noise", noise), ("--idle-timeout", idle_timeout - 1e-300)):
-        if not value >= 0.0:
-            raise ConfigError([Problem("command line", key, f"must be >= 0, got {value:g}")])
-    if contact_stiffness is not None and not contact_stiffness > 0:
-        raise ConfigError([Problem("command line", "--contact-stiffness", f"must be > 0, got {contact_stiffness:g}")])
-    file = str(resolve(pantograph, "pantograph"))
-    model = check_model(load_pantograph(file), file)
-    law = ContactLaw() if contact_stiffness is None else ContactLaw(stiffness=contact_stiffness)
-    rig = LumpedRig(model, law, delay, noise, seed)
-    try:
-        end = open_end(address, listen=True)
-    except OSError as exc:
-        raise ConfigError([Problem("command line", "--connect", f"cannot listen at {address}: {exc}")]) from None
-    print(f"rig-sim: {model.name} at {address} ({drive}-driven, delay {delay * 1e3:g} ms, noise {noise:g}); ready",
-          file=sys.stderr, flush=True)
-    try:
-        return _serve(end, RigServer(rig, DRIVE_CODES[drive]), address, idle_timeout)
-    finally:
-        end.close()
-
-
-def _serve(end, server: RigServer, address: Address, idle_timeout: float) -> int:
-    """Answer every catenary message until its end (0), a hold (0, said), silence (1) or an
-    unreadable message (2)."""
-    while True:
-        data = end.receive(idle_timeout)
-        if data is None:
-            print(f"rig-sim: no message from the catenary for {idle_timeout:g} s; stopping", file=sys.stderr)
-            return 1
-        try:
-            reply, over = server.answer(data)
-        except ProtocolError as exc:
-            print(f"pantocat: error: rig-sim at {address}: {exc}", file=sys.stderr)
-            return 2
-        if reply is not None:
-            end.send(reply)
-        if over:
-            print(f"rig-sim: {over}", file=sys.stderr)
-            return 0

@@ -13,12 +13,11 @@ import sys
 import threading
 import uuid
 
-import pytest
 
 from pantocat.cli import main
 from pantocat.config.pantograph import load_pantograph
 from pantocat.config.simulation import ContactLaw
-from pantocat.realtime.commands import _serve
+from pantocat.realtime.serve import _serve
 from pantocat.realtime.protocol import VERSION, RigMessage, pack_rig
 from pantocat.realtime.rig import LumpedRig, RigServer
 from pantocat.realtime.transport import open_end, parse_address
@@ -64,8 +63,9 @@ def test_a_second_of_loop_against_the_simulated_rig_over_udp(tmp_path):
         rig.kill()
     assert "end of the run at t = 1.000 s" in rig.stderr.read()
     rt = _check_record(tmp_path / "out", 1000)
-    assert rt["lost_messages"] == 0 and rt["received_messages"] == 1000  # loopback loses nothing; the
-    # answer to the last output comes after the loop
+    # loopback loses nothing: every answer but the last (it comes after the loop) was received, and
+    # any repeated answer to a first message sent again while the rig was starting
+    assert rt["lost_messages"] == 0 and rt["received_messages"] >= 1000
 
 
 def test_a_second_of_loop_over_shared_memory(tmp_path):
