@@ -59,6 +59,8 @@ class Outcome:
     latency: np.ndarray = field(init=False)
     compute: np.ndarray = field(init=False)
     wait: np.ndarray = field(init=False)
+    sent: np.ndarray = field(init=False)
+    round_trip: np.ndarray = field(init=False)
     bridged: np.ndarray = field(init=False)
     overrun: np.ndarray = field(init=False)
     done: int = 0
@@ -72,7 +74,8 @@ class Outcome:
         n = self.steps + 1
         self.measured, self.force, self.height = (np.full((n, self.strips), np.nan) for _ in range(3))
         self.uplift = np.zeros((n, self.supports))
-        self.latency, self.compute, self.wait = (np.zeros(n) for _ in range(3))
+        self.latency, self.compute, self.wait, self.sent = (np.zeros(n) for _ in range(4))
+        self.round_trip = np.full(n, np.nan)  # output n sent -> the rig's answer to it received (s)
         self.bridged, self.overrun = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
 
     def lost(self) -> int:
@@ -160,6 +163,8 @@ class Loop:
         out.sequences = (first, max(out.sequences[1], m.sequence))
         if 0 <= m.answers <= out.steps and np.isnan(out.measured[m.answers, 0]):
             out.measured[m.answers] = m.value  # a late measurement still fills the record
+            if out.sent[m.answers] > 0:
+                out.round_trip[m.answers] = time.perf_counter() - out.sent[m.answers]
         late = m.answers < n - 1  # its slot has passed
         out.late += late
         if m.answers <= self.last_answer:
@@ -226,7 +231,7 @@ class Loop:
         wire = self._output(n)
         t_c = time.perf_counter()
         self.end.send(_message(self.cat, RUN if got else BRIDGED, n, wire))
-        t_out = time.perf_counter()
+        t_out = out.sent[n] = time.perf_counter()
         out.latency[n], out.compute[n], out.wait[n] = t_out - t_in, t_c - t_in, t_in - slot
         out.bridged[n], out.overrun[n] = not got, t_out > slot + self.h
         out.height[n] = [w[0] for w in self.wire_now]

@@ -45,6 +45,7 @@ def loop_report(out: Outcome, cfg: SimulationConfig, address: str, estimate: np.
         "latency": {**_percentiles(latency), "histogram": histogram(latency)},
         "compute": _percentiles(out.compute[1:n + 1]),
         "wait_into_slot": _percentiles(out.wait[1:n + 1]),
+        "round_trip": _percentiles(out.round_trip[1:n + 1][~np.isnan(out.round_trip[1:n + 1])]),
         "overruns": overruns,
         "overrun_pct": 100.0 * overruns / n if n else 0.0,
         "bridged_steps": int(out.bridged[1:n + 1].sum()),
@@ -58,5 +59,6 @@ def loop_report(out: Outcome, cfg: SimulationConfig, address: str, estimate: np.
         "load_average": [float(x) for x in load],
         "cpu_count": os.cpu_count(),
         "what": "latency: from the rig's message in hand (or the end of the wait) to the output sent, "
-                "compute included; an overrun: an output sent after its slot ended",
+                "compute included; an overrun: an output sent after its slot ended; round trip: an output "
+                "sent to the rig's answer to it received (the rig's own time included)",
     }

@@ -84,7 +84,8 @@ def test_a_second_of_loop_over_shared_memory(tmp_path):
     assert served == [0]
     rt = _check_record(tmp_path / "out", 1000)
     # a slot holds the newest message: one overwritten before it was read is lost, and counted
-    assert rt["received_messages"] + rt["lost_messages"] == server.sequence - 1  # the last: after the loop
+    # (the rig's answer to the last output may come after the loop)
+    assert rt["received_messages"] + rt["lost_messages"] in (server.sequence - 1, server.sequence)
 
 
 def test_an_address_nobody_answers_at_is_refused(tmp_path, capsys):
