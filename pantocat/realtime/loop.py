@@ -84,15 +84,15 @@ class Outcome:
 
 
 def estimate_step(cat: LoopCatenary, count: int = DRY_STEPS) -> np.ndarray:
-    """Seconds per step (step and wire evaluation) of ``count`` dry steps under the start values;
-    the catenary is put back to its start afterwards."""
+    """Seconds per step (the step, the wire's evaluation, the message packed) of ``count`` dry steps
+    under the start values; the catenary is put back to its start afterwards."""
     saved = cat.snapshot()
     rates = [0.0] * len(cat.x0)
     cost = np.empty(count)
     for n in range(1, count + 1):
         t0 = time.perf_counter()
         cat.step(n, cat.start_values, rates)
-        cat.wire(n * cat.h)
+        _message(cat, RUN, n, cat.wire(n * cat.h))
         cost[n - 1] = time.perf_counter() - t0
     cat.restore(saved)
     return cost
