@@ -585,7 +585,7 @@ def cmd_rig_sim(args: argparse.Namespace) -> int:
     from .realtime.serve import rig_sim_command
 
     return rig_sim_command(args.pantograph, args.connect, args.delay_ms * 1e-3, args.noise, args.drive, args.seed,
-                           args.contact_stiffness, args.idle_timeout)
+                           args.contact_stiffness, args.idle_timeout, args.exudyn, args.contact_wire_height)
 
 
 def _realtime_commands(sub) -> None:
@@ -597,9 +597,10 @@ def _realtime_commands(sub) -> None:
                     help="the rig controller: udp://HOST:PORT, or shm://NAME (shared memory, same machine)")
     rt.add_argument("--out", help="output folder (default: out/<study name>-realtime)")
     rt.set_defaults(func=cmd_realtime)
-    rs = sub.add_parser("rig-sim", help="a simulated test rig: a lumped pantograph on a delayed, noisy actuator, "
+    rs = sub.add_parser("rig-sim", help="a simulated test rig: a pantograph on a delayed, noisy actuator, "
                                         "answering a realtime loop")
-    rs.add_argument("pantograph", help="lumped pantograph YAML file, or the name of a shipped model")
+    rs.add_argument("pantograph", help="pantograph YAML file (a lumped chain runs in plain Python, any other kind "
+                                       "in Exudyn), or the name of a shipped model")
     rs.add_argument("--connect", required=True, metavar="ADDRESS",
                     help="where the loop's --rig points: udp://HOST:PORT (listened on) or shm://NAME (created)")
     rs.add_argument("--drive", choices=("force", "displacement"), default="force",
@@ -609,6 +610,9 @@ def _realtime_commands(sub) -> None:
     rs.add_argument("--seed", type=int, default=0, help="seed of the noise (default 0)")
     rs.add_argument("--contact-stiffness", type=float, help="penalty stiffness of actuator and strip, N/m "
                                                             "(default: the contact law's default, 50 kN/m)")
+    rs.add_argument("--exudyn", action="store_true", help="run a lumped chain in Exudyn too (as any other kind)")
+    rs.add_argument("--contact-wire-height", type=float, default=5.3,
+                    help="contact wire height above the rail, m: a linkage's working height (default 5.3)")
     rs.add_argument("--idle-timeout", type=float, default=30.0,
                     help="stop after this long without a message, s (default 30)")
     rs.set_defaults(func=cmd_rig_sim)

@@ -262,8 +262,18 @@ class Loop:
         finally:
             gc.enable()
             out.wall = time.perf_counter() - t0
+        self._drain()
         self.finish(HOLD if out.stopped else END)
         return out
+
+    def _drain(self, quiet: float = 0.05) -> None:
+        """The rig's answers still on their way when the schedule ended (a rig behind the loop):
+        counted (late, but the answer to the last output) and recorded, until ``quiet`` s of silence."""
+        while (data := self.end.receive(quiet)) is not None:
+            try:
+                self._take(unpack_rig(data), self.out.done + 1)
+            except ProtocolError:
+                return
 
     def finish(self, status: int) -> None:
         """Hold (the last heights, zero rates) or end, sent a few times: a datagram may be lost."""

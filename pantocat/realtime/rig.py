@@ -21,19 +21,16 @@ from .. import laws
 from ..config.pantograph import LumpedPantograph
 from ..config.simulation import ContactLaw
 from ..contact.moving_contact import static_penetration
-from ..errors import ConfigError, Problem
 from ..pantograph.lumped import chain_matrices, mean_contact_force, static_deflections
 from .protocol import DISPLACEMENT, END, HELLO, HOLD, RigMessage, WireMessage, pack_rig, unpack_wire
 
 SUBSTEPS = 10
 
 
-def check_model(model, file: str) -> LumpedPantograph:
-    """The rig simulates a plain lumped chain; anything else is refused (exit 2)."""
-    if not isinstance(model, LumpedPantograph) or model.head_suspension is not None:
-        raise ConfigError([Problem(file, "type", "the simulated rig runs a lumped pantograph without head "
-                                                 "suspension (type: lumped, masses only)")])
-    return model
+def plain_chain(model) -> bool:
+    """Whether ``LumpedRig`` runs this pantograph: a lumped chain without head suspension (any other
+    kind runs in Exudyn, ``rig_exudyn.ExudynRig``)."""
+    return isinstance(model, LumpedPantograph) and model.head_suspension is None
 
 
 class Actuator:

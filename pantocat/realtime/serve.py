@@ -8,15 +8,17 @@ import sys
 from ..config.pantograph import load_pantograph
 from ..config.registry import resolve
 from ..config.simulation import ContactLaw
-from ..errors import ConfigError, Problem
+from ..errors import ConfigError, Problem, SolverError
 from .protocol import DRIVE_CODES, ProtocolError
-from .rig import LumpedRig, RigServer, check_model
+from .rig import LumpedRig, RigServer, plain_chain
 from .transport import Address, open_end, parse_address
 
 
 def rig_sim_command(pantograph: str, connect_to: str, delay: float, noise: float, drive: str, seed: int,
-                    contact_stiffness: float | None, idle_timeout: float) -> int:
-    """Serve one loop as the simulated rig (``rig.LumpedRig``) at ``connect_to``."""
+                    contact_stiffness: float | None, idle_timeout: float, exudyn: bool = False,
+                    contact_wire_height: float = 5.3) -> int:
+    """Serve one loop as the simulated rig at ``connect_to``: ``rig.LumpedRig`` for a plain lumped
+    chain, else (or with ``exudyn``) ``rig_exudyn.ExudynRig``."""
     address = parse_address(connect_to, "--connect")
     for key, value in (("--delay-ms", delay), ("--noise", noise), ("--idle-timeout", idle_timeout - 1e-300)):
         if not value >= 0.0:
@@ -24,14 +26,22 @@ def rig_sim_command(pantograph: str, connect_to: str, delay: float, noise: float
     if contact_stiffness is not None and not contact_stiffness > 0:
         raise ConfigError([Problem("command line", "--contact-stiffness", f"must be > 0, got {contact_stiffness:g}")])
     file = str(resolve(pantograph, "pantograph"))
-    model = check_model(load_pantograph(file), file)
+    if not contact_wire_height > 0:
+        raise ConfigError([Problem("command line", "--contact-wire-height", f"must be > 0, got {contact_wire_height:g}")])
+    model = load_pantograph(file)
     law = ContactLaw() if contact_stiffness is None else ContactLaw(stiffness=contact_stiffness)
-    rig = LumpedRig(model, law, delay, noise, seed)
+    if plain_chain(model) and not exudyn:
+        rig = LumpedRig(model, law, delay, noise, seed)
+    else:
+        from .rig_exudyn import ExudynRig  # Exudyn's system and solver: imported only for this rig
+
+        rig = ExudynRig(model, law, delay, noise, seed, contact_wire_height)
     try:
         end = open_end(address, listen=True)
     except OSError as exc:
         raise ConfigError([Problem("command line", "--connect", f"cannot listen at {address}: {exc}")]) from None
-    print(f"rig-sim: {model.name} at {address} ({drive}-driven, delay {delay * 1e3:g} ms, noise {noise:g}); ready",
+    print(f"rig-sim: {model.name} ({type(rig).__name__}) at {address} ({drive}-driven, delay {delay * 1e3:g} ms, "
+          f"noise {noise:g} N); ready",
           file=sys.stderr, flush=True)
     try:
         return _serve(end, RigServer(rig, DRIVE_CODES[drive]), address, idle_timeout)
@@ -52,6 +62,9 @@ def _serve(end, server: RigServer, address: Address, idle_timeout: float) -> int
         except ProtocolError as exc:
             print(f"pantocat: error: rig-sim at {address}: {exc}", file=sys.stderr)
             return 2
+        except SolverError as exc:  # the Exudyn pantograph failed: the loop then bridges and holds
+            print(f"rig-sim: stopping: {exc}", file=sys.stderr)
+            return 1
         if reply is not None:
             end.send(reply)
         if over:

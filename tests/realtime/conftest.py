@@ -47,10 +47,12 @@ class InProcessRig:
         pass
 
 
-def lockstep(cfg, delay=0.0, silent_after=None):
-    """The loop of ``cfg`` slot by slot against an in-process rig (no deadline can pass)."""
+def lockstep(cfg, delay=0.0, silent_after=None, rig=None):
+    """The loop of ``cfg`` slot by slot against an in-process rig (no deadline can pass); ``rig``:
+    the pantograph on the actuators (default: ``LumpedRig`` of the file's pantograph)."""
     cat = LoopCatenary(cfg)
-    rig = RigServer(LumpedRig(cfg.pantographs[0].model, cfg.contact, delay), DRIVE_CODES[cat.cfg.realtime.drive])
+    rig = rig or LumpedRig(cfg.pantographs[0].model, cfg.contact, delay)
+    rig = RigServer(rig, DRIVE_CODES[cat.cfg.realtime.drive])
     end = InProcessRig(rig)
     steps = int(round(cfg.duration / cat.h))
     loop = Loop(cat, end, "in-process", steps)

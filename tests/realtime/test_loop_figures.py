@@ -2,7 +2,8 @@
 the rig answering in lockstep (the numerics of the loop, apart from this machine's timing; the
 real-time loop's own figures are benchmarks/realtime_loop.py's): zero delay reproduces the offline
 run of the same file within 1 % on the mean and 3 % on sigma, force- or displacement-driven, planar
-and 3D (studies/en50318-300kmh-3d-fast.yaml); with a
+and 3D (studies/en50318-300kmh-3d-fast.yaml), and a multibody pantograph on the Exudyn rig
+against the fast co-simulation; with a
 2 ms actuator delay and its compensation within 2 % and 5 %, and the compensation at least halves
 the RMS difference of the filtered forces that the uncompensated delay leaves."""
 from __future__ import annotations
@@ -83,5 +84,20 @@ def offline3d(study3d):
 def test_zero_delay_reproduces_the_offline_run_in_3d(study3d, offline3d, drive):
     """The 3D fast line (stagger, heads across the track): the same vertical exchange."""
     got, want = _stats(_loop(study3d, drive=drive)), _stats(offline3d)
+    assert got["mean_N"] == pytest.approx(want["mean_N"], rel=0.01)
+    assert got["std_N"] == pytest.approx(want["std_N"], rel=0.03)
+
+
+def test_a_multibody_pantograph_in_exudyn_on_the_rig_reproduces_the_fast_cosimulation():
+    """rig-sim's Exudyn rig (the linkage in its own system, the co-simulation's pantograph side) at
+    zero delay against the offline fast co-simulation of the same file."""
+    from pantocat.realtime.rig_exudyn import ExudynRig
+
+    study = load_simulation(STUDIES / "en50318-300kmh-multibody-fast.yaml")
+    rig = ExudynRig(study.pantographs[0].model, study.contact, contact_wire_height=study.catenary.contact_wire_height)
+    cfg = replace(study, realtime=loop_config(study).realtime)
+    cat, loop, _ = lockstep(cfg, rig=rig)
+    assert loop.out.done == loop.out.steps and not loop.out.bridged.any()
+    got, want = _stats(run_result(cat, loop.out, np.zeros(1))), _stats(simulate(study))
     assert got["mean_N"] == pytest.approx(want["mean_N"], rel=0.01)
     assert got["std_N"] == pytest.approx(want["std_N"], rel=0.03)

@@ -63,9 +63,9 @@ def test_a_second_of_loop_against_the_simulated_rig_over_udp(tmp_path):
         rig.kill()
     assert "end of the run at t = 1.000 s" in rig.stderr.read()
     rt = _check_record(tmp_path / "out", 1000)
-    # loopback loses nothing: every answer but the last (it comes after the loop) was received, and
-    # any repeated answer to a first message sent again while the rig was starting
-    assert rt["lost_messages"] == 0 and rt["received_messages"] >= 1000
+    # loopback loses nothing: every answer was received (the last ones after the schedule, late, if
+    # the rig fell behind), and any repeated answer to a first message sent again while it started
+    assert rt["lost_messages"] == 0 and rt["received_messages"] >= 1001
 
 
 def test_a_second_of_loop_over_shared_memory(tmp_path):
@@ -84,8 +84,7 @@ def test_a_second_of_loop_over_shared_memory(tmp_path):
     assert served == [0]
     rt = _check_record(tmp_path / "out", 1000)
     # a slot holds the newest message: one overwritten before it was read is lost, and counted
-    # (the rig's answer to the last output may come after the loop)
-    assert rt["received_messages"] + rt["lost_messages"] in (server.sequence - 1, server.sequence)
+    assert rt["received_messages"] + rt["lost_messages"] == server.sequence
 
 
 def test_an_address_nobody_answers_at_is_refused(tmp_path, capsys):
@@ -131,7 +130,6 @@ def test_a_rig_speaking_another_version_is_refused(tmp_path, capsys):
         capsys.readouterr().err
 
 
-def test_the_simulated_rig_refuses_a_pantograph_it_cannot_run(tmp_path, capsys):
-    multibody = MODELS / "pantographs" / "generic-highspeed-multibody.yaml"
-    assert main(["rig-sim", str(multibody), "--connect", "udp://127.0.0.1:4000"]) == 2
-    assert "lumped pantograph without head suspension" in capsys.readouterr().err
+def test_the_simulated_rig_refuses_a_contact_wire_below_the_rail(capsys):
+    assert main(["rig-sim", str(PANTOGRAPH), "--connect", "udp://127.0.0.1:4000", "--contact-wire-height", "-1"]) == 2
+    assert "--contact-wire-height: must be > 0" in capsys.readouterr().err
