@@ -50,7 +50,7 @@ def test_the_actuator_realises_a_command_its_delay_later():
     assert a.at(0.0065)[0] == pytest.approx(0.045)  # between commands: the ramp itself (Hermite)
 
 
-@pytest.mark.parametrize("drive", ["force", "displacement"])
+@pytest.mark.parametrize("drive", ["force", pytest.param("displacement", marks=pytest.mark.extended)])
 def test_the_loop_in_lockstep_reproduces_the_offline_run(short, offline, drive):
     from dataclasses import replace
 

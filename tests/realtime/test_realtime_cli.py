@@ -13,6 +13,8 @@ import sys
 import threading
 import uuid
 
+import pytest
+
 
 from pantocat.cli import main
 from pantocat.config.pantograph import load_pantograph
@@ -68,6 +70,7 @@ def test_a_second_of_loop_against_the_simulated_rig_over_udp(tmp_path):
     assert rt["lost_messages"] == 0 and rt["received_messages"] >= 1001
 
 
+@pytest.mark.extended
 def test_a_second_of_loop_over_shared_memory(tmp_path):
     address = parse_address(f"shm://pantocat-test-{uuid.uuid4().hex[:8]}", "--connect")
     end = open_end(address, listen=True)
