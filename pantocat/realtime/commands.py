@@ -54,11 +54,10 @@ def realtime_command(simulation: str, rig: str, out: str | None) -> int:
         end.close()
     report = loop_report(outcome, cfg, str(address), cost)
     write_json(folder / "realtime.json", report)
-    if _reached_section(cfg, outcome.done * cat.h):
+    whole = _reached_section(cfg, outcome.done * cat.h)
+    if whole:
         write_result_folder(run_result(cat, outcome, cost), folder, cfg)
-    else:
-        print("the loop stopped before the analysis section: no statistics, realtime.json only", file=sys.stderr)
-    _print(report, folder)
+    _print(report, folder, whole)
     if outcome.stopped:
         print(f"pantocat: the loop stopped safely at t = {outcome.done * cat.h:.3f} s: {outcome.stopped}",
               file=sys.stderr)
@@ -98,10 +97,11 @@ def run_result(cat: LoopCatenary, out: Outcome, cost: np.ndarray) -> RunResult:
                      info={"solver": "fast catenary in the real-time loop", "coordinates": cat.model.size})
 
 
-def _print(report: dict, folder: Path) -> None:
+def _print(report: dict, folder: Path, whole: bool) -> None:
     lat = report["latency"]
     print(f"loop: {report['steps_done']}/{report['steps']} steps at {report['measured_rate_Hz']:.1f} Hz measured; "
           f"latency median {lat['median_ms']:.3f} ms, p99 {lat['p99_ms']:.3f}, p99.9 {lat['p99_9_ms']:.3f}, "
           f"max {lat['max_ms']:.3f}; overruns {report['overruns']} ({report['overrun_pct']:.3f} %), "
           f"bridged {report['bridged_steps']}, late {report['late_messages']}, lost {report['lost_messages']}")
-    print(f"wrote {folder}/summary.json, realtime.json and the run's files")
+    print(f"wrote {folder}/summary.json, realtime.json and the run's files" if whole else
+          f"wrote {folder}/realtime.json (the loop stopped before the analysis section: no statistics)")

@@ -178,7 +178,10 @@ class Loop:
         """The rig's answer to output n-1, waiting up to ``until``; later answers are counted late."""
         got = self.last_answer >= n - 1  # slot 1: the first exchange's answer is in hand
         while True:
-            data = self.end.receive(0.0 if got else max(0.0, until - time.perf_counter()))
+            try:
+                data = self.end.receive(0.0 if got else max(0.0, until - time.perf_counter()))
+            except OSError:  # the rig's port closed (ICMP port unreachable): as silence, bridged
+                return got
             if data is None:
                 return got
             try:
@@ -230,7 +233,10 @@ class Loop:
             return f"the catenary step failed: {why}"
         wire = self._output(n)
         t_c = time.perf_counter()
-        self.end.send(_message(self.cat, RUN if got else BRIDGED, n, wire))
+        try:
+            self.end.send(_message(self.cat, RUN if got else BRIDGED, n, wire))
+        except OSError:
+            pass  # the rig's port closed: its silence ends the loop safely
         t_out = out.sent[n] = time.perf_counter()
         out.latency[n], out.compute[n], out.wait[n] = t_out - t_in, t_c - t_in, t_in - slot
         out.bridged[n], out.overrun[n] = not got, t_out > slot + self.h
@@ -269,10 +275,13 @@ class Loop:
     def _drain(self, quiet: float = 0.05) -> None:
         """The rig's answers still on their way when the schedule ended (a rig behind the loop):
         counted (late, but the answer to the last output) and recorded, until ``quiet`` s of silence."""
-        while (data := self.end.receive(quiet)) is not None:
+        while True:
             try:
+                data = self.end.receive(quiet)
+                if data is None:
+                    return
                 self._take(unpack_rig(data), self.out.done + 1)
-            except ProtocolError:
+            except (OSError, ProtocolError):
                 return
 
     def finish(self, status: int) -> None:
