@@ -1,7 +1,7 @@
 """The real-time loop's figures (docs/realtime.md), measured as a user runs them: ``pantocat rig-sim``
 in its own process, ``pantocat realtime`` against it over UDP on this machine.
 
-    python benchmarks/realtime_loop.py latency [--seconds 60]   # 1 kHz for 60 s: latency, overruns, losses
+    python benchmarks/realtime_loop.py latency [--seconds 60] [--bridge-steps N]   # 1 kHz for 60 s
     python benchmarks/realtime_loop.py accuracy                 # the EN 50318 run against its offline run
     python benchmarks/realtime_loop.py lockstep                 # the same, the rig answering in lockstep
 
@@ -66,7 +66,7 @@ def variant(tmp: Path, name: str, changes: dict) -> Path:
     data["catenary"] = str((STUDY.parent / data["catenary"]).resolve())
     for p in data["pantographs"]:
         p["model"] = str((STUDY.parent / p["model"]).resolve())
-    data["realtime"] = {**data["realtime"], **changes.pop("realtime", {})}
+    data["realtime"] = {**data["realtime"], "connect_timeout": "60 s", **changes.pop("realtime", {})}
     data.update(changes)
     path = tmp / f"{name}.yaml"
     path.write_text(yaml.safe_dump(data), encoding="utf-8")
@@ -81,9 +81,10 @@ def _line(name: str, rt: dict) -> str:
             f"{rt['late_messages']} lost {rt['lost_messages']}  load {rt['load_average'][0]:.1f}")
 
 
-def latency(seconds: float) -> None:
+def latency(seconds: float, bridge: int | None) -> None:
     with tempfile.TemporaryDirectory() as tmp:
-        sim = variant(Path(tmp), "latency", {"speed": "36 km/h", "duration": f"{seconds} s",
+        sim = variant(Path(tmp), "latency", {"realtime": {} if bridge is None else {"bridge_steps": bridge},
+                                             "speed": "36 km/h", "duration": f"{seconds} s",
                                              "analysis": {"section": [f"{10 + 2 * seconds} m", f"{10 + 8 * seconds} m"]},
                                              "outputs": {"files": "statistics"}})
         rt = loop(sim, Path(tmp) / "out", ("--noise", "1"))
@@ -159,5 +160,6 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("what", choices=("latency", "accuracy", "lockstep"))
     ap.add_argument("--seconds", type=float, default=60.0)
+    ap.add_argument("--bridge-steps", type=int, help="latency: bridge this many missing messages (default: the file's 5)")
     args = ap.parse_args()
-    {"latency": lambda: latency(args.seconds), "accuracy": accuracy, "lockstep": lockstep_cases}[args.what]()
+    {"latency": lambda: latency(args.seconds, args.bridge_steps), "accuracy": accuracy, "lockstep": lockstep_cases}[args.what]()
