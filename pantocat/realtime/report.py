@@ -44,6 +44,7 @@ def loop_report(out: Outcome, cfg: SimulationConfig, address: str, estimate: np.
         "stopped": out.stopped or None,
         "latency": {**_percentiles(latency), "histogram": histogram(latency)},
         "compute": _percentiles(out.compute[1:n + 1]),
+        "send": _percentiles(out.latency[1:n + 1] - out.compute[1:n + 1]),
         "wait_into_slot": _percentiles(out.wait[1:n + 1]),
         "round_trip": _percentiles(out.round_trip[1:n + 1][~np.isnan(out.round_trip[1:n + 1])]),
         "overruns": overruns,
@@ -58,7 +59,7 @@ def loop_report(out: Outcome, cfg: SimulationConfig, address: str, estimate: np.
         "estimated_step": _percentiles(estimate),
         "load_average": [float(x) for x in load],
         "cpu_count": os.cpu_count(),
-        "what": "latency: from the rig's message in hand (or the end of the wait) to the output sent, "
-                "compute included; an overrun: an output sent after its slot ended; round trip: an output "
-                "sent to the rig's answer to it received (the rig's own time included)",
+        "what": "latency: from the rig's message in hand (or the end of the wait) to the output sent, compute "
+                "(the step, the wire, the prediction) and send included; an overrun: an output sent after its "
+                "slot ended; round trip: an output sent to the rig's answer to it received (the rig's time included)",
     }
