@@ -43,13 +43,16 @@ def _pantocat(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "pantocat", *args], env=ENV, capture_output=True, text=True)
 
 
+FIFO: tuple[str, ...] = ()  # ("--fifo-priority", "N") for both processes, from --fifo
+
+
 def loop(sim: Path, out: Path, rig_args: tuple[str, ...] = ()) -> dict:
     """One loop against a fresh rig-sim; its realtime.json."""
     address = f"udp://127.0.0.1:{_port()}"
     rig = subprocess.Popen([sys.executable, "-m", "pantocat", "rig-sim", "en50318-2mass", "--connect", address,
-                            "--idle-timeout", "120", *rig_args], env=ENV, stderr=subprocess.PIPE, text=True)
+                            "--idle-timeout", "120", *rig_args, *FIFO], env=ENV, stderr=subprocess.PIPE, text=True)
     try:
-        done = _pantocat("realtime", str(sim), "--rig", address, "--out", str(out))
+        done = _pantocat("realtime", str(sim), "--rig", address, "--out", str(out), *FIFO)
         rig.wait(timeout=120)
     finally:
         rig.kill()
@@ -161,5 +164,7 @@ if __name__ == "__main__":
     ap.add_argument("what", choices=("latency", "accuracy", "lockstep"))
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--bridge-steps", type=int, help="latency: bridge this many missing messages (default: the file's 5)")
+    ap.add_argument("--fifo", type=int, metavar="N", help="both processes under the FIFO scheduler at priority N")
     args = ap.parse_args()
+    FIFO = ("--fifo-priority", str(args.fifo)) if args.fifo else ()
     {"latency": lambda: latency(args.seconds, args.bridge_steps), "accuracy": accuracy, "lockstep": lockstep_cases}[args.what]()

@@ -578,14 +578,18 @@ def cmd_new(args: argparse.Namespace) -> int:
 def cmd_realtime(args: argparse.Namespace) -> int:
     from .realtime.commands import realtime_command
 
-    return realtime_command(args.simulation, args.rig, args.out)
+    return realtime_command(args.simulation, args.rig, args.out, args.fifo_priority)
 
 
 def cmd_rig_sim(args: argparse.Namespace) -> int:
     from .realtime.serve import rig_sim_command
 
     return rig_sim_command(args.pantograph, args.connect, args.delay_ms * 1e-3, args.noise, args.drive, args.seed,
-                           args.contact_stiffness, args.idle_timeout, args.exudyn, args.contact_wire_height)
+                           args.contact_stiffness, args.idle_timeout, args.exudyn, args.contact_wire_height,
+                           args.fifo_priority)
+
+
+_FIFO = "run under Linux's FIFO real-time scheduler at priority N (1-99; needs root or CAP_SYS_NICE)"
 
 
 def _realtime_commands(sub) -> None:
@@ -596,6 +600,7 @@ def _realtime_commands(sub) -> None:
     rt.add_argument("--rig", required=True, metavar="ADDRESS",
                     help="the rig controller: udp://HOST:PORT, or shm://NAME (shared memory, same machine)")
     rt.add_argument("--out", help="output folder (default: out/<study name>-realtime)")
+    rt.add_argument("--fifo-priority", type=int, metavar="N", help=_FIFO)
     rt.set_defaults(func=cmd_realtime)
     rs = sub.add_parser("rig-sim", help="a simulated test rig: a pantograph on a delayed, noisy actuator, "
                                         "answering a realtime loop")
@@ -615,6 +620,7 @@ def _realtime_commands(sub) -> None:
                     help="contact wire height above the rail, m: a linkage's working height (default 5.3)")
     rs.add_argument("--idle-timeout", type=float, default=30.0,
                     help="stop after this long without a message, s (default 30)")
+    rs.add_argument("--fifo-priority", type=int, metavar="N", help=_FIFO)
     rs.set_defaults(func=cmd_rig_sim)
 
 

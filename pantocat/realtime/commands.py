@@ -16,7 +16,7 @@ from ..studies.run import write_result_folder
 from .loop import HOLD_FRACTION, Loop, Outcome, RigError, connect, estimate_step
 from .model import LoopCatenary, loop_config
 from .report import loop_report
-from .transport import open_end, parse_address
+from .transport import open_end, parse_address, real_time_priority
 
 
 def check_rate(cfg: SimulationConfig, cost: np.ndarray) -> None:
@@ -29,9 +29,11 @@ def check_rate(cfg: SimulationConfig, cost: np.ndarray) -> None:
                                    f"measured now), so at most ~{most:.0f} Hz can be held on this machine")])
 
 
-def realtime_command(simulation: str, rig: str, out: str | None) -> int:
-    """The loop against the rig at ``rig``; 0 when it ran to its end, 1 after a safe stop."""
+def realtime_command(simulation: str, rig: str, out: str | None, priority: int | None = None) -> int:
+    """The loop against the rig at ``rig``; 0 when it ran to its end, 1 after a safe stop.
+    ``priority``: run under the FIFO real-time scheduler (``transport.real_time_priority``)."""
     address = parse_address(rig, "--rig")
+    real_time_priority(priority, "--fifo-priority")
     path = resolve(simulation, "study")
     cfg = loop_config(load_simulation(path))
     folder = Path(out or f"out/{Path(path).stem}-realtime")

@@ -11,15 +11,16 @@ from ..config.simulation import ContactLaw
 from ..errors import ConfigError, Problem, SolverError
 from .protocol import DRIVE_CODES, ProtocolError
 from .rig import LumpedRig, RigServer, plain_chain
-from .transport import Address, open_end, parse_address
+from .transport import Address, open_end, parse_address, real_time_priority
 
 
 def rig_sim_command(pantograph: str, connect_to: str, delay: float, noise: float, drive: str, seed: int,
                     contact_stiffness: float | None, idle_timeout: float, exudyn: bool = False,
-                    contact_wire_height: float = 5.3) -> int:
+                    contact_wire_height: float = 5.3, priority: int | None = None) -> int:
     """Serve one loop as the simulated rig at ``connect_to``: ``rig.LumpedRig`` for a plain lumped
     chain, else (or with ``exudyn``) ``rig_exudyn.ExudynRig``."""
     address = parse_address(connect_to, "--connect")
+    real_time_priority(priority, "--fifo-priority")
     for key, value in (("--delay-ms", delay), ("--noise", noise), ("--idle-timeout", idle_timeout - 1e-300)):
         if not value >= 0.0:
             raise ConfigError([Problem("command line", key, f"must be >= 0, got {value:g}")])

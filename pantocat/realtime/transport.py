@@ -11,6 +11,7 @@ reader takes a message whose even counter is new and unchanged across the copy.
 """
 from __future__ import annotations
 
+import os
 import select
 import socket
 import struct
@@ -156,6 +157,21 @@ class ShmEnd:
         self.block.close()
         if self.owner:
             self.block.unlink()
+
+
+def real_time_priority(priority: int | None, key: str) -> None:
+    """Run this process under the FIFO real-time scheduler at ``priority`` (1-99; None: leave it):
+    what a loop on a rig's own machine wants, the kernel's scheduler no longer preempting it for
+    ordinary processes. Needs root or CAP_SYS_NICE; refused with the option's name otherwise."""
+    if priority is None:
+        return
+    if not 1 <= priority <= 99:
+        raise ConfigError([Problem("command line", key, f"a FIFO priority is 1-99, got {priority}")])
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+    except (PermissionError, AttributeError, OSError) as exc:
+        raise ConfigError([Problem("command line", key, f"cannot run under the FIFO scheduler here ({exc}); "
+                                   "it needs root or CAP_SYS_NICE on Linux")]) from None
 
 
 def open_end(address: Address, listen: bool) -> UdpEnd | ShmEnd:

@@ -136,3 +136,9 @@ def test_a_rig_speaking_another_version_is_refused(tmp_path, capsys):
 def test_the_simulated_rig_refuses_a_contact_wire_below_the_rail(capsys):
     assert main(["rig-sim", str(PANTOGRAPH), "--connect", "udp://127.0.0.1:4000", "--contact-wire-height", "-1"]) == 2
     assert "--contact-wire-height: must be > 0" in capsys.readouterr().err
+
+
+def test_a_fifo_priority_out_of_range_is_refused(tmp_path, capsys):
+    sim = loop_file(tmp_path / "sim.yaml")
+    assert main(["realtime", str(sim), "--rig", "udp://127.0.0.1:4000", "--fifo-priority", "120"]) == 2
+    assert "--fifo-priority: a FIFO priority is 1-99, got 120" in capsys.readouterr().err
