@@ -1,11 +1,11 @@
 """The real-time loop's figures (docs/realtime.md), measured as a user runs them: ``pantocat rig-sim``
-in its own process, ``pantocat realtime`` against it over UDP on this machine.
+in its own process, ``pantocat realtime`` against it over UDP (or ``--transport shm``) on this machine.
 
     python benchmarks/realtime_loop.py latency [--seconds 60] [--bridge-steps N]   # 1 kHz for 60 s
     python benchmarks/realtime_loop.py accuracy                 # the EN 50318 run against its offline run
     python benchmarks/realtime_loop.py lockstep                 # the same, the rig answering in lockstep
 
-``latency`` runs the EN 50318 line at 36 km/h (60 s stay on the 600 m line; the step's cost does not
+``latency`` runs the EN 50318 line at 35 km/h (60 s stay on the 600 m line; the step's cost does not
 depend on the speed). ``accuracy`` runs studies/realtime-en50318-300kmh.yaml offline (``pantocat
 run``) and in the loop: zero delay (force- and displacement-driven), a 2 ms actuator delay without
 and with its compensation; it prints mean, sigma and the RMS of the difference of the 20 Hz filtered
@@ -44,11 +44,12 @@ def _pantocat(*args: str) -> subprocess.CompletedProcess:
 
 
 FIFO: tuple[str, ...] = ()  # ("--fifo-priority", "N") for both processes, from --fifo
+TRANSPORT = ["udp"]          # or shm, from --transport
 
 
 def loop(sim: Path, out: Path, rig_args: tuple[str, ...] = ()) -> dict:
     """One loop against a fresh rig-sim; its realtime.json."""
-    address = f"udp://127.0.0.1:{_port()}"
+    address = f"udp://127.0.0.1:{_port()}" if TRANSPORT[0] == "udp" else f"shm://pantocat-bench-{_port()}"
     rig = subprocess.Popen([sys.executable, "-m", "pantocat", "rig-sim", "en50318-2mass", "--connect", address,
                             "--idle-timeout", "120", *rig_args, *FIFO], env=ENV, stderr=subprocess.PIPE, text=True)
     try:
@@ -87,8 +88,8 @@ def _line(name: str, rt: dict) -> str:
 def latency(seconds: float, bridge: int | None) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         sim = variant(Path(tmp), "latency", {"realtime": {} if bridge is None else {"bridge_steps": bridge},
-                                             "speed": "36 km/h", "duration": f"{seconds} s",
-                                             "analysis": {"section": [f"{10 + 2 * seconds} m", f"{10 + 8 * seconds} m"]},
+                                             "speed": "35 km/h", "duration": f"{seconds} s",
+                                             "analysis": {"section": [f"{10 + 1.9 * seconds} m", f"{10 + 7.7 * seconds} m"]},
                                              "outputs": {"files": "statistics"}})
         rt = loop(sim, Path(tmp) / "out", ("--noise", "1"))
     print(_line(f"{seconds:g} s at 1 kHz", rt))
@@ -165,6 +166,8 @@ if __name__ == "__main__":
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--bridge-steps", type=int, help="latency: bridge this many missing messages (default: the file's 5)")
     ap.add_argument("--fifo", type=int, metavar="N", help="both processes under the FIFO scheduler at priority N")
+    ap.add_argument("--transport", choices=("udp", "shm"), default="udp")
     args = ap.parse_args()
+    TRANSPORT[0] = args.transport
     FIFO = ("--fifo-priority", str(args.fifo)) if args.fifo else ()
     {"latency": lambda: latency(args.seconds, args.bridge_steps), "accuracy": accuracy, "lockstep": lockstep_cases}[args.what]()

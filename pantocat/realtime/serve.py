@@ -3,6 +3,7 @@ ends. Imports neither the solver nor the post-processing: it starts in a fractio
 warm-up."""
 from __future__ import annotations
 
+import gc
 import sys
 
 from ..config.pantograph import load_pantograph
@@ -44,9 +45,11 @@ def rig_sim_command(pantograph: str, connect_to: str, delay: float, noise: float
     print(f"rig-sim: {model.name} ({type(rig).__name__}) at {address} ({drive}-driven, delay {delay * 1e3:g} ms, "
           f"noise {noise:g} N); ready",
           file=sys.stderr, flush=True)
+    gc.disable()  # a collection is a pause of milliseconds: the loop would bridge it
     try:
         return _serve(end, RigServer(rig, DRIVE_CODES[drive]), address, idle_timeout)
     finally:
+        gc.enable()
         end.close()
 
 
