@@ -3,7 +3,8 @@ shared memory (``shm://NAME``, a rig controller on the same machine: ``multiproc
 
 The rig owns the address: it listens on the UDP port, or creates the shared block; the catenary
 (``pantocat realtime --rig``) sends to it and the rig answers to whoever sent. Both ends use the
-same calls: ``send(bytes)``, ``receive(timeout) -> bytes | None``, ``close()``.
+same calls: ``send(bytes)``, ``receive(timeout) -> bytes | None``, ``close()``. Either end may run
+under Linux's FIFO real-time scheduler (``real_time_priority``).
 
 The shared block holds two slots, rig -> catenary first, each a sequence counter (u64) and the
 message: the writer makes the counter odd, writes the message, makes it even (a seqlock); the
