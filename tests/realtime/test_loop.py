@@ -4,6 +4,8 @@ static start, the actuator's delay, the loop in lockstep against the offline run
 catenary as it was, bridging and the safe stop."""
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -79,3 +81,37 @@ def test_a_silent_rig_is_bridged_then_the_wire_is_held_still(short):
     last = [unpack_wire(d) for d in end.sent[-3:]]
     assert all(m.status == HOLD and m.velocity == [0.0] for m in last)
     assert last[0].height[0] == pytest.approx(out.height[out.done, 0])
+
+
+def test_an_answer_held_back_a_slot_is_bridged_then_counted_late_and_recorded(short):
+    """Every 50th answer comes one slot late: its slot is bridged, the answer is late when it
+    comes and still fills the record; nothing is lost."""
+    from pantocat.realtime.loop import Loop, connect
+    from pantocat.realtime.protocol import DRIVE_CODES
+    from pantocat.realtime.rig import RigServer
+
+    from .conftest import InProcessRig
+
+    cfg = loop_config(short)
+    cat = LoopCatenary(cfg)
+    end = InProcessRig(RigServer(LumpedRig(cfg.pantographs[0].model, cfg.contact), DRIVE_CODES["force"]))
+    held = []
+    send = end.send
+
+    def late_every_50th(data):
+        ready = len(end.replies)
+        send(data)
+        if held:
+            end.replies.append(held.pop())
+        if unpack_wire(data).step % 50 == 0 < unpack_wire(data).step and len(end.replies) > ready:
+            held.append(end.replies.pop())  # this answer waits for the next message
+
+    end.send = late_every_50th
+    loop = Loop(cat, end, "in-process", 500)
+    loop.start(connect(end, "in-process", cat, 1.0))
+    for n in range(1, 501):
+        assert loop.slot(n, math.inf) == ""
+    out = loop.out
+    assert list(np.flatnonzero(out.bridged)) == list(range(51, 501, 50))
+    assert out.late == 9 and out.lost() == 0
+    assert not np.isnan(out.measured[:500]).any()
