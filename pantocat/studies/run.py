@@ -29,6 +29,8 @@ def resolved_configuration(cfg: SimulationConfig) -> dict:
         return obj
 
     out = plain(cfg)
+    if out.get("realtime") is None:  # no realtime: block: the file as before it existed (resumed studies match)
+        out.pop("realtime", None)
     out["analysis"]["section"] = list(cfg.section())
     out["distance"] = cfg.travel()
     out["units"] = "SI (m, s, kg, N)"
