@@ -272,7 +272,7 @@ class Loop:
         self.finish(HOLD if out.stopped else END)
         return out
 
-    def _drain(self, quiet: float = 0.05) -> None:
+    def _drain(self, quiet: float = 0.2) -> None:
         """The rig's answers still on their way when the schedule ended (a rig behind the loop):
         counted (late, but the answer to the last output) and recorded, until ``quiet`` s of silence."""
         while True:
