@@ -18,7 +18,7 @@ import socket
 import struct
 import time
 from dataclasses import dataclass
-from multiprocessing import shared_memory
+from multiprocessing import resource_tracker, shared_memory
 
 from ..errors import ConfigError, Problem
 from .protocol import RIG, WIRE
@@ -26,6 +26,7 @@ from .protocol import RIG, WIRE
 _COUNTER = struct.Struct("<Q")
 SLOT = _COUNTER.size + max(RIG.size, WIRE.size) + 4  # + the message length (u32)
 _LENGTH = struct.Struct("<I")
+_CREATED: set[str] = set()  # shared blocks this process created
 POLL = 20e-6  # s between two looks at a shared slot: a sleep, not a spin, on a shared machine
 
 
@@ -112,12 +113,18 @@ class ShmEnd:
         self.owner = listen
         if listen:
             self.block = shared_memory.SharedMemory(address.name, create=True, size=2 * SLOT)
+            _CREATED.add(address.name)
             self.block.buf[:2 * SLOT] = bytes(2 * SLOT)
         else:
             try:
                 self.block = shared_memory.SharedMemory(address.name)
             except FileNotFoundError:
                 raise OSError(f"no shared block named {address.name!r} (is the rig controller running?)") from None
+            # Python < 3.13 registers an attached block with its resource tracker, which unlinks it
+            # when this process ends: the rig's block, still in use (CPython issue 82300). The
+            # tracker holds a name once: a block this process created stays registered for its owner
+            if address.name not in _CREATED:
+                resource_tracker.unregister(self.block._name, "shared_memory")
         rig_slot, wire_slot = 0, SLOT
         self.out, self.inp = (rig_slot, wire_slot) if listen else (wire_slot, rig_slot)
         self.seen = _COUNTER.unpack_from(self.block.buf, self.inp)[0]
