@@ -123,8 +123,8 @@ class ShmEnd:
             # Python < 3.13 registers an attached block with its resource tracker, which unlinks it
             # when this process ends: the rig's block, still in use (CPython issue 82300). The
             # tracker holds a name once: a block this process created stays registered for its owner
-            if address.name not in _CREATED:
-                resource_tracker.unregister(self.block._name, "shared_memory")
+            if address.name not in _CREATED and os.name == "posix":  # registered as "/" + name there
+                resource_tracker.unregister("/" + self.block.name, "shared_memory")
         rig_slot, wire_slot = 0, SLOT
         self.out, self.inp = (rig_slot, wire_slot) if listen else (wire_slot, rig_slot)
         self.seen = _COUNTER.unpack_from(self.block.buf, self.inp)[0]
