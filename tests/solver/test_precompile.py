@@ -1,6 +1,6 @@
 """The fast solver's step is compiled ahead of its first run (``solver/fast/precompile.py``, run by
-the package build) against tiny records: they must have the very types of a real run's records, or
-the cache the wheel carries is never hit and the first run compiles after all."""
+hand or by a packager) against tiny records: they must have the very types of a real run's records,
+or the cache it fills is never hit and the first run compiles after all."""
 import os
 import subprocess
 import sys

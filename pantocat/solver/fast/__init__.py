@@ -23,7 +23,7 @@ One job per module:
   droppers, bump stops and contacts with their laws from ``pantocat.laws``; predictor, Newton with
   the low-rank correction, update);
 - ``case``: the case driver, ``run(cfg, scaffold, static)``.
-- ``precompile``: the compiled step built ahead of the first run (by the package build, or
+- ``precompile``: the compiled step built ahead of the first run (by hand:
   ``python -m pantocat.solver.fast.precompile``), from tiny records of a run's types.
 
 tests/solver/test_fast_kernel.py checks the compiled step against a numpy stepper of the same

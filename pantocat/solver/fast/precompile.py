@@ -5,10 +5,10 @@ on-disk cache (``__pycache__`` beside the sources, or ``NUMBA_CACHE_DIR``), with
 from tiny records of the same types (``example_args``; ``tests/solver/test_precompile.py`` holds
 them to the records of real planar and 3D runs).
 
-Run by the package build (``setup.py``: the wheel carries the cache, so the first run after ``pip
-install`` loads it instead of compiling ~25 s; numba keys its cache by its own version, the CPU and
-a hash of each source file, so a wheel built on another CPU falls back to the first run's compile),
-or by hand: ``python -m pantocat.solver.fast.precompile``.
+Run by hand, ``python -m pantocat.solver.fast.precompile``, or by a packager building a wheel
+without build isolation (the wheel then carries the cache; numba keys it by its own version, the
+CPU and a hash of each source file, so a wheel built on another CPU falls back to the first run's
+compile). Not run by ``pip install .``: pip's isolated build environment cannot import pantocat.
 """
 from __future__ import annotations
 
