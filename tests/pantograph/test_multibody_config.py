@@ -39,7 +39,8 @@ def test_generic_model_loads_with_two_strips_and_provenance():
     assert m.actuation.nominal_pressure == pytest.approx(3.5e5)
     assert m.control.setpoint(0.0) == pytest.approx(3.5e5)
     # every physical parameter carries a label; this model is all assumed
-    assert m.provenance and {p.label for p in m.provenance.values()} == {"assumed"}
+    assert m.provenance and {p.label for p in m.provenance.values()} <= {"assumed", "secondary"}
+    assert m.provenance["head.horn_tube.contact.friction"].label == "secondary"  # the one value from a handbook
     assert "bodies[0].mass" in m.provenance
 
 

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 import yaml
 
-from pantocat import cli
+from pantocat import cli, machine
 from pantocat.errors import DiskFullError
 from pantocat.post import output
 from tests.conftest import MODELS, ROOT
@@ -82,7 +82,7 @@ def test_the_estimate_of_each_file_is_above_what_the_run_wrote_but_not_far(finis
 
 
 def test_a_run_whose_files_do_not_fit_is_refused_before_it_starts(tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(output.shutil, "disk_usage", lambda p: shutil._ntuple_diskusage(10**9, 10**9 - 10**5, 10**5))
+    monkeypatch.setattr(machine.shutil, "disk_usage", lambda p: shutil._ntuple_diskusage(10**9, 10**9 - 10**5, 10**5))
     out = tmp_path / "out"
     assert cli.main(["run", str(_sim(tmp_path)), "--out", str(out)]) == 2
     err = capsys.readouterr().err

@@ -102,6 +102,12 @@ head:
   horns:    # polylines [x, y, z lateral] on the bow: drawn in 2D and 3D; in 3D also contact geometry (bow 2.0 m across the tips, 0.30 m fall, taken straight)
     - [[-0.3523 m, 1.60 m, 0.60 m], [-0.3523 m, 1.57 m, 0.80 m], [-0.3523 m, 1.45 m, 0.95 m], [-0.3523 m, 1.30 m, 1.00 m]]
     - [[-0.3523 m, 1.60 m, -0.60 m], [-0.3523 m, 1.57 m, -0.80 m], [-0.3523 m, 1.45 m, -0.95 m], [-0.3523 m, 1.30 m, -1.00 m]]
+  horn_tube:   # each horn a tube hanging below its polyline (its top surface): the contact of a turnout wire at a switch (3D only)
+    radius: {value: 12 mm, provenance: assumed, source: "horn tube of 24 mm diameter, typical bow drawing; a wire must not sink into it"}
+    contact:
+      stiffness: {value: 5e5 N/m, provenance: assumed, source: "10x the strip's 50 kN/m: 100 N sinks a wire 0.2 mm into the 12 mm tube"}
+      damping: {value: 50 N*s/m, provenance: assumed, source: "numerical damping of the penalty, as the strip's"}
+      friction: {value: 0.3, provenance: secondary, source: "copper wire on a steel/aluminium horn, dry: mu 0.2-0.4 (tribology handbooks, secondary)"}
 actuation:
   body: lower_arm
   joint: lower_arm_pivot
