@@ -90,14 +90,22 @@ def static55():
     return find_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=2)
 
 
+def _measured_settings(cfg):
+    """The Newton tolerance (1e-5) and full integration the two-pantograph figures were measured
+    at: the comparison is of the coupling, and at the ANCF defaults (1e-4, reduced integration)
+    Newton's own error moves the trailing minimum, 1.8 N at the edge of contact loss, by tenths of
+    a newton in either run."""
+    return replace(cfg, solver=replace(cfg.solver, newton_tolerance=1e-5, reduced_integration=False))
+
+
 @pytest.fixture(scope="module")
 def monolithic55(static55):
-    return simulate(no_files(load_simulation(MONO_FILE)), static=static55)
+    return simulate(_measured_settings(no_files(load_simulation(MONO_FILE))), static=static55)
 
 
 @pytest.fixture(scope="module")
 def cosim55(static55):
-    return simulate(no_files(load_simulation(COSIM_FILE)), static=static55)
+    return simulate(_measured_settings(no_files(load_simulation(COSIM_FILE))), static=static55)
 
 
 # two whole runs of the 55 m line (the slowest set-up of the suite after the EN validation): the
