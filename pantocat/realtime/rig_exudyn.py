@@ -49,7 +49,10 @@ class ExudynRig:
                   for sh in ph.strips]
         mb.Assemble()
         settings = SolverSettings(mode="fast_cosim", time_step=PERIOD)
-        self.side = PantographSide(mb, [ph], strips, settings, 1e5)
+        # the interface elements hold the first message's wire before the MB solver starts (its
+        # initial accelerations see the contact force against it), then restart at its time
+        self.side = PantographSide(mb, [ph], strips, settings, 1e5,
+                                   [(y, v, v) for y, v in zip(hello.height, hello.velocity)])
         for a, st, y, v in zip(self.actuators, strips, hello.height, hello.velocity):
             a.command(hello.time, y, v)
             st.interface.start(hello.time, y, v, v)
