@@ -57,7 +57,8 @@ def figure(study, series, path: Path) -> None:
         ax[2].plot(series["t"], series[f"{name}:normal"], label=name)
     ax[2].set(xlabel="t (s)", ylabel="normal force (N)", title="contact forces per part")
     ax[2].legend(fontsize=7)
-    tip = series["tip:horn_right"]
+    tips = sorted(k for k in series if k.startswith("tip:"))  # one per horn tip the wire passes
+    tip = series[next((k for k in tips if "right" in k), tips[0])]
     ax[3].plot(series["t"], tip[:, 1] * 1e3)
     passing = np.flatnonzero(np.diff(np.sign(tip[:, 0])) != 0)
     for i in passing[:1]:
