@@ -121,7 +121,7 @@ class ShmEnd:
             except FileNotFoundError:
                 raise OSError(f"no shared block named {address.name!r} (is the rig controller running?)") from None
             # Python < 3.13 registers an attached block with its resource tracker, which unlinks it
-            # when this process ends: the rig's block, still in use (CPython issue 82300). The
+            # when this process ends: the rig's block, still in use. The
             # tracker holds a name once: a block this process created stays registered for its owner
             if address.name not in _CREATED and os.name == "posix":  # registered as "/" + name there
                 resource_tracker.unregister("/" + self.block.name, "shared_memory")

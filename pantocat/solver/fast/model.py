@@ -65,8 +65,14 @@ class LinearModel:
     def __init__(self, cfg: SimulationConfig, static: StaticSolution | LinearLine, chains: bool = True):
         line = static if isinstance(static, LinearLine) else linear_line(static)
         self.cfg, self.catenary, self.line, self.chains = cfg, line, line, chains
-        self.cable = line.cable
         self.V = len(line.kept)
+        M, K, D = self._assemble(line, lambda: self.height_dofs("contact_wire", line.geometry.support_nodes))
+        self._renumber(M, K, D)
+
+    def _assemble(self, line: LinearLine, uplift_dofs) -> tuple:
+        """M, K, D of the line with the pantographs' chains, its stops and droppers, the static force,
+        the start state (natural numbering); ``uplift_dofs()``: the supports' height coordinates."""
+        self.cable = line.cable
         self.cw = line.contact_wire
         self.node_x = [float(v) for v in line.contact_wire.node_x]  # floats: read every step
         self.offset, self.n_catenary = line.offset, line.size
@@ -82,15 +88,15 @@ class LinearModel:
             self.stops = (st[:, 0].astype(int), st[:, 1].astype(int), st[:, 2], st[:, 3], st[:, 4])
         d = line.droppers
         self.droppers = None if d is None else OneSided(d.top, d.bottom, d.stiffness, d.damping, d.u0, d.direction)
-        self.uplift_dofs = self.height_dofs("contact_wire", line.geometry.support_nodes)
-        # the catenary balances itself at q_s; the pantographs carry their uplift
+        self.uplift_dofs = uplift_dofs()
+        # the catenary balances itself at q_s with its droppers taut; the pantographs carry their uplift
         q_static = np.concatenate([line.q_static, np.zeros(N - n)])
         self.f = K @ q_static
         self._slack_at_rest(q_static)
         self.f[n:] = fp
         self._start_state(K, q_static, qp)
         self.support_y_static = (self.reference + line.q_static)[self.uplift_dofs]
-        self._renumber(M, K, D)
+        return M, K, D
 
     # -- assembly, in named steps ------------------------------------------------------------
     def height_dofs(self, wire: str, nodes: np.ndarray | int):

@@ -30,7 +30,7 @@ from ...contact.moving_contact import static_penetration
 from ...pantograph import mean_contact_force
 from ...pantograph.head3d import HeadProfile
 from .banded import KD_FIXED
-from .model import LinearModel, OneSided, spring_matrix
+from .model import LinearModel
 
 
 class LineModel3D(LinearModel):
@@ -44,30 +44,7 @@ class LineModel3D(LinearModel):
 
     def __init__(self, cfg: SimulationConfig, line: LinearLine, chains: bool = True):
         self.cfg, self.catenary, self.chains, self.line = cfg, line, chains, line
-        self.cable = line.cable
-        self.cw = line.contact_wire
-        self.node_x = [float(v) for v in line.contact_wire.node_x]
-        self.offset, self.n_catenary = line.offset, line.size
-        self.reference = line.reference.copy()
-        m_p, links, stops, fp, qp = self._pantograph_chains()
-        n, N = self.n_catenary, self.size
-        M = self._pad([line.mass]) + sparse.diags(np.concatenate([np.zeros(n), m_p]))
-        K = self._pad([line.stiffness]) + spring_matrix(N, *links[:2], links[2])
-        D = self._pad([line.damping]) + spring_matrix(N, *links[:2], links[3])
-        self.stops = None
-        if stops:
-            st = np.array(stops, dtype=float)
-            self.stops = (st[:, 0].astype(int), st[:, 1].astype(int), st[:, 2], st[:, 3], st[:, 4])
-        d = line.droppers
-        self.droppers = None if d is None else OneSided(d.top, d.bottom, d.stiffness, d.damping, d.u0, d.direction)
-        self.uplift_dofs = line.dofs("contact_wire", line.geometry.support_nodes, self.cable.Y)
-        # the line balances itself at q_s with its droppers taut; the pantographs carry their uplift
-        q_static = np.concatenate([line.q_static, np.zeros(N - n)])
-        self.f = K @ q_static
-        self._slack_at_rest(q_static)
-        self.f[n:] = fp
-        self._start_state(K, q_static, qp)
-        self.support_y_static = (self.reference + line.q_static)[self.uplift_dofs]
+        M, K, D = self._assemble(line, lambda: line.dofs("contact_wire", line.geometry.support_nodes, self.cable.Y))
         if not self._number_in_lanes(M, K, D):
             self._renumber(M, K, D)  # the planar model's one order
 
