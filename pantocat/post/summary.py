@@ -65,7 +65,7 @@ def summarize(result: RunResult) -> dict:
         "solver": cfg.solver.mode,
         "analysis_section_m": list(section),
         "filter_hz": cfg.analysis.filter_hz,
-        "uplift_max_mm": uplift * 1e3,
+        "uplift_max_mm": uplift * 1e3 if np.isfinite(uplift) else None,  # None: no support in the section
         "pantographs": panto,
         "warnings": run_warnings(result),  # doubts about the results: [{code, message, where}]
     }

@@ -46,7 +46,8 @@ def run_table(s: dict) -> str:
         for name, st in rows:
             lines.append(f"  {name:<20} {st['mean_N']:7.1f} {st['std_N']:7.1f} {st['stat_max_N']:7.1f} "
                          f"{st['stat_min_N']:7.1f} {st['max_N']:7.1f} {st['min_N']:7.1f} {st['contact_loss_pct']:7.2f}")
-    lines.append(f"  max uplift at supports: {s['uplift_max_mm']:.1f} mm")
+    up = s["uplift_max_mm"]
+    lines.append(f"  max uplift at supports: {up:.1f} mm" if up is not None else "  max uplift at supports: none (the section holds no support)")
     for p in s["pantographs"]:
         lat = p.get("lateral")
         if lat:  # a 3D run

@@ -74,7 +74,7 @@ def check(summary: dict, ranges: dict[str, tuple[float, float]], pantograph: int
     for q, (lo, hi) in ranges.items():
         v = values[q]
         rows.append({"name": q, "value": v, "range": [lo, hi], "unit": UNITS[q],
-                     "pass": bool(lo - 1e-9 <= v <= hi + 1e-9)})
+                     "pass": v is not None and bool(lo - 1e-9 <= v <= hi + 1e-9)})
     return rows
 
 
