@@ -78,6 +78,11 @@ def simulation_summary(cfg: SimulationConfig) -> list[str]:
         lines.append(f"pantograph '{p.name}' at {p.start:g} m: {Path(p.model.file).name} ({p.model.type}, "
                      f"{p.model.static_uplift:g} N)")
     lines.append(f"estimated cost: {estimate_cost(cfg).text()}")
+    if cfg.realtime is not None:
+        rt = cfg.realtime
+        lines.append(f"realtime: {rt.rate:g} Hz ({rt.period * 1e3:g} ms steps), rig measures the {rt.drive}, waits "
+                     f"{rt.wait_time * 1e3:g} ms for it, bridges {rt.bridge_steps} missing messages, delay compensation "
+                     + (f"{rt.compensation * 1e3:g} ms" if rt.compensation > 0 else "off"))
     return lines
 
 

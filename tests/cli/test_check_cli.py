@@ -121,7 +121,7 @@ def test_check_exits_2_with_every_file_named_and_no_traceback(tmp_path):
 
 def test_check_summarises_a_line_a_pantograph_and_a_run(tmp_path):
     done = _cli("check", "models/catenaries/en50318-2002.yaml", "models/pantographs/generic-highspeed-multibody-bushings.yaml",
-                "studies/en50318-300kmh.yaml", cache=tmp_path)
+                "studies/en50318-300kmh.yaml", "studies/realtime-en50318-300kmh.yaml", cache=tmp_path)
     assert done.returncode == 0, done.stdout + done.stderr
     out = done.stdout
     assert "simple line, 10 spans (10 x 60 m), 600 m" in out
@@ -129,6 +129,7 @@ def test_check_summarises_a_line_a_pantograph_and_a_run(tmp_path):
     assert "variant of generic-highspeed-multibody.yaml" in out
     assert "5 bodies (32.0 kg), 7 joints" in out
     assert "300 km/h" in out and "solver monolithic" in out and "estimated cost" in out
+    assert "realtime: 1000 Hz (1 ms steps), rig measures the force" in out
 
 
 def test_check_reads_every_shipped_file_one_process_each(tmp_path):
