@@ -33,6 +33,19 @@ def pytest_unconfigure(config):
         shutil.rmtree(folder, ignore_errors=True)
 
 
+# the folders holding the long runs, first: xdist hands whole modules to the two workers in this
+# order, so the short modules (cli, docs, catenary, ...) fill the tail instead of one long study
+# module running alone on one worker while the other idles
+LONG_FIRST = ("tests/studies/", "tests/solver/", "tests/pantograph/")
+
+
+def pytest_collection_modifyitems(config, items):
+    def rank(item) -> int:
+        return next((i for i, folder in enumerate(LONG_FIRST) if item.nodeid.startswith(folder)), len(LONG_FIRST))
+
+    items.sort(key=rank)  # stable: a module's tests keep their order
+
+
 @pytest.fixture(autouse=True)
 def _run_in_tmp(tmp_path, monkeypatch):
     """Exudyn may write a solution/ folder into the working directory: keep it out of the repo."""

@@ -91,8 +91,13 @@ def test_multibody_mean_force_is_static_plus_aero_unless_the_base_damper_is_asym
 
 @pytest.mark.extended
 def test_multibody_head_suspension_cases_hold_157_newtons(tmp_path):
-    """The multibody head-suspension study: both heads at 157 N mean within 1 % (issue #13)."""
-    result = run_sweep(load_sweep(STUDIES / "head-suspension-multibody-cases.yaml"), tmp_path / "out")
+    """The multibody head-suspension study: both heads at 157 N mean within 1 % over its analysis
+    section (220-330 m). The pantograph starts one span before the section instead of at 10 m: the
+    hold acts on that section's mean, and the run costs half."""
+    sweep = load_sweep(STUDIES / "head-suspension-multibody-cases.yaml")
+    later = lambda cfg: replace(cfg, pantographs=(replace(cfg.pantographs[0], start=cfg.section()[0] - 60.0),))  # noqa: E731
+    sweep = replace(sweep, cases_=tuple(replace(c, config=later(c.config)) for c in sweep.cases_))
+    result = run_sweep(sweep, tmp_path / "out")
     for c in result["cases"]:
         p = c["pantographs"][0]
         print("\n", c["name"], p["stats"], p["mean_force_hold"])
