@@ -239,7 +239,7 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
                    cw_profile: np.ndarray | None = None, mw_profile: np.ndarray | None = None,
                    symbolic_droppers: bool = True, n_probes: int = 1,
                    tangents: dict[str, WireTangent] | None = None, cable: PlanarCable = PLANAR,
-                   reduced_integration: bool = False) -> CatenaryHandles:
+                   reduced_integration: bool = False, with_droppers: bool = True) -> CatenaryHandles:
     """Add the catenary to ``mbs`` (not assembled); wires are laid on the given profiles (m, from support level).
 
     ``cable``: the wires' element (:data:`~pantocat.catenary.cable2d.PLANAR`, or
@@ -249,7 +249,8 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
     :class:`WireTangent`) builds the linearised wire model instead of cable elements; such a
     catenary has no elements, so it takes no probes. ``reduced_integration``: the cable elements
     with Exudyn's reduced-order Gauss rule (``useReducedOrderIntegration = 1``; the dynamics use it,
-    the statics keep the full rule)."""
+    the statics keep the full rule). ``with_droppers=False`` leaves the droppers out, for
+    :func:`add_catenary_droppers` to add after everything else (a system stepped on threads)."""
     tangents = tangents or {}
     mbs.AddObject(eii.ObjectGround())
     gnode = mbs.AddNode(eii.NodePointGround())
@@ -276,7 +277,8 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
         ms = model.messenger_supports
         msup = add_supports(mbs, ms, mw, geo, form.messenger_support_preloads, gmarker)
         mholds = add_lateral_holds(mbs, mw, geo, ms.lateral_stiffness, ms.damping, gmarker) if lateral else []
-        droppers = add_droppers(mbs, model, geo, form, cw, mw, keep, symbolic_droppers, cable.dropper_visualization)
+        if with_droppers:
+            droppers = add_droppers(mbs, model, geo, form, cw, mw, keep, symbolic_droppers, cable.dropper_visualization)
     if lateral:
         draw_poles(mbs, model, geo)
 
@@ -290,6 +292,18 @@ def build_catenary(mbs: exu.MainSystem, model: CatenaryModel, geo: LineGeometry,
     probe_loads = [mbs.AddLoad(eii.LoadForceVector(markerNumber=m, loadVector=[0.0, 0.0, 0.0])) for m in probe_markers]
     return CatenaryHandles(model, geo, cw, mw, droppers, steady, msup, probe_markers, probe_loads, gmarker, keep,
                            registration_arms=arms, messenger_holds=mholds)
+
+
+def add_catenary_droppers(mbs: exu.MainSystem, cat: CatenaryHandles, form: FormFinding) -> None:
+    """The droppers of a catenary built with ``with_droppers=False``, added now. Why later: Exudyn
+    1.13's threaded residual (``parallel.numberOfThreads > 1``) evaluates the first N items of its
+    list of all bodies and connectors, N the number of those WITHOUT a user function, and then the
+    user-function ones again serially; correct only when every item with a user function (the
+    droppers' symbolic law) comes after every item without (docs/performance.md)."""
+    if cat.messenger_wire is None:
+        return
+    cat.droppers.extend(add_droppers(mbs, cat.model, cat.geometry, form, cat.contact_wire, cat.messenger_wire,
+                                     cat.keep_alive, visualization=cat.contact_wire.cable.dropper_visualization))
 
 
 def _tension_only_python(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):

@@ -115,6 +115,17 @@ class MeasuredProfile:
 
 
 @dataclass(frozen=True)
+class FineZone:
+    """Where the mesh keeps the file's element length (m along the line, the part the pantographs
+    run over plus a margin); elsewhere it coarsens to ``coarse_length`` (m), doubling per gap
+    between break points. Set for a run (``SimulationConfig.meshed_catenary``), not by the file."""
+
+    start: float
+    end: float
+    coarse_length: float
+
+
+@dataclass(frozen=True)
 class CatenaryModel:
     name: str
     file: str
@@ -136,6 +147,7 @@ class CatenaryModel:
     lateral: LateralLayout | None = None         # 3D only (catenary/lateral.py); ignored in 2D
     defects: tuple[Defect, ...] = ()             # the real line's deviations from the design
     measured: MeasuredProfile | None = None      # the CW as measured: the form-finding's target
+    fine_zone: FineZone | None = None            # a graded mesh (None: element_length everywhere)
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
     @property

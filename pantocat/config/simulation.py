@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from .catenary import CatenaryModel, load_catenary
+from .catenary import CatenaryModel, FineZone, load_catenary
 from .fields import Provenance, Reader, load_yaml_file
 from .multibody import NEEDS_3D
 from .pantograph import PantographModel, load_pantograph
@@ -51,6 +51,13 @@ class SolverSettings:
     modified_newton: bool = True
     # the ANCF cables of the dynamics with Exudyn's reduced-order Gauss rule (sigma 7e-7 relative)
     reduced_integration: bool = True
+    # Exudyn's threads for the residual (parallel.numberOfThreads); 1 unless a file asks
+    threads: int = 1
+    # a graded mesh for the solvers that start from the ANCF statics (monolithic, cosim): the
+    # element length of the file (or element_length) where the pantographs run plus fine_margin,
+    # coarsening to coarse_element_length outside; None: uniform (docs/performance.md)
+    coarse_element_length: float | None = None   # m
+    fine_margin: float = 60.0                     # m, one EN 50318 span beyond the travel
     # wires in dynamics: non-linear ANCF cables, or tensioned beams linearised about the static
     # state (catenary/linearised.py: ~3x faster, sigma within 1 %); statics always uses ANCF
     wire_model: str = "ancf"
@@ -124,6 +131,16 @@ class SimulationConfig:
     @property
     def duration(self) -> float:
         return self.travel() / self.speed
+
+    def meshed_catenary(self) -> CatenaryModel:
+        """The catenary as the run meshes it: with ``solver.coarse_element_length``, fine where
+        any strip runs (start to start + travel) plus ``solver.fine_margin`` on both sides."""
+        h = self.solver.coarse_element_length
+        if h is None:
+            return self.catenary
+        xs = [p.start + s.x_offset for p in self.pantographs for s in p.model.strips]
+        m = self.solver.fine_margin
+        return replace(self.catenary, fine_zone=FineZone(min(xs) - m, max(xs) + self.travel() + m, h))
 
 
 def with_mode(settings: SolverSettings, mode: str) -> SolverSettings:
@@ -209,6 +226,9 @@ def _read_solver(r: Reader, placements: list[PantographPlacement], contact: Cont
         modified_newton=s.flag("modified_newton", default=True),
         wire_model=s.choice("wire_model", WIRE_MODELS, default=spec.default_wire_model),
         reduced_integration=s.flag("reduced_integration", default=True),
+        threads=s.integer("threads", default=1, minimum=1),
+        coarse_element_length=s.quantity("coarse_element_length", "m", default=None, positive=True),
+        fine_margin=s.quantity("fine_margin", "m", default=60.0, minimum=0.0),
         mb_max_step=s.quantity("mb_max_step", "s", default=None, positive=True),
         mb_tolerance=s.number("mb_tolerance", default=1e-6, positive=True),
         interpolation=s.choice("interpolation", INTERPOLATIONS, default="hermite"))
@@ -262,6 +282,14 @@ def _check_against_line(r: Reader, catenary: CatenaryModel, speed: float, distan
                                     f"+ {distance:g} m > {catenary.length:g} m")
 
 
+def _check_mesh(r: Reader, catenary: CatenaryModel, solver: SolverSettings) -> None:
+    """A graded mesh coarsens: its coarse elements are no shorter than the fine ones."""
+    h = solver.element_length or catenary.element_length
+    if solver.coarse_element_length is not None and solver.coarse_element_length < h:
+        r.error("solver.coarse_element_length", f"{solver.coarse_element_length:g} m is shorter than the fine "
+                                                f"element length ({h:g} m): a graded mesh coarsens away from the run")
+
+
 def read_simulation(data: dict, file: str) -> SimulationConfig:
     r = Reader(file, data)
     name = r.string("name", default=Path(file).stem)
@@ -288,6 +316,7 @@ def read_simulation(data: dict, file: str) -> SimulationConfig:
     r.finish()
     if catenary is not None and speed == speed and len(r.problems) == problems_before:
         _check_against_line(r, catenary, speed, distance, placements)
+        _check_mesh(r, catenary, solver)
     r.raise_if_problems()
     cfg = SimulationConfig(name=name, file=file, catenary=catenary, pantographs=tuple(placements), speed=speed,
                            distance=distance, contact=contact, solver=solver, analysis=analysis, output=output,

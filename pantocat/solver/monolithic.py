@@ -9,6 +9,7 @@ moving contact (:class:`pantocat.contact.moving_contact.MovingContact`): on a 3D
 strip's real width and horns (:mod:`pantocat.pantograph.head3d`), on a planar one flat."""
 from __future__ import annotations
 
+import sys
 import time as _time
 from dataclasses import dataclass, field
 
@@ -16,7 +17,7 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
-from ..catenary.builder import build_catenary
+from ..catenary.builder import add_catenary_droppers, build_catenary
 from ..catenary.cable3d import cable_element
 from ..catenary.handles import CatenaryHandles
 from ..catenary.statics import StaticSolution
@@ -29,6 +30,7 @@ from .result import RunResult, StripSeries
 from .drawing import describe_system, unloaded_heights
 from .scaffold import RunScaffold, SignalRecorder
 from .start import static_start, static_tangents
+from .threads import threads_for
 
 
 def dynamic_settings(solver: SolverSettings, end_time: float, start_time: float = 0.0) -> exu.SimulationSettings:
@@ -177,10 +179,12 @@ def build_monolithic(cfg: SimulationConfig, static: StaticSolution | None = None
     tangents = static_tangents(static, state) if cfg.solver.wire_model == "tensioned_beam" else None
     cat = build_catenary(mbs, cfg.catenary, static.geometry, static.form, static.cw_profile, static.mw_profile,
                          n_probes=0, tangents=tangents, cable=cable_element(cfg.dimensions),
-                         reduced_integration=cfg.solver.reduced_integration)
+                         reduced_integration=cfg.solver.reduced_integration, with_droppers=False)
     set_initial_state(mbs, cat, static, state)
     keep = list(cat.keep_alive)
     pantos, strips = _add_pantographs(mbs, cfg, cat, start, keep)
+    add_catenary_droppers(mbs, cat, static.form)  # user-function items last: threads need it (solver/threads.py)
+    keep.extend(cat.keep_alive)
 
     # uplift sensors on the CW at the supports (C++ side, stored every step)
     sensors = [mbs.AddSensor(eii.SensorNode(nodeNumber=arm.node, storeInternal=True, writeToFile=False,
@@ -272,6 +276,11 @@ def run_system(cfg: SimulationConfig, scaffold: RunScaffold, m: MonolithicSystem
     ss = dynamic_settings(cfg.solver, end)
     scaffold.write_solution(ss)
     ss.show.computationTime = _TIMERS["on"]  # prints nothing at verboseMode 0 (quiet_settings)
+    ss.parallel.numberOfThreads, why = threads_for(m.mbs, cfg.solver.threads)
+    if why:
+        print(f"pantocat: stepping on 1 thread, not {cfg.solver.threads}: {why}", file=sys.stderr)
+    if cfg.solver.threads > 1:
+        info = {**(info or {}), "threads": ss.parallel.numberOfThreads}
     solver = exu.MainSolverImplicitSecondOrder()
     t0 = _time.perf_counter()
     outcome = {"ok": True, "why": ""}

@@ -32,7 +32,7 @@ def static_start(cfg: SimulationConfig, static: StaticSolution | None = None) ->
     if static is not None and static.dimensions != cfg.dimensions:
         raise ValueError(f"a {static.dimensions}D static state given for a {cfg.dimensions}D run of '{cfg.file}'")
     if static is None:
-        static = cached_static_equilibrium(cfg.catenary, cfg.solver.element_length, n_probes=max(n_strips, 1),
+        static = cached_static_equilibrium(cfg.meshed_catenary(), cfg.solver.element_length, n_probes=max(n_strips, 1),
                                            dimensions=cfg.dimensions)
     wall = _time.perf_counter() - t0
     unloaded_cw = static.wire_dy("contact_wire")

@@ -30,6 +30,9 @@ solver:
   newton_tolerance: 1e-5
   modified_newton: true
   wire_model: ancf
+  threads: 1
+  coarse_element_length: 2 m
+  fine_margin: 60 m
   mb_max_step: 0.25 ms
   mb_tolerance: 1e-6
   interpolation: hermite
