@@ -5,7 +5,7 @@ figure on a shared machine), dynamics wall time, Newton iterations per step and 
 statistics, with each statistic's change against the uniform mesh.
 
     python benchmarks/graded_mesh.py [--study en50318-300kmh.yaml] [--repeats 1]
-        [--case uniform:-:- --case 2m-60m:2:60 ...]   (name:coarse element m:fine margin m)
+        [--case uniform:-:- --case 2m-60m:2:60 ...]   (name:coarse element m:fine margin m; '-': uniform)
 """
 from __future__ import annotations
 
@@ -28,8 +28,11 @@ CASES = ("uniform:-:-", "2m-60m:2:60", "4m-60m:4:60", "2m-30m:2:30")
 def case(study: str, spec: str):
     _, coarse, margin = spec.split(":")
     cfg = load_simulation(KINDS["study"] / study)
-    solver = replace(cfg.solver, coarse_element_length=None if coarse == "-" else float(coarse),
-                     fine_margin=cfg.solver.fine_margin if margin == "-" else float(margin))
+    if coarse == "-":  # main's mesh: the file's element length everywhere
+        solver = replace(cfg.solver, graded_mesh=False)
+    else:
+        solver = replace(cfg.solver, graded_mesh=True, coarse_element_length=float(coarse),
+                         fine_margin=cfg.solver.fine_margin if margin == "-" else float(margin))
     return replace(cfg, solver=solver, output=replace(cfg.output, solution_file=False))
 
 

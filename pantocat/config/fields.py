@@ -259,11 +259,14 @@ class Reader:
             return ""
         return raw
 
-    def flag(self, key: str, *, default: Any = _MISSING) -> bool:
+    def flag(self, key: str, *, default: Any = _MISSING) -> bool | None:
+        """true / false; with ``default=None`` an absent (or null) key is None: "the solver's own"."""
         self._note(key, "flag", default)
         raw = self._get(key, default)
         if raw is _MISSING:
             return False
+        if raw is None and default is None:
+            return None
         if not isinstance(raw, bool):
             self.error(key, f"expected true or false, got {raw!r}")
             return False

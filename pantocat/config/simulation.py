@@ -5,6 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+import numpy as np
+
 from .catenary import CatenaryModel, FineZone, load_catenary
 from .fields import Provenance, Reader, load_yaml_file
 from .multibody import NEEDS_3D
@@ -53,11 +55,13 @@ class SolverSettings:
     reduced_integration: bool = True
     # Exudyn's threads for the residual (parallel.numberOfThreads); 1 unless a file asks
     threads: int = 1
-    # a graded mesh for the solvers that start from the ANCF statics (monolithic, cosim): the
-    # element length of the file (or element_length) where the pantographs run plus fine_margin,
-    # coarsening to coarse_element_length outside; None: uniform (docs/performance.md)
-    coarse_element_length: float | None = None   # m
-    fine_margin: float = 60.0                     # m, one EN 50318 span beyond the travel
+    # a graded mesh: the element length of the file (or element_length) where the strips run plus
+    # fine_margin, coarsening to coarse_element_length outside (docs/performance.md, measured on
+    # EN 50318: 2 m / 60 m gave CPU 0.80x, every statistic within 0.06 %); None: the solver's own
+    # (on with ANCF wires in the monolithic and cosim solvers), False: uniform
+    graded_mesh: bool | None = None
+    coarse_element_length: float = 2.0   # m
+    fine_margin: float = 60.0            # m, one EN 50318 span beyond where the strips run
     # wires in dynamics: non-linear ANCF cables, or tensioned beams linearised about the static
     # state (catenary/linearised.py: ~3x faster, sigma within 1 %); statics always uses ANCF
     wire_model: str = "ancf"
@@ -65,6 +69,12 @@ class SolverSettings:
     mb_max_step: float | None = None  # s, largest RK step on the MB side (default h_FE / 4)
     mb_tolerance: float = 1e-6
     interpolation: str = "hermite"
+
+    def uses_graded_mesh(self) -> bool:
+        """The graded mesh: as set, else the solver's own for its wires."""
+        if self.graded_mesh is not None:
+            return self.graded_mesh
+        return SOLVERS.get(self.mode, SOLVERS["monolithic"]).default_graded_mesh(self.wire_model)
 
     def relative_tolerance(self) -> float:
         """Newton's relative tolerance: the one set, else the solver's for its wires
@@ -135,12 +145,18 @@ class SimulationConfig:
     def meshed_catenary(self) -> CatenaryModel:
         """The catenary as the run meshes it: with ``solver.coarse_element_length``, fine where
         any strip runs (start to start + travel) plus ``solver.fine_margin`` on both sides."""
-        h = self.solver.coarse_element_length
-        if h is None:
+        if not self.solver.uses_graded_mesh():
             return self.catenary
         xs = [p.start + s.x_offset for p in self.pantographs for s in p.model.strips]
-        m = self.solver.fine_margin
-        return replace(self.catenary, fine_zone=FineZone(min(xs) - m, max(xs) + self.travel() + m, h))
+        m, cat = self.solver.fine_margin, self.catenary
+        # the zone's ends on the nearest support or dropper outside it: runs with the same mesh
+        # share one static state in the cache (its key holds the zone)
+        points = np.array(sorted({*cat.support_x, *(x0 + p for x0, ps in zip(cat.support_x, cat.dropper_positions)
+                                                    for p in ps)}))
+        lo, hi = min(xs) - m, max(xs) + self.travel() + m
+        lo = float(points[points <= lo].max()) if (points <= lo).any() else float(points[0])
+        hi = float(points[points >= hi].min()) if (points >= hi).any() else float(points[-1])
+        return replace(cat, fine_zone=FineZone(lo, hi, self.solver.coarse_element_length))
 
 
 def with_mode(settings: SolverSettings, mode: str) -> SolverSettings:
@@ -227,7 +243,8 @@ def _read_solver(r: Reader, placements: list[PantographPlacement], contact: Cont
         wire_model=s.choice("wire_model", WIRE_MODELS, default=spec.default_wire_model),
         reduced_integration=s.flag("reduced_integration", default=True),
         threads=s.integer("threads", default=1, minimum=1),
-        coarse_element_length=s.quantity("coarse_element_length", "m", default=None, positive=True),
+        graded_mesh=s.flag("graded_mesh", default=None),
+        coarse_element_length=s.quantity("coarse_element_length", "m", default=2.0, positive=True),
         fine_margin=s.quantity("fine_margin", "m", default=60.0, minimum=0.0),
         mb_max_step=s.quantity("mb_max_step", "s", default=None, positive=True),
         mb_tolerance=s.number("mb_tolerance", default=1e-6, positive=True),
@@ -284,8 +301,12 @@ def _check_against_line(r: Reader, catenary: CatenaryModel, speed: float, distan
 
 def _check_mesh(r: Reader, catenary: CatenaryModel, solver: SolverSettings) -> None:
     """A graded mesh coarsens: its coarse elements are no shorter than the fine ones."""
+    spec = SOLVERS.get(solver.mode)
+    if solver.graded_mesh and spec is not None and not spec.ancf_graded_mesh:
+        r.error("solver.graded_mesh", f"mode '{solver.mode}' meshes its line uniformly; remove graded_mesh or use "
+                                      "mode 'monolithic' or 'cosim'")
     h = solver.element_length or catenary.element_length
-    if solver.coarse_element_length is not None and solver.coarse_element_length < h:
+    if solver.uses_graded_mesh() and solver.coarse_element_length < h:
         r.error("solver.coarse_element_length", f"{solver.coarse_element_length:g} m is shorter than the fine "
                                                 f"element length ({h:g} m): a graded mesh coarsens away from the run")
 

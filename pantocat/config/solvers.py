@@ -43,6 +43,10 @@ class SolverSpec:
     # Newton's relative tolerance with ANCF wires (1e-4: 36 % fewer iterations than 1e-5, sigma
     # -0.21 %, docs/performance.md); the linear wires keep 1e-5
     ancf_newton_tolerance: float = 1e-5
+    # a graded mesh of the ANCF wires (fine where the pantographs run, coarser outside: EN 50318 at
+    # 300 km/h CPU 0.80x, sigma +0.01 %, docs/performance.md) for the solvers that mesh from the
+    # ANCF statics themselves; the fast solvers keep their uniform linearised line
+    ancf_graded_mesh: bool = False
     solution_file: bool = True                    # does it write Exudyn's solution file for the viewer?
     # does it build the pantographs in a system of their own, meeting the line at the strips only?
     # (then a flexible pantograph is built in 3D on a planar line: pantograph.own_system_dimensions)
@@ -85,6 +89,10 @@ class SolverSpec:
         """Newton's relative tolerance when the file names none."""
         return self.ancf_newton_tolerance if wire_model == "ancf" else 1e-5
 
+    def default_graded_mesh(self, wire_model: str) -> bool:
+        """Whether a run meshes graded when the file does not say."""
+        return self.ancf_graded_mesh and wire_model == "ancf"
+
     def settings_wire_model(self, wire_model: str) -> str:
         """The wire model a run with this solver uses when the settings name ``wire_model``."""
         return wire_model if wire_model in self.wire_models else self.default_wire_model
@@ -101,12 +109,13 @@ SOLVERS: dict[str, SolverSpec] = {
     "monolithic": SolverSpec(
         "monolithic", "pantocat.solver.monolithic",
         "Exudyn, catenary, pantographs and contacts in one system; ANCF or tensioned-beam wires, any pantograph",
-        SolverCost({2: 4, 3: 6}, 160.0, 5.0e3, 2.0e-6), dimensions=(2, 3), ancf_newton_tolerance=1e-4),
+        SolverCost({2: 4, 3: 6}, 160.0, 5.0e3, 2.0e-6), dimensions=(2, 3), ancf_newton_tolerance=1e-4,
+        ancf_graded_mesh=True),
     "cosim": SolverSpec(
         "cosim", "pantocat.solver.cosim",
         "FE-MB co-simulation: catenary and pantographs in two Exudyn systems (docs/cosimulation.md)",
         SolverCost({2: 4, 3: 6}, 170.0, 5.5e3, 2.5e-6, s_per_pantograph_step=6e-4), dimensions=(2, 3),
-        wire_models=("ancf",), own_pantograph_system=True, ancf_newton_tolerance=1e-4),
+        wire_models=("ancf",), own_pantograph_system=True, ancf_newton_tolerance=1e-4, ancf_graded_mesh=True),
     "fast": SolverSpec(
         "fast", "pantocat.solver.fast.case",
         "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",

@@ -18,18 +18,23 @@ EN = STUDIES / "en50318-300kmh.yaml"
 @pytest.fixture(scope="module")
 def en():
     cfg = load_simulation(EN)
-    graded = replace(cfg, solver=replace(cfg.solver, coarse_element_length=2.0, fine_margin=30.0))
-    return cfg, graded, line_geometry(cfg.catenary), line_geometry(graded.meshed_catenary())
+    uniform = replace(cfg, solver=replace(cfg.solver, graded_mesh=False))
+    graded = replace(cfg, solver=replace(cfg.solver, fine_margin=30.0))
+    return uniform, graded, line_geometry(uniform.catenary), line_geometry(graded.meshed_catenary())
 
 
 def test_the_fine_zone_covers_every_strip_from_its_start_to_its_end_plus_the_margin(en):
     cfg, graded, _, _ = en
     zone = graded.meshed_catenary().fine_zone
-    start = cfg.pantographs[0].start
-    assert zone.start == pytest.approx(start - 30.0)
-    assert zone.end == pytest.approx(start + cfg.travel() + 30.0)
+    start, end = cfg.pantographs[0].start - 30.0, cfg.pantographs[0].start + cfg.travel() + 30.0
+    # widened to the next dropper or support: the same mesh, the same cached static state
+    assert zone.start == 0.0 and end <= zone.end <= end + 7.0
+    assert zone.end in {x0 + p for x0, ps in zip(cfg.catenary.support_x, cfg.catenary.dropper_positions) for p in ps}
     assert zone.coarse_length == 2.0
-    assert cfg.meshed_catenary() is cfg.catenary  # no coarse length: the file's uniform mesh
+    assert cfg.meshed_catenary() is cfg.catenary  # graded_mesh: false, the file's uniform mesh
+    assert graded.solver.uses_graded_mesh()  # the monolithic solver's own on ANCF wires
+    assert not replace(graded, solver=replace(graded.solver, mode="fast", wire_model="tensioned_beam")
+                       ).solver.uses_graded_mesh()
 
 
 def test_inside_the_zone_the_mesh_is_the_uniform_one_and_outside_it_coarsens_to_the_coarse_length(en):
@@ -76,4 +81,8 @@ def test_a_coarse_length_shorter_than_the_fine_one_names_its_key(tmp_path):
     data["solver"]["coarse_element_length"] = "-1 m"
     path.write_text(yaml.safe_dump(data))
     with pytest.raises(ConfigError, match="solver.coarse_element_length"):
+        load_simulation(path)
+    data["solver"] = {"mode": "fast", "graded_mesh": True}
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError, match="solver.graded_mesh: mode 'fast' meshes its line uniformly"):
         load_simulation(path)

@@ -31,6 +31,7 @@ solver:
   modified_newton: true
   wire_model: ancf
   threads: 1
+  graded_mesh: true
   coarse_element_length: 2 m
   fine_margin: 60 m
   mb_max_step: 0.25 ms
