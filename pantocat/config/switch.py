@@ -1,8 +1,9 @@
 """A railway switch (``type: switch`` catenary files) and the switch study (``study: switch``).
 
 At a switch the contact wire of the turnout track comes in from the side of the pantograph. The
-file gives the main contact wire (here a straight rigid wire holding the bow at a static force,
-at a lateral position over the bow) and the turnout wire: a pre-tensioned 3D ANCF cable of its own
+file gives the main contact wire (a straight rigid wire holding the bow at a static force, at a
+lateral position over the bow; or the contact wire of a full catenary, ``model: catenary``, which
+the turnout wire crosses at ``crossing_at`` along that line) and the turnout wire: a pre-tensioned 3D ANCF cable of its own
 between two fixed anchors, a straight chord in plan and elevation through the crossing point.
 
 Geometry (the model's frame: x along the track, y up, z lateral + right, from the bow's centre line
@@ -21,7 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import ConfigError, Problem
-from .catenary import WireModel, read_wire
+from .catenary import CatenaryModel, WireModel, load_catenary, read_wire
 from .fields import Provenance, Reader, load_yaml_file
 from .pantograph import load_pantograph
 from .three_d import TubeContactLaw, read_tube_law
@@ -38,6 +39,15 @@ class MainWire:
 
 
 @dataclass(frozen=True)
+class MainCatenary:
+    """The main contact wire as the contact wire of a full catenary (a crossed switch: the turnout
+    wire crosses it, and a pantograph on the main line lifts both there)."""
+
+    model: CatenaryModel
+    crossing_at: float       # m, x of the crossing along the main line
+
+
+@dataclass(frozen=True)
 class SwitchLine:
     """A switch: the rigid main wire and the turnout wire, its anchors and incidence."""
 
@@ -49,21 +59,33 @@ class SwitchLine:
     vertical_incidence: float      # rad, in elevation, rising towards the crossing
     landing_height: float          # m, turnout wire above the main wire at the crossing
     side: float                    # +1: the turnout wire comes from the right (+z), -1: left
-    main_wire: MainWire
+    main_wire: MainWire | MainCatenary
     turnout_wire: WireModel
     wire_radius: float             # m, of the turnout wire's section (contact geometry)
     element_length: float          # m, of the turnout wire's ANCF elements
     provenance: dict[str, Provenance] = field(default_factory=dict, compare=False, repr=False)
 
+    @property
+    def on_catenary(self) -> bool:
+        return isinstance(self.main_wire, MainCatenary)
+
+    @property
+    def crossing_x(self) -> float:
+        """x of the crossing in the run's frame: along the main line on a catenary, else the turnout's."""
+        return self.main_wire.crossing_at if self.on_catenary else self.crossing
+
     def turnout_at(self, x: float) -> tuple[float, float]:
-        """(height above the main wire, lateral position) of the turnout wire's chord at x (m)."""
+        """(height above the main wire, lateral position) of the turnout wire's chord at x (m, from
+        its first anchor); on a catenary the lateral position from the main wire's at the crossing."""
         d = self.crossing - x
+        main = 0.0 if self.on_catenary else self.main_wire.lateral_position
         return (self.landing_height - d * math.tan(self.vertical_incidence) / math.cos(self.horizontal_incidence),
-                self.main_wire.lateral_position + self.side * d * math.tan(self.horizontal_incidence))
+                main + self.side * d * math.tan(self.horizontal_incidence))
 
     def mirrored(self) -> "SwitchLine":
-        """The same switch seen from the other side of the track."""
-        main = MainWire(-self.main_wire.lateral_position, self.main_wire.static_force)
+        """The same switch seen from the other side of the track (a catenary's stagger stays)."""
+        main = self.main_wire if self.on_catenary else MainWire(-self.main_wire.lateral_position,
+                                                                self.main_wire.static_force)
         return dataclasses.replace(self, side=-self.side, main_wire=main)
 
 
@@ -76,6 +98,32 @@ def _angle(r: Reader, key: str) -> float:
     return value
 
 
+def _main_catenary(m: Reader, base: Path) -> MainCatenary | None:
+    """``model: catenary``: the catenary file (relative to the switch file) and where the turnout
+    wire crosses its contact wire."""
+    model, name = None, m.string("catenary")
+    try:
+        model = load_catenary(base / name) if name else None
+    except ConfigError as exc:
+        m.problems.extend(exc.problems)
+    x_c = m.quantity("crossing_at", "m")
+    if model is not None and x_c == x_c and not 0.0 < x_c < model.length:
+        m.error("crossing_at", f"{x_c:g} m: the crossing lies outside the main line (0 to {model.length:g} m)")
+    return MainCatenary(model, x_c) if model is not None else None
+
+
+def _main_wire(r: Reader, base: Path) -> MainWire | MainCatenary | None:
+    m = r.section("main_wire")
+    if m is None:
+        return None
+    if m.choice("model", ("rigid", "catenary")) == "catenary":
+        main = _main_catenary(m, base)
+    else:
+        main = MainWire(m.parameter("lateral_position", "m"), m.parameter("static_force", "N", positive=True))
+    m.finish()
+    return main
+
+
 def read_switch_line(data: dict, file: str) -> SwitchLine:
     """Validate a ``type: switch`` catenary mapping; raises ``ConfigError`` listing every problem."""
     r = Reader(file, data)
@@ -83,12 +131,7 @@ def read_switch_line(data: dict, file: str) -> SwitchLine:
     r.string("description", default="")
     r.choice("type", ("switch",))
     length = r.quantity("line_length", "m", positive=True)
-    m = r.section("main_wire")
-    main = None
-    if m is not None:
-        m.choice("model", ("rigid",))
-        main = MainWire(m.parameter("lateral_position", "m"), m.parameter("static_force", "N", positive=True))
-        m.finish()
+    main = _main_wire(r, Path(file).parent)
     c = r.section("crossing")
     x_c = beta = gamma = h = float("nan")
     side = 1.0
@@ -180,9 +223,12 @@ def read_switch_study(data: dict, file: str) -> SwitchStudy:
     r.finish()
     if pantograph is not None:
         _check_horns(r, pantograph, law)
+        if line is not None and line.on_catenary and pantograph.type != "lumped":
+            r.error("pantograph", f"{Path(pantograph.file).name} is a {pantograph.type} pantograph: a crossing on a "
+                                  "full catenary runs the lumped 3D pantograph")
     r.raise_if_problems()
     if end != end:
-        end = line.crossing + 2.0
+        end = line.crossing_x + 2.0
     return SwitchStudy(name, file, line, pantograph, speed, start, end, radius, law, time_step)
 
 
@@ -252,6 +298,9 @@ def read_switch_map(data: dict, file: str) -> SwitchMap:
     if study is not None:
         for _, pan in pantographs:
             _check_horns(r, pan, study.strip_contact)
+        if study.line.on_catenary:
+            r.error("switch", "a map runs its passes on a rigid main wire (main_wire: {model: rigid}); a crossing "
+                              "on a full catenary is one study: pantocat switch")
     r.raise_if_problems()
     if not pantographs:
         pantographs = [("study", study.pantograph)]

@@ -48,11 +48,14 @@ class SwitchSystem:
     pantograph: object = None  # PantographHandles: its per-step hooks (a multibody's pressure control)
 
 
-def _turnout_wire(mbs, study: SwitchStudy, main_height: float) -> CableWire:
+def turnout_wire(mbs, study: SwitchStudy, origin: tuple[float, float, float]) -> CableWire:
+    """The turnout wire on its chord at its tension between two fixed anchors; ``origin``: where its
+    chord's frame lies in the run's (x of its first anchor, height and lateral position of the main
+    wire it is measured from)."""
     line, w = study.line, study.line.turnout_wire
     n = max(2, int(math.ceil(line.line_length / line.element_length)))
     xs = np.linspace(0.0, line.line_length, n + 1)
-    pts = np.array([[x, main_height + line.turnout_at(x)[0], line.turnout_at(x)[1]] for x in xs])
+    pts = np.array([[origin[0] + x, origin[1] + line.turnout_at(x)[0], origin[2] + line.turnout_at(x)[1]] for x in xs])
     tang = np.gradient(pts, axis=0)
     tang /= np.linalg.norm(tang, axis=1)[:, None]
     nodes = [SPATIAL.add_node(mbs, p, t) for p, t in zip(pts, tang)]
@@ -82,8 +85,10 @@ def _pantograph(mbs, study: SwitchStudy, keep: list):
                                    keep=keep, rail_level=rail, dimensions=3)
 
 
-def _strip_contacts(mbs, study: SwitchStudy, wire: CableWire, handles, main_height: float, with_horns: bool):
-    """Per strip: its capsule (and, on a lumped head, its horns) against both wires."""
+def strip_contacts(mbs, study: SwitchStudy, wire: CableWire, handles, main_height: float | None,
+                   with_horns: bool) -> tuple[list, list[StripFrame]]:
+    """Per strip: its capsule (and, on a lumped head, its horns) against the turnout wire and the
+    rigid main wire (``main_height`` None: the main wire is a catenary's, in contact of its own)."""
     pan, line = study.pantograph, study.line
     contacts, frames = [], []
     for strip_model, strip in zip(pan.strips, handles.strips):
@@ -91,8 +96,9 @@ def _strip_contacts(mbs, study: SwitchStudy, wire: CableWire, handles, main_heig
         surfaces = head_surfaces(strip_model.length, study.strip_end_radius, study.strip_contact,
                                  pan.horn_profile if with_horns else None)
         mine = [CableContact(mbs, wire, s, frame, f"turnout/{strip.name}/{s.name}") for s in surfaces]
-        mine.append(RigidWireContact(main_height, line.main_wire.lateral_position, line.wire_radius, surfaces[0],
-                                     frame, f"main/{strip.name}/strip"))
+        if main_height is not None:
+            mine.append(RigidWireContact(main_height, line.main_wire.lateral_position, line.wire_radius, surfaces[0],
+                                         frame, f"main/{strip.name}/strip"))
         add_strip_load(mbs, strip.marker, mine)
         contacts.extend(mine)
         frames.append(frame)
@@ -120,8 +126,8 @@ def build(study: SwitchStudy) -> SwitchSystem:
     # the rigid main wire sinks each strip's share / k into it at rest: the bow starts in equilibrium
     share = study.line.main_wire.static_force / len(handles.strips)
     main_height = study.line.wire_radius - share / study.strip_contact.stiffness
-    wire = _turnout_wire(mbs, study, main_height)
-    contacts, frames = _strip_contacts(mbs, study, wire, handles, main_height, with_horns=not linkage)
+    wire = turnout_wire(mbs, study, (0.0, main_height, 0.0))
+    contacts, frames = strip_contacts(mbs, study, wire, handles, main_height, with_horns=not linkage)
     horns = _bow_horns(mbs, study, wire, model, handles) if linkage else None
     mbs.Assemble()
     wire.bind(mbs)

@@ -22,7 +22,8 @@ import numpy as np
 
 from ..config.switch import SwitchStudy
 from ..post.output import write_json
-from ..solver import switch as solver
+from ..solver import crossing, switch as solver
+from .switch_crossing import crossing_block
 
 
 WINDOW = 20   # wire nodes each side of the bow recorded for the pictures (2.5 m at 0.125 m elements)
@@ -203,10 +204,17 @@ def run_switch(study: SwitchStudy, out: str | Path | None = None, mirror: bool =
     if mirror:
         study = dataclasses.replace(study, line=study.line.mirrored())
     rec = Recorder(study)
-    info = solver.run(study, rec)
-    series = rec.arrays()
+    if study.line.on_catenary:   # a crossed switch on a full catenary: the pass and its reference without the turnout
+        run = crossing.run(study, rec)
+        series = rec.arrays()
+        more = {"crossing": crossing_block(study, run, series, crossing.run(study))}
+        info = dict(run[0].wall_time)
+    else:
+        info, more = solver.run(study, rec), {}
+        series = rec.arrays()
     summary = {"name": study.name, "study": study.file, "speed_kmh": 3.6 * study.speed, "mirrored": mirror,
-               "time_step_s": study.time_step, "wall_time": info, "switch": outcome(series, study), **(extra or {})}
+               "time_step_s": study.time_step, "wall_time": info, "switch": outcome(series, study), **more,
+               **(extra or {})}
     if out is not None:
         folder = Path(out)
         folder.mkdir(parents=True, exist_ok=True)

@@ -1,0 +1,80 @@
+"""A crossed switch on a full catenary (``main_wire: {model: catenary}``): the force peak at the
+crossing, against the same pass without the turnout wire (the hard spot), and the uplift of both
+wires there (``summary.json``, block ``crossing``).
+
+The crossing zone is where the turnout wire's chord lies between the horn tips: the train positions
+x with |z_t(x)| < bow_width / 2, z_t(x) = z_c + s (x_c - x) tan(beta) (``SwitchLine.turnout_at``).
+The contact force of a strip is the main wire's plus the turnout wire's on all its surfaces.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..config.switch import SwitchStudy
+from ..solver.result import RunResult
+
+
+def crossing_zone(study: SwitchStudy, lateral_at_crossing: float) -> tuple[float, float]:
+    """Train positions (m) between which the turnout wire's chord lies between the horn tips."""
+    line = study.line
+    half, t = study.pantograph.horn_profile.bow_width / 2, math.tan(line.horizontal_incidence)
+    # z_t = z_c + s d tan(beta), d = x_c - x: |z_t| < half for s d tan(beta) between -half - z_c and half - z_c
+    d = sorted((line.side * (-half - lateral_at_crossing) / t, line.side * (half - lateral_at_crossing) / t))
+    x_c = line.crossing_x
+    return x_c - d[1], x_c - d[0]
+
+
+def _forces(result: RunResult, series: dict | None) -> tuple[np.ndarray, np.ndarray]:
+    """(train position, total contact force per strip (time, strip)) of a run; with the switch's
+    series, the turnout wire's vertical force on each strip's surfaces added at its times."""
+    x = result.positions["pantograph"]
+    main = np.column_stack([s.force for s in result.strips])
+    if series is None:
+        return x, main
+    t = series["t"] - result.config.solver.time_step   # a pre-step record: the state of the step before
+    total = np.column_stack([np.interp(t, result.time, main[:, j]) for j in range(main.shape[1])])
+    for j, s in enumerate(result.strips):
+        for key in series:
+            if key.startswith(f"turnout/{s.strip}/") and key.endswith(":force"):
+                total[:, j] += series[key][:, 1]
+    return np.interp(t, result.time, x), total
+
+
+def _peak(x: np.ndarray, force: np.ndarray, zone: tuple[float, float]) -> dict:
+    inside = (x >= zone[0]) & (x <= zone[1])
+    f = np.max(force, axis=1)
+    i = int(np.flatnonzero(inside)[np.argmax(f[inside])])
+    return {"peak_N": float(f[i]), "at_m": float(x[i])}
+
+
+def _uplift(probe: dict, key: str) -> dict:
+    y = probe[key]
+    i = int(np.argmax(y - y[0]))
+    return {"max_mm": 1e3 * float(y[i] - y[0]), "time_s": float(probe["t"][i])}
+
+
+def crossing_block(study: SwitchStudy, run: tuple[RunResult, dict], series: dict,
+                   reference: tuple[RunResult, dict]) -> dict:
+    """The ``crossing`` block of the summary: peaks in the crossing zone with and without the
+    turnout wire, and both wires' uplift at the crossing."""
+    (result, data), (ref, ref_data) = run, reference
+    zone = crossing_zone(study, data["main_lateral_m"])
+    with_turnout, without = _peak(*_forces(result, series), zone), _peak(*_forces(ref, None), zone)
+    return {
+        "crossing_at_m": study.line.crossing_x,
+        "main_wire_at_crossing": {"height_m": data["main_height_m"], "lateral_m": data["main_lateral_m"]},
+        "zone_m": [float(zone[0]), float(zone[1])],
+        "peak_contact_force_N": with_turnout["peak_N"],
+        "peak_at_m": with_turnout["at_m"],
+        "peak_without_turnout_N": without["peak_N"],
+        "peak_without_turnout_at_m": without["at_m"],
+        "hard_spot_increase_N": with_turnout["peak_N"] - without["peak_N"],
+        "hard_spot_increase_percent": 100.0 * (with_turnout["peak_N"] / without["peak_N"] - 1.0),
+        "main_wire_uplift_at_crossing": _uplift(data["probe"], "main_y"),
+        "turnout_wire_uplift_at_crossing": _uplift(data["probe"], "turnout_y"),
+        "main_wire_uplift_without_turnout": _uplift(ref_data["probe"], "main_y"),
+        "wall_time_s": {"with_turnout": float(sum(result.wall_time.values())),
+                        "without_turnout": float(sum(ref.wall_time.values()))},
+    }
