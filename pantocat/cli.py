@@ -283,9 +283,9 @@ def cmd_head_curve(args: argparse.Namespace) -> int:
 
 def cmd_switch(args: argparse.Namespace) -> int:
     from .config.switch import load_switch_study
-    from .studies.switch import run_switch
 
-    study = load_switch_study(args.study)
+    study = load_switch_study(args.study)   # bad input refused before the solver is imported
+    from .studies.switch import run_switch
     out = Path(args.out or f"out/{Path(args.study).stem}")
     s = run_switch(study, out, mirror=args.mirror)
     w = s["switch"]
@@ -293,6 +293,12 @@ def cmd_switch(args: argparse.Namespace) -> int:
           + ("-" if w["min_horn_clearance_mm"] is None else f"{w['min_horn_clearance_mm']:.1f} mm")
           + f"; peak horn force {w['peak_horn_normal_N']:.1f} N normal, {w['peak_horn_lateral_N']:.1f} N lateral; "
           f"dynamics {s['wall_time']['dynamics_s']:.1f} s")
+    c = s.get("crossing")
+    if c is not None:
+        print(f"  crossing at {c['crossing_at_m']:g} m: peak contact force {c['peak_contact_force_N']:.1f} N, without "
+              f"the turnout wire {c['peak_without_turnout_N']:.1f} N; uplift at the crossing: main wire "
+              f"{c['main_wire_uplift_at_crossing']['max_mm']:.1f} mm, turnout wire "
+              f"{c['turnout_wire_uplift_at_crossing']['max_mm']:.1f} mm")
     for text in w["warnings"]:
         print(f"  warning: {text}")
     print(f"wrote {out / 'summary.json'}, series.npz")

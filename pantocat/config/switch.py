@@ -208,6 +208,9 @@ def read_switch_study(data: dict, file: str) -> SwitchStudy:
     line = pantograph = None
     try:
         line = load_switch_line(base / r.string("catenary"))
+    except ConfigError as exc:
+        r.problems.extend(exc.problems)
+    try:   # apart: a broken switch file does not hide the pantograph's problems
         pantograph = load_pantograph(base / r.string("pantograph"))
     except ConfigError as exc:
         r.problems.extend(exc.problems)

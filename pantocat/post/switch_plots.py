@@ -8,6 +8,8 @@ contacts' forces and gaps, the horn-tip plane clearance) and its ``summary.json`
   against time;
 - :func:`pass_still`: a ray-traced still (Exudyn's software ray tracer, ``post/render.py``) of the
   head and the wire at one instant, looking along the track;
+- :func:`crossing_figure`: a crossed switch on a full catenary: the largest strip force against the
+  train position with and without the turnout wire, and both wires' heights at the crossing;
 - :func:`map_figure`: guided / straddled per case over horizontal and vertical incidence, one panel
   per pantograph, preload and landing height, with the limit found and the geometric one.
 """
@@ -158,10 +160,41 @@ def pass_pictures(folder: str | Path, out: str | Path | None = None) -> list[Pat
     s = load_series(folder)
     summary = json.loads((folder / "summary.json").read_text())
     paths = [save_figure(pass_figure(s, summary), out / "switch.png")]
+    if "crossing" in summary:
+        paths.append(save_figure(crossing_figure(s, summary), out / "crossing.png"))
     for label, i in _instants(s, summary):
         paths.append(pass_still(s, summary, i, label, out / f"still_{label.replace(' ', '_')}.png"))
     plt.close("all")
     return paths
+
+
+def crossing_figure(s: dict, summary: dict):
+    """The hard spot of a crossed switch: contact force against the train position with and without
+    the turnout wire (the crossing and its zone marked), and the heights at the crossing."""
+    c = summary["crossing"]
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8.0, 6.4), sharex=True)
+    top.plot(s["crossing:reference_x"], s["crossing:reference_force"], color="0.55", lw=1.0, label="without the turnout wire")
+    top.plot(s["crossing:x"], s["crossing:force"], color="tab:blue", lw=1.0, label="with the turnout wire")
+    top.axvspan(*c["zone_m"], color="tab:orange", alpha=0.08, label="turnout wire between the horn tips")
+    for ax in (top, bottom):
+        ax.axvline(c["crossing_at_m"], color="k", ls="--", lw=0.8)
+    top.plot([c["peak_at_m"]], [c["peak_contact_force_N"]], "v", color="tab:blue")
+    top.set_ylabel("contact force (largest strip), N")
+    top.set_title(f"{summary['name']}: peak at the crossing {c['peak_contact_force_N']:.0f} N "
+                  f"(without the turnout wire {c['peak_without_turnout_N']:.0f} N)", fontsize=9)
+    top.legend(fontsize=8)
+    x0, v = summary["start_m"], summary["speed_kmh"] / 3.6
+    y0 = c["main_wire_at_crossing"]["height_m"]
+    for key, t, label, style in (("crossing:main_y", "crossing:t", "main wire", "tab:blue"),
+                                 ("crossing:turnout_y", "crossing:t", "turnout wire", "tab:red"),
+                                 ("crossing:reference_main_y", "crossing:reference_t", "main wire without the turnout",
+                                  "0.55")):
+        bottom.plot(x0 + v * s[t], 1e3 * (s[key] - y0), color=style, lw=1.0, label=label)
+    bottom.set_ylabel("height at the crossing above\nthe main wire's static, mm")
+    bottom.set_xlabel("train position x, m")
+    bottom.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
 
 
 def map_figure(result: dict):

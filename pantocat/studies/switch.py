@@ -23,7 +23,7 @@ import numpy as np
 from ..config.switch import SwitchStudy
 from ..post.output import write_json
 from ..solver import crossing, switch as solver
-from .switch_crossing import crossing_block
+from .switch_crossing import crossing_block, crossing_series
 
 
 WINDOW = 20   # wire nodes each side of the bow recorded for the pictures (2.5 m at 0.125 m elements)
@@ -205,14 +205,18 @@ def run_switch(study: SwitchStudy, out: str | Path | None = None, mirror: bool =
         study = dataclasses.replace(study, line=study.line.mirrored())
     rec = Recorder(study)
     if study.line.on_catenary:   # a crossed switch on a full catenary: the pass and its reference without the turnout
-        run = crossing.run(study, rec)
+        run, reference = crossing.run(study, rec), crossing.run(study)
         series = rec.arrays()
-        more = {"crossing": crossing_block(study, run, series, crossing.run(study))}
-        info = dict(run[0].wall_time)
+        more = {"crossing": crossing_block(study, run, series, reference)}
+        series.update(crossing_series(run, series, reference))
+        w = run[0].wall_time
+        info = {"build_s": w["static"] + w["build"], "dynamics_s": w["dynamics"],
+                "reference_s": float(sum(reference[0].wall_time.values())), "steps": run[0].steps}
     else:
         info, more = solver.run(study, rec), {}
         series = rec.arrays()
-    summary = {"name": study.name, "study": study.file, "speed_kmh": 3.6 * study.speed, "mirrored": mirror,
+    summary = {"name": study.name, "study": study.file, "speed_kmh": 3.6 * study.speed, "start_m": study.start,
+               "mirrored": mirror,
                "time_step_s": study.time_step, "wall_time": info, "switch": outcome(series, study), **more,
                **(extra or {})}
     if out is not None:

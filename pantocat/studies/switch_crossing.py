@@ -15,6 +15,8 @@ import numpy as np
 from ..config.switch import SwitchStudy
 from ..solver.result import RunResult
 
+AT_CROSSING = 1.0   # m either side of the crossing: "the force peak at the crossing" (14 ms at 250 km/h)
+
 
 def crossing_zone(study: SwitchStudy, lateral_at_crossing: float) -> tuple[float, float]:
     """Train positions (m) between which the turnout wire's chord lies between the horn tips."""
@@ -57,24 +59,42 @@ def _uplift(probe: dict, key: str) -> dict:
 
 def crossing_block(study: SwitchStudy, run: tuple[RunResult, dict], series: dict,
                    reference: tuple[RunResult, dict]) -> dict:
-    """The ``crossing`` block of the summary: peaks in the crossing zone with and without the
-    turnout wire, and both wires' uplift at the crossing."""
+    """The ``crossing`` block of the summary: the force peaks at the crossing (within
+    :data:`AT_CROSSING`) and in the whole crossing zone, with and without the turnout wire, and
+    both wires' uplift at the crossing."""
     (result, data), (ref, ref_data) = run, reference
-    zone = crossing_zone(study, data["main_lateral_m"])
-    with_turnout, without = _peak(*_forces(result, series), zone), _peak(*_forces(ref, None), zone)
+    zone, x_c = crossing_zone(study, data["main_lateral_m"]), study.line.crossing_x
+    at = (x_c - AT_CROSSING, x_c + AT_CROSSING)
+    forces, ref_forces = _forces(result, series), _forces(ref, None)
+    with_turnout, without = _peak(*forces, at), _peak(*ref_forces, at)
+    zone_peak, zone_ref = _peak(*forces, zone), _peak(*ref_forces, zone)
     return {
-        "crossing_at_m": study.line.crossing_x,
+        "crossing_at_m": x_c,
         "main_wire_at_crossing": {"height_m": data["main_height_m"], "lateral_m": data["main_lateral_m"]},
-        "zone_m": [float(zone[0]), float(zone[1])],
         "peak_contact_force_N": with_turnout["peak_N"],
         "peak_at_m": with_turnout["at_m"],
         "peak_without_turnout_N": without["peak_N"],
         "peak_without_turnout_at_m": without["at_m"],
         "hard_spot_increase_N": with_turnout["peak_N"] - without["peak_N"],
         "hard_spot_increase_percent": 100.0 * (with_turnout["peak_N"] / without["peak_N"] - 1.0),
+        "window_m": [at[0], at[1]],
+        "zone_m": [float(zone[0]), float(zone[1])],
+        "zone_peak_N": zone_peak["peak_N"], "zone_peak_at_m": zone_peak["at_m"],
+        "zone_peak_without_turnout_N": zone_ref["peak_N"], "zone_peak_without_turnout_at_m": zone_ref["at_m"],
         "main_wire_uplift_at_crossing": _uplift(data["probe"], "main_y"),
         "turnout_wire_uplift_at_crossing": _uplift(data["probe"], "turnout_y"),
         "main_wire_uplift_without_turnout": _uplift(ref_data["probe"], "main_y"),
         "wall_time_s": {"with_turnout": float(sum(result.wall_time.values())),
                         "without_turnout": float(sum(ref.wall_time.values()))},
     }
+
+
+def crossing_series(run: tuple[RunResult, dict], series: dict, reference: tuple[RunResult, dict]) -> dict:
+    """What the crossing's picture draws: the largest strip force against the train position with
+    and without the turnout wire, both wires' heights at the crossing."""
+    (x, f), (xr, fr) = _forces(run[0], series), _forces(reference[0], None)
+    probe, ref_probe = run[1]["probe"], reference[1]["probe"]
+    return {"crossing:x": x, "crossing:force": np.max(f, axis=1), "crossing:reference_x": xr,
+            "crossing:reference_force": np.max(fr, axis=1), "crossing:t": probe["t"], "crossing:main_y": probe["main_y"],
+            "crossing:turnout_y": probe["turnout_y"], "crossing:reference_t": ref_probe["t"],
+            "crossing:reference_main_y": ref_probe["main_y"]}
