@@ -376,8 +376,14 @@ MEANINGS: dict[str, dict[str, str]] = {
         "type": "switch: a railway switch, the turnout track's contact wire coming in from the side of the bow "
                 "(run by a switch study, in 3D)",
         "line_length": "length of the turnout wire along the track, anchor to anchor",
-        "main_wire": "the main contact wire: a straight rigid wire along the track, over the bow",
-        "main_wire.model": "rigid: a straight rigid wire (the one model)",
+        "main_wire": "the main contact wire: a straight rigid wire along the track over the bow, or a full "
+                     "catenary's contact wire (a crossed switch)",
+        "main_wire.model": "rigid: a straight rigid wire; catenary: the contact wire of a catenary file, which the "
+                           "turnout wire crosses (the lumped 3D pantograph at line speed: the hard spot)",
+        "main_wire.catenary": "model catenary: the main line's catenary file, relative to this file",
+        "main_wire.crossing_at": "model catenary: x of the crossing along the main line (inside it); the turnout "
+                                 "wire's chord is measured from the main wire's static height and lateral position "
+                                 "there",
         "main_wire.lateral_position": "lateral position of the main wire from the bow's centre line (+: right)",
         "main_wire.static_force": "the force with which the main wire holds the bow down",
         "crossing": "where and how the turnout wire crosses the main wire",
