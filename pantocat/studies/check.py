@@ -87,7 +87,9 @@ def switch_line_summary(line: SwitchLine) -> list[str]:
             f"{line.crossing:g} m, {math.degrees(line.horizontal_incidence):g} deg in plan, "
             f"{math.degrees(line.vertical_incidence):g} deg in elevation, {line.landing_height * 1e3:g} mm above "
             f"the main wire",
-            f"main wire rigid at {line.main_wire.lateral_position:g} m, {line.main_wire.static_force:g} N; turnout "
+            (f"main wire: the contact wire of {line.main_wire.model.name}, crossed at {line.main_wire.crossing_at:g} m"
+             if line.on_catenary else
+             f"main wire rigid at {line.main_wire.lateral_position:g} m, {line.main_wire.static_force:g} N") + "; turnout "
             f"wire {line.turnout_wire.tension / 1e3:g} kN, {line.turnout_wire.mass_per_length:g} kg/m, elements "
             f"{line.element_length:g} m (3D); provenance: {_provenance(line.provenance)}"]
 

@@ -85,7 +85,13 @@ def _pantograph_bodies(study, placement) -> list:
 
 
 SIMULATION_FILES = [p for p in sorted(STUDIES.glob("*.yaml")) if kind(p) not in ("switch", "switch-map")]
-SWITCH_FILES = [p for p in sorted(STUDIES.glob("*.yaml")) if kind(p) == "switch"]
+def _on_catenary(path) -> bool:
+    """A crossed switch on a full catenary: tests/studies/test_switch_crossing.py runs it on a short line."""
+    line = yaml.safe_load((path.parent / yaml.safe_load(path.read_text())["catenary"]).read_text())
+    return (line.get("main_wire") or {}).get("model") == "catenary"
+
+
+SWITCH_FILES = [p for p in sorted(STUDIES.glob("*.yaml")) if kind(p) == "switch" and not _on_catenary(p)]
 MAP_FILES = [p for p in sorted(STUDIES.glob("*.yaml")) if kind(p) == "switch-map"]
 
 
