@@ -67,12 +67,10 @@ def _probe(m, x: float) -> CrossingProbe:
 
 
 def main_wire_at(m, x: float) -> tuple[float, float]:
-    """(height, lateral position) of the main contact wire at x in the run's start state."""
-    cw = m.catenary.contact_wire
-    init = np.array([m.mbs.GetNodeParameter(n, 'initialCoordinates') for n in cw.nodes], float)
-    y = np.asarray(cw.reference_y) + init[:, cw.cable.Y]
-    z = np.asarray(cw.reference_z) + init[:, cw.cable.Z]
-    return float(np.interp(x, cw.node_x, y)), float(np.interp(x, cw.node_x, z))
+    """(height, lateral position) of the main contact wire at x in the line's static state without
+    the pantograph (its load at the start lifts the wire some metres around it)."""
+    static = m.static
+    return static.contact_wire_height(x), float(np.interp(x, static.geometry.node_x, static.wire_z("contact_wire")))
 
 
 def _add_turnout(m, study: SwitchStudy, record) -> tuple[SwitchSystem, tuple[float, float]]:
@@ -98,7 +96,7 @@ def _add_turnout(m, study: SwitchStudy, record) -> tuple[SwitchSystem, tuple[flo
 def run(study: SwitchStudy, record=None) -> tuple[RunResult, dict]:
     """The pass on the main line, with the turnout wire (``record(system, t)`` each step, as a
     switch's) or without it (``record`` None: the reference). Returns the main line's result and
-    the crossing's: the probe's series, the main wire's start height and lateral position there."""
+    the crossing's: the probe's series, the main wire's static height and lateral position there."""
     cfg = main_line_config(study)
     m = build_monolithic(cfg)
     probe = _probe(m, study.line.main_wire.crossing_at)

@@ -51,10 +51,12 @@ def _peak(x: np.ndarray, force: np.ndarray, zone: tuple[float, float]) -> dict:
     return {"peak_N": float(f[i]), "at_m": float(x[i])}
 
 
-def _uplift(probe: dict, key: str) -> dict:
+def _uplift(probe: dict, key: str, y0: float | None = None) -> dict:
+    """The largest rise of a wire at the crossing above ``y0`` (default: its height at the start)."""
     y = probe[key]
-    i = int(np.argmax(y - y[0]))
-    return {"max_mm": 1e3 * float(y[i] - y[0]), "time_s": float(probe["t"][i])}
+    y0 = y[0] if y0 is None else y0
+    i = int(np.argmax(y))
+    return {"max_mm": 1e3 * float(y[i] - y0), "time_s": float(probe["t"][i])}
 
 
 def crossing_block(study: SwitchStudy, run: tuple[RunResult, dict], series: dict,
@@ -81,9 +83,10 @@ def crossing_block(study: SwitchStudy, run: tuple[RunResult, dict], series: dict
         "zone_m": [float(zone[0]), float(zone[1])],
         "zone_peak_N": zone_peak["peak_N"], "zone_peak_at_m": zone_peak["at_m"],
         "zone_peak_without_turnout_N": zone_ref["peak_N"], "zone_peak_without_turnout_at_m": zone_ref["at_m"],
-        "main_wire_uplift_at_crossing": _uplift(data["probe"], "main_y"),
+        # the main wire above its static height without the pantograph, the turnout wire above its chord
+        "main_wire_uplift_at_crossing": _uplift(data["probe"], "main_y", data["main_height_m"]),
         "turnout_wire_uplift_at_crossing": _uplift(data["probe"], "turnout_y"),
-        "main_wire_uplift_without_turnout": _uplift(ref_data["probe"], "main_y"),
+        "main_wire_uplift_without_turnout": _uplift(ref_data["probe"], "main_y", data["main_height_m"]),
         "wall_time_s": {"with_turnout": float(sum(result.wall_time.values())),
                         "without_turnout": float(sum(ref.wall_time.values()))},
     }

@@ -84,9 +84,11 @@ def test_the_main_catenary_key_is_required_with_model_catenary(tmp_path):
 
 
 @pytest.mark.extended
-def test_a_short_crossing_pass_lifts_both_wires_and_raises_the_force_at_the_crossing(tmp_path):
+def test_a_short_crossing_pass_lifts_both_wires_and_raises_the_force_in_the_crossing_zone(tmp_path):
     """Three spans of the EN line, the crossing at mid-span of the second (x = 90 m), the turnout
-    wire at 15 deg so that it crosses the bow within 7 m: picked up, lifted, the hard spot."""
+    wire at 15 deg and 60 mm above the main wire there, so that it crosses the bow within 7 m: the
+    horn picks it up (a strike at 250 km/h: the horn meets the wire at 19 m/s across), the bow lifts
+    it at the crossing, and the main wire rises less there than without it (a stiffer crossing)."""
     from dataclasses import replace
 
     from pantocat.studies.switch import run_switch
@@ -94,11 +96,12 @@ def test_a_short_crossing_pass_lifts_both_wires_and_raises_the_force_at_the_cros
     def line(d):
         d["main_wire"]["crossing_at"] = "90 m"
         d["crossing"]["horizontal_incidence"] = "15 deg"
+        d["crossing"]["landing_height"]["value"] = "60 mm"
         d["line_length"], d["crossing"]["position"] = "12 m", "6 m"
     study = load_switch_study(_copy(tmp_path, line_edit=line, catenary_edit=lambda d: d["spans"].update(count=3)))
     s = run_switch(replace(study, start=85.5, end=91.5))
     c = s["crossing"]
-    assert s["switch"]["first_contact"] is not None
-    assert c["peak_contact_force_N"] > c["peak_without_turnout_N"] + 10.0
+    assert "horn" in s["switch"]["first_contact"]["part"]
+    assert c["zone_peak_N"] > c["zone_peak_without_turnout_N"] + 100.0
     assert c["turnout_wire_uplift_at_crossing"]["max_mm"] > 5.0
-    assert c["main_wire_uplift_at_crossing"]["max_mm"] > 0.0
+    assert c["main_wire_uplift_at_crossing"]["max_mm"] < c["main_wire_uplift_without_turnout"]["max_mm"]
