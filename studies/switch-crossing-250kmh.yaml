@@ -1,6 +1,6 @@
 # yaml-language-server: $schema=../pantocat/schemas/switch.schema.json
 # A crossed switch on the EN 50318 line at 250 km/h: the lumped 3D pantograph runs on the main line's
-# contact wire, picks up the turnout wire crossing it at x = 330 m and lifts both there (the hard spot).
+# contact wire and meets the turnout wire crossing it at x = 330 m (the hard spot, docs/railway-switch.md).
 # The summary's crossing block: the force peak in the crossing zone, the same pass's peak without the
 # turnout wire, the uplift of both wires at the crossing.
 # pantocat switch studies/switch-crossing-250kmh.yaml --out runs/crossing --pictures

@@ -180,7 +180,7 @@ def crossing_figure(s: dict, summary: dict):
         ax.axvline(c["crossing_at_m"], color="k", ls="--", lw=0.8)
     top.plot([c["peak_at_m"]], [c["peak_contact_force_N"]], "v", color="tab:blue")
     top.set_ylabel("contact force (largest strip), N")
-    top.set_title(f"{summary['name']}: peak at the crossing {c['peak_contact_force_N']:.0f} N "
+    top.set_title(f"{summary['name']}\npeak at the crossing {c['peak_contact_force_N']:.0f} N "
                   f"(without the turnout wire {c['peak_without_turnout_N']:.0f} N)", fontsize=9)
     top.legend(fontsize=8)
     x0, v = summary["start_m"], summary["speed_kmh"] / 3.6

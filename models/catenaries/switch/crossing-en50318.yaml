@@ -1,10 +1,10 @@
 # yaml-language-server: $schema=../../../pantocat/schemas/catenary.schema.json
 # A crossed switch on the EN 50318 line: the turnout track's contact wire crosses the main line's
 # contact wire at 5 deg in plan, at mid-span of the sixth span (x = 330 m), 30 mm above the main wire's
-# static height there, rising 0.1 deg (1.7 mm/m) along the pantograph's path. A pantograph on the main line picks it up
-# on its horn, carries it across the strips and lifts both wires at the crossing. The turnout wire is
-# a pre-tensioned ANCF cable between two fixed anchors 16 m either side of the crossing (1.4 m out to
-# the side: beyond the horn tips), on its chord (3D only: dimensions 3).
+# static height there, rising 0.1 deg (1.7 mm/m) along the pantograph's path. A pantograph on the main
+# line meets it on its horn and passes under it at the crossing. The turnout wire is a pre-tensioned
+# ANCF cable between two fixed anchors 16 m either side of the crossing (1.4 m out to the side: beyond
+# the horn tips), on its chord (3D only: dimensions 3).
 name: crossed switch on the EN 50318 line, turnout wire at 5 deg
 type: switch
 line_length: 32 m       # anchor to anchor of the turnout wire, along the track
@@ -16,8 +16,7 @@ crossing:
   position: 16 m        # from the turnout wire's first anchor
   horizontal_incidence: 5 deg   # about a 1:12 turnout's angle (4.8 deg) at the crossing
   vertical_incidence: 0.1 deg
-  # at 0 m the horn met the wire 37 mm below the strip top at 250 km/h (the main wire lifted 27 mm there): 880 N
-  landing_height: {value: 30 mm, provenance: assumed, source: "a crossed switch regulated so that the pantograph on the main line lifts both wires at the crossing: the main wire's uplift there at 250 km/h (27 mm without the turnout wire, this study)"}
+  landing_height: {value: 30 mm, provenance: assumed, source: "a crossed switch: the turnout wire regulated a little above the main wire at the crossing, below the main wire's uplift there at 250 km/h (59 mm without the turnout wire, this study); 55 and 60 mm were tried too (docs/railway-switch.md)"}
   side: right
 turnout_wire:
   radius: {value: 6 mm, provenance: assumed, source: "AC-120 contact wire, about 12 mm across"}
