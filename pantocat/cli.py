@@ -324,6 +324,9 @@ def cmd_switch_map(args: argparse.Namespace) -> int:
         where = "-" if lim["limit_deg"] is None else f"{lim['limit_deg']:.2f} deg"
         print(f"{lim['pantograph']}, preload {lim['preload_N'] or 'static share'}, vertical {lim['vertical_deg']:g} deg, "
               f"landing {lim['landing_height_m']:g} m: limit {where} (geometric {lim['geometric_limit_deg']:.2f} deg)")
+    for row in result["cases"]:
+        if row["outcome"] == "failed":
+            print(f"  case {row['name']} failed: {row['error']}")
     print(f"wrote {out / 'map.json'}, map.png and one folder per case")
     return 0
 

@@ -22,7 +22,7 @@ import numpy as np
 from .plots import plt
 
 _OUTCOME = {"guided": ("o", "tab:green"), "straddled": ("x", "tab:red"), "missed": ("s", "0.6"),
-            "undecided": ("^", "tab:orange")}
+            "undecided": ("^", "tab:orange"), "failed": ("*", "k")}
 
 
 def load_series(folder: str | Path) -> dict[str, np.ndarray]:

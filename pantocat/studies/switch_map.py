@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..config.switch import MAP_STUDY_AXES, SwitchMap, SwitchStudy
-from ..errors import ConfigError, Problem
+from ..errors import ConfigError, Problem, SolverError
 from ..post.output import write_json
 from ..solver.switch import estimate_time_s
 from .engine import CaseKind, map_cases
@@ -135,13 +135,23 @@ def cached_case(case: SwitchCase, folder: Path) -> dict | None:
 
 
 def run_case(case: SwitchCase, folder, progress=None) -> tuple[dict, bool]:
-    """(summary, resumed): the finished pass in ``folder`` or a new one."""
+    """(summary, resumed): the finished pass in ``folder`` or a new one. A pass whose solve fails
+    is a result of the map, not its end: outcome ``failed`` with the solver's when and where,
+    written like any case's (read back on resume) and listed in ``map.json``."""
     from .switch import run_switch
 
     cached = cached_case(case, Path(folder))
     if cached is not None:
         return cached, True
-    return run_switch(case.study, out=folder, extra={"case": case.key()}), False
+    try:
+        return run_switch(case.study, out=folder, extra={"case": case.key()}), False
+    except SolverError as exc:
+        summary = {"name": case.study.name, "case": case.key(), "wall_time": {},
+                   "switch": {"outcome": "failed", "error": str(exc), "min_horn_clearance_mm": None,
+                              "peak_horn_normal_N": None, "bow_lowest_mm": None}}
+        Path(folder).mkdir(parents=True, exist_ok=True)
+        write_json(Path(folder) / "summary.json", summary)
+        return summary, False
 
 
 def worker(case: SwitchCase, folder: str) -> tuple[dict, bool]:
@@ -182,7 +192,7 @@ def _row(case: SwitchCase, folder: Path, summary: dict, resumed: bool) -> dict:
     line = case.study.line
     return {"name": case.name, "folder": folder.name, "resumed": resumed, **case.parameters,
             "horizontal_deg": line.horizontal_incidence / DEG, "vertical_deg": line.vertical_incidence / DEG,
-            "landing_height_m": line.landing_height, "outcome": sw["outcome"],
+            "landing_height_m": line.landing_height, "outcome": sw["outcome"], "error": sw.get("error"),
             "min_horn_clearance_mm": sw["min_horn_clearance_mm"], "peak_horn_normal_N": sw["peak_horn_normal_N"],
             "bow_lowest_mm": sw["bow_lowest_mm"], "wall_time_s": sum(summary["wall_time"].get(k, 0.0)
                                                                        for k in ("build_s", "dynamics_s")),

@@ -68,6 +68,25 @@ def test_a_finished_case_is_read_back_not_run_again_and_a_changed_case_runs(tmp_
     assert _fake_pass.calls == 6                                  # another vertical incidence: new cases
 
 
+def test_a_case_whose_solve_fails_is_a_failed_case_of_the_map_with_when_and_where_not_its_end(tmp_path, monkeypatch):
+    from pantocat.errors import SolverError
+
+    def failing(study, out=None, mirror=False, extra=None):
+        if study.line.horizontal_incidence > 8 * math.pi / 180:
+            raise SolverError(f"{study.name}: the dynamic solve failed at t = 0.4101 s, bow at x = 12.456 m")
+        return _fake_pass(study, out, mirror, extra)
+    monkeypatch.setattr(switch_module, "run_switch", failing)
+    _fake_pass.calls = 0
+    path = _map(tmp_path, {"horizontal_incidence": ["5 deg", "7 deg", "9 deg"], "vertical_incidence": ["2 deg"]})
+    first = sm.run_map(load_switch_map(path), tmp_path / "out")
+    failed = [r for r in first["cases"] if r["outcome"] == "failed"]
+    assert len(failed) == 1 and "t = 0.4101 s" in failed[0]["error"] and "x = 12.456 m" in failed[0]["error"]
+    (lim,) = first["limits"]
+    assert lim["limit_deg"] == pytest.approx(6.0) and not lim["monotonic"]   # the failed case above it flagged
+    again = sm.run_map(load_switch_map(path), tmp_path / "out")
+    assert _fake_pass.calls == 2 and all(r["resumed"] for r in again["cases"])
+
+
 def test_a_map_beyond_the_study_limit_is_refused_before_it_starts_with_the_estimate(tmp_path):
     grid = {"horizontal_incidence": [f"{4 + k} deg" for k in range(10)],
             "vertical_incidence": [f"{1 + 0.25 * k} deg" for k in range(10)],
