@@ -3,7 +3,10 @@ pantograph, vertical incidence and landing height, and the limit's convergence i
 (the map's 1 deg step against every other angle of it, a 2 deg step), and its picture.
 
     pantocat switch-map studies/switch-map.yaml --out runs/switch-map --workers 2
-    python docs/scripts/switch_map_full.py runs/switch-map docs/img
+    python docs/scripts/switch_map_full.py runs/switch-map docs/img [studies/switch-map.yaml]
+
+With the map file, a map still running (or stopped) is read from its finished case folders (no
+case is run): its ``map.json`` is written only at the end.
 """
 from __future__ import annotations
 
@@ -11,8 +14,10 @@ import json
 import sys
 from pathlib import Path
 
+from pantocat.config.switch import load_switch_map
 from pantocat.post.output import save_figure
 from pantocat.post.switch_plots import map_figure
+from pantocat.studies import switch_map as sm
 
 
 def bracket(rows: list[dict], angles: set[float]) -> tuple[float | None, float | None]:
@@ -46,8 +51,20 @@ def convergence(result: dict) -> list[dict]:
     return out
 
 
-def main(folder: str, img: str) -> None:
-    result = json.loads((Path(folder) / "map.json").read_text())
+def finished(map_file: str, folder: str) -> dict:
+    """``map.json``'s content from the finished case folders of a map (cases and limits)."""
+    m = load_switch_map(map_file)
+    rows = []
+    for i, case in enumerate(sm.map_cases_of(m)):
+        where = Path(folder) / f"{i:03d}-{case.name}"
+        summary = sm.cached_case(case, where)
+        if summary is not None:
+            rows.append(sm._row(case, where, summary, True))
+    return {"map": m.name, "file": m.file, "cases": rows, "limits": sm.limits(rows, m)}
+
+
+def main(folder: str, img: str, map_file: str | None = None) -> None:
+    result = finished(map_file, folder) if map_file else json.loads((Path(folder) / "map.json").read_text())
     walls = [r["wall_time_s"] for r in result["cases"]]
     print(f"{len(result['cases'])} cases, {sum(r['resumed'] for r in result['cases'])} read back; case wall times "
           f"{min(walls):.0f}-{max(walls):.0f} s (sum {sum(walls):.0f} s)")
@@ -63,4 +80,4 @@ def main(folder: str, img: str) -> None:
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:3])
+    main(*sys.argv[1:4])
