@@ -28,7 +28,7 @@ def test_the_fine_zone_covers_every_strip_from_its_start_to_its_end_plus_the_mar
     zone = graded.meshed_catenary().fine_zone
     start, end = cfg.pantographs[0].start - 30.0, cfg.pantographs[0].start + cfg.travel() + 30.0
     # widened to the next dropper or support: the same mesh, the same cached static state
-    assert zone.start == 0.0 and end <= zone.end <= end + 7.0
+    assert zone.start == 0.0 and start < 0.0 and end <= zone.end <= end + 7.0  # from 0: the line starts within the margin
     assert zone.end in {x0 + p for x0, ps in zip(cfg.catenary.support_x, cfg.catenary.dropper_positions) for p in ps}
     assert zone.coarse_length == 2.0
     assert cfg.meshed_catenary() is cfg.catenary  # graded_mesh: false, the file's uniform mesh

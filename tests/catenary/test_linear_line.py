@@ -6,7 +6,6 @@ and point forces deflect it as the non-linear ANCF statics do."""
 from dataclasses import replace
 
 import exudyn as exu
-import exudyn.itemInterface as eii
 import numpy as np
 import pytest
 from scipy.linalg import eigh

@@ -1,7 +1,7 @@
 """Bad input through the command line: one clear message, exit code 2, no traceback, no files."""
 import yaml
 
-from tests.conftest import MODELS, ROOT, run_cli
+from tests.conftest import MODELS, run_cli
 
 
 def test_missing_file(tmp_path):

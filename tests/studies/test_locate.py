@@ -1,6 +1,5 @@
 """``pantocat locate``: the record reader, the size and position fit of a candidate's force change,
 the search range, and the recognition of a defect from a record made by a run (extended tier)."""
-from dataclasses import replace
 
 import numpy as np
 import pytest

@@ -10,7 +10,7 @@ from pantocat.config.simulation import load_simulation
 from pantocat.errors import ConfigError
 from pantocat.studies.parameters import apply
 from pantocat.studies.sweep import load_sweep, run_sweep
-from tests.conftest import MODELS, PNEUMATIC, STUDIES, tiny_simulation
+from tests.conftest import MODELS, STUDIES, tiny_simulation
 
 
 def test_paths_reach_nested_fields_named_items_and_whole_models(tmp_path):
