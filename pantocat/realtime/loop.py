@@ -272,10 +272,11 @@ class Loop:
         self.finish(HOLD if out.stopped else END)
         return out
 
-    def _drain(self, quiet: float = 0.2) -> None:
+    def _drain(self, quiet: float = 1.0) -> None:
         """The rig's answers still on their way when the schedule ended (a rig behind the loop):
-        counted (late, but the answer to the last output) and recorded, until ``quiet`` s of silence."""
-        while True:
+        counted (late) and recorded until the answer to the last output is in, or ``quiet`` s of
+        silence (a rig process starved of the CPU by a loaded machine can be silent for 0.2 s)."""
+        while self.last_answer < self.out.done:
             try:
                 data = self.end.receive(quiet)
                 if data is None:
