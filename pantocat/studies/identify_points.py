@@ -93,9 +93,14 @@ def identify_from_points(frfs: dict[str, FRFResult], source: PantographModel, *,
     bounds = SEARCH_BOUNDS + [(-3.0, 3.0)] * (len(points) - 1)
     args = (points, frfs, ctx)
     generation = iter(range(1, maxiter + 1))
-    step = (lambda *a, **k: progress(next(generation, maxiter))) if progress else None
+
+    def step(*_a, **_k) -> None:
+        # returns None whatever progress returns: scipy stops the evolution on a true value (a
+        # progress bar's update() is True whenever it redraws, which cut the fit to one generation)
+        progress(next(generation, maxiter))
+
     de = differential_evolution(_cost, bounds, args=args, seed=seed, maxiter=maxiter, tol=1e-10, polish=False,
-                                callback=step)
+                                callback=step if progress else None)
     nm = minimize(_cost, de.x, args=args, method="Nelder-Mead", bounds=bounds,
                   options={"maxfev": 20000, "xatol": 1e-8, "fatol": 1e-12, "adaptive": True})
     x = nm.x if nm.fun < de.fun else de.x

@@ -111,3 +111,15 @@ def test_validate_cosim_without_its_files_says_what_it_needs(capsys):
     assert cli.main(["validate", "cosim", str(RIGID)]) == 2
     err = capsys.readouterr().err
     assert "generic-highspeed-multibody.yaml: a pantograph file needs the line: --line LINE.yaml" in err
+
+
+@pytest.mark.extended   # ~12 s on the shared machine (the Nelder-Mead polish)
+def test_a_progress_callback_that_returns_true_does_not_cut_the_fit_short():
+    """A progress bar's update() returns True when it redraws; scipy's evolution stops on a true
+    callback value. The fit must run its generations whatever the callback returns."""
+    model = load_pantograph(MODELS / "pantographs" / "benchmark-3mass.yaml")
+    f = np.geomspace(0.5, 20.0, 6)
+    frfs = {"strips": FRFResult("strips", "", f, chain_point_stiffness(model, f, 0))}
+    calls = []
+    identify_from_points(frfs, model, maxiter=4, progress=lambda g: calls.append(g) or True)
+    assert calls[:4] == [1, 2, 3, 4]
