@@ -113,7 +113,7 @@ def test_validate_cosim_without_its_files_says_what_it_needs(capsys):
     assert "generic-highspeed-multibody.yaml: a pantograph file needs the line: --line LINE.yaml" in err
 
 
-@pytest.mark.extended   # ~12 s on the shared machine (the Nelder-Mead polish)
+@pytest.mark.extended   # 2-12 s on the shared machine (the Nelder-Mead polish)
 def test_a_progress_callback_that_returns_true_does_not_cut_the_fit_short():
     """A progress bar's update() returns True when it redraws; scipy's evolution stops on a true
     callback value. The fit must run its generations whatever the callback returns."""
