@@ -86,3 +86,19 @@ def test_multibody_3d_fast_script_prints_its_table(tmp_path):
     rows = re.findall(r"\| (mean_N|std_N) \| ([\d.]+) \| ([\d.]+) \| ([-+][\d.]+) % \|", out)
     assert [r[0] for r in rows] == ["mean_N", "std_N"] and all(abs(float(r[3])) < 3.0 for r in rows), out
     assert "zones the same: True" in out
+
+
+def test_summary_pair_script_puts_two_summaries_side_by_side(tmp_path):
+    def summary(solver, mean):
+        stats = {"mean_N": mean, "std_N": 10.0, "max_N": 200.0, "min_N": 50.0, "stat_max_N": 180.0,
+                 "stat_min_N": 60.0, "contact_loss_pct": 0.0}
+        return {"solver": solver, "wall_time_s": 1.0, "steps": 10, "pantographs": [{"name": "lead", "stats": stats}]}
+    for name, s in (("a", summary("monolithic", 150.0)), ("b", summary("cosim", 151.5))):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "summary.json").write_text(json.dumps(s))
+    env = {"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"}
+    done = subprocess.run([sys.executable, str(SCRIPTS / "summary_pair.py"), str(tmp_path / "a"), str(tmp_path / "b")],
+                          env=env, capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert "| lead | mean | 150.00 | 151.50 | +1.50 (+1.00 %) |" in done.stdout
+    assert "| lead | σ | 10.00 | 10.00 | +0.00 (+0.00 %) |" in done.stdout
