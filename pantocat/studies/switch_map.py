@@ -136,22 +136,28 @@ def cached_case(case: SwitchCase, folder: Path) -> dict | None:
 
 def run_case(case: SwitchCase, folder, progress=None) -> tuple[dict, bool]:
     """(summary, resumed): the finished pass in ``folder`` or a new one. A pass whose solve fails
-    is a result of the map, not its end: outcome ``failed`` with the solver's when and where,
-    written like any case's (read back on resume) and listed in ``map.json``."""
+    is run once more at half the time step (the horn's impact is what makes a solve fail;
+    ``retried_at_time_step_s`` in its summary); failing again, it is a result of the map, not its
+    end: outcome ``failed`` with the solver's when and where at both steps, written like any case's
+    (read back on resume) and listed in ``map.json``."""
     from .switch import run_switch
 
     cached = cached_case(case, Path(folder))
     if cached is not None:
         return cached, True
-    try:
-        return run_switch(case.study, out=folder, extra={"case": case.key()}), False
-    except SolverError as exc:
-        summary = {"name": case.study.name, "case": case.key(), "wall_time": {},
-                   "switch": {"outcome": "failed", "error": str(exc), "min_horn_clearance_mm": None,
-                              "peak_horn_normal_N": None, "bow_lowest_mm": None}}
-        Path(folder).mkdir(parents=True, exist_ok=True)
-        write_json(Path(folder) / "summary.json", summary)
-        return summary, False
+    errors = []
+    for step in (case.study.time_step, case.study.time_step / 2):  # a failed solve: once more at half the step
+        extra = {"case": case.key(), **({"retried_at_time_step_s": step} if errors else {})}
+        try:
+            return run_switch(dataclasses.replace(case.study, time_step=step), out=folder, extra=extra), False
+        except SolverError as exc:
+            errors.append(f"at {step * 1e3:g} ms: {exc}")
+    summary = {"name": case.study.name, "case": case.key(), "wall_time": {},
+               "switch": {"outcome": "failed", "error": "; ".join(errors), "min_horn_clearance_mm": None,
+                          "peak_horn_normal_N": None, "bow_lowest_mm": None}}
+    Path(folder).mkdir(parents=True, exist_ok=True)
+    write_json(Path(folder) / "summary.json", summary)
+    return summary, False
 
 
 def worker(case: SwitchCase, folder: str) -> tuple[dict, bool]:
@@ -193,6 +199,7 @@ def _row(case: SwitchCase, folder: Path, summary: dict, resumed: bool) -> dict:
     return {"name": case.name, "folder": folder.name, "resumed": resumed, **case.parameters,
             "horizontal_deg": line.horizontal_incidence / DEG, "vertical_deg": line.vertical_incidence / DEG,
             "landing_height_m": line.landing_height, "outcome": sw["outcome"], "error": sw.get("error"),
+            "time_step_s": summary.get("retried_at_time_step_s", case.study.time_step),
             "min_horn_clearance_mm": sw["min_horn_clearance_mm"], "peak_horn_normal_N": sw["peak_horn_normal_N"],
             "bow_lowest_mm": sw["bow_lowest_mm"], "wall_time_s": sum(summary["wall_time"].get(k, 0.0)
                                                                        for k in ("build_s", "dynamics_s")),

@@ -68,23 +68,28 @@ def test_a_finished_case_is_read_back_not_run_again_and_a_changed_case_runs(tmp_
     assert _fake_pass.calls == 6                                  # another vertical incidence: new cases
 
 
-def test_a_case_whose_solve_fails_is_a_failed_case_of_the_map_with_when_and_where_not_its_end(tmp_path, monkeypatch):
+def test_a_case_whose_solve_fails_is_run_at_half_the_step_then_a_failed_case_with_when_and_where(tmp_path, monkeypatch):
     from pantocat.errors import SolverError
 
     def failing(study, out=None, mirror=False, extra=None):
-        if study.line.horizontal_incidence > 8 * math.pi / 180:
+        deg = study.line.horizontal_incidence * 180 / math.pi
+        if deg > 8 or (deg > 6 and study.time_step > 2e-4):   # 9 deg fails at both steps, 7 deg at the first
             raise SolverError(f"{study.name}: the dynamic solve failed at t = 0.4101 s, bow at x = 12.456 m")
         return _fake_pass(study, out, mirror, extra)
     monkeypatch.setattr(switch_module, "run_switch", failing)
     _fake_pass.calls = 0
-    path = _map(tmp_path, {"horizontal_incidence": ["5 deg", "7 deg", "9 deg"], "vertical_incidence": ["2 deg"]})
+    path = _map(tmp_path, {"horizontal_incidence": ["5 deg", "7 deg", "9 deg"], "vertical_incidence": ["2 deg"],
+                           "time_step": ["0.4 ms"]})
     first = sm.run_map(load_switch_map(path), tmp_path / "out")
+    rows = {round(r["horizontal_deg"]): r for r in first["cases"]}
+    assert rows[7]["outcome"] != "failed" and rows[7]["time_step_s"] == pytest.approx(2e-4)   # retried, done
+    assert rows[5]["time_step_s"] == pytest.approx(4e-4)
     failed = [r for r in first["cases"] if r["outcome"] == "failed"]
-    assert len(failed) == 1 and "t = 0.4101 s" in failed[0]["error"] and "x = 12.456 m" in failed[0]["error"]
-    (lim,) = first["limits"]
-    assert lim["limit_deg"] == pytest.approx(6.0) and not lim["monotonic"]   # the failed case above it flagged
+    assert len(failed) == 1 and "at 0.4 ms: " in failed[0]["error"] and "at 0.2 ms: " in failed[0]["error"]
+    assert "t = 0.4101 s" in failed[0]["error"] and "x = 12.456 m" in failed[0]["error"]
     again = sm.run_map(load_switch_map(path), tmp_path / "out")
     assert _fake_pass.calls == 2 and all(r["resumed"] for r in again["cases"])
+    assert {round(r["horizontal_deg"]): r["time_step_s"] for r in again["cases"]}[7] == pytest.approx(2e-4)
 
 
 def test_a_map_beyond_the_study_limit_is_refused_before_it_starts_with_the_estimate(tmp_path):
