@@ -40,6 +40,9 @@ LONG_FIRST = ("tests/studies/", "tests/solver/", "tests/pantograph/")
 
 
 def pytest_collection_modifyitems(config, items):
+    if config.option.markexpr != "extended":   # the README's tier keeps its measured order
+        return
+
     def rank(item) -> int:
         return next((i for i, folder in enumerate(LONG_FIRST) if item.nodeid.startswith(folder)), len(LONG_FIRST))
 

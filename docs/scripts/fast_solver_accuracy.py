@@ -28,7 +28,7 @@ def main(quick: bool = False) -> None:
         s = summarize(r)
         st = s["pantographs"][0]["stats"]
         print(f"| {h:g} | {dt * 1e3:g} | {st['std_N']:.2f} | {st['mean_N']:.2f} | {st['max_N']:.1f} | "
-              f"{st['min_N']:.1f} | {s['uplift_max_mm']:.1f} |", flush=True)
+              f"{st['min_N']:.1f} | {'-' if s['uplift_max_mm'] is None else format(s['uplift_max_mm'], '.1f')} |", flush=True)
 
 
 if __name__ == "__main__":

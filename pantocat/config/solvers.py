@@ -109,13 +109,12 @@ SOLVERS: dict[str, SolverSpec] = {
     "monolithic": SolverSpec(
         "monolithic", "pantocat.solver.monolithic",
         "Exudyn, catenary, pantographs and contacts in one system; ANCF or tensioned-beam wires, any pantograph",
-        SolverCost({2: 4, 3: 6}, 160.0, 5.0e3, 2.0e-6), dimensions=(2, 3), ancf_newton_tolerance=1e-4,
-        ancf_graded_mesh=True),
+        SolverCost({2: 4, 3: 6}, 160.0, 5.0e3, 2.0e-6), dimensions=(2, 3), ancf_newton_tolerance=1e-4),
     "cosim": SolverSpec(
         "cosim", "pantocat.solver.cosim",
         "FE-MB co-simulation: catenary and pantographs in two Exudyn systems (docs/cosimulation.md)",
         SolverCost({2: 4, 3: 6}, 170.0, 5.5e3, 2.5e-6, s_per_pantograph_step=6e-4), dimensions=(2, 3),
-        wire_models=("ancf",), own_pantograph_system=True, ancf_newton_tolerance=1e-4, ancf_graded_mesh=True),
+        wire_models=("ancf",), own_pantograph_system=True, ancf_newton_tolerance=1e-4),
     "fast": SolverSpec(
         "fast", "pantocat.solver.fast.case",
         "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",

@@ -19,7 +19,7 @@ EN = STUDIES / "en50318-300kmh.yaml"
 def en():
     cfg = load_simulation(EN)
     uniform = replace(cfg, solver=replace(cfg.solver, graded_mesh=False))
-    graded = replace(cfg, solver=replace(cfg.solver, fine_margin=30.0))
+    graded = replace(cfg, solver=replace(cfg.solver, graded_mesh=True, fine_margin=30.0))
     return uniform, graded, line_geometry(uniform.catenary), line_geometry(graded.meshed_catenary())
 
 
@@ -32,7 +32,7 @@ def test_the_fine_zone_covers_every_strip_from_its_start_to_its_end_plus_the_mar
     assert zone.end in {x0 + p for x0, ps in zip(cfg.catenary.support_x, cfg.catenary.dropper_positions) for p in ps}
     assert zone.coarse_length == 2.0
     assert cfg.meshed_catenary() is cfg.catenary  # graded_mesh: false, the file's uniform mesh
-    assert graded.solver.uses_graded_mesh()  # the monolithic solver's own on ANCF wires
+    assert graded.solver.uses_graded_mesh() and not load_simulation(EN).solver.uses_graded_mesh()  # an option, off by default
     assert not replace(graded, solver=replace(graded.solver, mode="fast", wire_model="tensioned_beam")
                        ).solver.uses_graded_mesh()
 

@@ -36,7 +36,7 @@ def test_fast_solver_accuracy_script_prints_its_table(tmp_path):
     assert all(s > 0 for s in sigmas)
 
 
-@pytest.mark.extended
+@pytest.mark.validation
 def test_cosim_measurements_script_writes_its_json_and_figure(tmp_path):
     run_script("cosim_measurements.py", str(tmp_path / "img"), cwd=tmp_path)
     data = json.loads((tmp_path / "img" / "cosim-measurements.json").read_text())

@@ -159,7 +159,7 @@ def _stats(s):
     return s["pantographs"][0]["stats"]
 
 
-@pytest.mark.extended
+@pytest.mark.validation
 def test_en50318_300kmh_multibody_3d_with_zero_stagger_is_the_planar_run(planar_mb):
     _, _, s = full(3, zero_stagger=True)
     a, b = _stats(s), _stats(planar_mb)
@@ -171,7 +171,7 @@ def test_en50318_300kmh_multibody_3d_with_zero_stagger_is_the_planar_run(planar_
     assert s["uplift_max_mm"] == pytest.approx(planar_mb["uplift_max_mm"], abs=1.0)
 
 
-@pytest.mark.extended
+@pytest.mark.validation
 def test_en50318_300kmh_multibody_3d_with_stagger_follows_the_zig_zag(planar_mb):
     cfg, r, s = full(3)
     a, b = _stats(s), _stats(planar_mb)

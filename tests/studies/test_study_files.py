@@ -98,6 +98,8 @@ MAP_FILES = [p for p in sorted(STUDIES.glob("*.yaml")) if kind(p) == "switch-map
 def _switch_tiered(path):
     """A multibody pantograph under the switch (a linkage of 3D bodies, flexible ones too): extended."""
     multibody = "multibody" in yaml.safe_load(path.read_text())["pantograph"]
+    if "flexible-full" in path.stem:  # ~2-5 min: the validation tier (README)
+        return pytest.param(path, marks=pytest.mark.validation)
     return pytest.param(path, marks=pytest.mark.extended) if multibody else path
 
 
