@@ -56,7 +56,7 @@ DEFAULTS: dict[str, dict[str, str]] = {
                   "bodies[].flexible.members[].outer_diameter": "the frame's outer_diameter"},
     "simulation": {"pantographs[].name": "pantograph 1, 2, ...", "solver.wire_model": "the solver's own",
                    "solver.newton_tolerance": "the solver's own (1e-4 on ANCF wires, 1e-5 on linear ones)",
-                   "solver.graded_mesh": "the solver's own (on with ANCF wires in monolithic and cosim)",
+                   "solver.graded_mesh": "off (an option for monolithic and cosim on ANCF wires)",
                    "solver.mb_max_step": "time_step / 4", "dimensions": "`2`"},
     "optimisation": {"objective": "`std_N`"},
     "switch": {"end": "crossing.position + 2 m"},

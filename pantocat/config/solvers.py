@@ -90,8 +90,9 @@ class SolverSpec:
         return self.ancf_newton_tolerance if wire_model == "ancf" else 1e-5
 
     def default_graded_mesh(self, wire_model: str) -> bool:
-        """Whether a run meshes graded when the file does not say."""
-        return self.ancf_graded_mesh and wire_model == "ancf"
+        """Whether a run meshes graded when the file does not say: never (a graded zone follows the
+        run's stretch, so each start would solve a static state of its own; docs/performance.md)."""
+        return False
 
     def settings_wire_model(self, wire_model: str) -> str:
         """The wire model a run with this solver uses when the settings name ``wire_model``."""
@@ -109,12 +110,13 @@ SOLVERS: dict[str, SolverSpec] = {
     "monolithic": SolverSpec(
         "monolithic", "pantocat.solver.monolithic",
         "Exudyn, catenary, pantographs and contacts in one system; ANCF or tensioned-beam wires, any pantograph",
-        SolverCost({2: 4, 3: 6}, 160.0, 5.0e3, 2.0e-6), dimensions=(2, 3), ancf_newton_tolerance=1e-4),
+        SolverCost({2: 4, 3: 6}, 160.0, 5.0e3, 2.0e-6), dimensions=(2, 3), ancf_newton_tolerance=1e-4,
+        ancf_graded_mesh=True),
     "cosim": SolverSpec(
         "cosim", "pantocat.solver.cosim",
         "FE-MB co-simulation: catenary and pantographs in two Exudyn systems (docs/cosimulation.md)",
         SolverCost({2: 4, 3: 6}, 170.0, 5.5e3, 2.5e-6, s_per_pantograph_step=6e-4), dimensions=(2, 3),
-        wire_models=("ancf",), own_pantograph_system=True, ancf_newton_tolerance=1e-4),
+        wire_models=("ancf",), own_pantograph_system=True, ancf_newton_tolerance=1e-4, ancf_graded_mesh=True),
     "fast": SolverSpec(
         "fast", "pantocat.solver.fast.case",
         "the fast solver: tensioned-beam wires linearised about the ANCF statics, lumped pantographs, on scipy",

@@ -33,8 +33,6 @@ def test_the_fine_zone_covers_every_strip_from_its_start_to_its_end_plus_the_mar
     assert zone.coarse_length == 2.0
     assert cfg.meshed_catenary() is cfg.catenary  # graded_mesh: false, the file's uniform mesh
     assert graded.solver.uses_graded_mesh() and not load_simulation(EN).solver.uses_graded_mesh()  # an option, off by default
-    assert not replace(graded, solver=replace(graded.solver, mode="fast", wire_model="tensioned_beam")
-                       ).solver.uses_graded_mesh()
 
 
 def test_inside_the_zone_the_mesh_is_the_uniform_one_and_outside_it_coarsens_to_the_coarse_length(en):
@@ -72,7 +70,7 @@ def test_a_coarse_length_shorter_than_the_fine_one_names_its_key(tmp_path):
     data = yaml.safe_load(EN.read_text())
     data["catenary"] = str((EN.parent / data["catenary"]).resolve())
     data["pantographs"][0]["model"] = str((EN.parent / data["pantographs"][0]["model"]).resolve())
-    data["solver"]["coarse_element_length"] = "0.25 m"
+    data["solver"].update(graded_mesh=True, coarse_element_length="0.25 m")
     path = tmp_path / "graded.yaml"
     path.write_text(yaml.safe_dump(data))
     with pytest.raises(ConfigError) as exc:
