@@ -111,7 +111,7 @@ def cosim55(static55):
 # two whole runs of the 55 m line (the slowest set-up of the suite after the EN validation): the
 # extended tier; the co-simulation against the monolithic run on its first 60 m stays in the default
 # tier (the short-case tests below)
-@pytest.mark.extended
+@pytest.mark.validation  # two whole runs of the 55 m line with two pantographs (~4 min)
 def test_cosim_matches_monolithic_on_two_pantographs(monolithic55, cosim55):
     cos = cosim55
     rows = statistics_table(cos, monolithic55)
@@ -126,7 +126,7 @@ def test_cosim_matches_monolithic_on_two_pantographs(monolithic55, cosim55):
     assert {r["pantograph"] for r in rows} == {"leading", "trailing"}
 
 
-@pytest.mark.extended  # the same two whole runs
+@pytest.mark.validation  # the same two whole runs
 def test_cosim_trailing_minimum_within_8_percent(monolithic55, cosim55):
     """The hardest figure: the trailing pantograph's minimum sits at the edge of contact loss in the
     leading one's wake (1.76 N monolithic). With a force fixed over the FE step ("force" coupling)
