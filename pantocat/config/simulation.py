@@ -71,10 +71,9 @@ class SolverSettings:
     interpolation: str = "hermite"
 
     def uses_graded_mesh(self) -> bool:
-        """The graded mesh: as set, else the solver's own for its wires."""
-        if self.graded_mesh is not None:
-            return self.graded_mesh
-        return SOLVERS.get(self.mode, SOLVERS["monolithic"]).default_graded_mesh(self.wire_model)
+        """The graded mesh only where the file asks for it (a graded zone follows the run's stretch,
+        so by default each start would solve a static state of its own; docs/performance.md)."""
+        return bool(self.graded_mesh)
 
     def relative_tolerance(self) -> float:
         """Newton's relative tolerance: the one set, else the solver's for its wires

@@ -43,9 +43,9 @@ class SolverSpec:
     # Newton's relative tolerance with ANCF wires (1e-4: 36 % fewer iterations than 1e-5, sigma
     # -0.21 %, docs/performance.md); the linear wires keep 1e-5
     ancf_newton_tolerance: float = 1e-5
-    # a graded mesh of the ANCF wires (fine where the pantographs run, coarser outside: EN 50318 at
-    # 300 km/h CPU 0.80x, sigma +0.01 %, docs/performance.md) for the solvers that mesh from the
-    # ANCF statics themselves; the fast solvers keep their uniform linearised line
+    # can it mesh its ANCF wires graded (solver.graded_mesh: true; fine where the pantographs run,
+    # coarser outside: EN 50318 at 300 km/h CPU 0.80x, sigma +0.01 %, docs/performance.md)? The
+    # solvers that mesh from the ANCF statics themselves; the fast solvers keep their uniform line
     ancf_graded_mesh: bool = False
     solution_file: bool = True                    # does it write Exudyn's solution file for the viewer?
     # does it build the pantographs in a system of their own, meeting the line at the strips only?
@@ -88,11 +88,6 @@ class SolverSpec:
     def default_newton_tolerance(self, wire_model: str) -> float:
         """Newton's relative tolerance when the file names none."""
         return self.ancf_newton_tolerance if wire_model == "ancf" else 1e-5
-
-    def default_graded_mesh(self, wire_model: str) -> bool:
-        """Whether a run meshes graded when the file does not say: never (a graded zone follows the
-        run's stretch, so each start would solve a static state of its own; docs/performance.md)."""
-        return False
 
     def settings_wire_model(self, wire_model: str) -> str:
         """The wire model a run with this solver uses when the settings name ``wire_model``."""
