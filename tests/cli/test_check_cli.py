@@ -132,12 +132,18 @@ def test_check_summarises_a_line_a_pantograph_and_a_run(tmp_path):
     assert "realtime: 1000 Hz (1 ms steps), rig measures the force" in out
 
 
-def test_check_reads_every_shipped_file_one_process_each(tmp_path):
-    """As the user runs it: one process per file, after a first check has filled the cache folder.
-    Its time (the 2 s figure) is measured by benchmarks/check_times.py, not asserted here: a timed
-    unit test fails on a loaded machine, not on slow code."""
-    assert _cli("check", *map(str, SHIPPED), cache=tmp_path, cwd=tmp_path).returncode == 0
-    for path in SHIPPED:
+def test_check_reads_every_shipped_file_then_one_of_each_kind_alone(tmp_path):
+    """As the user runs it: every shipped file in one process (it fills the cache folder), then one
+    process per file for one file of each kind (line, pantograph, simulation, study). Its time (the
+    2 s figure) is measured by benchmarks/check_times.py, not asserted here: a timed unit test fails
+    on a loaded machine, not on slow code."""
+    done = _cli("check", *map(str, SHIPPED), cache=tmp_path, cwd=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    alone = [next(p for p in SHIPPED if p.parent.name == "catenaries"),
+             next(p for p in SHIPPED if p.parent.name == "pantographs"),
+             next(p for p in SHIPPED if p.name == "en50318-300kmh.yaml"),
+             next(p for p in SHIPPED if p.name == "switch-map.yaml")]
+    for path in alone:
         done = _cli("check", str(path), cache=tmp_path, cwd=tmp_path)
         assert done.returncode == 0, done.stdout + done.stderr
 

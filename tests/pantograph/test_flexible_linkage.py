@@ -101,6 +101,7 @@ def trapezoidal():
     return _run(1.0)
 
 
+@pytest.mark.extended  # ~20 s of a finite-element linkage: the extended tier
 def test_undamped_flexible_linkage_keeps_its_energy_within_0p1_percent_over_1p5_s(trapezoidal):
     t, kinetic, potential, strain = trapezoidal.T
     total = kinetic + potential + strain

@@ -173,6 +173,7 @@ def test_a_worker_killed_with_kill_9_mid_study_loses_no_case_and_repeats_none(cl
     _all_once(cluster, out)
 
 
+@pytest.mark.extended  # ~15-20 s of real cluster processes: the extended tier keeps the README's under budget
 def test_a_scheduler_restarted_mid_study_stops_it_clearly_and_the_rerun_resumes(cluster):
     scheduler = cluster.scheduler()
     cluster.worker()
@@ -223,6 +224,7 @@ def test_a_case_that_meets_a_full_disk_on_a_worker_stops_the_study_and_the_rerun
     _all_once(cluster, out)
 
 
+@pytest.mark.extended  # ~15-20 s of real cluster processes: the extended tier keeps the README's under budget
 def test_a_second_sweep_on_the_same_folder_is_refused_while_the_first_runs(cluster):
     out = cluster.tmp / "out"
     first = cluster.start(*_sweep(cluster, out, "--workers", "0"))

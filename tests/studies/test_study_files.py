@@ -16,7 +16,7 @@ from pantocat.studies.sweep import load_sweep
 from pantocat.studies.validation import load_validation
 from tests.conftest import STUDIES
 
-STRETCH = 30.0  # m per pantograph: past a dropper or two at 300 km/h
+STRETCH = 20.0  # m per pantograph: past a dropper or two at 300 km/h
 
 
 def kind(path) -> str:

@@ -4,6 +4,9 @@ Physical parameters are those of the reference (models/); nothing is tuned to th
 quantity that misses its range is an xfail(strict=True) with the measured value, explained in
 docs/validation.md: if the model improves so that it passes, the strict xfail turns red and the
 marker must go.
+
+The fast solver's whole runs take seconds: the README's tier. The ANCF model's two whole runs take
+two and a half minutes of one worker: the extended tier (CI runs both).
 """
 import pytest
 
@@ -35,18 +38,34 @@ def _configuration(cfg, solver: str):
     return replace(cfg, solver=with_mode(cfg.solver, solver))
 
 
+class _Runs(dict):
+    """Each (solver, speed) whole run made on first use, so a tier runs only the solvers it tests."""
+
+    def __missing__(self, key):
+        from pantocat.studies.run import simulate
+
+        solver, speed = key
+        case = next(c for c in STUDY.cases if round(c.simulation.speed * 3.6) == speed)
+        self[key] = summarize(simulate(_configuration(case.simulation, solver)))
+        return self[key]
+
+
 @pytest.fixture(scope="module")
 def summaries():
-    from pantocat.studies.run import simulate
-
-    return {(solver, round(case.simulation.speed * 3.6)): summarize(simulate(_configuration(case.simulation, solver)))
-            for solver in SOLVERS for case in STUDY.cases}
+    return _Runs()
 
 
-CASES = [(solver, round(c.simulation.speed * 3.6), q) for solver in SOLVERS for c in STUDY.cases for q in c.ranges]
+def _tier(solver: str):
+    return [pytest.mark.extended] if solver == "monolithic" else []
 
 
-@pytest.mark.parametrize("solver, speed, quantity", CASES, ids=[f"{m}-{s}kmh-{q}" for m, s, q in CASES])
+CASES = [pytest.param(solver, round(c.simulation.speed * 3.6), q, marks=_tier(solver),
+                      id=f"{solver}-{round(c.simulation.speed * 3.6)}kmh-{q}")
+         for solver in SOLVERS for c in STUDY.cases for q in c.ranges]
+SPEEDS = sorted({round(c.simulation.speed * 3.6) for c in STUDY.cases})
+
+
+@pytest.mark.parametrize("solver, speed, quantity", CASES)
 def test_en50318_range(summaries, solver, speed, quantity, request):
     if (solver, speed, quantity) in KNOWN_MISSES:
         request.applymarker(pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[(solver, speed, quantity)]))
@@ -55,14 +74,15 @@ def test_en50318_range(summaries, solver, speed, quantity, request):
     assert row["pass"], f"{quantity} = {row['value']:.2f} {row['unit']}, range {row['range']}"
 
 
-@pytest.mark.parametrize("solver, speed", [(m, s) for m in SOLVERS for s in sorted({s for _, s, _ in CASES})])
+@pytest.mark.parametrize("solver, speed", [pytest.param(m, s, marks=_tier(m)) for m in SOLVERS for s in SPEEDS])
 def test_mean_force_equals_static_uplift_plus_aerodynamic_force(summaries, solver, speed):
     """Force balance: over the section the wire carries on average what the pantograph pushes."""
     p = summaries[solver, speed]["pantographs"][0]
     assert p["stats"]["mean_N"] == pytest.approx(p["expected_mean_N"], rel=0.01)
 
 
-@pytest.mark.parametrize("speed", sorted({s for _, s, _ in CASES}))
+@pytest.mark.extended
+@pytest.mark.parametrize("speed", SPEEDS)
 def test_fast_solver_statistics_close_to_the_ancf_model(summaries, speed):
     """The tensioned-beam model (fast solver) against the ANCF wires (Exudyn): mean and sigma within
     1 % at 300 km/h (the performance issue's criterion), within 2 % at every speed."""
