@@ -154,6 +154,22 @@ def point_frfs(v: CosimValidation, progress: Callable[[str, float], None] | None
     return out
 
 
+def source_static_stiffness(v: CosimValidation) -> float:
+    """The full pantograph's quasi-static stiffness at the strips (N/m) at the line's contact wire
+    height and the run's speed: a linkage's from its static force against height, a chain's from its
+    springs."""
+    from ..pantograph import kind_of, own_system_dimensions
+    from .identify_points import chain_point_stiffness
+
+    model = v.pantograph
+    if kind_of(model).linkage:
+        from .static_force import static_stiffness
+
+        dims = 3 if v.simulation.dimensions == 3 else own_system_dimensions(model)
+        return static_stiffness(model, v.simulation.catenary.contact_wire_height, v.simulation.speed, dims)
+    return float(chain_point_stiffness(model, np.zeros(1), 0)[0].real)
+
+
 def identified_case(v: CosimValidation, ident: PointIdentification) -> SimulationConfig:
     """The FE-only (monolithic) run of the identified chain: the same simulation, the chain in place
     of the full pantograph."""
@@ -264,8 +280,10 @@ def run_validation(v: CosimValidation, out: str | Path, stage: Callable[[str], N
     out = Path(out)
     stage(f"step 1: FRFs at {', '.join(v.points)} ({len(v.frequencies)} frequencies each)")
     frfs = step_frfs(v, out, frf_progress)
-    stage("step 2: identifying the 3-mass chain (differential evolution and Nelder-Mead on all FRFs)")
-    ident = identify_from_points(frfs, v.pantograph, speed=v.simulation.speed, progress=fit_progress)
+    stage("step 2: identifying the 3-mass chain (differential evolution and Nelder-Mead on all FRFs; "
+          "the base spring from the pantograph's static force against height)")
+    ident = identify_from_points(frfs, v.pantograph, speed=v.simulation.speed,
+                                 static_stiffness=source_static_stiffness(v), progress=fit_progress)
     stage("step 3: FE-only run of the identified chain (forked) beside the co-simulation of the full pantograph")
     job, pool = _simulate_apart(identified_case(v, ident))
     cosim = simulate(v.simulation, (lambda t, x: run_progress(1, t, x)) if run_progress else None)
@@ -276,7 +294,8 @@ def run_validation(v: CosimValidation, out: str | Path, stage: Callable[[str], N
               "speed_kmh": v.simulation.speed * 3.6, "dimensions": v.simulation.dimensions,
               "section_m": list(v.simulation.section()), "frf": frf_summary(frfs, ident),
               "identified": {"parameters": ident.parameters, "ratios": ident.ratios, "fit_residual": ident.residual,
-                             "static_uplift_N": ident.model.static_uplift},
+                             "static_uplift_N": ident.model.static_uplift,
+                             "static_stiffness_N_per_m": ident.static_stiffness},
               "statistics": stats, "acceptance": verdict(stats, ident),
               "force_mismatch_rms_N": cosim.info.get("force_mismatch_rms_N"),
               "wall_time_s": {"fe_only": fe_only.wall_time, "cosim": cosim.wall_time}}

@@ -8,6 +8,12 @@ its mass's coordinate, so that K_point = K_mass / r^2 (the same power through bo
 are fitted with the chain's nine parameters, all at once: differential evolution, then
 Nelder-Mead (both non-gradient). Started from the strips-only fit instead, Nelder-Mead alone
 stayed 19-126 % off a known chain (the strips alone do not fix the frame and base).
+
+Given the source's quasi-static stiffness at the strips (its static force against height), the
+base spring is not fitted but follows from it (the three springs in series): FRFs from 0.5 Hz do not
+see a spring of a few N/m beneath the inertia of some 15 kg (~150 N/m at 0.5 Hz), and a fitted one
+(measured: 323 N/m for a pantograph whose force changes by 0.5 N per metre of height) shifts the
+chain's mean force by that spring times its mean height change along the line.
 """
 from __future__ import annotations
 
@@ -25,6 +31,8 @@ from .identify import SEARCH_BOUNDS, chain_of
 
 # which mass of the chain each named point stands for
 POINT_MASS = {"strips": 0, "upper_arm": 1, "knee": 2}
+BASE_SPRING = 5                     # index of the base spring's log10 in the chain's parameters
+BASE_SPRING_FLOOR = 1.0             # N/m: the search box's lowest spring, for a flat or rising characteristic
 
 
 def chain_point_stiffness(model: LumpedPantograph, frequencies_hz: np.ndarray, mass: int) -> np.ndarray:
@@ -47,6 +55,7 @@ class PointIdentification:
     ratios: dict[str, float]                  # per point: its motion over its mass's coordinate
     errors: dict[str, dict[str, float]]       # per point: max_percent, rms_percent (|K|), max_phase_deg
     residual: float                           # the fit's cost at the optimum (log-magnitude squares)
+    static_stiffness: float | None = None     # N/m: the source's at the strips, where the base spring follows it
 
 
 def _chain_z(x: np.ndarray, w: np.ndarray) -> np.ndarray:
@@ -69,7 +78,18 @@ def _model_k(x: np.ndarray, points: list[str], frfs: dict[str, FRFResult], ctx=N
     return out
 
 
-def _cost(x, points, frfs, ctx) -> float:
+def _with_base(xf: np.ndarray, static: float | None) -> np.ndarray:
+    """The chain's parameters from the fitted ones: with ``static`` (N/m) the base spring is the one
+    that gives the chain that quasi-static stiffness at the head (1/K = sum of the springs' 1/k)."""
+    if static is None:
+        return xf
+    inverse = 1.0 / static - 10.0 ** -xf[3] - 10.0 ** -xf[4] if static > BASE_SPRING_FLOOR else 0.0
+    base = 1.0 / inverse if inverse > 0.0 else BASE_SPRING_FLOOR
+    return np.insert(xf, BASE_SPRING, np.log10(max(base, BASE_SPRING_FLOOR)))
+
+
+def _cost(xf, points, frfs, ctx, static=None) -> float:
+    x = _with_base(xf, static)
     k = _model_k(x, points, frfs, ctx)
     total = 0.0
     for p in points:
@@ -79,31 +99,52 @@ def _cost(x, points, frfs, ctx) -> float:
     return total
 
 
+# evolutions from different seeds, the best kept: from some seeds a single one settles in a wrong
+# basin (measured on the flexible pantograph's FRFs: 2 seeds of 4 at a residual 12x the best, strips 158 % off)
+STARTS = 3
+
+
+def _search(bounds: list, args: tuple, seeds, maxiter: int,
+            progress: Callable[[int], None] | None) -> tuple[np.ndarray, float]:
+    """Differential evolution from each seed, each polished by Nelder-Mead: the best point and cost."""
+    generation = iter(range(1, maxiter * len(seeds) + 1))
+
+    def step(*_a, **_k) -> None:
+        # returns None whatever progress returns: scipy stops the evolution on a true value (a
+        # progress bar's update() is True whenever it redraws, which cut the fit to one generation)
+        progress(next(generation, maxiter * len(seeds)))
+
+    best = (None, np.inf)
+    for s in seeds:
+        de = differential_evolution(_cost, bounds, args=args, seed=s, maxiter=maxiter, tol=1e-10, polish=False,
+                                    callback=step if progress else None)
+        nm = minimize(_cost, de.x, args=args, method="Nelder-Mead", bounds=bounds,
+                      options={"maxfev": 20000, "xatol": 1e-8, "fatol": 1e-12, "adaptive": True})
+        for x, fun in ((de.x, de.fun), (nm.x, nm.fun)):
+            if fun < best[1]:
+                best = (x, float(fun))
+    return best
+
+
 def identify_from_points(frfs: dict[str, FRFResult], source: PantographModel, *, speed: float = 0.0,
-                         seed: int = 1, maxiter: int = 200,
+                         static_stiffness: float | None = None, seed: int = 1, maxiter: int = 200,
                          progress: Callable[[int], None] | None = None) -> PointIdentification:
     """Fit a head / frame / base chain to ``frfs`` (keys: ``strips`` and any of ``upper_arm``,
     ``knee``): differential evolution over the chain's log-parameters and the points' log-ratios,
     polished by Nelder-Mead (both non-gradient). The chain's static uplift is set so that its
     mean force at ``speed`` (m/s) is the source's (force balance: the source's set-point there).
-    ``progress(generation)`` after each generation of the evolution (at most ``maxiter``)."""
+    ``static_stiffness`` (N/m, the source's at the strips): the base spring follows from it instead
+    of being fitted. The evolution starts ``STARTS`` times (seeds ``seed``, ``seed`` + 1, ...), the best kept.
+    ``progress(generation)`` after each generation of the evolutions (at most ``STARTS * maxiter``)."""
     points = [p for p in POINT_MASS if p in frfs]
     ctx = (float(mean_contact_force(source, 0.0)), source.aero_v2, source.aero_v1, tuple(source.strips))
     # the strips-only search box for the chain, ratios within 1/1000-1000
     bounds = SEARCH_BOUNDS + [(-3.0, 3.0)] * (len(points) - 1)
-    args = (points, frfs, ctx)
-    generation = iter(range(1, maxiter + 1))
-
-    def step(*_a, **_k) -> None:
-        # returns None whatever progress returns: scipy stops the evolution on a true value (a
-        # progress bar's update() is True whenever it redraws, which cut the fit to one generation)
-        progress(next(generation, maxiter))
-
-    de = differential_evolution(_cost, bounds, args=args, seed=seed, maxiter=maxiter, tol=1e-10, polish=False,
-                                callback=step if progress else None)
-    nm = minimize(_cost, de.x, args=args, method="Nelder-Mead", bounds=bounds,
-                  options={"maxfev": 20000, "xatol": 1e-8, "fatol": 1e-12, "adaptive": True})
-    x = nm.x if nm.fun < de.fun else de.x
+    if static_stiffness is not None:
+        del bounds[BASE_SPRING]
+    args = (points, frfs, ctx, static_stiffness)
+    xf, residual = _search(bounds, args, range(seed, seed + STARTS), maxiter, progress)
+    x = _with_base(xf, static_stiffness)
     k = _model_k(x, points, frfs, ctx)
     errors = {}
     for p in points:
@@ -117,4 +158,4 @@ def identify_from_points(frfs: dict[str, FRFResult], source: PantographModel, *,
                     horns=source.horn_profile)
     params = {m.name: {"mass": m.mass, "stiffness": m.stiffness, "damping": m.damping} for m in chain.masses}
     ratios = {p: float(10.0 ** r) for p, r in zip(points[1:], x[9:])}
-    return PointIdentification(chain, params, ratios, errors, float(min(nm.fun, de.fun)))
+    return PointIdentification(chain, params, ratios, errors, residual, static_stiffness)

@@ -11,7 +11,7 @@ from ..config.pantograph import load_pantograph
 from ..errors import ConfigError, Problem
 from ..pantograph import kind_of
 from ..pantograph.linkage import Linkage
-from ..pantograph.multibody import plan_layout, solve_static_state
+from ..pantograph.multibody import plan_layout, solve_static_state, static_states
 from ..post.output import save_figure, write_text
 
 
@@ -27,6 +27,16 @@ def static_force_curve(model: MultibodyPantograph, heights: np.ndarray | None = 
         layout = plan_layout(model, x0=0.0, speed=speed, head_height=model.roof_height + float(h))
         forces.append(sum(solve_static_state(layout).strip_forces))
     return heights, np.array(forces)
+
+
+def static_stiffness(model: MultibodyPantograph, head_height: float, speed: float = 0.0, dimensions: int = 2,
+                     step: float = 0.02) -> float:
+    """Quasi-static stiffness at the strips (N/m): how much the static contact force falls per metre
+    the strips rise, at ``head_height`` above the rail (m), from the pantograph's own equilibria
+    (flexible bodies deformed) ``step`` above and below; negative where the force rises with height."""
+    force = [sum(static_states(plan_layout(model, x0=0.0, speed=speed, head_height=head_height + d,
+                                           dimensions=dimensions))[1].strip_forces) for d in (-step, step)]
+    return -(force[1] - force[0]) / (2.0 * step)
 
 
 def flatness(forces: np.ndarray) -> float:

@@ -18,6 +18,10 @@ from pantocat.exudyn_settings import quiet_settings
 from pantocat.pantograph.flexible_body import flexible_body, rotation_z, strain_energy
 from pantocat.pantograph.linkage import GRAVITY
 
+# the tube's finite-element build (~20-30 s on a clean clone) and the 1.5 s run: the extended tier,
+# with the other flexible-body models
+pytestmark = pytest.mark.extended
+
 TUBE = FlexibleBody("tube", (0.0, 0.0), (1.0, 0.0), 1.0, 0.030, 0.020, Material(70e9, 0.33, 2700.0), 0.015, 4,
                     ("A", "B"), (0.0, 1.0))
 ARM = BodyModel("arm", "flexible", TUBE.mass, TUBE.inertia, TUBE.centre_of_mass, TUBE)
@@ -101,7 +105,6 @@ def trapezoidal():
     return _run(1.0)
 
 
-@pytest.mark.extended  # ~20 s of a finite-element linkage: the extended tier
 def test_undamped_flexible_linkage_keeps_its_energy_within_0p1_percent_over_1p5_s(trapezoidal):
     t, kinetic, potential, strain = trapezoidal.T
     total = kinetic + potential + strain

@@ -15,7 +15,12 @@ STUDIES = {"lumped, Exudyn": "en50318-300kmh", "lumped, fast solver": "en50318-3
            "multibody, Exudyn": "en50318-300kmh-multibody", "lumped, Exudyn, 3D": "en50318-300kmh-3d"}
 
 
-@pytest.fixture(scope="module", params=list(STUDIES))
+# the planar lumped runs in the README's tier, the multibody and 3D ones (~10 s each) in the extended
+EXTENDED = ("multibody, Exudyn", "lumped, Exudyn, 3D")
+
+
+@pytest.fixture(scope="module", params=[pytest.param(k, marks=[pytest.mark.extended] if k in EXTENDED else [])
+                                        for k in STUDIES])
 def rendered(request, tmp_path_factory):
     run = tmp_path_factory.mktemp("run")
     short_run(STUDIES[request.param], run, distance=15.0)

@@ -52,15 +52,18 @@ def test_the_driving_point_stiffness_at_the_head_is_the_chains_frf():
 @pytest.mark.extended
 def test_the_three_point_fit_recovers_a_known_chain_and_its_ratios():
     """FRFs of a known chain at its three masses, the frame and base points seen through ratios
-    0.7 and 0.3: the fit must find them and reproduce all three curves."""
+    0.7 and 0.3: the fit, the base spring following from the chain's static stiffness as in the
+    validation, must find them and reproduce all three curves."""
     model = load_pantograph(MODELS / "pantographs" / "benchmark-3mass.yaml")
     model = replace(model, masses=tuple(replace(m, damping=d) for m, d in zip(model.masses, (30.0, 60.0, 100.0))))
     f = np.geomspace(0.5, 20.0, 24)
     ratios = {"upper_arm": 0.7, "knee": 0.3}
     frfs = {p: FRFResult(p, "", f, chain_point_stiffness(model, f, i) / ratios.get(p, 1.0) ** 2)
             for p, i in (("strips", 0), ("upper_arm", 1), ("knee", 2))}
-    ident = identify_from_points(frfs, model)
+    static = 1.0 / sum(1.0 / m.stiffness for m in model.masses)
+    ident = identify_from_points(frfs, model, static_stiffness=static)
     assert all(e["max_percent"] < 2.0 for e in ident.errors.values()), ident.errors
+    assert ident.model.masses[2].stiffness == pytest.approx(model.masses[2].stiffness, rel=0.05)
     assert ident.ratios["upper_arm"] == pytest.approx(0.7, rel=0.05)
     assert ident.ratios["knee"] == pytest.approx(0.3, rel=0.05)
 
@@ -123,3 +126,29 @@ def test_a_progress_callback_that_returns_true_does_not_cut_the_fit_short():
     calls = []
     identify_from_points(frfs, model, maxiter=4, progress=lambda g: calls.append(g) or True)
     assert calls[:4] == [1, 2, 3, 4]
+
+
+def test_a_base_spring_from_the_static_stiffness_gives_the_chain_that_stiffness_at_the_head():
+    """Springs in series: the base spring that follows from a quasi-static stiffness K gives the
+    chain K at its head at 0 Hz; a flat or rising characteristic (K <= 0) gives the floor spring."""
+    from pantocat.studies.identify import chain_of
+    from pantocat.studies.identify_points import BASE_SPRING, BASE_SPRING_FLOOR, _with_base
+
+    model = load_pantograph(MODELS / "pantographs" / "benchmark-3mass.yaml")
+    free = np.log10([5.0, 8.0, 6.0, 7000.0, 2e4, 50.0, 40.0, 20.0])   # masses, head and frame springs, dampings
+    for static in (25.0, 300.0):
+        x = _with_base(free, static)
+        chain = chain_of(x, 100.0, 0.0, 0.0, tuple(model.strips))
+        assert chain_point_stiffness(chain, np.array([0.0]), 0)[0].real == pytest.approx(static, rel=1e-9)
+        k = [7000.0, 2e4, 10.0 ** x[BASE_SPRING]]
+        assert 1.0 / sum(1.0 / np.array(k)) == pytest.approx(static, rel=1e-9)
+    for static in (-0.5, 0.0):
+        assert 10.0 ** _with_base(free, static)[BASE_SPRING] == BASE_SPRING_FLOOR
+
+
+def test_a_lumped_sources_static_stiffness_is_its_springs_in_series():
+    from pantocat.studies import cosim_validation as cv
+
+    model = load_pantograph(MODELS / "pantographs" / "benchmark-3mass.yaml")
+    v = cv.CosimValidation(model, None, ("strips",), cv.FREQUENCIES)
+    assert cv.source_static_stiffness(v) == pytest.approx(1.0 / sum(1.0 / m.stiffness for m in model.masses), rel=1e-9)

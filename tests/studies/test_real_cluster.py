@@ -202,6 +202,7 @@ def test_a_scheduler_restarted_mid_study_stops_it_clearly_and_the_rerun_resumes(
     _all_once(cluster, out)
 
 
+@pytest.mark.extended  # ~15-20 s of real cluster processes: the extended tier keeps the README's under budget
 def test_a_case_that_meets_a_full_disk_on_a_worker_stops_the_study_and_the_rerun_resumes(cluster):
     cluster.scheduler()
     normal = dict(cluster.env)
