@@ -30,13 +30,25 @@ print("CACHED", case.kernel_cached(tuple(numba.typeof(a) for a in (1, 0, k, rec)
 """
 
 
+# the same question on the tiny records of a run's types (solver/fast/precompile.py; test_precompile
+# holds them to a real run's): asked without building a model, so nothing is compiled on the way
+_ASK_EXAMPLE = """
+import numba
+from pantocat.solver.fast import case, records
+from pantocat.solver.fast.precompile import example_kernel
+k = example_kernel()
+rec = records.records(0, len(k.strips.dof), len(k.uplift_dofs))
+print("CACHED", case.kernel_cached(tuple(numba.typeof(a) for a in (1, 0, k, rec))))
+"""
+
+
 def _env(cache: Path, tmp: Path) -> dict:
     return {**os.environ, "PYTHONPATH": str(ROOT), "NUMBA_CACHE_DIR": str(cache), "MPLBACKEND": "Agg",
             "PANTOCAT_CACHE": os.environ.get("PANTOCAT_CACHE", str(tmp / "pc")), "EXUDYN_SUPPRESS_UI_WINDOW_OPEN": "1"}
 
 
 def test_an_empty_numba_cache_is_seen_as_not_compiled(tmp_path):
-    p = subprocess.run([sys.executable, "-c", _ASK], capture_output=True, text=True, cwd=tmp_path,
+    p = subprocess.run([sys.executable, "-c", _ASK_EXAMPLE], capture_output=True, text=True, cwd=tmp_path,
                        env=_env(tmp_path / "numba", tmp_path), timeout=600)
     assert p.returncode == 0, p.stderr
     assert "CACHED False" in p.stdout
@@ -56,3 +68,6 @@ def test_the_first_run_says_it_compiles_and_the_second_does_not(tmp_path):
     ask = subprocess.run([sys.executable, "-c", _ASK], capture_output=True, text=True, cwd=tmp_path, env=env,
                          timeout=600)
     assert "CACHED True" in ask.stdout, ask.stderr
+    example = subprocess.run([sys.executable, "-c", _ASK_EXAMPLE], capture_output=True, text=True, cwd=tmp_path,
+                             env=env, timeout=600)
+    assert "CACHED True" in example.stdout, example.stderr
