@@ -38,18 +38,25 @@ def test_static_force_command_writes_the_curve_and_refuses_a_bad_speed(tmp_path)
     assert not (tmp_path / "b").exists()
 
 
-def test_frf_frequency_options_refuse_bad_values(tmp_path):
+def test_frf_frequency_options_refuse_bad_values(tmp_path, capsys):
     """pantocat frf --min-frequency/--max-frequency/--points: one message naming the option, exit 2,
-    nothing written (the FRF itself over 0.5-40 Hz: docs/multibody-pantograph.md)."""
+    nothing written (the FRF itself over 0.5-40 Hz: docs/multibody-pantograph.md). The first case
+    as a user meets it, in a process of its own; the others through the same entry point in this one."""
+    from pantocat import cli
+
     cases = ((("--max-frequency", "40"), "--max-frequency: '40' needs a unit"),
              (("--min-frequency", "-1 Hz"), "--min-frequency: must be > 0 Hz"),
              (("--max-frequency", "0.2 Hz"), "--max-frequency: must be above --min-frequency (0.5 Hz)"),
              (("--max-frequency", "3 m"), "--max-frequency"),
              (("--points", "1"), "--points: needs at least 2 frequencies"))
-    for args, message in cases:
-        r = run_cli("frf", "generic-highspeed-multibody", *args, "--out", str(tmp_path / "o"), cwd=tmp_path)
-        assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr, (args, r.stderr)
-        assert not (tmp_path / "o").exists()
+    out = ["--out", str(tmp_path / "o")]
+    r = run_cli("frf", "generic-highspeed-multibody", *cases[0][0], *out, cwd=tmp_path)
+    assert r.returncode == 2 and cases[0][1] in r.stderr and "Traceback" not in r.stderr, r.stderr
+    for args, message in cases[1:]:
+        assert cli.main(["frf", "generic-highspeed-multibody", *args, *out]) == 2, args
+        err = capsys.readouterr().err
+        assert message in err and "Traceback" not in err, (args, err)
+    assert not (tmp_path / "o").exists()
 
 
 def test_bad_strip_bushing_refused_with_file_and_key(tmp_path):

@@ -71,3 +71,37 @@ def test_the_first_run_says_it_compiles_and_the_second_does_not(tmp_path):
     example = subprocess.run([sys.executable, "-c", _ASK_EXAMPLE], capture_output=True, text=True, cwd=tmp_path,
                              env=env, timeout=600)
     assert "CACHED True" in example.stdout, example.stderr
+
+
+def test_a_second_process_waits_for_the_compile_in_progress_then_goes_on(tmp_path):
+    """Two processes starting on a fresh install (a study's workers) compile once: while one holds
+    the compile lock, the other says it waits and goes on only when the lock is released."""
+    from pantocat.solver.fast.case import compile_lock
+
+    env = _env(tmp_path / "numba", tmp_path)
+    code = "from pantocat.solver.fast.case import compile_lock\nwith compile_lock():\n    print('IN', flush=True)\n"
+    with _locked_env(env), compile_lock():
+        other = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                 text=True, env=env)
+        assert "waiting for another process compiling" in other.stderr.readline()
+        assert other.poll() is None   # still waiting while the lock is held
+    out, _ = other.communicate(timeout=60)
+    assert other.returncode == 0 and out.split()[-1] == "IN"
+
+
+class _locked_env:
+    """This process's NUMBA_CACHE_DIR set as the other process's while the lock is taken (the lock
+    is per install and numba cache folder)."""
+
+    def __init__(self, env: dict):
+        self.value = env["NUMBA_CACHE_DIR"]
+
+    def __enter__(self):
+        self.saved = os.environ.get("NUMBA_CACHE_DIR")
+        os.environ["NUMBA_CACHE_DIR"] = self.value
+
+    def __exit__(self, *exc):
+        if self.saved is None:
+            os.environ.pop("NUMBA_CACHE_DIR", None)
+        else:
+            os.environ["NUMBA_CACHE_DIR"] = self.saved

@@ -54,7 +54,10 @@ def test_optimisation_keeps_its_budget_stores_every_evaluation_and_resumes(tmp_p
     conv.savefig(tmp_path / "c.png")
 
 
-@pytest.mark.parametrize("name", ["head-suspension-optimise", "head-suspension-optimise-quick"])
+SHIPPED_OPTIMISATIONS = ["head-suspension-optimise", "head-suspension-optimise-quick"]
+
+
+@pytest.mark.parametrize("name", SHIPPED_OPTIMISATIONS)
 def test_shipped_optimisations_load_and_evaluate_on_a_short_stretch(tmp_path, name):
     from dataclasses import replace
 

@@ -160,6 +160,7 @@ def _all_once(cluster: Cluster, out: Path) -> None:
     assert len(json.loads((out / "sweep.json").read_text())["cases"]) == CASES
 
 
+@pytest.mark.extended  # ~15-20 s of real cluster processes: the extended tier keeps the README's under budget
 def test_a_worker_killed_with_kill_9_mid_study_loses_no_case_and_repeats_none(cluster):
     cluster.scheduler()
     victim, _ = cluster.worker(), cluster.worker()

@@ -15,6 +15,7 @@ from pantocat.studies.optimise import load_optimisation
 from pantocat.studies.sweep import load_sweep
 from pantocat.studies.validation import load_validation
 from tests.conftest import STUDIES
+from tests.studies.test_optimise import SHIPPED_OPTIMISATIONS
 
 STRETCH = 20.0  # m per pantograph: past a dropper or two at 300 km/h
 
@@ -125,7 +126,12 @@ def test_switch_map_file_has_its_cases_within_the_cost_guard(path):
     assert len(cases) >= 15 and check_map_cost(m, cases, 2) > 0
 
 
-@pytest.mark.parametrize("path", [_tiered(p) for p in SIMULATION_FILES], ids=lambda p: p.stem)
+# an optimisation file's base design is run (and evaluated twice) on a short stretch by
+# tests/studies/test_optimise.py::test_shipped_optimisations_load_and_evaluate_on_a_short_stretch
+RUN_FILES = [p for p in SIMULATION_FILES if p.stem not in SHIPPED_OPTIMISATIONS]
+
+
+@pytest.mark.parametrize("path", [_tiered(p) for p in RUN_FILES], ids=lambda p: p.stem)
 def test_study_file_runs_a_short_stretch_with_its_own_solver(path):
     cfgs = simulations(path)
     assert cfgs, f"{path.name} stands for no simulation"

@@ -3,10 +3,15 @@ calls): the model of one simulation, its strips, the integrator at the start sta
 steps a progress period (or an output write period) per call, and the ``RunResult``."""
 from __future__ import annotations
 
+import hashlib
+import os
 import sys
+import tempfile
 import time as _time
+from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Callable
+from pathlib import Path
+from typing import Callable, Iterator
 
 import numba
 import numpy as np
@@ -66,16 +71,43 @@ def load_kernel(k: records.Kernel) -> Callable:
     call, and the co-simulation calls once per step."""
     rec = records.records(0, len(k.strips.dof), len(k.uplift_dofs))
     sig = tuple(numba.typeof(a) for a in (1, 0, k, rec))
-    cold = kernel_cached(sig) is False
-    if cold:  # the one wait a new user meets: said, not silent
-        print("pantocat: compiling the fast solver's step (numba, once after an install or an update; "
-              "~25 s on an idle machine, longer under load) ...", file=sys.stderr, flush=True)
-    t0 = _time.perf_counter()
+    if kernel_cached(sig) is False:
+        with compile_lock():  # one compile per install: processes starting together wait, then load it
+            if kernel_cached(sig) is False:  # the one wait a new user meets: said, not silent
+                print("pantocat: compiling the fast solver's step (numba, once after an install or an update; "
+                      "~25 s on an idle machine, longer under load) ...", file=sys.stderr, flush=True)
+                t0 = _time.perf_counter()
+                step.run_steps(1, 0, k, rec)
+                print(f"pantocat: compiled in {_time.perf_counter() - t0:.0f} s, cached for the next runs",
+                      file=sys.stderr, flush=True)
     step.run_steps(1, 0, k, rec)
-    if cold:
-        print(f"pantocat: compiled in {_time.perf_counter() - t0:.0f} s, cached for the next runs",
-              file=sys.stderr, flush=True)
     return step.run_steps.get_overload(sig)
+
+
+@contextmanager
+def compile_lock() -> Iterator[None]:
+    """Held while this process compiles the step: an exclusive lock on a file named after this
+    install's step.py (in the temporary folder), so that the workers of a study, or a second run,
+    started on a fresh install wait for one compile instead of each compiling (minutes of CPU each
+    on a loaded machine). Where file locks are unavailable, no lock."""
+    try:
+        import fcntl
+    except ImportError:  # not POSIX
+        yield
+        return
+    where = f"{Path(step.__file__).resolve()}|{os.environ.get('NUMBA_CACHE_DIR', '')}"  # numba's cache this compile fills
+    name = hashlib.sha256(where.encode()).hexdigest()[:16]
+    with open(Path(tempfile.gettempdir()) / f"pantocat-compile-{name}.lock", "a") as f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            print("pantocat: waiting for another process compiling the fast solver's step ...", file=sys.stderr,
+                  flush=True)
+            fcntl.flock(f, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)
 
 
 def kernel_cached(sig: tuple) -> bool | None:
