@@ -28,6 +28,10 @@ from pantocat.pantograph.linkage import GRAVITY
 from pantocat.pantograph.reduced_body import RIGID, reduced_model
 from tests.pantograph import timoshenko
 
+# the tube's finite-element build (~30 s on a clean clone): the extended tier, with the other
+# flexible-body models
+pytestmark = pytest.mark.extended
+
 TUBE = FlexibleBody("tube", (0.0, 0.0), (1.0, 0.0), 1.0, 0.030, 0.020, Material(70e9, 0.33, 2700.0), 0.015, 4,
                     ("A", "B"), (0.0, 1.0))
 ROD = BodyModel("rod", "flexible", TUBE.mass, TUBE.inertia, TUBE.centre_of_mass, TUBE)
@@ -54,7 +58,6 @@ def _ground_marker(mbs, ground, point, rot):
 
 
 @pytest.mark.parametrize("direction", ["axial", "lateral"])
-@pytest.mark.extended
 def test_a_clamped_rod_has_the_stiffness_of_a_bar_and_a_timoshenko_cantilever(direction):
     force = {"axial": 1000.0, "lateral": 10.0}[direction]   # N
     sc, mbs, rod, ground, rot = _rod(0.0)

@@ -49,7 +49,16 @@ def test_the_3d_figures_are_ratios_of_numbers_measured_in_the_same_run():
     assert three_d_figures(cases, {}).keys() == {"fast_3d_dynamics_ms_per_step"}  # no process timed: no ratio
 
 
-def test_the_whole_run_process_is_timed_from_outside():
+@pytest.fixture
+def this_checkout(monkeypatch):
+    """The timed processes import this checkout, as the tests do (``run_cli``): the package installed
+    beside it is another copy, whose fast-solver step numba compiles and caches once more."""
+    from tests.conftest import ROOT
+
+    monkeypatch.setenv("PYTHONPATH", str(ROOT))
+
+
+def test_the_whole_run_process_is_timed_from_outside(this_checkout):
     """`pantocat run --statistics-only` as a subprocess: the wall time covers interpreter start and
     imports (more than the run's own dynamics), and only the summary files are written."""
     from pantocat.studies.benchmark import time_process
@@ -87,7 +96,7 @@ def test_a_statistics_only_run_writes_the_summary_and_resumes(tmp_path):
     assert resumed and again["pantographs"] == summary["pantographs"]
 
 
-def test_a_sweep_is_timed_from_outside_in_cases_per_hour():
+def test_a_sweep_is_timed_from_outside_in_cases_per_hour(this_checkout):
     from pantocat.studies.benchmark import time_sweep
 
     r = time_sweep(cases=2, workers=0)
