@@ -33,6 +33,7 @@ from .identify import SEARCH_BOUNDS, chain_of
 POINT_MASS = {"strips": 0, "upper_arm": 1, "knee": 2}
 BASE_SPRING = 5                     # index of the base spring's log10 in the chain's parameters
 BASE_SPRING_FLOOR = 1.0             # N/m: the search box's lowest spring, for a flat or rising characteristic
+BASE_SPRING_CEILING = 1e6           # N/m: its stiffest
 
 
 def chain_point_stiffness(model: LumpedPantograph, frequencies_hz: np.ndarray, mass: int) -> np.ndarray:
@@ -83,8 +84,12 @@ def _with_base(xf: np.ndarray, static: float | None) -> np.ndarray:
     that gives the chain that quasi-static stiffness at the head (1/K = sum of the springs' 1/k)."""
     if static is None:
         return xf
-    inverse = 1.0 / static - 10.0 ** -xf[3] - 10.0 ** -xf[4] if static > BASE_SPRING_FLOOR else 0.0
-    base = 1.0 / inverse if inverse > 0.0 else BASE_SPRING_FLOOR
+    if static <= BASE_SPRING_FLOOR:
+        base = BASE_SPRING_FLOOR
+    else:
+        inverse = 1.0 / static - 10.0 ** -xf[3] - 10.0 ** -xf[4]
+        # the head and frame springs alone softer than asked: the stiffest base spring of the search box
+        base = 1.0 / inverse if inverse > 1.0 / BASE_SPRING_CEILING else BASE_SPRING_CEILING
     return np.insert(xf, BASE_SPRING, np.log10(max(base, BASE_SPRING_FLOOR)))
 
 

@@ -132,7 +132,7 @@ def test_a_base_spring_from_the_static_stiffness_gives_the_chain_that_stiffness_
     """Springs in series: the base spring that follows from a quasi-static stiffness K gives the
     chain K at its head at 0 Hz; a flat or rising characteristic (K <= 0) gives the floor spring."""
     from pantocat.studies.identify import chain_of
-    from pantocat.studies.identify_points import BASE_SPRING, BASE_SPRING_FLOOR, _with_base
+    from pantocat.studies.identify_points import BASE_SPRING, BASE_SPRING_CEILING, BASE_SPRING_FLOOR, _with_base
 
     model = load_pantograph(MODELS / "pantographs" / "benchmark-3mass.yaml")
     free = np.log10([5.0, 8.0, 6.0, 7000.0, 2e4, 50.0, 40.0, 20.0])   # masses, head and frame springs, dampings
@@ -144,6 +144,8 @@ def test_a_base_spring_from_the_static_stiffness_gives_the_chain_that_stiffness_
         assert 1.0 / sum(1.0 / np.array(k)) == pytest.approx(static, rel=1e-9)
     for static in (-0.5, 0.0):
         assert 10.0 ** _with_base(free, static)[BASE_SPRING] == BASE_SPRING_FLOOR
+    # stiffer than the head and frame springs in series (5 185 N/m) can give: the stiffest base spring
+    assert 10.0 ** _with_base(free, 6000.0)[BASE_SPRING] == pytest.approx(BASE_SPRING_CEILING)
 
 
 def test_a_lumped_sources_static_stiffness_is_its_springs_in_series():
