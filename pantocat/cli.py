@@ -115,7 +115,7 @@ def cmd_validate_cosim(args: argparse.Namespace) -> int:
     """The co-simulation's three-step validation (studies/cosim_validation.py)."""
     from .config.registry import resolve
     from .studies.cosim_validation import run_validation, setup, validation_table
-    from .studies.identify_points import STARTS
+    from .studies.identify_points import GENERATIONS, STARTS
 
     if not args.pantograph:
         raise PantocatError("validate cosim needs a pantograph file (with --line LINE.yaml) or a simulation file")
@@ -126,7 +126,7 @@ def cmd_validate_cosim(args: argparse.Namespace) -> int:
     print(f"{v.pantograph.name} on {cfg.catenary.name}: {cfg.speed * 3.6:.0f} km/h, section "
           f"{cfg.section()[0]:g}-{cfg.section()[1]:g} m, {cfg.dimensions}D", file=sys.stderr)
     with _progress(len(v.points) * len(v.frequencies), "FRFs", "frequency") as bar, \
-            _progress(200 * STARTS, "3-mass fit", "generation") as fit, _cases_progress("runs", [0.0, cfg.duration]) as runs:
+            _progress(GENERATIONS * STARTS, "3-mass fit", "generation") as fit, _cases_progress("runs", [0.0, cfg.duration]) as runs:
         def frf_progress(point: str, f: float) -> None:
             bar.set_postfix_str(f"{point}, {f:.2f} Hz", refresh=False)
             bar.update()

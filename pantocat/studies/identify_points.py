@@ -32,8 +32,9 @@ from .identify import SEARCH_BOUNDS, chain_of
 # which mass of the chain each named point stands for
 POINT_MASS = {"strips": 0, "upper_arm": 1, "knee": 2}
 BASE_SPRING = 5                     # index of the base spring's log10 in the chain's parameters
-BASE_SPRING_FLOOR = 1.0             # N/m: the search box's lowest spring, for a flat or rising characteristic
-BASE_SPRING_CEILING = 1e6           # N/m: its stiffest
+# N/m: the search box's softest base spring (for a flat or rising characteristic) and its stiffest
+BASE_SPRING_FLOOR, BASE_SPRING_CEILING = (10.0 ** b for b in SEARCH_BOUNDS[BASE_SPRING])
+GENERATIONS = 200                   # of each differential evolution
 
 
 def chain_point_stiffness(model: LumpedPantograph, frequencies_hz: np.ndarray, mass: int) -> np.ndarray:
@@ -90,7 +91,7 @@ def _with_base(xf: np.ndarray, static: float | None) -> np.ndarray:
         inverse = 1.0 / static - 10.0 ** -xf[3] - 10.0 ** -xf[4]
         # the head and frame springs alone softer than asked: the stiffest base spring of the search box
         base = 1.0 / inverse if inverse > 1.0 / BASE_SPRING_CEILING else BASE_SPRING_CEILING
-    return np.insert(xf, BASE_SPRING, np.log10(max(base, BASE_SPRING_FLOOR)))
+    return np.insert(xf, BASE_SPRING, np.log10(base))
 
 
 def _cost(xf, points, frfs, ctx, static=None) -> float:
@@ -132,7 +133,7 @@ def _search(bounds: list, args: tuple, seeds, maxiter: int,
 
 
 def identify_from_points(frfs: dict[str, FRFResult], source: PantographModel, *, speed: float = 0.0,
-                         static_stiffness: float | None = None, seed: int = 1, maxiter: int = 200,
+                         static_stiffness: float | None = None, seed: int = 1, maxiter: int = GENERATIONS,
                          progress: Callable[[int], None] | None = None) -> PointIdentification:
     """Fit a head / frame / base chain to ``frfs`` (keys: ``strips`` and any of ``upper_arm``,
     ``knee``): differential evolution over the chain's log-parameters and the points' log-ratios,
